@@ -1,0 +1,105 @@
+#include "cas/expression.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace lfrc::cas {
+using namespace GiNaC;
+
+namespace {
+// Saturation value of degreeBound: far above any degree the reader accepts.
+constexpr long kHugeDegree() { return 1L << 40; }
+
+std::string numericText(const numeric& n) {
+    std::ostringstream os;
+    os << n;
+    return os.str();
+}
+}  // namespace
+
+std::string canonicalKey(const ex& e) {
+    if (is_a<numeric>(e)) return "#" + numericText(ex_to<numeric>(e));
+    if (is_a<symbol>(e)) return "$" + ex_to<symbol>(e).get_name();
+    if (is_a<power>(e)) return "^(" + canonicalKey(e.op(0)) + "," + canonicalKey(e.op(1)) + ")";
+    std::vector<std::string> keys;
+    for (const auto& operand : e) keys.push_back(canonicalKey(operand));
+    std::sort(keys.begin(), keys.end());
+    std::string tag = is_a<add>(e) ? "+(" : is_a<mul>(e) ? "*(" : "?(";
+    std::string out = tag;
+    for (const auto& k : keys) out += k + ",";
+    return out + ")";
+}
+
+std::vector<ex> sortedOperands(const ex& e) {
+    std::vector<std::pair<std::string, ex>> keyed;
+    for (const auto& operand : e) keyed.emplace_back(canonicalKey(operand), operand);
+    std::stable_sort(keyed.begin(), keyed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<ex> out;
+    for (auto& [key, operand] : keyed) out.push_back(operand);
+    return out;
+}
+
+long degreeBound(const ex& e) {
+    if (is_a<symbol>(e)) return 1;
+    if (is_a<numeric>(e)) return 0;
+    if (is_a<power>(e)) {
+        const ex& exponent = e.op(1);
+        long k = is_a<numeric>(exponent) && ex_to<numeric>(exponent).is_integer()
+                     ? std::labs(ex_to<numeric>(exponent).to_long())
+                     : kHugeDegree();
+        long base = degreeBound(e.op(0));
+        if (base != 0 && k > kHugeDegree() / base) return kHugeDegree();
+        return base * k;
+    }
+    long total = 0;
+    for (const auto& operand : e) {
+        long d = degreeBound(operand);
+        total = is_a<add>(e) ? std::max(total, d) : std::min(kHugeDegree(), total + d);
+    }
+    return total;
+}
+
+double expandedTermBound(const ex& e, double cap) {
+    if (is_a<symbol>(e) || is_a<numeric>(e)) return 1;
+    if (is_a<power>(e)) {
+        double base = expandedTermBound(e.op(0), cap);
+        double k = std::fabs(ex_to<numeric>(e.op(1)).to_double());
+        // Monomials of degree k in `base` terms: C(base + k - 1, k), computed in logs.
+        double logCount = std::lgamma(base + k) - std::lgamma(k + 1) - std::lgamma(base);
+        return std::min(cap, std::exp(std::min(logCount, std::log(cap))));
+    }
+    double total = is_a<add>(e) ? 0 : 1;
+    for (const auto& operand : e) {
+        double t = expandedTermBound(operand, cap);
+        total = is_a<add>(e) ? total + t : total * t;
+        total = std::min(total, cap);
+    }
+    return total;
+}
+
+std::string toText(const ex& e) {
+    if (is_a<numeric>(e)) {
+        std::string s = numericText(ex_to<numeric>(e));
+        return ex_to<numeric>(e).is_integer() && ex_to<numeric>(e) >= 0 ? s : "(" + s + ")";
+    }
+    if (is_a<symbol>(e)) return ex_to<symbol>(e).get_name();
+    if (is_a<power>(e)) {
+        const numeric k = ex_to<numeric>(e.op(1));
+        std::string base = toText(e.op(0));
+        if (is_a<add>(e.op(0)) || is_a<mul>(e.op(0))) base = "(" + base + ")";
+        return base + "^" + (k < 0 ? "(" + numericText(k) + ")" : numericText(k));
+    }
+    std::string out;
+    const bool sum = is_a<add>(e);
+    for (const auto& operand : sortedOperands(e)) {
+        std::string t = toText(operand);
+        if (!sum && is_a<add>(operand)) t = "(" + t + ")";
+        if (!out.empty()) out += sum ? " + " : "*";
+        out += t;
+    }
+    return out;
+}
+
+}  // namespace lfrc::cas

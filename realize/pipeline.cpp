@@ -1,0 +1,48 @@
+#include "realize/pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "cas/error.hpp"
+#include "realize/normalize.hpp"
+#include "reduce/direct.hpp"
+
+namespace lfrc {
+
+const std::vector<std::string>& methodNames() {
+    static const std::vector<std::string> names{"none", "written"};
+    return names;
+}
+
+namespace {
+
+reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters) {
+    if (method == "none") return reduce::directForm(m, parameters);
+    if (method == "written") return reduce::writtenForm(m);
+    std::string known;
+    for (const auto& name : methodNames()) known += (known.empty() ? "" : ", ") + name;
+    throw Error("unknown method '" + method + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
+    if (!model.hasMatrix())
+        throw Error(model.origin + ": descriptor ('system') models are read and checked, but their realization "
+                    "(section 2.4) is not available yet; give the model as a 'matrix'");
+    if (options.normalize && options.normalizeFirst) throw Error("choose one of --normalize and --normalize-first");
+    const auto start = std::chrono::steady_clock::now();
+    RealizeResult result;
+    result.method = options.method;
+    const auto parameters = model.symbols();
+    GiNaC::matrix m = options.normalizeFirst ? normalizeExpressions(model.matrix(), model) : model.matrix();
+    result.form = rewrite(options.method, m, parameters);
+    result.lfr = realizeForm(result.form, parameters, options.maxOrder);
+    if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
+    result.normalized = options.normalize || options.normalizeFirst;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.check = verify(result.lfr, model, matrixReference(model), result.normalized, options.samples, options.seed);
+    return result;
+}
+
+}  // namespace lfrc

@@ -1,0 +1,38 @@
+// The three-step procedure for one model: rewrite (reduce/), realize, normalize last, verify.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cas/model.hpp"
+#include "realize/lfr.hpp"
+#include "realize/realize.hpp"
+#include "realize/verify.hpp"
+#include "reduce/form.hpp"
+
+namespace lfrc {
+
+struct RealizeOptions {
+    std::string method = "none";
+    bool normalize = false;       // Lemma 2.8 as the last step
+    bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
+    int samples = 200;
+    std::uint64_t seed = 1;
+    long maxOrder = kDefaultMaxOrder;
+};
+
+struct RealizeResult {
+    std::string method;
+    reduce::Form form;
+    Lfr lfr;
+    bool normalized = false;
+    Verification check;
+    double seconds = 0;  // rewriting, realization and normalization (not the verification)
+};
+
+// Methods available to --method.
+const std::vector<std::string>& methodNames();
+
+RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
+
+}  // namespace lfrc

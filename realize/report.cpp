@@ -1,0 +1,93 @@
+#include "realize/report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "realize/normalize.hpp"
+
+namespace lfrc {
+using Json = nlohmann::ordered_json;
+
+std::string blockName(const cas::Model& model, int param) {
+    if (param == kConstantBlock) return "1";
+    if (param == kIntegratorBlock) return "1/s";
+    return model.parameters().at(param).name;
+}
+
+std::string formatError(double e) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2e", e);
+    return buf;
+}
+
+Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
+    const auto maps = normalizationMaps(model);
+    Json blocks = Json::array();
+    for (const auto& b : lfr.blocks()) {
+        Json block{{"name", blockName(model, b.param)}, {"size", b.size}};
+        if (normalized && b.param >= 0) {
+            block["gamma"] = maps[b.param].gamma;
+            block["alpha"] = maps[b.param].alpha;
+            block["beta"] = maps[b.param].beta;
+        }
+        blocks.push_back(block);
+    }
+    return blocks;
+}
+
+Json resultJson(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
+    const Lfr& lfr = result.lfr;
+    Json M = Json::array();
+    for (Index i = 0; i < lfr.M().rows(); ++i) {
+        Json row = Json::array();
+        for (Index j = 0; j < lfr.M().cols(); ++j) row.push_back(lfr.M()(i, j));
+        M.push_back(row);
+    }
+    Json out{{"model", model.name()},
+             {"method", result.method},
+             {"normalized", result.normalized},
+             {"order", lfr.order()},
+             {"blocks", blocksJson(model, lfr, result.normalized)},
+             {"rows", lfr.rows()},
+             {"cols", lfr.cols()},
+             {"convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"},
+             {"M", M},
+             {"max_error", result.check.maxAbsoluteError},
+             {"max_relative_error", result.check.maxRelativeError},
+             {"samples", result.check.samples}};
+    out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
+    if (options.showForm) out["form"] = reduce::describe(result.form);
+    return out;
+}
+
+std::string resultText(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
+    const Lfr& lfr = result.lfr;
+    std::ostringstream os;
+    os << "model     " << model.name() << "\n";
+    os << "method    " << result.method << (result.normalized ? " (normalized to [-1, 1])" : "") << "\n";
+    os << "order     " << lfr.order() << "  {";
+    bool first = true;
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) {
+        os << (first ? "" : ", ") << model.parameters()[i].name << " " << lfr.blockSize(static_cast<int>(i));
+        first = false;
+    }
+    os << "}";
+    if (lfr.constantSize() > 0) os << "  + constant block 1 of size " << lfr.constantSize();
+    if (lfr.blockSize(kIntegratorBlock) > 0) os << "  + integrator block 1/s of size " << lfr.blockSize(kIntegratorBlock);
+    os << "\n";
+    os << "size      M is " << lfr.M().rows() << " x " << lfr.M().cols() << ", G is " << lfr.rows() << " x " << lfr.cols()
+       << "\n";
+    os << "error     " << formatError(result.check.maxAbsoluteError) << " absolute, "
+       << formatError(result.check.maxRelativeError) << " relative (max over " << result.check.samples
+       << " random points" << (result.check.skipped ? ", " + std::to_string(result.check.skipped) + " skipped at poles" : "")
+       << ")\n";
+    if (options.timing) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4f", result.seconds);
+        os << "time      " << buf << " s\n";
+    }
+    if (options.showForm) os << "form      " << reduce::describe(result.form) << "\n";
+    return os.str();
+}
+
+}  // namespace lfrc

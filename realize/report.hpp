@@ -1,0 +1,22 @@
+// Output of results: a readable summary and the JSON contract of `lfrc realize --json`.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cas/model.hpp"
+#include "realize/pipeline.hpp"
+
+namespace lfrc {
+
+struct ReportOptions {
+    bool timing = true;  // false: "seconds" is null, so the output is the same on every run
+    bool showForm = false;
+};
+
+std::string blockName(const cas::Model& model, int param);
+nlohmann::ordered_json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized);
+nlohmann::ordered_json resultJson(const cas::Model& model, const RealizeResult& result, const ReportOptions& options);
+std::string resultText(const cas::Model& model, const RealizeResult& result, const ReportOptions& options);
+std::string formatError(double e);
+
+}  // namespace lfrc

@@ -1,0 +1,153 @@
+#include "reduce/form.hpp"
+
+#include <cln/cln.h>
+#include <sstream>
+
+#include "cas/error.hpp"
+#include "cas/expression.hpp"
+
+namespace lfrc::reduce {
+using namespace GiNaC;
+
+Form Form::ofEntries(const matrix& m) {
+    Form f;
+    f.kind = Kind::Entries;
+    f.entries = m;
+    return f;
+}
+
+Form Form::ofConstant(const Eigen::MatrixXd& c) {
+    Form f;
+    f.kind = Kind::Constant;
+    f.constant = c;
+    return f;
+}
+
+Form Form::combine(Kind kind, std::vector<Form> parts) {
+    if (parts.empty()) throw Error("a combined form needs at least one part");
+    Form f;
+    f.kind = kind;
+    f.parts = std::move(parts);
+    return f;
+}
+
+std::pair<unsigned, unsigned> formSize(const Form& form) {
+    switch (form.kind) {
+        case Form::Kind::Entries: return {form.entries.rows(), form.entries.cols()};
+        case Form::Kind::Constant: return {unsigned(form.constant.rows()), unsigned(form.constant.cols())};
+        case Form::Kind::Sum:
+        case Form::Kind::Inverse: return formSize(form.parts[0]);
+        case Form::Kind::Product: return {formSize(form.parts.front()).first, formSize(form.parts.back()).second};
+        case Form::Kind::Columns:
+        case Form::Kind::Rows: {
+            auto size = formSize(form.parts[0]);
+            for (std::size_t i = 1; i < form.parts.size(); ++i) {
+                auto s = formSize(form.parts[i]);
+                (form.kind == Form::Kind::Columns ? size.second : size.first) += form.kind == Form::Kind::Columns ? s.second : s.first;
+            }
+            return size;
+        }
+    }
+    return {0, 0};
+}
+
+std::vector<long> writtenOrder(const ex& e, const std::vector<symbol>& parameters) {
+    std::vector<long> order(parameters.size(), 0);
+    if (is_a<symbol>(e)) {
+        for (std::size_t i = 0; i < parameters.size(); ++i)
+            if (parameters[i] == e) order[i] = 1;
+        return order;
+    }
+    if (is_a<numeric>(e)) return order;
+    long factor = 1;
+    if (is_a<power>(e)) {
+        factor = std::labs(ex_to<numeric>(e.op(1)).to_long());
+        order = writtenOrder(e.op(0), parameters);
+        for (auto& o : order) o *= factor;
+        return order;
+    }
+    for (const auto& operand : e) {
+        auto part = writtenOrder(operand, parameters);
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] += part[i];
+    }
+    return order;
+}
+
+std::vector<long> writtenOrder(const Form& form, const std::vector<symbol>& parameters) {
+    std::vector<long> order(parameters.size(), 0);
+    auto accumulate = [&](const std::vector<long>& part) {
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] += part[i];
+    };
+    if (form.kind == Form::Kind::Entries) {
+        for (unsigned i = 0; i < form.entries.rows(); ++i)
+            for (unsigned j = 0; j < form.entries.cols(); ++j) accumulate(writtenOrder(form.entries(i, j), parameters));
+    }
+    for (const auto& part : form.parts) accumulate(writtenOrder(part, parameters));
+    return order;
+}
+
+namespace {
+matrix constantMatrix(const Eigen::MatrixXd& c) {
+    matrix m(c.rows(), c.cols());
+    for (Eigen::Index i = 0; i < c.rows(); ++i)
+        for (Eigen::Index j = 0; j < c.cols(); ++j) m(i, j) = numeric(cln::cl_N(cln::rationalize(cln::cl_DF(c(i, j)))));
+    return m;
+}
+}  // namespace
+
+matrix formMatrix(const Form& form) {
+    switch (form.kind) {
+        case Form::Kind::Entries: return form.entries;
+        case Form::Kind::Constant: return constantMatrix(form.constant);
+        case Form::Kind::Inverse: return formMatrix(form.parts[0]).inverse();
+        default: break;
+    }
+    matrix acc = formMatrix(form.parts[0]);
+    for (std::size_t k = 1; k < form.parts.size(); ++k) {
+        matrix next = formMatrix(form.parts[k]);
+        if (form.kind == Form::Kind::Sum) acc = acc.add(next);
+        else if (form.kind == Form::Kind::Product) acc = acc.mul(next);
+        else {
+            bool columns = form.kind == Form::Kind::Columns;
+            matrix joined(columns ? acc.rows() : acc.rows() + next.rows(), columns ? acc.cols() + next.cols() : acc.cols());
+            for (unsigned i = 0; i < joined.rows(); ++i)
+                for (unsigned j = 0; j < joined.cols(); ++j) {
+                    bool first = columns ? j < acc.cols() : i < acc.rows();
+                    joined(i, j) = first ? acc(i, j) : columns ? next(i, j - acc.cols()) : next(i - acc.rows(), j);
+                }
+            acc = joined;
+        }
+    }
+    return acc;
+}
+
+std::string describe(const Form& form) {
+    std::ostringstream os;
+    switch (form.kind) {
+        case Form::Kind::Entries: {
+            if (form.entries.rows() * form.entries.cols() == 1) return cas::toText(form.entries(0, 0));
+            os << "[";
+            for (unsigned i = 0; i < form.entries.rows(); ++i) {
+                os << (i ? "; " : "");
+                for (unsigned j = 0; j < form.entries.cols(); ++j) os << (j ? ", " : "") << cas::toText(form.entries(i, j));
+            }
+            os << "]";
+            return os.str();
+        }
+        case Form::Kind::Constant: {
+            Eigen::IOFormat fmt(6, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]");
+            os << form.constant.format(fmt);
+            return os.str();
+        }
+        case Form::Kind::Inverse: return "(" + describe(form.parts[0]) + ")^-1";
+        default: break;
+    }
+    const char* sep = form.kind == Form::Kind::Sum ? " + " : form.kind == Form::Kind::Product ? " * " : form.kind == Form::Kind::Columns ? ", " : "; ";
+    const bool bracket = form.kind == Form::Kind::Columns || form.kind == Form::Kind::Rows;
+    os << (bracket ? "[" : "(");
+    for (std::size_t k = 0; k < form.parts.size(); ++k) os << (k ? sep : "") << describe(form.parts[k]);
+    os << (bracket ? "]" : ")");
+    return os.str();
+}
+
+}  // namespace lfrc::reduce

@@ -1,0 +1,47 @@
+// The rewritten form a pass hands to the realizer: a small tree whose leaves are matrices of
+// expressions (each entry realized as written: sums in parallel, products in series) or constant
+// matrices, joined by sums, products, concatenations and inverses.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace lfrc::reduce {
+
+struct Form {
+    enum class Kind {
+        Entries,   // `entries`, realized entry by entry as written, then concatenated
+        Constant,  // `constant`, a numeric matrix (order 0)
+        Sum,       // parts[0] + parts[1] + ...
+        Product,   // parts[0] * parts[1] * ...
+        Columns,   // [parts[0] parts[1] ...]
+        Rows,      // [parts[0]; parts[1]; ...]
+        Inverse,   // parts[0]^-1
+    };
+    Kind kind = Kind::Entries;
+    GiNaC::matrix entries;
+    Eigen::MatrixXd constant;
+    std::vector<Form> parts;
+
+    static Form ofEntries(const GiNaC::matrix& m);
+    static Form ofConstant(const Eigen::MatrixXd& c);
+    static Form combine(Kind kind, std::vector<Form> parts);
+};
+
+// Rows and columns of the matrix a form stands for.
+std::pair<unsigned, unsigned> formSize(const Form& form);
+
+// The order the realizer will give the form, per parameter, without building anything: each
+// occurrence of a parameter counts once, a power by |exponent| (NOTES.md, "Orders to expect").
+std::vector<long> writtenOrder(const Form& form, const std::vector<GiNaC::symbol>& parameters);
+std::vector<long> writtenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
+
+// The matrix the form stands for, multiplied out exactly (constants converted from double).
+GiNaC::matrix formMatrix(const Form& form);
+
+// A readable rendering of the form (for --show-form).
+std::string describe(const Form& form);
+
+}  // namespace lfrc::reduce
