@@ -33,6 +33,7 @@ target_link_libraries(lfrc PRIVATE lfrc_realize CLI11::CLI11)
 
 add_executable(lfrc-bench tests/benchmark.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)
+target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples")
 
 option(LFRC_TESTS "build the unit tests" ON)
 if(LFRC_TESTS)

@@ -18,18 +18,37 @@ std::string numericText(const numeric& n) {
 }
 }  // namespace
 
-std::string canonicalKey(const ex& e) {
-    if (is_a<numeric>(e)) return "#" + numericText(ex_to<numeric>(e));
-    if (is_a<symbol>(e)) return "$" + ex_to<symbol>(e).get_name();
-    if (is_a<power>(e)) return "^(" + canonicalKey(e.op(0)) + "," + canonicalKey(e.op(1)) + ")";
-    std::vector<std::string> keys;
-    for (const auto& operand : e) keys.push_back(canonicalKey(operand));
-    std::sort(keys.begin(), keys.end());
-    std::string tag = is_a<add>(e) ? "+(" : is_a<mul>(e) ? "*(" : "?(";
-    std::string out = tag;
-    for (const auto& k : keys) out += k + ",";
-    return out + ")";
+Canonical canonical(const ex& e) {
+    if (is_a<numeric>(e)) {
+        const numeric& n = ex_to<numeric>(e);
+        return {n.is_negative() ? -1 : 1, "#" + numericText(abs(n))};
+    }
+    if (is_a<symbol>(e)) return {1, "$" + ex_to<symbol>(e).get_name()};
+    if (is_a<power>(e)) {
+        Canonical base = canonical(e.op(0));
+        const long k = ex_to<numeric>(e.op(1)).to_long();
+        return {k % 2 == 0 ? 1 : base.sign, "^(" + base.key + "," + std::to_string(k) + ")"};
+    }
+    std::vector<Canonical> parts;
+    for (const auto& operand : e) parts.push_back(canonical(operand));
+    std::sort(parts.begin(), parts.end(), [](const Canonical& a, const Canonical& b) { return a.key < b.key; });
+    if (is_a<mul>(e)) {
+        int sign = 1;
+        std::string key = "*(";
+        for (const auto& p : parts) {
+            sign *= p.sign;
+            key += p.key + ",";
+        }
+        return {sign, key + ")"};
+    }
+    // A sum: signs of the terms relative to the leading one.
+    const int lead = parts.empty() ? 1 : parts.front().sign;
+    std::string key = "+(";
+    for (const auto& p : parts) key += (p.sign == lead ? "+" : "-") + p.key + ",";
+    return {lead, key + ")"};
 }
+
+std::string canonicalKey(const ex& e) { return canonical(e).key; }
 
 std::vector<ex> sortedOperands(const ex& e) {
     std::vector<std::pair<std::string, ex>> keyed;

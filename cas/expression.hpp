@@ -7,8 +7,15 @@
 
 namespace lfrc::cas {
 
-// A key that depends only on the mathematical structure and the symbol names, so sorting by it
-// gives the same order on every run (GiNaC orders operands by hashes that follow symbol creation).
+// GiNaC orders operands by hashes that change from run to run, and inside products it pulls the
+// sign out of a sum according to that order: (-c)*(a - b) one run, c*(b - a) the next. Canonical
+// names the version of e whose leading term (by key) is positive: e == sign * canonical version.
+// The key depends only on that version's structure and symbol names, never on GiNaC's order.
+struct Canonical {
+    int sign;
+    std::string key;
+};
+Canonical canonical(const GiNaC::ex& e);
 std::string canonicalKey(const GiNaC::ex& e);
 
 // The operands of e sorted by canonicalKey.

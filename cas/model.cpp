@@ -114,6 +114,28 @@ std::vector<symbol> Model::symbols() const {
     return out;
 }
 
+void Model::checkNominalPoint() const {
+    exmap nominal;
+    for (const auto& p : parameters_) nominal[p.symbol] = p.nominal;
+    auto check = [&](const GiNaC::matrix& m, const std::string& label) {
+        for (unsigned i = 0; i < m.rows(); ++i)
+            for (unsigned j = 0; j < m.cols(); ++j) {
+                try {
+                    m(i, j).subs(nominal);
+                } catch (const std::domain_error&) {
+                    throw Error((origin.empty() ? "" : origin + ": ") + label + " entry (" + std::to_string(i + 1) + "," +
+                                std::to_string(j + 1) + ") has a pole at the nominal point, so the model cannot be "
+                                "normalized there (choose another nominal value)");
+                }
+            }
+    };
+    if (matrix_) check(*matrix_, "matrix");
+    if (system_)
+        for (auto [m, label] : {std::pair{&system_->E, "system E"}, {&system_->A, "system A"}, {&system_->B, "system B"},
+                                {&system_->C, "system C"}, {&system_->D, "system D"}})
+            check(*m, label);
+}
+
 EntryKind Model::classify(const ex& entry) const {
     ex nd = entry.normal().numer_denom();
     exset used;

@@ -63,6 +63,10 @@ public:
 
     EntryKind classify(const GiNaC::ex& entry) const;
 
+    // Exact check that every entry is defined at the nominal point; throws lfrc::Error naming the
+    // first entry with a pole there.
+    void checkNominalPoint() const;
+
 private:
     GiNaC::matrix parseMatrix(const std::vector<std::vector<std::string>>& rows, const std::string& label) const;
     void declare(const std::string& name, const GiNaC::ex& value, const char* what);

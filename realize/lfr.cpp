@@ -4,6 +4,8 @@
 #include <numeric>
 #include <random>
 
+#include <Eigen/Sparse>
+
 #include "cas/error.hpp"
 
 namespace lfrc {
@@ -277,13 +279,31 @@ Lfr mergeBlocks(const Lfr& a) {
 
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
     if (a.n() == 0) return a.D();
+    const char* singular = "the LFR is singular at this point (I - A Delta is not invertible)";
     Eigen::VectorXd d = a.deltaDiagonal(valueOf);
-    MatrixXd S = identity(a.n()) - a.A() * d.asDiagonal();
-    Eigen::PartialPivLU<MatrixXd> lu(S);
-    if (!(lu.rcond() > 1e-15)) throw Error("the LFR is singular at this point (I - A Delta is not invertible)");
-    MatrixXd X = lu.solve(MatrixXd(a.B()));
+    MatrixXd X;
+    // Realizations are mostly sparse: beyond small sizes a sparse LU is far cheaper than a dense one.
+    const Index n = a.n();
+    const Index nonZeros = (a.A().array() != 0).count();
+    if (n > 64 && nonZeros < n * n / 8) {
+        Eigen::SparseMatrix<double> S = (MatrixXd(a.A() * d.asDiagonal())).sparseView();
+        S = -S;
+        for (Index i = 0; i < n; ++i) S.coeffRef(i, i) += 1.0;
+        S.makeCompressed();
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+        lu.compute(S);
+        if (lu.info() != Eigen::Success) throw Error(singular);
+        X = lu.solve(MatrixXd(a.B()));
+    } else {
+        // Rows equilibrated first, so the singularity test does not depend on the parameters' units.
+        MatrixXd S = identity(n) - a.A() * d.asDiagonal();
+        Eigen::VectorXd rowScale = S.rowwise().lpNorm<Eigen::Infinity>().cwiseInverse();
+        Eigen::PartialPivLU<MatrixXd> lu(rowScale.asDiagonal() * S);
+        if (!(lu.rcond() > 1e-14)) throw Error(singular);
+        X = lu.solve(rowScale.asDiagonal() * MatrixXd(a.B()));
+    }
     MatrixXd G = a.D() + a.C() * (d.asDiagonal() * X);
-    if (!G.allFinite()) throw Error("the LFR is singular at this point (I - A Delta is not invertible)");
+    if (!G.allFinite()) throw Error(singular);
     return G;
 }
 

@@ -41,17 +41,16 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
         k += b.size;
     }
     MatrixXd S = MatrixXd::Identity(n, n) - a.A() * dN.asDiagonal();
+    // Exact poles are caught on the model (cas::Model::nominalPole); here a singular S shows as
+    // non-finite numbers (an rcond threshold would depend on the scaling of the parameters).
     Eigen::PartialPivLU<MatrixXd> lu(S);
-    if (n > 0 && !(lu.rcond() > 1e-13))
-        throw Error("pole at the nominal point: E - A Delta_nom is singular (rcond " + std::to_string(lu.rcond()) +
-                    "), so the model is not defined there and cannot be normalized");
     MatrixXd XA = lu.solve(MatrixXd(a.A())), XB = lu.solve(MatrixXd(a.B()));
     MatrixXd Abar = MatrixXd(aN.asDiagonal()) + bN.asDiagonal() * XA * cN.asDiagonal();
     MatrixXd Bbar = bN.asDiagonal() * XB;
     MatrixXd Cbar = a.C() * (dN.asDiagonal() * XA + MatrixXd::Identity(n, n)) * cN.asDiagonal();
     MatrixXd Dbar = a.D() + a.C() * dN.asDiagonal() * XB;
     if (!(Abar.allFinite() && Bbar.allFinite() && Cbar.allFinite() && Dbar.allFinite()))
-        throw Error("pole at the nominal point: normalization gave non-finite numbers");
+        throw Error("pole at the nominal point: E - A Delta_nom is singular, so the LFR cannot be normalized");
     // (2.35): rows and columns of the constant block are zero and drop out.
     const Index r = kept.size();
     MatrixXd M(r + a.rows(), r + a.cols());

@@ -31,6 +31,7 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
         throw Error(model.origin + ": descriptor ('system') models are read and checked, but their realization "
                     "(section 2.4) is not available yet; give the model as a 'matrix'");
     if (options.normalize && options.normalizeFirst) throw Error("choose one of --normalize and --normalize-first");
+    if (options.normalize || options.normalizeFirst) model.checkNominalPoint();
     const auto start = std::chrono::steady_clock::now();
     RealizeResult result;
     result.method = options.method;

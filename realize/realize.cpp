@@ -26,34 +26,52 @@ Lfr realizeProduct(const std::vector<Lfr>& factors) {
 
 }  // namespace
 
-Lfr realizeExpression(const ex& e, const std::vector<symbol>& parameters) {
-    if (is_a<numeric>(e)) return scalarConstant(ex_to<numeric>(e).to_double());
-    if (is_a<symbol>(e)) return elementary(parameterOf(e, parameters));
+namespace {
+
+Lfr realizeSigned(const ex& e, double sign, const std::vector<symbol>& parameters);
+
+// The canonical version of base^|k| (cas::canonical); its sign goes into `coefficient`, so the
+// realization does not depend on which sign GiNaC pulled out of a sum.
+Lfr realizeCanonicalPower(const ex& base, long k, double& coefficient, const std::vector<symbol>& parameters) {
+    const int sign = cas::canonical(base).sign;
+    if (std::labs(k) % 2 == 1) coefficient *= sign;
+    Lfr b = realizeSigned(base, sign, parameters);
+    return lfrc::power(b, static_cast<int>(std::labs(k)));
+}
+
+// sign * e, realized as written.
+Lfr realizeSigned(const ex& e, double sign, const std::vector<symbol>& parameters) {
+    if (is_a<numeric>(e)) return scalarConstant(sign * ex_to<numeric>(e).to_double());
+    if (is_a<symbol>(e)) return scale(sign, elementary(parameterOf(e, parameters)));
     if (is_a<GiNaC::add>(e)) {
         std::vector<Lfr> terms;
-        for (const auto& t : cas::sortedOperands(e)) terms.push_back(realizeExpression(t, parameters));
+        for (const auto& t : cas::sortedOperands(e)) terms.push_back(realizeSigned(t, sign, parameters));
         return sum(terms);
     }
-    if (is_a<GiNaC::power>(e)) {
-        const long k = ex_to<numeric>(e.op(1)).to_long();
-        if (k < 0) return inverse(realizeExpression(pow(e.op(0), -k), parameters));
-        return lfrc::power(realizeExpression(e.op(0), parameters), static_cast<int>(k));
-    }
+    double coefficient = sign;
+    std::vector<Lfr> numerator, denominator;
+    auto factor = [&](const ex& f) {
+        if (is_a<numeric>(f)) coefficient *= ex_to<numeric>(f).to_double();
+        else if (is_a<GiNaC::power>(f)) {
+            const long k = ex_to<numeric>(f.op(1)).to_long();
+            (k < 0 ? denominator : numerator).push_back(realizeCanonicalPower(f.op(0), k, coefficient, parameters));
+        } else numerator.push_back(realizeCanonicalPower(f, 1, coefficient, parameters));
+    };
     if (is_a<GiNaC::mul>(e)) {
-        double coefficient = 1;
-        std::vector<Lfr> numerator, denominator;
-        for (const auto& f : cas::sortedOperands(e)) {
-            if (is_a<numeric>(f)) coefficient *= ex_to<numeric>(f).to_double();
-            else if (is_a<GiNaC::power>(f) && ex_to<numeric>(f.op(1)) < 0)
-                denominator.push_back(realizeExpression(pow(f.op(0), -f.op(1)), parameters));
-            else numerator.push_back(realizeExpression(f, parameters));
-        }
-        Lfr num = numerator.empty() ? scalarConstant(coefficient) : scale(coefficient, realizeProduct(numerator));
-        if (denominator.empty()) return num;
-        return leftFraction(columns({num, realizeProduct(denominator)}), 1);
+        for (const auto& f : cas::sortedOperands(e)) factor(f);
+    } else if (is_a<GiNaC::power>(e)) {
+        factor(e);
+    } else {
+        throw Error("cannot realize a non-rational expression");
     }
-    throw Error("cannot realize a non-rational expression");
+    Lfr num = numerator.empty() ? scalarConstant(coefficient) : scale(coefficient, realizeProduct(numerator));
+    if (denominator.empty()) return num;
+    return leftFraction(columns({num, realizeProduct(denominator)}), 1);
 }
+
+}  // namespace
+
+Lfr realizeExpression(const ex& e, const std::vector<symbol>& parameters) { return realizeSigned(e, 1.0, parameters); }
 
 Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters, long maxOrder) {
     auto order = reduce::writtenOrder(form, parameters);

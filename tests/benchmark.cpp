@@ -1,1 +1,61 @@
-int main() { return 0; }
+// lfrc-bench: prints the time to read and realize each example model (not a unit test; the
+// targets of the issues are met here). Usage: lfrc-bench [EXAMPLES_DIR] [REPEATS]
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cas/error.hpp"
+#include "cas/model.hpp"
+#include "realize/pipeline.hpp"
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string dir = argc > 1 ? argv[1] : LFRC_EXAMPLES;
+    int repeats = argc > 2 ? std::stoi(argv[2]) : 5;
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    std::printf("%-32s %-8s %6s %10s %12s %12s %10s\n", "model", "method", "order", "read [s]", "realize [s]",
+                "normalize [s]", "rel.error");
+    for (const auto& file : files) {
+        for (const char* method : {"none", "written"}) {
+            double best[3] = {1e9, 1e9, 1e9};
+            long order = -1;
+            double error = 0;
+            try {
+                for (int r = 0; r < repeats; ++r) {
+                    auto t0 = Clock::now();
+                    lfrc::cas::Model model = lfrc::cas::readModelFile(file);
+                    best[0] = std::min(best[0], seconds(t0));
+                    if (!model.hasMatrix()) throw lfrc::Error("descriptor model");
+                    lfrc::RealizeOptions options;
+                    options.method = method;
+                    options.samples = r == 0 ? 200 : 1;
+                    auto t1 = Clock::now();
+                    auto result = lfrc::realizeModel(model, options);
+                    best[1] = std::min(best[1], result.seconds);
+                    options.normalize = true;
+                    auto normalized = lfrc::realizeModel(model, options);
+                    best[2] = std::min(best[2], normalized.seconds);
+                    (void)t1;
+                    order = result.lfr.order();
+                    if (r == 0) error = std::max(result.check.maxRelativeError, normalized.check.maxRelativeError);
+                }
+            } catch (const lfrc::Error& e) {
+                std::printf("%-32s %-8s skipped: %s\n", std::filesystem::path(file).stem().c_str(), method, e.what());
+                break;
+            }
+            std::printf("%-32s %-8s %6ld %10.5f %12.5f %12.5f %10.1e\n", std::filesystem::path(file).stem().c_str(), method,
+                        order, best[0], best[1], best[2], error);
+        }
+    }
+    return 0;
+}

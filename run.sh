@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Set-up, build and run lfrc on a fresh Debian machine.
+#   ./run.sh demo   install what is missing, build, realize examples/hecker_rcam_a29.json
+#   ./run.sh test   install what is missing, build, run the whole test suite
+#   ./run.sh bench  install what is missing, build, print the benchmark figures
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev)
+
+install_missing() {
+    local missing=()
+    for p in "${PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo=sudo
+    echo "run.sh: installing ${missing[*]}"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+build() {
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build -j"$(nproc)"
+}
+
+case "${1:-demo}" in
+    demo)
+        install_missing
+        build
+        ./build/lfrc realize examples/hecker_rcam_a29.json --normalize
+        ;;
+    test)
+        install_missing
+        build
+        cd build && ctest --output-on-failure -j"$(nproc)"
+        ;;
+    bench)
+        install_missing
+        build
+        ./build/lfrc-bench
+        ;;
+    *)
+        echo "usage: ./run.sh demo|test|bench" >&2
+        exit 2
+        ;;
+esac

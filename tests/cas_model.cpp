@@ -1,0 +1,96 @@
+#include <catch2/catch.hpp>
+
+#include "cas/error.hpp"
+#include "cas/laurent.hpp"
+#include "cas/model.hpp"
+
+using namespace GiNaC;
+using namespace lfrc::cas;
+
+namespace {
+std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+long total(const std::vector<long>& v) {
+    long t = 0;
+    for (long x : v) t += x;
+    return t;
+}
+}  // namespace
+
+TEST_CASE("every benchmark model reads", "[cas][model]") {
+    for (const char* name : {"belcastro_generic", "belcastro_missile", "hecker_bound_diag", "hecker_ex2_2", "hecker_ex2_3",
+                             "hecker_ex3_10", "hecker_ex3_11", "hecker_ex3_4", "hecker_ex3_5", "hecker_ex3_6", "hecker_ex3_7",
+                             "hecker_ex3_9", "hecker_rcam_a29", "hecker_roll_descriptor", "hecker_single_track_descriptor",
+                             "hecker_single_track_std", "marcos_aoa", "marcos_lht_ex1", "marcos_lht_ex2", "marcos_lht_ex3"}) {
+        INFO(name);
+        CHECK_NOTHROW(readModelFile(example(name)));
+    }
+}
+
+TEST_CASE("a29: exact ranges, definitions and the order metric 69 {12,30,18,9}", "[cas][model]") {
+    Model m = readModelFile(example("hecker_rcam_a29"));
+    REQUIRE(m.parameters().size() == 4);
+    CHECK(m.parameters()[2].max == numeric(41, 20));  // 2.05, exactly
+    CHECK(m.parameters()[3].nominal == numeric(139, 200));
+    CHECK(m.classify(m.matrix()(0, 0)) == EntryKind::Laurent);
+    auto order = orderMetric(m.matrix(), m.symbols());
+    CHECK(order == std::vector<long>{12, 30, 18, 9});
+}
+
+TEST_CASE("entries are classified", "[cas][model]") {
+    Model m("t");
+    m.addParameter("a");
+    m.addParameter("b", 1, 2);
+    m.setMatrix({{"3/4", "a*b + 1", "a/b^2 + b", "1/(a + b)"}});
+    CHECK(m.classify(m.matrix()(0, 0)) == EntryKind::Constant);
+    CHECK(m.classify(m.matrix()(0, 1)) == EntryKind::Polynomial);
+    CHECK(m.classify(m.matrix()(0, 2)) == EntryKind::Laurent);
+    CHECK(m.classify(m.matrix()(0, 3)) == EntryKind::Rational);
+    CHECK(orderMetric(m.matrix()(0, 2), m.symbols()) == std::vector<long>{1, 3});
+    CHECK(orderMetric(m.matrix()(0, 3), m.symbols()) == std::vector<long>{1, 1});
+}
+
+TEST_CASE("published direct orders of the examples", "[cas][model]") {
+    Model ex35 = readModelFile(example("hecker_ex3_5"));
+    CHECK(total(orderMetric(ex35.matrix(), ex35.symbols())) == 24);
+    Model ex36 = readModelFile(example("hecker_ex3_6"));
+    CHECK(total(orderMetric(ex36.matrix(), ex36.symbols())) == 11);
+    Model ex34 = readModelFile(example("hecker_ex3_4"));
+    CHECK(total(orderMetric(ex34.matrix(), ex34.symbols())) == 10);
+}
+
+TEST_CASE("names that collide with built-ins are ordinary parameters", "[cas][model]") {
+    Model m("builtins");
+    for (const char* name : {"beta", "gamma", "E", "I", "Pi", "S", "Int"}) m.addParameter(name);
+    m.setMatrix({{"beta*gamma + E + I^2 + Pi + S*Int"}});
+    CHECK(orderMetric(m.matrix(), m.symbols()) == std::vector<long>{1, 1, 1, 2, 1, 1, 1});
+}
+
+TEST_CASE("model files with errors say where and why", "[cas][model]") {
+    auto fails = [](const std::string& json, const std::string& expected) {
+        INFO(json);
+        CHECK_THROWS_WITH(readModelText(json, "m.json"), Catch::Contains(expected) && Catch::StartsWith("m.json"));
+    };
+    fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\"]", "invalid JSON");
+    fails("{\"parameters\": [{\"name\": \"d\", \"max\": 1}], \"matrix\": [[\"d\"]]}", "'min' is missing");
+    fails("{\"parameters\": [{\"name\": \"d\", \"min\": \"low\", \"max\": 1}], \"matrix\": [[\"d\"]]}", "unknown name 'low'");
+    fails("{\"parameters\": [{\"name\": \"d\", \"min\": [1], \"max\": 1}], \"matrix\": [[\"d\"]]}", "must be a number");
+    fails("{\"parameters\": [{\"name\": \"d\", \"min\": 2, \"max\": 1}], \"matrix\": [[\"d\"]]}", "min must be less than max");
+    fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\", \"sin(d)\"]]}", "matrix entry (1,2)");
+    fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\"], [\"d\", \"1\"]]}", "row 2 has 2 entries");
+    fails("{\"parameters\": [\"d\", \"d\"], \"matrix\": [[\"d\"]]}", "declared twice");
+    fails("{\"parameters\": [\"d\"], \"constants\": {\"c\": \"d\"}, \"matrix\": [[\"d\"]]}", "is not a number");
+    fails("{\"parameters\": [\"d\"]}", "exactly one of 'matrix' and 'system'");
+    fails("{\"parameters\": [\"1d\"], \"matrix\": [[\"1\"]]}", "not an identifier");
+    CHECK_THROWS_WITH(readModelFile("/nonexistent/model.json"), Catch::Contains("cannot open"));
+}
+
+TEST_CASE("descriptor systems are read and checked", "[cas][model]") {
+    Model m = readModelFile(example("hecker_single_track_descriptor"));
+    CHECK_FALSE(m.hasMatrix());
+    REQUIRE(m.system().has_value());
+    CHECK(m.system()->A.rows() == 2);
+    CHECK_THROWS_WITH(readModelText("{\"parameters\": [\"d\"], \"system\": {\"E\": [[\"1\"]], \"A\": [[\"d\"]], \"B\": [[\"1\"]], "
+                                    "\"C\": [[\"1\", \"1\"]], \"D\": [[\"0\"]]}}",
+                                    "s.json"),
+                      Catch::Contains("C must have as many columns as A"));
+}

@@ -1,0 +1,97 @@
+// The lfrc program on bad inputs (clear message, non-zero exit, no crash) and its determinism.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Run {
+    int status;
+    std::string output;  // stdout and stderr
+};
+
+Run lfrc(const std::string& args) {
+    std::string command = std::string(LFRC_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+
+std::string writeModel(const std::string& name, const std::string& json) {
+    std::string path = "/tmp/lfrc-test-" + name + ".json";
+    std::ofstream(path) << json;
+    return path;
+}
+
+std::string model(const std::string& parameters, const std::string& entry) {
+    return "{\"name\": \"t\", \"parameters\": [" + parameters + "], \"matrix\": [[\"" + entry + "\"]]}";
+}
+
+std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+
+}  // namespace
+
+TEST_CASE("bad inputs give a message that says where and why, and exit 1", "[cli]") {
+    const std::string d = "{\"name\": \"d\", \"min\": 1, \"max\": 2}";
+    struct Case {
+        std::string label, json, expected;
+    };
+    std::vector<Case> cases{
+        {"malformed", model(d, "d*(d+"), "column 6"},
+        {"unknown", model(d, "d + q"), "unknown name 'q'"},
+        {"sin", model(d, "sin(d)"), "function call 'sin(d)'"},
+        {"sqrt", model(d, "d^(1/2)"), "not an integer"},
+        {"exp", model(d, "2^d"), "a parameter in an exponent"},
+        {"huge", model(d, "d^100000000"), "too large"},
+        {"norange", model("{\"name\": \"d\", \"min\": 1}", "d"), "'max' is missing"},
+        {"nonnumeric", model("{\"name\": \"d\", \"min\": \"one\", \"max\": 2}", "d"), "parameter 'd' min"},
+        {"minmax", model("{\"name\": \"d\", \"min\": 3, \"max\": 2}", "d"), "min must be less than max"},
+        {"json", "{\"parameters\": [\"d\"], \"matrix\": [[\"d\"]", "invalid JSON"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.label);
+        Run r = lfrc("realize " + writeModel(c.label, c.json));
+        CHECK(r.status == 1);
+        CHECK_THAT(r.output, Catch::Contains(c.expected) && Catch::Contains("lfrc: error: /tmp/lfrc-test-" + c.label));
+    }
+    Run pole = lfrc("realize --normalize " + writeModel("pole", model(d, "1/(d - 3/2)")));
+    CHECK(pole.status == 1);
+    CHECK_THAT(pole.output, Catch::Contains("pole at the nominal point"));
+    Run missing = lfrc("realize /nonexistent/model.json");
+    CHECK(missing.status == 1);
+    CHECK_THAT(missing.output, Catch::Contains("cannot open"));
+    CHECK(lfrc("realize --method nosuch " + example("hecker_ex2_2")).status == 1);
+    CHECK(lfrc("nosuchcommand").status != 0);
+}
+
+TEST_CASE("the same input gives the same output, byte for byte", "[cli]") {
+    for (const char* name : {"hecker_rcam_a29", "hecker_ex2_3"}) {
+        for (const char* flags : {"", "--normalize", "--method written --normalize"}) {
+            std::string args = std::string("realize --json --no-timing ") + flags + " " + example(name);
+            // Several runs: GiNaC's term order changes with the address layout of each process.
+            Run first = lfrc(args);
+            CHECK(first.status == 0);
+            for (int k = 0; k < 3; ++k) CHECK(lfrc(args).output == first.output);
+        }
+    }
+}
+
+TEST_CASE("JSON output carries the documented keys", "[cli]") {
+    Run r = lfrc("realize --json --normalize " + example("hecker_ex2_3"));
+    REQUIRE(r.status == 0);
+    for (const char* key : {"\"model\"", "\"method\"", "\"normalized\": true", "\"order\": 5", "\"blocks\"", "\"rows\": 1",
+                            "\"cols\": 2", "\"M\"", "\"max_error\"", "\"seconds\"", "\"gamma\"", "\"alpha\"", "\"beta\""})
+        CHECK_THAT(r.output, Catch::Contains(key));
+    Run raw = lfrc("realize --json " + example("hecker_ex2_3"));
+    CHECK_THAT(raw.output, Catch::Contains("\"name\": \"1\""));
+}
+
+TEST_CASE("option --tolerance turns a large error into exit status 3", "[cli]") {
+    CHECK(lfrc("realize --tolerance 1e-10 " + example("hecker_ex2_3")).status == 0);
+    CHECK(lfrc("realize --tolerance 0 -e \"1/3 + d/7\" -p d").status == 3);
+}

@@ -1,0 +1,119 @@
+// The figures of the foundation issue, measured through the pipeline.
+#include <catch2/catch.hpp>
+
+#include "cas/error.hpp"
+#include "realize/normalize.hpp"
+#include "realize/pipeline.hpp"
+
+using namespace lfrc;
+
+namespace {
+cas::Model example(const std::string& name) {
+    return cas::readModelFile(std::string(LFRC_EXAMPLES) + "/" + name + ".json");
+}
+RealizeResult run(const cas::Model& m, const std::string& method, bool normalizeLast = false, bool first = false) {
+    RealizeOptions o;
+    o.method = method;
+    o.normalize = normalizeLast;
+    o.normalizeFirst = first;
+    return realizeModel(m, o);
+}
+std::vector<Index> blockSizes(const cas::Model& m, const Lfr& l) {
+    std::vector<Index> out;
+    for (std::size_t i = 0; i < m.parameters().size(); ++i) out.push_back(l.blockSize(static_cast<int>(i)));
+    return out;
+}
+}  // namespace
+
+TEST_CASE("a29 direct: 69 {12,30,18,9}, accurate, normalized without constant block", "[realize][pipeline]") {
+    auto m = example("hecker_rcam_a29");
+    auto r = run(m, "none");
+    CHECK(r.lfr.order() == 69);
+    CHECK(blockSizes(m, r.lfr) == std::vector<Index>{12, 30, 18, 9});
+    CHECK(r.check.maxRelativeError <= 1e-10);
+    auto n = run(m, "none", true);
+    CHECK(n.lfr.order() == 69);
+    CHECK(n.lfr.constantSize() == 0);
+    CHECK(n.check.maxRelativeError <= 1e-10);
+    CHECK(n.check.samples == 200);
+}
+
+TEST_CASE("ex2_3: order 5 with a constant block; normalized, none", "[realize][pipeline]") {
+    auto m = example("hecker_ex2_3");
+    auto r = run(m, "none");
+    CHECK(r.lfr.order() == 5);
+    CHECK(blockSizes(m, r.lfr) == std::vector<Index>{1, 2, 1, 1});
+    CHECK(r.lfr.constantSize() > 0);
+    auto n = run(m, "none", true);
+    CHECK(n.lfr.order() == 5);
+    CHECK(n.lfr.constantSize() == 0);
+    CHECK(n.check.maxRelativeError <= 1e-12);
+}
+
+TEST_CASE("ex2_2: normalizing last gives 2, normalizing first 3", "[realize][pipeline]") {
+    auto m = example("hecker_ex2_2");
+    CHECK(run(m, "none", true).lfr.order() == 2);
+    auto first = run(m, "none", false, true);
+    CHECK(first.lfr.order() == 3);
+    CHECK(first.check.maxRelativeError <= 1e-12);
+}
+
+TEST_CASE("written keeps factors: (d1+d2)^5*(d3+d4)^5 is 20, expanded 360", "[realize][pipeline]") {
+    cas::Model m("power");
+    for (const char* p : {"d1", "d2", "d3", "d4"}) m.addParameter(p);
+    m.setMatrix({{"(d1+d2)^5*(d3+d4)^5"}});
+    auto written = run(m, "written");
+    CHECK(written.lfr.order() == 20);
+    CHECK(written.check.maxRelativeError <= 1e-10);
+    auto none = run(m, "none");
+    CHECK(none.lfr.order() == 360);
+    CHECK(none.check.maxRelativeError <= 1e-10);
+}
+
+TEST_CASE("every matrix example realizes and verifies, raw and normalized", "[realize][pipeline]") {
+    for (const char* name : {"belcastro_generic", "belcastro_missile", "hecker_bound_diag", "hecker_ex3_10", "hecker_ex3_11",
+                             "hecker_ex3_4", "hecker_ex3_5", "hecker_ex3_6", "hecker_ex3_7", "hecker_ex3_9",
+                             "hecker_single_track_std", "marcos_aoa", "marcos_lht_ex1", "marcos_lht_ex2", "marcos_lht_ex3"}) {
+        INFO(name);
+        auto m = example(name);
+        for (const char* method : {"none", "written"}) {
+            auto r = run(m, method);
+            CHECK(r.check.maxRelativeError <= 1e-9);
+            auto n = run(m, method, true);
+            CHECK(n.lfr.constantSize() == 0);
+            CHECK(n.lfr.order() == r.lfr.order());
+            CHECK(n.check.maxRelativeError <= 1e-9);
+        }
+    }
+}
+
+TEST_CASE("a pole at the nominal point is refused under normalization", "[realize][pipeline]") {
+    cas::Model m("pole");
+    m.addParameter("d", 1, 2);
+    m.setMatrix({{"1/(d - 3/2)"}});
+    CHECK_THROWS_WITH(run(m, "none", true), Catch::Contains("pole at the nominal point"));
+    CHECK_NOTHROW(run(m, "none"));
+}
+
+TEST_CASE("off-centre nominal values normalize with beta != 0", "[realize][pipeline]") {
+    cas::Model m("skew");
+    m.addParameter("a", 1, 5, 2);
+    m.addParameter("b", -1, 3, 0);
+    m.setMatrix({{"a^2/b + 1/a", "a*b"}});
+    auto maps = normalizationMaps(m);
+    CHECK(maps[0](-1) == Approx(1));
+    CHECK(maps[0](1) == Approx(5));
+    CHECK(maps[0](0) == Approx(2));
+    // b has nominal 0, so 1/b has a pole there.
+    CHECK_THROWS_WITH(run(m, "none", true), Catch::Contains("pole at the nominal point"));
+    cas::Model m2("skew2");
+    m2.addParameter("a", 1, 5, 2);
+    m2.setMatrix({{"a^2 + 1/a"}});
+    auto n = run(m2, "none", true);
+    CHECK(n.lfr.order() == 3);
+    CHECK(n.check.maxRelativeError <= 1e-12);
+}
+
+TEST_CASE("descriptor models say clearly that they are not realized yet", "[realize][pipeline]") {
+    CHECK_THROWS_WITH(run(example("hecker_single_track_descriptor"), "none"), Catch::Contains("descriptor"));
+}
