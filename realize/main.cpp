@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
     realize->add_option("--tolerance", tolerance, "exit with status 3 when the relative error exceeds this");
     realize->add_option("--max-order", options.maxOrder, "refuse realizations above this order")->capture_default_str();
     realize->add_flag("--show-form", report.showForm, "print the rewritten form that was realized");
+    realize->add_option("--order", options.ordering,
+                        "horner/parfrac/confrac: ordering of the parameters, e.g. --order V,m,Xcg (others follow)")
+        ->delimiter(',');
     bool noTiming = false;
     realize->add_flag("--no-timing", noTiming, "omit the timing (seconds: null), so output is identical on every run");
 

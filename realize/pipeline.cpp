@@ -6,19 +6,33 @@
 #include "cas/error.hpp"
 #include "realize/normalize.hpp"
 #include "reduce/direct.hpp"
+#include "reduce/scalar.hpp"
 
 namespace lfrc {
 
 const std::vector<std::string>& methodNames() {
-    static const std::vector<std::string> names{"none", "written"};
+    static const std::vector<std::string> names{"none", "written", "horner", "parfrac", "confrac"};
     return names;
 }
 
 namespace {
 
-reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters) {
+reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
+                     const RealizeOptions& options) {
     if (method == "none") return reduce::directForm(m, parameters);
     if (method == "written") return reduce::writtenForm(m);
+    if (auto entryRewrite = reduce::scalarRewrite(method)) {
+        reduce::Ordering preferred;
+        for (const auto& name : options.ordering) {
+            auto found = std::find_if(parameters.begin(), parameters.end(), [&](const GiNaC::symbol& s) { return s.get_name() == name; });
+            if (found == parameters.end()) throw Error("--order: '" + name + "' is not a parameter of the model");
+            preferred.push_back(*found);
+        }
+        return reduce::scalarPass(m, entryRewrite, [&](unsigned i, unsigned j) {
+            return preferred.empty() ? reduce::defaultOrdering(m(i, j), parameters)
+                                     : reduce::restrictOrdering(preferred, m(i, j), parameters);
+        }, parameters);
+    }
     std::string known;
     for (const auto& name : methodNames()) known += (known.empty() ? "" : ", ") + name;
     throw Error("unknown method '" + method + "' (known: " + known + ")");
@@ -37,7 +51,7 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     result.method = options.method;
     const auto parameters = model.symbols();
     GiNaC::matrix m = options.normalizeFirst ? normalizeExpressions(model.matrix(), model) : model.matrix();
-    result.form = rewrite(options.method, m, parameters);
+    result.form = rewrite(options.method, m, parameters, options);
     result.lfr = realizeForm(result.form, parameters, options.maxOrder);
     if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
     result.normalized = options.normalize || options.normalizeFirst;

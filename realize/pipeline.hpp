@@ -19,6 +19,7 @@ struct RealizeOptions {
     int samples = 200;
     std::uint64_t seed = 1;
     long maxOrder = kDefaultMaxOrder;
+    std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
 };
 
 struct RealizeResult {

@@ -1,0 +1,55 @@
+// Section 3.3.1: nested multivariate Horner form (negative powers like positive ones).
+#include <numeric>
+
+#include "cas/expression.hpp"
+#include "cas/laurent.hpp"
+#include "reduce/scalar.hpp"
+#include "reduce/univariate.hpp"
+
+namespace lfrc::reduce {
+using namespace GiNaC;
+
+namespace {
+
+// Horner in order[i], coefficients in Horner form of order[i+1], ...
+ex hornerPolynomial(const ex& p, const Ordering& order, std::size_t i) {
+    ex e = p.expand();
+    while (i < order.size() && !e.has(order[i])) ++i;
+    if (i == order.size()) return e;
+    const symbol& x = order[i];
+    const int lowest = e.ldegree(x), highest = e.degree(x);
+    std::vector<ex> coefficients;
+    for (int k = lowest; k <= highest; ++k) coefficients.push_back(e.coeff(x, k));
+    return hornerInOne(coefficients, lowest, x, [&](const ex& c) { return hornerPolynomial(c, order, i + 1); });
+}
+
+// The Horner form of p, or the product of the Horner forms of its factors over the rationals
+// when that is smaller (Example 3.5: the denominator factors as (d1^2 - 4 d1 + 3)(d1 + d2)).
+ex hornerOfFactors(const ex& p, const Ordering& order) {
+    ex whole = hornerPolynomial(p, order, 0);
+    if (!p.info(info_flags::polynomial)) return whole;
+    ex factored = factor(p);
+    if (!is_a<mul>(factored) && !is_a<power>(factored)) return whole;
+    exvector factors = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
+    ex product = 1;
+    for (const auto& f : cas::sortedOperands(mul(factors))) {
+        if (is_a<power>(f)) product *= pow(hornerPolynomial(f.op(0), order, 0), f.op(1));
+        else product *= hornerPolynomial(f, order, 0);
+    }
+    auto total = [&](const ex& e) {
+        auto o = writtenOrder(e, order);
+        return std::accumulate(o.begin(), o.end(), 0L);
+    };
+    return total(product) < total(whole) ? product : whole;
+}
+
+}  // namespace
+
+ex hornerEntry(const ex& entry, const Ordering& order) {
+    cas::Fraction f = cas::laurentOrFraction(entry, order);
+    ex numerator = hornerOfFactors(f.numerator, order);
+    if (f.denominator == 1) return numerator;
+    return numerator * pow(hornerOfFactors(f.denominator, order), -1);
+}
+
+}  // namespace lfrc::reduce
