@@ -76,6 +76,11 @@ int main(int argc, char** argv) {
     realize->add_option("--order", options.ordering,
                         "horner/parfrac/confrac: ordering of the parameters, e.g. --order V,m,Xcg (others follow)")
         ->delimiter(',');
+    realize->add_flag("--tryhard", options.tryHard,
+                      "horner/parfrac/confrac: search all orderings of each entry's parameters (the 8 with the highest "
+                      "powers when there are more), in parallel; Ctrl-C keeps the best so far");
+    realize->add_option("--workers", options.tryHardOptions.workers, "worker processes of --tryhard (0: one per core)")
+        ->capture_default_str();
     bool noTiming = false;
     realize->add_flag("--no-timing", noTiming, "omit the timing (seconds: null), so output is identical on every run");
 

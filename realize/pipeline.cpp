@@ -18,10 +18,15 @@ const std::vector<std::string>& methodNames() {
 namespace {
 
 reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
-                     const RealizeOptions& options) {
+                     const RealizeOptions& options, RealizeResult& result) {
     if (method == "none") return reduce::directForm(m, parameters);
     if (method == "written") return reduce::writtenForm(m);
     if (auto entryRewrite = reduce::scalarRewrite(method)) {
+        if (options.tryHard) {
+            if (!options.ordering.empty()) throw Error("choose one of --order and --tryhard");
+            result.tryHard = tryHardScalar(m, entryRewrite, parameters, options.tryHardOptions);
+            return result.tryHard->form;
+        }
         reduce::Ordering preferred;
         for (const auto& name : options.ordering) {
             auto found = std::find_if(parameters.begin(), parameters.end(), [&](const GiNaC::symbol& s) { return s.get_name() == name; });
@@ -51,7 +56,9 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     result.method = options.method;
     const auto parameters = model.symbols();
     GiNaC::matrix m = options.normalizeFirst ? normalizeExpressions(model.matrix(), model) : model.matrix();
-    result.form = rewrite(options.method, m, parameters, options);
+    if (options.tryHard && !reduce::scalarRewrite(options.method))
+        throw Error("--tryhard applies to the methods horner, parfrac and confrac");
+    result.form = rewrite(options.method, m, parameters, options, result);
     result.lfr = realizeForm(result.form, parameters, options.maxOrder);
     if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
     result.normalized = options.normalize || options.normalizeFirst;

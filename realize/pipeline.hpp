@@ -7,6 +7,7 @@
 #include "cas/model.hpp"
 #include "realize/lfr.hpp"
 #include "realize/realize.hpp"
+#include "realize/tryhard.hpp"
 #include "realize/verify.hpp"
 #include "reduce/form.hpp"
 
@@ -20,6 +21,8 @@ struct RealizeOptions {
     std::uint64_t seed = 1;
     long maxOrder = kDefaultMaxOrder;
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
+    bool tryHard = false;               // --tryhard: all orderings, per entry
+    TryHardOptions tryHardOptions;
 };
 
 struct RealizeResult {
@@ -29,6 +32,7 @@ struct RealizeResult {
     bool normalized = false;
     Verification check;
     double seconds = 0;  // rewriting, realization and normalization (not the verification)
+    std::optional<TryHardResult> tryHard;  // with --tryhard: the ordering chosen per entry
 };
 
 // Methods available to --method.

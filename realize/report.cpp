@@ -56,6 +56,18 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"max_relative_error", result.check.maxRelativeError},
              {"samples", result.check.samples}};
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
+    if (result.tryHard) {
+        Json orderings = Json::array();
+        for (const auto& e : result.tryHard->orderings) {
+            Json names = Json::array();
+            for (const auto& s : e.ordering) names.push_back(s.get_name());
+            orderings.push_back(Json{{"row", e.row + 1}, {"col", e.col + 1}, {"ordering", names}, {"order", e.order}});
+        }
+        out["tryhard"] = Json{{"candidates", result.tryHard->candidates},
+                              {"evaluated", result.tryHard->evaluated},
+                              {"interrupted", result.tryHard->interrupted},
+                              {"orderings", orderings}};
+    }
     if (options.showForm) out["form"] = reduce::describe(result.form);
     return out;
 }
@@ -85,6 +97,16 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.4f", result.seconds);
         os << "time      " << buf << " s\n";
+    }
+    if (result.tryHard) {
+        os << "try-hard  " << result.tryHard->evaluated << " of " << result.tryHard->candidates << " orderings"
+           << (result.tryHard->interrupted ? " (interrupted: best so far)" : "") << "\n";
+        for (const auto& e : result.tryHard->orderings) {
+            if (e.ordering.size() < 2) continue;
+            os << "  entry (" << e.row + 1 << "," << e.col + 1 << "): order " << e.order << ", ordering ";
+            for (std::size_t k = 0; k < e.ordering.size(); ++k) os << (k ? "," : "") << e.ordering[k].get_name();
+            os << "\n";
+        }
     }
     if (options.showForm) os << "form      " << reduce::describe(result.form) << "\n";
     return os.str();

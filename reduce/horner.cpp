@@ -31,8 +31,10 @@ ex hornerOfFactors(const ex& p, const Ordering& order) {
     ex factored = factor(p);
     if (!is_a<mul>(factored) && !is_a<power>(factored)) return whole;
     exvector factors = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
+    std::sort(factors.begin(), factors.end(),
+              [](const ex& a, const ex& b) { return cas::canonicalKey(a) < cas::canonicalKey(b); });
     ex product = 1;
-    for (const auto& f : cas::sortedOperands(mul(factors))) {
+    for (const auto& f : factors) {
         if (is_a<power>(f)) product *= pow(hornerPolynomial(f.op(0), order, 0), f.op(1));
         else product *= hornerPolynomial(f, order, 0);
     }

@@ -1,0 +1,49 @@
+#include <catch2/catch.hpp>
+
+#include "realize/pipeline.hpp"
+
+using namespace lfrc;
+
+namespace {
+cas::Model example(const std::string& name) { return cas::readModelFile(std::string(LFRC_EXAMPLES) + "/" + name + ".json"); }
+RealizeResult tryHard(const cas::Model& m, const std::string& method, int workers = 0) {
+    RealizeOptions o;
+    o.method = method;
+    o.tryHard = true;
+    o.tryHardOptions.workers = workers;
+    o.tryHardOptions.progress = false;
+    return realizeModel(m, o);
+}
+}  // namespace
+
+TEST_CASE("try-hard on the thesis examples", "[realize][tryhard]") {
+    CHECK(tryHard(example("hecker_ex3_4"), "horner").lfr.order() == 5);
+    CHECK(tryHard(example("hecker_ex3_5"), "parfrac").lfr.order() == 5);
+    CHECK(tryHard(example("hecker_ex3_5"), "horner").lfr.order() <= 11);
+    CHECK(tryHard(example("hecker_ex3_6"), "confrac").lfr.order() == 4);
+    CHECK(tryHard(example("hecker_ex3_6"), "parfrac").lfr.order() <= 6);
+    CHECK(tryHard(example("hecker_ex3_6"), "horner").lfr.order() <= 8);
+}
+
+TEST_CASE("try-hard on a29 meets Table 5.8 (Horner 26, confrac 34, parfrac 48)", "[realize][tryhard]") {
+    auto m = example("hecker_rcam_a29");
+    for (auto [method, bar] : {std::pair{"horner", 26}, {"confrac", 34}, {"parfrac", 48}}) {
+        INFO(method);
+        auto r = tryHard(m, method);
+        CHECK(r.lfr.order() <= bar);
+        CHECK(r.check.maxRelativeError <= 1e-10);
+        REQUIRE(r.tryHard);
+        CHECK(r.tryHard->candidates == 24);
+        CHECK(r.tryHard->evaluated == 24);
+    }
+}
+
+TEST_CASE("the try-hard result does not depend on the number of workers", "[realize][tryhard]") {
+    auto m = example("hecker_single_track_std");
+    auto one = tryHard(m, "horner", 1), three = tryHard(m, "horner", 3);
+    CHECK(one.lfr.order() == three.lfr.order());
+    CHECK(one.lfr.M() == three.lfr.M());
+    REQUIRE(one.tryHard->orderings.size() == three.tryHard->orderings.size());
+    for (std::size_t k = 0; k < one.tryHard->orderings.size(); ++k)
+        CHECK(one.tryHard->orderings[k].ordering == three.tryHard->orderings[k].ordering);
+}

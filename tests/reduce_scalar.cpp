@@ -1,0 +1,114 @@
+// The single-element conversions of section 3.3: known rewritten forms, exact equality with the
+// original (GiNaC, not sampling), and the published orders.
+#include <catch2/catch.hpp>
+#include <numeric>
+
+#include "cas/model.hpp"
+#include "reduce/scalar.hpp"
+
+using namespace GiNaC;
+using namespace lfrc;
+
+namespace {
+struct Vars {
+    symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
+    std::vector<symbol> all{d1, d2, d3};
+};
+long order(const ex& e, const std::vector<symbol>& p) {
+    auto o = reduce::writtenOrder(e, p);
+    return std::accumulate(o.begin(), o.end(), 0L);
+}
+bool equal(const ex& a, const ex& b) { return (a - b).normal().is_zero(); }
+}  // namespace
+
+TEST_CASE("Horner: Example 3.4, the two orderings give 5 and 6", "[reduce][horner]") {
+    Vars v;
+    ex g = pow(v.d1, 3) + pow(v.d1, 2) + pow(v.d1, 2) * v.d2 + v.d1 + v.d2;
+    ex first = reduce::hornerEntry(g, {v.d1, v.d2});
+    ex second = reduce::hornerEntry(g, {v.d2, v.d1});
+    CHECK(equal(first, g));
+    CHECK(equal(second, g));
+    CHECK(order(first, v.all) == 5);   // (3.7): d2 + (1 + (d2 + 1 + d1) d1) d1
+    CHECK(order(second, v.all) == 6);  // (3.6): (1 + (1 + d1) d1) d1 + (d1^2 + 1) d2
+    // Univariate: n(n+1)/2 becomes n.
+    CHECK(order(reduce::hornerEntry(1 + v.d1 + pow(v.d1, 2) + pow(v.d1, 5), {v.d1}), v.all) == 5);
+}
+
+TEST_CASE("Horner: negative powers like positive ones; factored numerator and denominator", "[reduce][horner]") {
+    Vars v;
+    ex laurent = 3 / pow(v.d1, 3) + 2 / v.d1 + v.d2 / pow(v.d1, 2) + v.d1;
+    ex h = reduce::hornerEntry(laurent, {v.d1, v.d2});
+    CHECK(equal(h, laurent));
+    CHECK(order(h, v.all) == 3 + 1 + 1);
+    // Example 3.5: nested Horner forms of numerator and denominator, 11.
+    ex n = 2 * pow(v.d1, 2) - 7 * v.d1 - 3 * v.d2 + v.d2 * pow(v.d1, 2) + pow(v.d2, 2) * v.d1 - pow(v.d2, 2) + 3;
+    ex d = pow(v.d1, 3) + v.d2 * pow(v.d1, 2) - 4 * pow(v.d1, 2) - 4 * v.d1 * v.d2 + 3 * v.d1 + 3 * v.d2;
+    for (const auto& ordering : {reduce::Ordering{v.d1, v.d2}, reduce::Ordering{v.d2, v.d1}}) {
+        ex h35 = reduce::hornerEntry(n / d, ordering);
+        CHECK(equal(h35, n / d));
+        CHECK(order(h35, v.all) == 11);
+    }
+}
+
+TEST_CASE("partial fractions: Example 3.5 gives 5 for both orderings", "[reduce][parfrac]") {
+    Vars v;
+    ex g = 1 / (v.d1 - 1) + v.d2 / (v.d1 - 3) + 1 / (v.d1 + v.d2);
+    ex written = g.normal();
+    for (const auto& ordering : {reduce::Ordering{v.d1, v.d2}, reduce::Ordering{v.d2, v.d1}}) {
+        ex p = reduce::partialFractionEntry(written, ordering);
+        CHECK(equal(p, g));
+        CHECK(order(p, v.all) == 5);
+    }
+    // Repeated factors are nested: 1/(d1-1)^3 + 1/(d1-1) counts (d1-1) three times.
+    ex repeated = (1 / pow(v.d1 - 1, 3) + 1 / (v.d1 - 1)).normal();
+    ex r = reduce::partialFractionEntry(repeated, {v.d1});
+    CHECK(equal(r, repeated));
+    CHECK(order(r, v.all) == 3);
+    // An irreducible quadratic stays whole.
+    ex quadratic = ((v.d1 + 2) / ((pow(v.d1, 2) + 1) * (v.d1 - 2))).normal();
+    ex q = reduce::partialFractionEntry(quadratic, {v.d1});
+    CHECK(equal(q, quadratic));
+    CHECK(order(q, v.all) == 2 + 1 + 1);  // (a d1 + b)/(d1^2 + 1) + c/(d1 - 2)
+}
+
+TEST_CASE("continued fraction: Example 3.6 gives 4", "[reduce][confrac]") {
+    Vars v;
+    ex g = (8 * pow(v.d1, 2) - 8 * v.d1 + 2 * v.d3 + 2 * v.d1 * v.d2 - v.d2 + 2) / (4 * pow(v.d1, 2) - 4 * v.d1 + v.d3 + 1);
+    ex c = reduce::continuedFractionEntry(g, {v.d1, v.d2, v.d3});
+    CHECK(equal(c, g));
+    CHECK(order(c, v.all) == 4);
+    CHECK(order(reduce::partialFractionEntry(g, {v.d1, v.d2, v.d3}), v.all) == 6);
+    // Univariate rational: the continued fraction is minimal (degree of the denominator).
+    ex u = (pow(v.d1, 3) + 2 * v.d1 + 1) / (pow(v.d1, 2) + 3);
+    ex cu = reduce::continuedFractionEntry(u, {v.d1});
+    CHECK(equal(cu, u));
+    CHECK(order(cu, v.all) == 3);
+}
+
+TEST_CASE("a pass never makes an entry worse, and keeps constants and zeros", "[reduce][scalar]") {
+    Vars v;
+    matrix m(1, 4);
+    m(0, 0) = 0;
+    m(0, 1) = numeric(3, 7);
+    m(0, 2) = pow(v.d1 + v.d2, 5);  // as written (5 + 5) beats any expanded form
+    m(0, 3) = v.d1 * v.d2;
+    for (const char* method : {"horner", "parfrac", "confrac"}) {
+        INFO(method);
+        auto form = reduce::scalarPass(m, reduce::scalarRewrite(method),
+                                       [&](unsigned, unsigned) { return reduce::Ordering{v.d1, v.d2}; }, v.all);
+        matrix out = reduce::formMatrix(form);
+        for (unsigned j = 0; j < 4; ++j) CHECK(equal(out(0, j), m(0, j)));
+        CHECK(order(out(0, 2), v.all) == 10);
+        CHECK(order(out(0, 3), v.all) == 2);
+    }
+}
+
+TEST_CASE("a parameter that appears only with negative powers", "[reduce][scalar]") {
+    Vars v;
+    ex g = 1 / pow(v.d1, 2) + v.d2 / v.d1;
+    for (const char* method : {"horner", "parfrac", "confrac"}) {
+        ex r = reduce::scalarRewrite(method)(g, {v.d1, v.d2});
+        CHECK(equal(r, g));
+        CHECK(order(r, v.all) == 3);  // d1^-1 (d2 + d1^-1)
+    }
+}
