@@ -49,11 +49,6 @@ reduce::Ordering orderingOf(const Entry& e, long rank, const std::vector<symbol>
     return out;
 }
 
-long totalOrder(const ex& e, const std::vector<symbol>& parameters) {
-    auto o = reduce::writtenOrder(e, parameters);
-    return std::accumulate(o.begin(), o.end(), 0L);
-}
-
 std::vector<Entry> entriesOf(const matrix& m, const std::vector<symbol>& parameters) {
     std::vector<Entry> entries;
     for (unsigned i = 0; i < m.rows(); ++i)
@@ -85,7 +80,7 @@ TryHardResult tryHardScalar(const matrix& m, const reduce::EntryRewrite& rewrite
     auto evaluate = [&](long t) {
         auto [e, rank] = candidate(t);
         const Entry& entry = entries[e];
-        return totalOrder(rewrite(m(entry.row, entry.col), orderingOf(entry, rank, parameters)), parameters);
+        return reduce::totalWrittenOrder(rewrite(m(entry.row, entry.col), orderingOf(entry, rank, parameters)), parameters);
     };
 
     std::vector<std::pair<long, long>> best(entries.size(), {-1, 0});  // (order, rank); -1: none yet
@@ -194,12 +189,12 @@ TryHardResult tryHardScalar(const matrix& m, const reduce::EntryRewrite& rewrite
         const ex& original = m(entry.row, entry.col);
         if (best[e].first < 0) {  // not reached before the interruption: the entry as it is
             out(entry.row, entry.col) = reduce::smallestForm(original, original, parameters);
-            result.orderings.push_back({entry.row, entry.col, {}, totalOrder(out(entry.row, entry.col), parameters)});
+            result.orderings.push_back({entry.row, entry.col, {}, reduce::totalWrittenOrder(out(entry.row, entry.col), parameters)});
             continue;
         }
         reduce::Ordering ordering = orderingOf(entry, best[e].second, parameters);
         out(entry.row, entry.col) = reduce::smallestForm(original, rewrite(original, ordering), parameters);
-        result.orderings.push_back({entry.row, entry.col, ordering, totalOrder(out(entry.row, entry.col), parameters)});
+        result.orderings.push_back({entry.row, entry.col, ordering, reduce::totalWrittenOrder(out(entry.row, entry.col), parameters)});
     }
     result.form = reduce::Form::ofEntries(out);
     return result;

@@ -1,8 +1,6 @@
 // Section 3.3.3: continued-fraction form w.r.t. one parameter, g = P0 + c1/(P1 + c2/(P2 + ...)),
 // each remainder split into its content c_k (free of the parameter) and primitive part, so the
 // coefficients stay outside the nested denominators (Example 3.6 reaches order 4 this way).
-#include <numeric>
-
 #include "reduce/scalar.hpp"
 #include "reduce/univariate.hpp"
 
@@ -18,11 +16,7 @@ ex confrac(const ex& e, const Ordering& order, std::size_t i);
 ex coefficientForm(const ex& c, const Ordering& order, std::size_t i) {
     Ordering rest(order.begin() + i + 1, order.end());
     ex viaConfrac = confrac(c, order, i + 1), viaHorner = hornerEntry(c, rest);
-    auto total = [&](const ex& x) {
-        auto o = writtenOrder(x, rest);
-        return std::accumulate(o.begin(), o.end(), 0L);
-    };
-    return total(viaHorner) < total(viaConfrac) ? viaHorner : viaConfrac;
+    return totalWrittenOrder(viaHorner, rest) < totalWrittenOrder(viaConfrac, rest) ? viaHorner : viaConfrac;
 }
 
 ex fraction(const UnivariatePolynomial& a, const UnivariatePolynomial& b, const Ordering& order, std::size_t i) {

@@ -1,6 +1,7 @@
 #include "reduce/form.hpp"
 
 #include <cln/cln.h>
+#include <numeric>
 #include <sstream>
 
 #include "cas/error.hpp"
@@ -71,6 +72,11 @@ std::vector<long> writtenOrder(const ex& e, const std::vector<symbol>& parameter
         for (std::size_t i = 0; i < order.size(); ++i) order[i] += part[i];
     }
     return order;
+}
+
+long totalWrittenOrder(const ex& e, const std::vector<symbol>& parameters) {
+    auto order = writtenOrder(e, parameters);
+    return std::accumulate(order.begin(), order.end(), 0L);
 }
 
 std::vector<long> writtenOrder(const Form& form, const std::vector<symbol>& parameters) {

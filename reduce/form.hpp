@@ -37,6 +37,7 @@ std::pair<unsigned, unsigned> formSize(const Form& form);
 // occurrence of a parameter counts once, a power by |exponent| (NOTES.md, "Orders to expect").
 std::vector<long> writtenOrder(const Form& form, const std::vector<GiNaC::symbol>& parameters);
 std::vector<long> writtenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
+long totalWrittenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
 
 // The matrix the form stands for, multiplied out exactly (constants converted from double).
 GiNaC::matrix formMatrix(const Form& form);

@@ -1,6 +1,4 @@
 // Section 3.3.1: nested multivariate Horner form (negative powers like positive ones).
-#include <numeric>
-
 #include "cas/expression.hpp"
 #include "cas/laurent.hpp"
 #include "reduce/scalar.hpp"
@@ -38,11 +36,7 @@ ex hornerOfFactors(const ex& p, const Ordering& order) {
         if (is_a<power>(f)) product *= pow(hornerPolynomial(f.op(0), order, 0), f.op(1));
         else product *= hornerPolynomial(f, order, 0);
     }
-    auto total = [&](const ex& e) {
-        auto o = writtenOrder(e, order);
-        return std::accumulate(o.begin(), o.end(), 0L);
-    };
-    return total(product) < total(whole) ? product : whole;
+    return totalWrittenOrder(product, order) < totalWrittenOrder(whole, order) ? product : whole;
 }
 
 }  // namespace

@@ -50,13 +50,9 @@ ex smallestForm(const ex& entry, const ex& rewritten, const std::vector<symbol>&
     cas::Fraction f = cas::laurentOrFraction(entry, parameters);
     ex expanded = f.denominator == 1 ? f.numerator : f.numerator * pow(f.denominator, -1);
     ex best = entry;
-    auto total = [&](const ex& e) {
-        auto o = writtenOrder(e, parameters);
-        return std::accumulate(o.begin(), o.end(), 0L);
-    };
-    long bestOrder = total(entry);
+    long bestOrder = totalWrittenOrder(entry, parameters);
     for (const ex& candidate : {expanded, rewritten}) {
-        long order = total(candidate);
+        long order = totalWrittenOrder(candidate, parameters);
         if (order < bestOrder) {
             best = candidate;
             bestOrder = order;

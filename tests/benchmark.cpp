@@ -57,5 +57,27 @@ int main(int argc, char** argv) {
                         order, best[0], best[1], best[2], error);
         }
     }
+    // Scalar passes on a29 (issue targets: Horner try-hard, 24 orderings, under 1 s).
+    const std::string a29 = dir + "/hecker_rcam_a29.json";
+    std::printf("\n%-10s %-9s %6s %12s\n", "pass(a29)", "search", "order", "seconds");
+    lfrc::cas::Model model = lfrc::cas::readModelFile(a29);
+    for (const char* method : {"horner", "parfrac", "confrac"}) {
+        for (bool tryHard : {false, true}) {
+            double best = 1e9;
+            long order = 0;
+            for (int r = 0; r < repeats; ++r) {
+                lfrc::RealizeOptions options;
+                options.method = method;
+                options.tryHard = tryHard;
+                options.tryHardOptions.progress = false;
+                options.samples = 1;
+                auto t0 = Clock::now();
+                auto result = lfrc::realizeModel(model, options);
+                best = std::min(best, seconds(t0));
+                order = result.lfr.order();
+            }
+            std::printf("%-10s %-9s %6ld %12.4f\n", method, tryHard ? "try-hard" : "default", order, best);
+        }
+    }
     return 0;
 }

@@ -14,10 +14,7 @@ struct Vars {
     symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
     std::vector<symbol> all{d1, d2, d3};
 };
-long order(const ex& e, const std::vector<symbol>& p) {
-    auto o = reduce::writtenOrder(e, p);
-    return std::accumulate(o.begin(), o.end(), 0L);
-}
+long order(const ex& e, const std::vector<symbol>& p) { return reduce::totalWrittenOrder(e, p); }
 bool equal(const ex& a, const ex& b) { return (a - b).normal().is_zero(); }
 }  // namespace
 
