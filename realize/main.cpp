@@ -4,6 +4,7 @@
 
 #include "cas/error.hpp"
 #include "cas/model.hpp"
+#include "realize/bound.hpp"
 #include "realize/pipeline.hpp"
 #include "realize/report.hpp"
 
@@ -84,7 +85,38 @@ int main(int argc, char** argv) {
     bool noTiming = false;
     realize->add_flag("--no-timing", noTiming, "omit the timing (seconds: null), so output is identical on every run");
 
+    auto* bound = app.add_subcommand("bound", "lower bounds of the LFR order (section 3.6) and the simple bound");
+    std::string boundPath;
+    bool boundJson = false;
+    std::uint64_t boundSeed = 1;
+    bound->add_option("model", boundPath, "model file")->required();
+    bound->add_flag("--json", boundJson, "print one JSON object (lower_bound, blocks, simple_bound)");
+    bound->add_option("--seed", boundSeed, "seed of the random points")->capture_default_str();
+
     CLI11_PARSE(app, argc, argv);
+    if (*bound) {
+        try {
+            auto model = lfrc::cas::readModelFile(boundPath);
+            auto b = lfrc::orderBound(model, boundSeed);
+            nlohmann::ordered_json blocks = nlohmann::ordered_json::object(), simple = nlohmann::ordered_json::object();
+            for (std::size_t i = 0; i < model.parameters().size(); ++i) {
+                blocks[model.parameters()[i].name] = b.blocks[i];
+                simple[model.parameters()[i].name] = b.simpleBlocks[i];
+            }
+            if (boundJson) {
+                nlohmann::ordered_json out{{"model", model.name()}, {"lower_bound", b.lowerBound}, {"blocks", blocks},
+                                           {"simple_bound", b.simpleBound}, {"simple_blocks", simple}};
+                std::cout << out.dump(2) << "\n";
+            } else {
+                std::cout << "model        " << model.name() << "\nlower bound  " << b.lowerBound << "  " << blocks.dump()
+                          << "\nsimple bound " << b.simpleBound << "  " << simple.dump() << "  (largest degree per parameter)\n";
+            }
+        } catch (const std::exception& e) {
+            std::cerr << "lfrc: error: " << e.what() << "\n";
+            return kExitInputError;
+        }
+        return 0;
+    }
     report.timing = !noTiming;
     try {
         if (modelPath.empty() == expression.empty())
