@@ -39,13 +39,11 @@ int main(int argc, char** argv) {
                     lfrc::RealizeOptions options;
                     options.method = method;
                     options.samples = r == 0 ? 200 : 1;
-                    auto t1 = Clock::now();
                     auto result = lfrc::realizeModel(model, options);
                     best[1] = std::min(best[1], result.seconds);
                     options.normalize = true;
                     auto normalized = lfrc::realizeModel(model, options);
                     best[2] = std::min(best[2], normalized.seconds);
-                    (void)t1;
                     order = result.lfr.order();
                     if (r == 0) error = std::max(result.check.maxRelativeError, normalized.check.maxRelativeError);
                 }
