@@ -98,19 +98,8 @@ int main(int argc, char** argv) {
         try {
             auto model = lfrc::cas::readModelFile(boundPath);
             auto b = lfrc::orderBound(model, boundSeed);
-            nlohmann::ordered_json blocks = nlohmann::ordered_json::object(), simple = nlohmann::ordered_json::object();
-            for (std::size_t i = 0; i < model.parameters().size(); ++i) {
-                blocks[model.parameters()[i].name] = b.blocks[i];
-                simple[model.parameters()[i].name] = b.simpleBlocks[i];
-            }
-            if (boundJson) {
-                nlohmann::ordered_json out{{"model", model.name()}, {"lower_bound", b.lowerBound}, {"blocks", blocks},
-                                           {"simple_bound", b.simpleBound}, {"simple_blocks", simple}};
-                std::cout << out.dump(2) << "\n";
-            } else {
-                std::cout << "model        " << model.name() << "\nlower bound  " << b.lowerBound << "  " << blocks.dump()
-                          << "\nsimple bound " << b.simpleBound << "  " << simple.dump() << "  (largest degree per parameter)\n";
-            }
+            if (boundJson) std::cout << lfrc::boundJson(model, b).dump(2) << "\n";
+            else std::cout << lfrc::boundText(model, b);
         } catch (const std::exception& e) {
             std::cerr << "lfrc: error: " << e.what() << "\n";
             return kExitInputError;

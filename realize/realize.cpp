@@ -73,12 +73,9 @@ Lfr realizeSigned(const ex& e, double sign, const std::vector<symbol>& parameter
 
 Lfr realizeExpression(const ex& e, const std::vector<symbol>& parameters) { return realizeSigned(e, 1.0, parameters); }
 
-Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters, long maxOrder) {
-    auto order = reduce::writtenOrder(form, parameters);
-    long total = std::accumulate(order.begin(), order.end(), 0L);
-    if (total > maxOrder)
-        throw Error("the realization would have order " + std::to_string(total) + ", above the limit " +
-                    std::to_string(maxOrder) + " (--max-order)");
+namespace {
+
+Lfr realizeParts(const reduce::Form& form, const std::vector<symbol>& parameters) {
     using Kind = reduce::Form::Kind;
     switch (form.kind) {
         case Kind::Entries: {
@@ -91,11 +88,11 @@ Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters,
             return mergeBlocks(rows(rowLfrs));
         }
         case Kind::Constant: return constantLfr(form.constant);
-        case Kind::Inverse: return mergeBlocks(inverse(realizeForm(form.parts[0], parameters, maxOrder)));
+        case Kind::Inverse: return mergeBlocks(inverse(realizeParts(form.parts[0], parameters)));
         default: break;
     }
     std::vector<Lfr> parts;
-    for (const auto& p : form.parts) parts.push_back(realizeForm(p, parameters, maxOrder));
+    for (const auto& p : form.parts) parts.push_back(realizeParts(p, parameters));
     switch (form.kind) {
         case Kind::Sum: return mergeBlocks(sum(parts));
         case Kind::Product: return mergeBlocks(realizeProduct(parts));
@@ -103,6 +100,17 @@ Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters,
         case Kind::Rows: return mergeBlocks(rows(parts));
         default: throw Error("internal: unknown form");
     }
+}
+
+}  // namespace
+
+Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters, long maxOrder) {
+    auto order = reduce::writtenOrder(form, parameters);
+    long total = std::accumulate(order.begin(), order.end(), 0L);
+    if (total > maxOrder)
+        throw Error("the realization would have order " + std::to_string(total) + ", above the limit " +
+                    std::to_string(maxOrder) + " (--max-order)");
+    return realizeParts(form, parameters);
 }
 
 }  // namespace lfrc

@@ -112,4 +112,26 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     return os.str();
 }
 
+namespace {
+Json perParameter(const cas::Model& model, const std::vector<long>& sizes) {
+    Json out = Json::object();
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) out[model.parameters()[i].name] = sizes[i];
+    return out;
+}
+}  // namespace
+
+Json boundJson(const cas::Model& model, const OrderBound& bound) {
+    return Json{{"model", model.name()},
+                {"lower_bound", bound.lowerBound},
+                {"blocks", perParameter(model, bound.blocks)},
+                {"simple_bound", bound.simpleBound},
+                {"simple_blocks", perParameter(model, bound.simpleBlocks)}};
+}
+
+std::string boundText(const cas::Model& model, const OrderBound& bound) {
+    return "model        " + model.name() + "\nlower bound  " + std::to_string(bound.lowerBound) + "  " +
+           perParameter(model, bound.blocks).dump() + "\nsimple bound " + std::to_string(bound.simpleBound) + "  " +
+           perParameter(model, bound.simpleBlocks).dump() + "  (largest degree per parameter)\n";
+}
+
 }  // namespace lfrc

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cas/model.hpp"
+#include "realize/bound.hpp"
 #include "realize/pipeline.hpp"
 
 namespace lfrc {
@@ -18,5 +19,9 @@ nlohmann::ordered_json blocksJson(const cas::Model& model, const Lfr& lfr, bool 
 nlohmann::ordered_json resultJson(const cas::Model& model, const RealizeResult& result, const ReportOptions& options);
 std::string resultText(const cas::Model& model, const RealizeResult& result, const ReportOptions& options);
 std::string formatError(double e);
+
+// `lfrc bound`: lower_bound, blocks, simple_bound, simple_blocks (blocks keyed by parameter name).
+nlohmann::ordered_json boundJson(const cas::Model& model, const OrderBound& bound);
+std::string boundText(const cas::Model& model, const OrderBound& bound);
 
 }  // namespace lfrc

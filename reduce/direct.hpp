@@ -5,6 +5,9 @@
 
 namespace lfrc::reduce {
 
+// One entry in its expanded Laurent form, or expanded numerator over expanded denominator.
+GiNaC::ex expandedEntry(const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);
+
 Form directForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters);
 
 // The model as written, entries untouched (method `written`).

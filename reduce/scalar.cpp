@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "cas/laurent.hpp"
+#include "reduce/direct.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -47,8 +48,7 @@ Ordering restrictOrdering(const Ordering& preferred, const ex& entry, const std:
 }
 
 ex smallestForm(const ex& entry, const ex& rewritten, const std::vector<symbol>& parameters) {
-    cas::Fraction f = cas::laurentOrFraction(entry, parameters);
-    ex expanded = f.denominator == 1 ? f.numerator : f.numerator * pow(f.denominator, -1);
+    const ex expanded = expandedEntry(entry, parameters);
     ex best = entry;
     long bestOrder = totalWrittenOrder(entry, parameters);
     for (const ex& candidate : {expanded, rewritten}) {
