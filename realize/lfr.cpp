@@ -295,12 +295,15 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
         if (lu.info() != Eigen::Success) throw Error(singular);
         X = lu.solve(MatrixXd(a.B()));
     } else {
-        // Rows equilibrated first, so the singularity test does not depend on the parameters' units.
+        // Rows and columns equilibrated first, so the singularity test does not depend on the
+        // parameters' units.
         MatrixXd S = identity(n) - a.A() * d.asDiagonal();
         Eigen::VectorXd rowScale = S.rowwise().lpNorm<Eigen::Infinity>().cwiseInverse();
-        Eigen::PartialPivLU<MatrixXd> lu(rowScale.asDiagonal() * S);
+        MatrixXd R = rowScale.asDiagonal() * S;
+        Eigen::VectorXd colScale = R.colwise().lpNorm<Eigen::Infinity>().cwiseInverse().transpose();
+        Eigen::PartialPivLU<MatrixXd> lu(R * colScale.asDiagonal());
         if (!(lu.rcond() > 1e-14)) throw Error(singular);
-        X = lu.solve(rowScale.asDiagonal() * MatrixXd(a.B()));
+        X = colScale.asDiagonal() * lu.solve(rowScale.asDiagonal() * MatrixXd(a.B()));
     }
     MatrixXd G = a.D() + a.C() * (d.asDiagonal() * X);
     if (!G.allFinite()) throw Error(singular);

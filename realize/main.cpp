@@ -77,6 +77,12 @@ int main(int argc, char** argv) {
     realize->add_option("--order", options.ordering,
                         "horner/parfrac/confrac: ordering of the parameters, e.g. --order V,m,Xcg (others follow)")
         ->delimiter(',');
+    realize->add_option("--reduce", options.reduce,
+                        "numerical order reduction before normalization: none, 1d (repeated 1-D), nd (exact n-D, "
+                        "structured Kalman decomposition) or approx:TOL (truncation at relative tolerance TOL)")
+        ->capture_default_str();
+    realize->add_option("--rank-tol", options.rankTolerance, "relative rank tolerance of the exact reductions")
+        ->capture_default_str();
     realize->add_flag("--tryhard", options.tryHard,
                       "horner/parfrac/confrac: search all orderings of each entry's parameters (the 8 with the highest "
                       "powers when there are more), in parallel; Ctrl-C keeps the best so far");

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "cas/error.hpp"
+#include "realize/minimize.hpp"
 #include "realize/normalize.hpp"
 #include "reduce/direct.hpp"
 #include "reduce/scalar.hpp"
@@ -43,6 +44,31 @@ reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const st
     throw Error("unknown method '" + method + "' (known: " + known + ")");
 }
 
+// Normalized LFRs are reduced as they are; otherwise in parameters scaled by their magnitude.
+Lfr reduceLfr(const Lfr& lfr, const RealizeOptions& options, const cas::Model& model, bool normalized) {
+    const std::string& how = options.reduce;
+    ParameterScale scale = unitScale;
+    if (!normalized)
+        scale = [&model](int p) {
+            const auto& q = model.parameters().at(p);
+            return std::max({std::abs(q.min.to_double()), std::abs(q.max.to_double()), 1e-300});
+        };
+    if (how == "none") return lfr;
+    if (how == "nd") return reduceNd(lfr, options.rankTolerance, scale);
+    if (how == "1d") return reduce1d(lfr, options.rankTolerance, scale);
+    if (how.rfind("approx:", 0) == 0) {
+        double tolerance = 0;
+        try {
+            tolerance = std::stod(how.substr(7));
+        } catch (const std::exception&) {
+            tolerance = -1;
+        }
+        if (!(tolerance > 0 && tolerance < 1)) throw Error("--reduce approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
+        return approximate(lfr, tolerance, scale);
+    }
+    throw Error("--reduce takes none, 1d, nd or approx:TOL, not '" + how + "'");
+}
+
 }  // namespace
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
@@ -60,8 +86,11 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
         throw Error("--tryhard applies to the methods horner, parfrac and confrac");
     result.form = rewrite(options.method, m, parameters, options, result);
     result.lfr = realizeForm(result.form, parameters, options.maxOrder);
-    if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
     result.normalized = options.normalize || options.normalizeFirst;
+    // Reduction after normalization: the normalized LFR is well scaled and has no constant block.
+    if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
+    result.unreduced = result.lfr;
+    result.lfr = reduceLfr(result.lfr, options, model, result.normalized);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.check = verify(result.lfr, model, matrixReference(model), result.normalized, options.samples, options.seed);
     return result;

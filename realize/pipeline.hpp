@@ -21,6 +21,8 @@ struct RealizeOptions {
     std::uint64_t seed = 1;
     long maxOrder = kDefaultMaxOrder;
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
+    std::string reduce = "none";        // --reduce none|1d|nd|approx:TOL, before normalization
+    double rankTolerance = 1e-10;       // rank decisions of the exact reductions
     bool tryHard = false;               // --tryhard: all orderings, per entry
     TryHardOptions tryHardOptions;
 };
@@ -29,6 +31,7 @@ struct RealizeResult {
     std::string method;
     reduce::Form form;
     Lfr lfr;
+    Lfr unreduced;  // the realization before --reduce (the same as lfr without it)
     bool normalized = false;
     Verification check;
     double seconds = 0;  // rewriting, realization and normalization (not the verification)

@@ -52,6 +52,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"cols", lfr.cols()},
              {"convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"},
              {"M", M},
+             {"unreduced_order", result.unreduced.order()},
              {"max_error", result.check.maxAbsoluteError},
              {"max_relative_error", result.check.maxRelativeError},
              {"samples", result.check.samples}};
@@ -87,6 +88,12 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (lfr.constantSize() > 0) os << "  + constant block 1 of size " << lfr.constantSize();
     if (lfr.blockSize(kIntegratorBlock) > 0) os << "  + integrator block 1/s of size " << lfr.blockSize(kIntegratorBlock);
     os << "\n";
+    if (result.unreduced.n() != lfr.n() || result.unreduced.order() != lfr.order()) {
+        os << "reduced   from order " << result.unreduced.order() << "  {";
+        for (std::size_t i = 0; i < model.parameters().size(); ++i)
+            os << (i ? ", " : "") << model.parameters()[i].name << " " << result.unreduced.blockSize(static_cast<int>(i));
+        os << "}\n";
+    }
     os << "size      M is " << lfr.M().rows() << " x " << lfr.M().cols() << ", G is " << lfr.rows() << " x " << lfr.cols()
        << "\n";
     os << "error     " << formatError(result.check.maxAbsoluteError) << " absolute, "

@@ -8,6 +8,7 @@
 
 #include "cas/error.hpp"
 #include "cas/model.hpp"
+#include "realize/minimize.hpp"
 #include "realize/pipeline.hpp"
 
 using Clock = std::chrono::steady_clock;
@@ -76,6 +77,42 @@ int main(int argc, char** argv) {
             }
             std::printf("%-10s %-9s %6ld %12.4f\n", method, tryHard ? "try-hard" : "default", order, best);
         }
+    }
+
+    // Numerical reduction (issue targets: n-D of the a29 `none` realization under 20 ms; a synthetic
+    // order-400 LFR with four parameters under 0.5 s).
+    std::printf("\n%-34s %6s %8s %12s\n", "reduction", "from", "to", "seconds");
+    {
+        lfrc::RealizeOptions options;
+        options.samples = 1;
+        options.normalize = true;
+        lfrc::Lfr none = lfrc::realizeModel(model, options).lfr;
+        for (const char* how : {"nd", "1d"}) {
+            double best = 1e9;
+            long to = 0;
+            for (int r = 0; r < repeats; ++r) {
+                auto t0 = Clock::now();
+                lfrc::Lfr reduced = std::string(how) == "nd" ? lfrc::reduceNd(none) : lfrc::reduce1d(none);
+                best = std::min(best, seconds(t0));
+                to = reduced.order();
+            }
+            std::printf("%-34s %6ld %8ld %12.4f\n", (std::string("a29 none normalized, ") + how).c_str(), (long)none.order(), to, best);
+        }
+        // Order 400, four parameters, 100 of them redundant: a random core of order 300 in a sum with
+        // an uncontrollable random part.
+        lfrc::Lfr core = lfrc::randomLfr({{0, 75}, {1, 75}, {2, 75}, {3, 75}}, 4, 4, 11);
+        lfrc::Lfr hidden = lfrc::multiply(lfrc::multiply(lfrc::constantLfr(lfrc::MatrixXd::Zero(4, 4)),
+                                                         lfrc::randomLfr({{0, 25}, {1, 25}, {2, 25}, {3, 25}}, 4, 4, 12)),
+                                          lfrc::constantLfr(lfrc::MatrixXd::Identity(4, 4)));
+        lfrc::Lfr synthetic = lfrc::mergeBlocks(lfrc::add(core, hidden));
+        double best = 1e9;
+        long to = 0;
+        for (int r = 0; r < repeats; ++r) {
+            auto t0 = Clock::now();
+            to = lfrc::reduceNd(synthetic).order();
+            best = std::min(best, seconds(t0));
+        }
+        std::printf("%-34s %6ld %8ld %12.4f\n", "synthetic 4 parameters, nd", (long)synthetic.order(), to, best);
     }
     return 0;
 }

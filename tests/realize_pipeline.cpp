@@ -117,3 +117,30 @@ TEST_CASE("off-centre nominal values normalize with beta != 0", "[realize][pipel
 TEST_CASE("descriptor models say clearly that they are not realized yet", "[realize][pipeline]") {
     CHECK_THROWS_WITH(run(example("hecker_single_track_descriptor"), "none"), Catch::Contains("descriptor"));
 }
+
+TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline][minimize]") {
+    auto m = example("hecker_rcam_a29");
+    auto with = [&](const std::string& method, const std::string& reduce, bool tryHard) {
+        RealizeOptions o;
+        o.method = method;
+        o.reduce = reduce;
+        o.normalize = true;
+        o.tryHard = tryHard;
+        o.tryHardOptions.progress = false;
+        return realizeModel(m, o);
+    };
+    auto none = with("none", "nd", false);
+    CHECK(none.unreduced.order() == 69);
+    CHECK(none.lfr.order() <= 20);
+    CHECK(none.check.maxRelativeError <= 1e-10);
+    for (const char* method : {"horner", "confrac"}) {
+        INFO(method);
+        auto r = with(method, "nd", true);
+        CHECK(r.lfr.order() <= 13);  // Table 5.8: Horner 13, confrac 14
+        CHECK(r.check.maxRelativeError <= 1e-10);
+    }
+    CHECK(with("horner", "1d", true).lfr.order() <= 13);
+    auto approx = with("horner", "approx:1e-4", true);
+    CHECK(approx.lfr.order() < 11);
+    CHECK(approx.check.maxRelativeError < 1e-3);
+}
