@@ -7,12 +7,13 @@
 #include "realize/minimize.hpp"
 #include "realize/normalize.hpp"
 #include "reduce/direct.hpp"
+#include "reduce/matrix.hpp"
 #include "reduce/scalar.hpp"
 
 namespace lfrc {
 
 const std::vector<std::string>& methodNames() {
-    static const std::vector<std::string> names{"none", "written", "horner", "parfrac", "confrac"};
+    static const std::vector<std::string> names{"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd"};
     return names;
 }
 
@@ -22,6 +23,9 @@ reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const st
                      const RealizeOptions& options, RealizeResult& result) {
     if (method == "none") return reduce::directForm(m, parameters);
     if (method == "written") return reduce::writtenForm(m);
+    if (method == "morton") return reduce::mortonForm(m, parameters);
+    if (method == "etd") return reduce::treeDecomposition(m, parameters);
+    if (method == "td") return reduce::treeDecomposition(m, parameters, {false, false});
     if (auto entryRewrite = reduce::scalarRewrite(method)) {
         if (options.tryHard) {
             if (!options.ordering.empty()) throw Error("choose one of --order and --tryhard");

@@ -89,6 +89,9 @@ Lfr realizeParts(const reduce::Form& form, const std::vector<symbol>& parameters
         }
         case Kind::Constant: return constantLfr(form.constant);
         case Kind::Inverse: return mergeBlocks(inverse(realizeParts(form.parts[0], parameters)));
+        case Kind::ScalarIdentity: return mergeBlocks(blockDiagonal(std::vector<Lfr>(form.size, realizeParts(form.parts[0], parameters))));
+        case Kind::LeftFraction: return mergeBlocks(leftFraction(realizeParts(form.parts[0], parameters), form.size));
+        case Kind::RightFraction: return mergeBlocks(rightFraction(realizeParts(form.parts[0], parameters), form.size));
         default: break;
     }
     std::vector<Lfr> parts;
@@ -105,8 +108,7 @@ Lfr realizeParts(const reduce::Form& form, const std::vector<symbol>& parameters
 }  // namespace
 
 Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters, long maxOrder) {
-    auto order = reduce::writtenOrder(form, parameters);
-    long total = std::accumulate(order.begin(), order.end(), 0L);
+    const long total = reduce::totalWrittenOrder(form, parameters);
     if (total > maxOrder)
         throw Error("the realization would have order " + std::to_string(total) + ", above the limit " +
                     std::to_string(maxOrder) + " (--max-order)");

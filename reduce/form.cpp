@@ -32,12 +32,27 @@ Form Form::combine(Kind kind, std::vector<Form> parts) {
     return f;
 }
 
+Form Form::scalarIdentity(Form scalar, unsigned size) {
+    Form f = combine(Kind::ScalarIdentity, {std::move(scalar)});
+    f.size = size;
+    return f;
+}
+
+Form Form::fraction(Kind kind, Form numeratorAndDenominator, unsigned size) {
+    Form f = combine(kind, {std::move(numeratorAndDenominator)});
+    f.size = size;
+    return f;
+}
+
 std::pair<unsigned, unsigned> formSize(const Form& form) {
     switch (form.kind) {
         case Form::Kind::Entries: return {form.entries.rows(), form.entries.cols()};
         case Form::Kind::Constant: return {unsigned(form.constant.rows()), unsigned(form.constant.cols())};
         case Form::Kind::Sum:
         case Form::Kind::Inverse: return formSize(form.parts[0]);
+        case Form::Kind::ScalarIdentity: return {form.size, form.size};
+        case Form::Kind::LeftFraction: return {form.size, formSize(form.parts[0]).second - form.size};
+        case Form::Kind::RightFraction: return {formSize(form.parts[0]).first - form.size, form.size};
         case Form::Kind::Product: return {formSize(form.parts.front()).first, formSize(form.parts.back()).second};
         case Form::Kind::Columns:
         case Form::Kind::Rows: {
@@ -79,6 +94,11 @@ long totalWrittenOrder(const ex& e, const std::vector<symbol>& parameters) {
     return std::accumulate(order.begin(), order.end(), 0L);
 }
 
+long totalWrittenOrder(const Form& form, const std::vector<symbol>& parameters) {
+    auto order = writtenOrder(form, parameters);
+    return std::accumulate(order.begin(), order.end(), 0L);
+}
+
 std::vector<long> writtenOrder(const Form& form, const std::vector<symbol>& parameters) {
     std::vector<long> order(parameters.size(), 0);
     auto accumulate = [&](const std::vector<long>& part) {
@@ -89,6 +109,8 @@ std::vector<long> writtenOrder(const Form& form, const std::vector<symbol>& para
             for (unsigned j = 0; j < form.entries.cols(); ++j) accumulate(writtenOrder(form.entries(i, j), parameters));
     }
     for (const auto& part : form.parts) accumulate(writtenOrder(part, parameters));
+    if (form.kind == Form::Kind::ScalarIdentity)
+        for (auto& o : order) o *= form.size;
     return order;
 }
 
@@ -106,6 +128,25 @@ matrix formMatrix(const Form& form) {
         case Form::Kind::Entries: return form.entries;
         case Form::Kind::Constant: return constantMatrix(form.constant);
         case Form::Kind::Inverse: return formMatrix(form.parts[0]).inverse();
+        case Form::Kind::ScalarIdentity: {
+            matrix m(form.size, form.size);
+            ex c = formMatrix(form.parts[0])(0, 0);
+            for (unsigned i = 0; i < form.size; ++i) m(i, i) = c;
+            return m;
+        }
+        case Form::Kind::LeftFraction:
+        case Form::Kind::RightFraction: {
+            matrix nd = formMatrix(form.parts[0]);
+            const unsigned p = form.size;
+            const bool left = form.kind == Form::Kind::LeftFraction;
+            matrix N(left ? nd.rows() : nd.rows() - p, left ? nd.cols() - p : nd.cols()), D(p, p);
+            for (unsigned i = 0; i < nd.rows(); ++i)
+                for (unsigned j = 0; j < nd.cols(); ++j) {
+                    if (left) (j < N.cols() ? N(i, j) : D(i, j - N.cols())) = nd(i, j);
+                    else (i < N.rows() ? N(i, j) : D(i - N.rows(), j)) = nd(i, j);
+                }
+            return left ? D.inverse().mul(N) : N.mul(D.inverse());
+        }
         default: break;
     }
     matrix acc = formMatrix(form.parts[0]);
@@ -146,6 +187,9 @@ std::string describe(const Form& form) {
             return os.str();
         }
         case Form::Kind::Inverse: return "(" + describe(form.parts[0]) + ")^-1";
+        case Form::Kind::ScalarIdentity: return "(" + describe(form.parts[0]) + ")*I" + std::to_string(form.size);
+        case Form::Kind::LeftFraction: return "leftfraction(" + describe(form.parts[0]) + ")";
+        case Form::Kind::RightFraction: return "rightfraction(" + describe(form.parts[0]) + ")";
         default: break;
     }
     const char* sep = form.kind == Form::Kind::Sum ? " + " : form.kind == Form::Kind::Product ? " * " : form.kind == Form::Kind::Columns ? ", " : "; ";

@@ -19,15 +19,21 @@ struct Form {
         Columns,   // [parts[0] parts[1] ...]
         Rows,      // [parts[0]; parts[1]; ...]
         Inverse,   // parts[0]^-1
+        ScalarIdentity,  // parts[0] (1 x 1) times I_size: Morton's c_i(delta) I_ri (3.11)
+        LeftFraction,    // parts[0] = [N D], D of size `size`: D^-1 N (Lemma 2.6)
+        RightFraction,   // parts[0] = [N; D], D of size `size`: N D^-1 (Lemma 2.7)
     };
     Kind kind = Kind::Entries;
     GiNaC::matrix entries;
     Eigen::MatrixXd constant;
     std::vector<Form> parts;
+    unsigned size = 0;  // ScalarIdentity, LeftFraction, RightFraction
 
     static Form ofEntries(const GiNaC::matrix& m);
     static Form ofConstant(const Eigen::MatrixXd& c);
     static Form combine(Kind kind, std::vector<Form> parts);
+    static Form scalarIdentity(Form scalar, unsigned size);
+    static Form fraction(Kind kind, Form numeratorAndDenominator, unsigned size);
 };
 
 // Rows and columns of the matrix a form stands for.
@@ -38,6 +44,7 @@ std::pair<unsigned, unsigned> formSize(const Form& form);
 std::vector<long> writtenOrder(const Form& form, const std::vector<GiNaC::symbol>& parameters);
 std::vector<long> writtenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
 long totalWrittenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
+long totalWrittenOrder(const Form& form, const std::vector<GiNaC::symbol>& parameters);
 
 // The matrix the form stands for, multiplied out exactly (constants converted from double).
 GiNaC::matrix formMatrix(const Form& form);

@@ -1,0 +1,329 @@
+// Section 3.4.2: tree decomposition (Algorithm 1, after Cockburn and Morton) and the enhanced
+// tree decomposition (Algorithm 2): direct sums over a partition of the variables, Morton's method
+// where c(delta) * S appears, affine row/column factorizations, and weighted sums that prepare one.
+// A reciprocal delta^-1 is a variable of its own (Sub-Reciproc); nothing is ever expanded that was
+// not already expanded, and a node keeps the plain realization when its decomposition is not smaller.
+#include <functional>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+
+#include "cas/error.hpp"
+#include "reduce/matrix.hpp"
+
+namespace lfrc::reduce {
+using namespace GiNaC;
+
+namespace {
+
+// A variable of the decomposition: a parameter or (with reciprocals) its reciprocal.
+struct Variable {
+    int param;
+    int sign;  // +1: delta, -1: delta^-1
+    bool operator<(const Variable& o) const { return param != o.param ? param < o.param : sign > o.sign; }
+};
+
+bool contains(const cas::LaurentTerm& t, const Variable& v) {
+    return v.sign > 0 ? t.exponents[v.param] > 0 : t.exponents[v.param] < 0;
+}
+
+bool isConstantTerm(const cas::LaurentTerm& t) {
+    return std::all_of(t.exponents.begin(), t.exponents.end(), [](int k) { return k == 0; });
+}
+
+class Decomposer {
+public:
+    Decomposer(const std::vector<symbol>& parameters, const DecompositionOptions& options)
+        : parameters_(parameters), options_(options) {}
+
+    Form decompose(const TermMatrix& g) {
+        TermMatrix constant(g.rows, g.cols), varying(g.rows, g.cols);
+        for (unsigned k = 0; k < g.entries.size(); ++k)
+            for (const auto& t : g.entries[k]) (isConstantTerm(t) ? constant : varying).entries[k].push_back(t);
+        std::vector<Form> parts;
+        if (!constant.isZero() || varying.isZero()) parts.push_back(leafForm(constant, parameters_));
+        if (!varying.isZero())
+            for (const auto& component : directSum(varying)) parts.push_back(decomposeConnected(component));
+        return sumOf(parts);
+    }
+
+private:
+    long order(const Form& f) const { return totalWrittenOrder(f, parameters_); }
+    static Form sumOf(std::vector<Form> parts) {
+        return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, std::move(parts));
+    }
+    std::vector<Variable> variablesOf(const cas::LaurentTerm& t) const {
+        std::vector<Variable> out;
+        for (int p = 0; p < static_cast<int>(t.exponents.size()); ++p)
+            if (t.exponents[p] != 0) out.push_back({p, options_.reciprocals && t.exponents[p] < 0 ? -1 : 1});
+        return out;
+    }
+    int id(const Variable& v) const { return 2 * v.param + (v.sign < 0); }
+
+    // (3.13): the terms split by connected components of "appear in one monomial".
+    std::vector<TermMatrix> directSum(const TermMatrix& g) const {
+        std::vector<int> parent(2 * parameters_.size());
+        std::iota(parent.begin(), parent.end(), 0);
+        std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+        for (const auto& e : g.entries)
+            for (const auto& t : e) {
+                auto vars = variablesOf(t);
+                for (std::size_t k = 1; k < vars.size(); ++k) parent[find(id(vars[k]))] = find(id(vars[0]));
+            }
+        std::map<int, TermMatrix> components;  // keyed by root: ordered, deterministic
+        for (unsigned k = 0; k < g.entries.size(); ++k)
+            for (const auto& t : g.entries[k]) {
+                int root = find(id(variablesOf(t)[0]));
+                auto [it, fresh] = components.try_emplace(root, TermMatrix(g.rows, g.cols));
+                it->second.entries[k].push_back(t);
+            }
+        std::vector<TermMatrix> out;
+        for (auto& [root, m] : components) out.push_back(std::move(m));
+        return out;
+    }
+
+    // Algorithm 2, lines 5-18, for one component without constant terms.
+    Form decomposeConnected(const TermMatrix& g) {
+        Form plain = leafForm(g, parameters_);
+        std::optional<Form> best;
+        if (options_.morton) best = morton(g);
+        if (!best) {
+            // The affine factorization or the weighted sum, whichever saves more (a factor of one
+            // column can hide a larger saving across the whole matrix: Example 3.10).
+            Choice factor = bestAffineFactor(g);
+            auto [sumSaving, sumVariable] = bestWeightedSum(g);
+            if (factor.saving > 0 && factor.saving >= sumSaving) best = factorLines(g, factor.v, factor.rows, factor.lines);
+            else if (sumSaving > 0) best = weightedSum(g, sumVariable);
+        }
+        if (!best || order(*best) >= order(plain)) return plain;
+        return *best;
+    }
+
+    // c(delta) * S with S constant: L (c I_r) R (Algorithm 2, lines 6-8).
+    std::optional<Form> morton(const TermMatrix& g) {
+        const Terms* base = nullptr;
+        unsigned nonzero = 0;
+        Eigen::MatrixXd S = Eigen::MatrixXd::Zero(g.rows, g.cols);
+        for (unsigned i = 0; i < g.rows; ++i)
+            for (unsigned j = 0; j < g.cols; ++j) {
+                const Terms& e = g.at(i, j);
+                if (e.empty()) continue;
+                ++nonzero;
+                if (!base) base = &e;
+                if (e.size() != base->size()) return std::nullopt;
+                const numeric ratio = ex_to<numeric>(e[0].coefficient) / ex_to<numeric>((*base)[0].coefficient);
+                for (std::size_t k = 0; k < e.size(); ++k)
+                    if (e[k].exponents != (*base)[k].exponents ||
+                        ex_to<numeric>(e[k].coefficient) != ratio * ex_to<numeric>((*base)[k].coefficient))
+                        return std::nullopt;
+                S(i, j) = ratio.to_double();
+            }
+        if (nonzero < 2) return std::nullopt;
+        TermMatrix c(1, 1);
+        c.at(0, 0) = *base;
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeThinU | Eigen::ComputeThinV);
+        Eigen::Index r = 0;
+        while (r < svd.singularValues().size() && svd.singularValues()(r) > options_.tolerance * svd.singularValues()(0)) ++r;
+        Eigen::MatrixXd L = svd.matrixU().leftCols(r) * svd.singularValues().head(r).asDiagonal();
+        Eigen::MatrixXd R = svd.matrixV().leftCols(r).transpose();
+        return Form::combine(Form::Kind::Product,
+                             {Form::ofConstant(L), Form::scalarIdentity(decompose(c), r), Form::ofConstant(R)});
+    }
+
+    Form variableForm(const Variable& v) const {
+        return Form::ofEntries(matrix{{pow(parameters_[v.param], v.sign)}});
+    }
+
+    // Divides the terms of `rows` (or columns) of g by v.
+    static cas::LaurentTerm divided(cas::LaurentTerm t, const Variable& v) {
+        t.exponents[v.param] -= v.sign;
+        return t;
+    }
+
+    std::set<Variable> variablesIn(const TermMatrix& g) const {
+        std::set<Variable> variables;
+        for (const auto& e : g.entries)
+            for (const auto& t : e)
+                for (const auto& v : variablesOf(t)) variables.insert(v);
+        return variables;
+    }
+
+    struct Choice {
+        long saving = 0;
+        Variable v{0, 1};
+        bool rows = true;
+        std::vector<unsigned> lines;
+    };
+
+    // Affine factorization (Algorithm 2, lines 10-12): the variable and the set of rows (or
+    // columns) all of whose terms contain it, with the largest saving.
+    Choice bestAffineFactor(const TermMatrix& g) const {
+        Choice best;
+        for (const auto& v : variablesIn(g))
+            for (bool byRows : {true, false}) {
+                Choice c{0, v, byRows, {}};
+                const unsigned lines = byRows ? g.rows : g.cols, length = byRows ? g.cols : g.rows;
+                for (unsigned l = 0; l < lines; ++l) {
+                    long terms = 0;
+                    bool all = true;
+                    for (unsigned k = 0; k < length && all; ++k)
+                        for (const auto& t : byRows ? g.at(l, k) : g.at(k, l)) {
+                            all &= contains(t, v);
+                            ++terms;
+                        }
+                    if (all && terms > 1) {  // a line with one term saves nothing
+                        c.lines.push_back(l);
+                        c.saving += terms - 1;
+                    }
+                }
+                if (c.saving > best.saving) best = c;
+            }
+        return best;
+    }
+
+    // G = Q(v) H with Q the identity whose diagonal holds v on the factored lines (Q_i(delta_m) of
+    // the affine factorization; G = H Q for columns). H keeps all lines, so later factorizations can
+    // still span factored and unfactored ones.
+    Form factorLines(const TermMatrix& g, const Variable& v, bool byRows, const std::vector<unsigned>& lines) {
+        const unsigned count = byRows ? g.rows : g.cols, k = lines.size();
+        TermMatrix h = g;
+        Eigen::MatrixXd select = Eigen::MatrixXd::Zero(count, k);
+        for (unsigned a = 0; a < k; ++a) {
+            const unsigned l = lines[a];
+            select(l, a) = 1;
+            const unsigned length = byRows ? g.cols : g.rows;
+            for (unsigned x = 0; x < length; ++x) {
+                Terms& e = byRows ? h.at(l, x) : h.at(x, l);
+                for (auto& t : e) t = divided(t, v);
+                // One power of v less in every term: the order by exponents may have changed.
+                std::sort(e.begin(), e.end(), [](const auto& x, const auto& y) { return x.exponents < y.exponents; });
+            }
+        }
+        Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
+        std::vector<Form> q{Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
+                                                               Form::ofConstant(select.transpose())})};
+        if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
+        Form Q = sumOf(q);
+        return byRows ? Form::combine(Form::Kind::Product, {Q, decompose(h)})
+                      : Form::combine(Form::Kind::Product, {decompose(h), Q});
+    }
+
+    // Weighted-sum decomposition (Algorithm 2, lines 14-16): G = G1 + G2, G1 the terms with the
+    // variable whose affine factorization of G1 saves most (G2 must not be empty: then the affine
+    // factorization is the step).
+    std::pair<long, Variable> bestWeightedSum(const TermMatrix& g) const {
+        long bestSaving = 0;
+        Variable best{0, 1};
+        for (const auto& v : variablesIn(g)) {
+            long terms = 0;
+            std::set<unsigned> rows, cols;
+            for (unsigned i = 0; i < g.rows; ++i)
+                for (unsigned j = 0; j < g.cols; ++j)
+                    for (const auto& t : g.at(i, j))
+                        if (contains(t, v)) {
+                            ++terms;
+                            rows.insert(i);
+                            cols.insert(j);
+                        }
+            long saving = terms - static_cast<long>(std::min(rows.size(), cols.size()));
+            long total = 0;
+            for (const auto& e : g.entries) total += e.size();
+            if (saving > bestSaving && terms < total) {
+                bestSaving = saving;
+                best = v;
+            }
+        }
+        return {bestSaving, best};
+    }
+
+    Form weightedSum(const TermMatrix& g, const Variable& v) {
+        TermMatrix with(g.rows, g.cols), without(g.rows, g.cols);
+        for (unsigned k = 0; k < g.entries.size(); ++k)
+            for (const auto& t : g.entries[k]) (contains(t, v) ? with : without).entries[k].push_back(t);
+        return Form::combine(Form::Kind::Sum, {decompose(with), decompose(without)});
+    }
+
+    const std::vector<symbol>& parameters_;
+    const DecompositionOptions& options_;
+};
+
+bool isLaurent(const cas::Fraction& f) { return f.denominator == 1; }
+
+}  // namespace
+
+Form decomposeTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const DecompositionOptions& options) {
+    return Decomposer(parameters, options).decompose(m);
+}
+
+Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, const DecompositionOptions& options) {
+    const unsigned p = m.rows(), q = m.cols();
+    // Laurent entries directly (ETD) or through the monomial common denominator (TD); the others
+    // through a polynomial fraction.
+    TermMatrix laurent(p, q);
+    std::vector<std::vector<cas::Fraction>> fractions(p, std::vector<cas::Fraction>(q));
+    bool anyRational = false;
+    for (unsigned i = 0; i < p; ++i)
+        for (unsigned j = 0; j < q; ++j) {
+            fractions[i][j] = cas::laurentOrFraction(m(i, j), parameters);
+            bool polynomial = isLaurent(fractions[i][j]);
+            if (polynomial && !options.reciprocals) {
+                // TD works on polynomials: a negative power makes the entry a fraction.
+                for (const auto& t : cas::laurentTerms(fractions[i][j].numerator, parameters))
+                    for (int k : t.exponents) polynomial &= k >= 0;
+                if (!polynomial) {
+                    ex nd = fractions[i][j].numerator.normal().numer_denom();
+                    fractions[i][j] = {nd.op(0).expand(), nd.op(1).expand()};
+                }
+            }
+            if (polynomial) laurent.at(i, j) = cas::laurentTerms(fractions[i][j].numerator, parameters);
+            else anyRational = true;
+        }
+    Form laurentPart = decomposeTerms(laurent, parameters, options);
+    if (!anyRational) return laurentPart;
+
+    // Right fraction N D^-1 over the columns with fractions (D_j: lcm of their denominators), or
+    // left fraction D^-1 N over such rows; the smaller one.
+    auto fractionPart = [&](bool right) {
+        const unsigned lines = right ? q : p, length = right ? p : q;
+        std::vector<unsigned> used;
+        std::vector<ex> denominators;
+        for (unsigned l = 0; l < lines; ++l) {
+            ex d = 1;
+            bool any = false;
+            for (unsigned k = 0; k < length; ++k) {
+                const cas::Fraction& f = right ? fractions[k][l] : fractions[l][k];
+                if (isLaurent(f)) continue;
+                d = lcm(d, f.denominator);
+                any = true;
+            }
+            if (any) {
+                used.push_back(l);
+                denominators.push_back(d.expand());
+            }
+        }
+        const unsigned k = used.size();
+        matrix nd(right ? p + k : k, right ? k : q + k);
+        for (unsigned a = 0; a < k; ++a) {
+            const unsigned l = used[a];
+            for (unsigned x = 0; x < length; ++x) {
+                const cas::Fraction& f = right ? fractions[x][l] : fractions[l][x];
+                ex value = f.denominator == 1 ? ex(0) : (f.numerator * denominators[a] / f.denominator).normal().expand();
+                (right ? nd(x, a) : nd(a, x)) = value;
+            }
+            (right ? nd(p + a, a) : nd(a, q + a)) = denominators[a];
+        }
+        Form inner = decomposeTerms(termMatrix(nd, parameters), parameters, options);
+        Form frac = Form::fraction(right ? Form::Kind::RightFraction : Form::Kind::LeftFraction, inner, k);
+        Eigen::MatrixXd select = Eigen::MatrixXd::Zero(k, lines);
+        for (unsigned a = 0; a < k; ++a) select(a, used[a]) = 1;
+        return right ? Form::combine(Form::Kind::Product, {frac, Form::ofConstant(select)})
+                     : Form::combine(Form::Kind::Product, {Form::ofConstant(select.transpose()), frac});
+    };
+    Form right = fractionPart(true), left = fractionPart(false);
+    Form rational = totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? left : right;
+    if (laurent.isZero()) return rational;
+    return Form::combine(Form::Kind::Sum, {laurentPart, rational});
+}
+
+}  // namespace lfrc::reduce

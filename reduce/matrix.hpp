@@ -1,0 +1,55 @@
+// The matrix decompositions of sections 3.4-3.5: Morton's method, tree decomposition, enhanced
+// tree decomposition, variable splitting. They work on matrices of expanded Laurent polynomials held
+// as exact term lists (TermMatrix), and emit forms.
+#pragma once
+#include <string>
+
+#include "cas/laurent.hpp"
+#include "reduce/form.hpp"
+
+namespace lfrc::reduce {
+
+using Terms = std::vector<cas::LaurentTerm>;
+
+struct TermMatrix {
+    unsigned rows = 0, cols = 0;
+    std::vector<Terms> entries;  // row-major
+    TermMatrix() = default;
+    TermMatrix(unsigned r, unsigned c) : rows(r), cols(c), entries(r * c) {}
+    Terms& at(unsigned i, unsigned j) { return entries[i * cols + j]; }
+    const Terms& at(unsigned i, unsigned j) const { return entries[i * cols + j]; }
+    bool isZero() const;
+};
+
+// Throws lfrc::Error when an entry is not a Laurent polynomial.
+TermMatrix termMatrix(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters);
+GiNaC::matrix expressions(const TermMatrix& m, const std::vector<GiNaC::symbol>& parameters);
+// Entries (realized as written) or, without parameters, a constant matrix.
+Form leafForm(const TermMatrix& m, const std::vector<GiNaC::symbol>& parameters);
+
+// Rank decisions of the SVD factorizations: singular values below this times the largest are zero.
+constexpr double kDefaultMortonTolerance = 1e-12;
+
+// 3.4.1: G = G0 + sum_i c_i(delta) G_i with G_i = L_i R_i from the SVD, realized as L_i (c_i I) R_i.
+// The c_i are the distinct Laurent monomials of the entries; a rational entry that is not Laurent
+// counts as one coefficient function of its own (shared by the entries proportional to it).
+Form mortonForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
+                double tolerance = kDefaultMortonTolerance);
+
+struct DecompositionOptions {
+    bool morton = true;       // ETD: Morton's method wherever c(delta) * constant matrix appears
+    bool reciprocals = true;  // ETD: delta^-1 as a variable of its own (Laurent matrices directly)
+    double tolerance = kDefaultMortonTolerance;
+};
+
+// 3.4.2, Algorithm 2 (enhanced tree decomposition); with morton = reciprocals = false, Algorithm 1
+// (tree decomposition, Laurent entries through a polynomial fraction). Rational matrices: the Laurent
+// entries are decomposed directly, the others through the smaller of a left and a right polynomial
+// fraction (Lemmas 2.6, 2.7) whose numerator and denominator are decomposed.
+Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
+                       const DecompositionOptions& options = {});
+// The decomposition of a Laurent term matrix (the core the other passes call).
+Form decomposeTerms(const TermMatrix& m, const std::vector<GiNaC::symbol>& parameters,
+                    const DecompositionOptions& options);
+
+}  // namespace lfrc::reduce
