@@ -1,0 +1,90 @@
+// Morton, tree decomposition and enhanced tree decomposition (sections 3.4.1-3.4.2): the
+// thesis examples, exact equality of the form with the matrix, and the edge cases.
+#include <catch2/catch.hpp>
+
+#include "cas/model.hpp"
+#include "reduce/matrix.hpp"
+
+using namespace GiNaC;
+using namespace lfrc;
+
+namespace {
+struct Vars {
+    symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
+    std::vector<symbol> all{d1, d2, d3};
+};
+long order(const reduce::Form& f, const std::vector<symbol>& p) { return reduce::totalWrittenOrder(f, p); }
+// The form multiplied out equals the matrix (constants of the SVD agree to rounding).
+void represents(const reduce::Form& f, const matrix& m, const std::vector<symbol>& p) {
+    matrix back = reduce::formMatrix(f);
+    REQUIRE(back.rows() == m.rows());
+    REQUIRE(back.cols() == m.cols());
+    exmap point;
+    for (std::size_t k = 0; k < p.size(); ++k) point[p[k]] = numeric(3 + 2 * k, 7);
+    for (unsigned i = 0; i < m.rows(); ++i)
+        for (unsigned j = 0; j < m.cols(); ++j) {
+            double a = ex_to<numeric>(back(i, j).subs(point).evalf()).to_double();
+            double b = ex_to<numeric>(m(i, j).subs(point).evalf()).to_double();
+            CHECK(a == Approx(b).margin(1e-12));
+        }
+}
+reduce::Form etd(const matrix& m, const std::vector<symbol>& p) { return reduce::treeDecomposition(m, p); }
+reduce::Form td(const matrix& m, const std::vector<symbol>& p) { return reduce::treeDecomposition(m, p, {false, false}); }
+}  // namespace
+
+TEST_CASE("Examples 3.7 and 3.8: Morton 1, TD 2, ETD 1", "[reduce][morton][etd]") {
+    Vars v;
+    matrix g{{v.d1, v.d1}, {2 * v.d1, 2 * v.d1}};
+    for (auto [form, expected] : {std::pair{reduce::mortonForm(g, v.all), 1L}, {td(g, v.all), 2L}, {etd(g, v.all), 1L}}) {
+        CHECK(order(form, v.all) == expected);
+        represents(form, g, v.all);
+    }
+}
+
+TEST_CASE("Example 3.10: ETD of g_vec is 4; Example 3.9: 3 without splitting", "[reduce][etd]") {
+    Vars v;
+    matrix g{{2 * v.d1 * v.d2 + 2 * v.d2, v.d1 * v.d2 + v.d1 * v.d3 + v.d2}};
+    auto f = etd(g, v.all);
+    CHECK(order(f, v.all) == 4);
+    represents(f, g, v.all);
+    matrix h{{v.d1 + v.d1 * v.d2 + v.d2}};
+    CHECK(order(etd(h, v.all), v.all) == 3);
+}
+
+TEST_CASE("Morton with distinct monomials and rank factorizations", "[reduce][morton]") {
+    Vars v;
+    // d1 * [1 2; 2 4] (rank 1) + d1*d2 * [0 1; 3 0] (rank 2) + constant.
+    matrix g{{v.d1 + 1, 2 * v.d1 + v.d1 * v.d2}, {2 * v.d1 + 3 * v.d1 * v.d2, 4 * v.d1 + 5}};
+    auto f = reduce::mortonForm(g, v.all);
+    represents(f, g, v.all);
+    CHECK(order(f, v.all) == 1 + 2 * 2);
+}
+
+TEST_CASE("edge cases: zero, constant, one parameter, only negative powers", "[reduce][etd][morton]") {
+    Vars v;
+    matrix zero(2, 3), constant{{1, numeric(1, 3)}, {0, -2}};
+    for (const auto& m : {zero, constant}) {
+        for (const auto& f : {etd(m, v.all), td(m, v.all), reduce::mortonForm(m, v.all)}) {
+            CHECK(order(f, v.all) == 0);
+            represents(f, m, v.all);
+        }
+    }
+    matrix single{{pow(v.d1, 3) + pow(v.d1, 2) + v.d1, pow(v.d1, 2)}};
+    auto s = etd(single, v.all);
+    represents(s, single, v.all);
+    CHECK(order(s, v.all) <= 3 + 1);
+    matrix reciprocal{{1 / v.d1 + 1 / pow(v.d1, 2), 2 / v.d1}, {3 / pow(v.d1, 2), v.d2 / v.d1}};
+    auto r = etd(reciprocal, v.all);
+    represents(r, reciprocal, v.all);
+    CHECK(order(r, v.all) < 2 + 1 + 2 + 1 + 1);  // below the direct 7
+    auto rt = td(reciprocal, v.all);  // TD: through a polynomial fraction
+    represents(rt, reciprocal, v.all);
+}
+
+TEST_CASE("rational matrices go through the smaller polynomial fraction", "[reduce][etd]") {
+    Vars v;
+    matrix g{{1 / (v.d1 + v.d2), v.d3 / (v.d1 + v.d2)}, {v.d1, 2 / (v.d1 - 1)}};
+    auto f = etd(g, v.all);
+    represents(f, g, v.all);
+    CHECK(order(f, v.all) <= 6);
+}
