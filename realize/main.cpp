@@ -85,7 +85,11 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     realize->add_flag("--tryhard", options.tryHard,
                       "horner/parfrac/confrac: search all orderings of each entry's parameters (the 8 with the highest "
-                      "powers when there are more), in parallel; Ctrl-C keeps the best so far");
+                      "powers when there are more); vs_etd: all splits of parameters and reciprocals; in parallel, "
+                      "Ctrl-C keeps the best so far");
+    realize->add_option("--split", options.split,
+                        "vs_etd: the variable split, v side / u side, e.g. m,V/Xcg,Zcg (x^- puts the reciprocal of x on "
+                        "that side); default: the best split of the parameters, --tryhard: of parameters and reciprocals");
     realize->add_option("--workers", options.tryHardOptions.workers, "worker processes of --tryhard (0: one per core)")
         ->capture_default_str();
     bool noTiming = false;

@@ -13,11 +13,34 @@
 namespace lfrc {
 
 const std::vector<std::string>& methodNames() {
-    static const std::vector<std::string> names{"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd"};
+    static const std::vector<std::string> names{"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd", "vs_etd"};
     return names;
 }
 
 namespace {
+
+// vs_etd: the given split, or the best over all splits (parameters with their reciprocals; with
+// --tryhard every variable and every reciprocal separately, in worker processes).
+reduce::Form splitForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters, const RealizeOptions& options,
+                       RealizeResult& result) {
+    std::vector<reduce::Split> splits = options.split.empty()
+                                            ? reduce::allSplits(parameters.size(), options.tryHard)
+                                            : std::vector<reduce::Split>{reduce::parseSplit(options.split, parameters)};
+    auto formOf = [&](const reduce::Split& split) {
+        return reduce::rationalDecomposition(m, parameters, false, [&](const reduce::TermMatrix& t) {
+            return reduce::variableSplitting(t, split, parameters);
+        });
+    };
+    SearchOptions search = options.tryHardOptions;
+    if (!options.tryHard) search.workers = 1;
+    SearchResult best = parallelMinimum(static_cast<long>(splits.size()), 1, [](long) { return std::size_t{0}; },
+                                        [&](long k) { return reduce::totalWrittenOrder(formOf(splits[k]), parameters); },
+                                        search, "splits");
+    if (best.best[0] < 0) throw Error("variable splitting: no split could be evaluated");
+    result.split = reduce::describeSplit(splits[best.best[0]], parameters);
+    result.splitsSearched = best.evaluated;
+    return formOf(splits[best.best[0]]);
+}
 
 reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                      const RealizeOptions& options, RealizeResult& result) {
@@ -26,6 +49,7 @@ reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const st
     if (method == "morton") return reduce::mortonForm(m, parameters);
     if (method == "etd") return reduce::treeDecomposition(m, parameters);
     if (method == "td") return reduce::treeDecomposition(m, parameters, {false, false});
+    if (method == "vs_etd") return splitForm(m, parameters, options, result);
     if (auto entryRewrite = reduce::scalarRewrite(method)) {
         if (options.tryHard) {
             if (!options.ordering.empty()) throw Error("choose one of --order and --tryhard");
@@ -86,8 +110,9 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     result.method = options.method;
     const auto parameters = model.symbols();
     GiNaC::matrix m = options.normalizeFirst ? normalizeExpressions(model.matrix(), model) : model.matrix();
-    if (options.tryHard && !reduce::scalarRewrite(options.method))
-        throw Error("--tryhard applies to the methods horner, parfrac and confrac");
+    if (options.tryHard && !reduce::scalarRewrite(options.method) && options.method != "vs_etd")
+        throw Error("--tryhard applies to the methods horner, parfrac, confrac and vs_etd");
+    if (!options.split.empty() && options.method != "vs_etd") throw Error("--split applies to the method vs_etd");
     result.form = rewrite(options.method, m, parameters, options, result);
     result.lfr = realizeForm(result.form, parameters, options.maxOrder);
     result.normalized = options.normalize || options.normalizeFirst;

@@ -23,7 +23,8 @@ struct RealizeOptions {
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
     std::string reduce = "none";        // --reduce none|1d|nd|approx:TOL, before normalization
     double rankTolerance = 1e-10;       // rank decisions of the exact reductions
-    bool tryHard = false;               // --tryhard: all orderings, per entry
+    std::string split;                  // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
+    bool tryHard = false;               // --tryhard: all orderings per entry, or all splits
     TryHardOptions tryHardOptions;
 };
 
@@ -36,6 +37,8 @@ struct RealizeResult {
     Verification check;
     double seconds = 0;  // rewriting, realization and normalization (not the verification)
     std::optional<TryHardResult> tryHard;  // with --tryhard: the ordering chosen per entry
+    std::string split;                     // vs_etd: the split used
+    long splitsSearched = 0;
 };
 
 // Methods available to --method.

@@ -57,6 +57,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"max_relative_error", result.check.maxRelativeError},
              {"samples", result.check.samples}};
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
+    if (!result.split.empty()) out["split"] = Json{{"split", result.split}, {"searched", result.splitsSearched}};
     if (result.tryHard) {
         Json orderings = Json::array();
         for (const auto& e : result.tryHard->orderings) {
@@ -105,6 +106,8 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
         std::snprintf(buf, sizeof buf, "%.4f", result.seconds);
         os << "time      " << buf << " s\n";
     }
+    if (!result.split.empty())
+        os << "split     " << result.split << " (best of " << result.splitsSearched << " searched)\n";
     if (result.tryHard) {
         os << "try-hard  " << result.tryHard->evaluated << " of " << result.tryHard->candidates << " orderings"
            << (result.tryHard->interrupted ? " (interrupted: best so far)" : "") << "\n";

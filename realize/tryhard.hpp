@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "realize/search.hpp"
 #include "reduce/scalar.hpp"
 
 namespace lfrc {
@@ -14,10 +15,7 @@ namespace lfrc {
 // powers are searched; the others follow them in model order.
 constexpr std::size_t kMaxPermutedParameters = 8;
 
-struct TryHardOptions {
-    int workers = 0;        // 0: one per core
-    bool progress = true;   // a progress line on a terminal when the search takes over a second
-};
+using TryHardOptions = SearchOptions;
 
 struct EntryOrdering {
     unsigned row, col;

@@ -257,6 +257,12 @@ Form decomposeTerms(const TermMatrix& m, const std::vector<symbol>& parameters, 
 }
 
 Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, const DecompositionOptions& options) {
+    return rationalDecomposition(m, parameters, !options.reciprocals,
+                                 [&](const TermMatrix& t) { return decomposeTerms(t, parameters, options); });
+}
+
+Form rationalDecomposition(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly,
+                           const std::function<Form(const TermMatrix&)>& decomposeLaurent) {
     const unsigned p = m.rows(), q = m.cols();
     // Laurent entries directly (ETD) or through the monomial common denominator (TD); the others
     // through a polynomial fraction.
@@ -267,7 +273,7 @@ Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, c
         for (unsigned j = 0; j < q; ++j) {
             fractions[i][j] = cas::laurentOrFraction(m(i, j), parameters);
             bool polynomial = isLaurent(fractions[i][j]);
-            if (polynomial && !options.reciprocals) {
+            if (polynomial && polynomialOnly) {
                 // TD works on polynomials: a negative power makes the entry a fraction.
                 for (const auto& t : cas::laurentTerms(fractions[i][j].numerator, parameters))
                     for (int k : t.exponents) polynomial &= k >= 0;
@@ -279,7 +285,7 @@ Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, c
             if (polynomial) laurent.at(i, j) = cas::laurentTerms(fractions[i][j].numerator, parameters);
             else anyRational = true;
         }
-    Form laurentPart = decomposeTerms(laurent, parameters, options);
+    Form laurentPart = decomposeLaurent(laurent);
     if (!anyRational) return laurentPart;
 
     // Right fraction N D^-1 over the columns with fractions (D_j: lcm of their denominators), or
@@ -313,7 +319,7 @@ Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, c
             }
             (right ? nd(p + a, a) : nd(a, q + a)) = denominators[a];
         }
-        Form inner = decomposeTerms(termMatrix(nd, parameters), parameters, options);
+        Form inner = decomposeLaurent(termMatrix(nd, parameters));
         Form frac = Form::fraction(right ? Form::Kind::RightFraction : Form::Kind::LeftFraction, inner, k);
         Eigen::MatrixXd select = Eigen::MatrixXd::Zero(k, lines);
         for (unsigned a = 0; a < k; ++a) select(a, used[a]) = 1;

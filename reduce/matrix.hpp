@@ -2,6 +2,7 @@
 // tree decomposition, variable splitting. They work on matrices of expanded Laurent polynomials held
 // as exact term lists (TermMatrix), and emit forms.
 #pragma once
+#include <functional>
 #include <string>
 
 #include "cas/laurent.hpp"
@@ -48,8 +49,29 @@ struct DecompositionOptions {
 // fraction (Lemmas 2.6, 2.7) whose numerator and denominator are decomposed.
 Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                        const DecompositionOptions& options = {});
+// A rational matrix through a decomposition of Laurent matrices: its Laurent entries directly
+// (as polynomial fractions when polynomialOnly), the others through the smaller of a left and a right
+// polynomial fraction (Lemmas 2.6, 2.7) whose [N D] or [N; D] is decomposed.
+Form rationalDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters, bool polynomialOnly,
+                           const std::function<Form(const TermMatrix&)>& decomposeLaurent);
+
 // The decomposition of a Laurent term matrix (the core the other passes call).
 Form decomposeTerms(const TermMatrix& m, const std::vector<GiNaC::symbol>& parameters,
                     const DecompositionOptions& options);
+
+// 3.5: variable splitting. A split assigns every variable (a parameter, and separately its
+// reciprocal) to the left factor v or the right factor u: side[2p] for delta_p, side[2p+1] for
+// delta_p^-1, false = v. G = V U (3.20, row-wise; or column-wise on G^T) with V holding the
+// Laurent monomials of the v-variables, condensed (Algorithms 3, 4: rows of U equal up to a constant
+// factor merged), both factors then decomposed by the ETD (vs_etd).
+struct Split {
+    std::vector<bool> side;
+};
+Split parseSplit(const std::string& text, const std::vector<GiNaC::symbol>& parameters);  // "m,V/Xcg,Zcg"
+std::string describeSplit(const Split& split, const std::vector<GiNaC::symbol>& parameters);
+// All splits up to mirror images; each parameter with its reciprocal unless `separateReciprocals`.
+std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals);
+Form variableSplitting(const TermMatrix& m, const Split& split, const std::vector<GiNaC::symbol>& parameters,
+                       const DecompositionOptions& options = {});
 
 }  // namespace lfrc::reduce

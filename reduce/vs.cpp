@@ -1,0 +1,176 @@
+// Section 3.5: variable-splitting factorization G = V U (scalar 3.14, vector 3.18, matrix 3.20)
+// with the condensation algorithms 3 and 4, both factors processed by the ETD.
+#include <map>
+#include <sstream>
+
+#include "cas/error.hpp"
+#include "reduce/matrix.hpp"
+
+namespace lfrc::reduce {
+using namespace GiNaC;
+
+namespace {
+
+bool onRightSide(const Split& split, int param, int exponent) {
+    return exponent != 0 && split.side[2 * param + (exponent < 0)];
+}
+
+TermMatrix transposed(const TermMatrix& m) {
+    TermMatrix t(m.cols, m.rows);
+    for (unsigned i = 0; i < m.rows; ++i)
+        for (unsigned j = 0; j < m.cols; ++j) t.at(j, i) = m.at(i, j);
+    return t;
+}
+
+// Entries proportional as exact term lists: b == c * a; returns c (0 when not proportional).
+numeric proportion(const std::vector<Terms>& a, const std::vector<Terms>& b) {
+    numeric c = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        if (a[k].size() != b[k].size()) return 0;
+        for (std::size_t t = 0; t < a[k].size(); ++t) {
+            if (a[k][t].exponents != b[k][t].exponents) return 0;
+            numeric r = ex_to<numeric>(b[k][t].coefficient) / ex_to<numeric>(a[k][t].coefficient);
+            if (c.is_zero()) c = r;
+            else if (r != c) return 0;
+        }
+    }
+    return c;
+}
+
+// Row-wise (3.20): V (p x L) of monomials in the v-variables, U (L x m) in the u-variables.
+std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& split) {
+    std::vector<std::vector<int>> monomials;  // per line of U: its v-monomial
+    std::vector<unsigned> rowOf;               // per line of U: the row of G
+    std::vector<std::vector<Terms>> lines;     // U, line by line
+    for (unsigned i = 0; i < g.rows; ++i) {
+        struct Piece {
+            unsigned col;
+            std::vector<int> v;
+            cas::LaurentTerm u;
+        };
+        std::vector<Piece> pieces;
+        std::map<std::vector<int>, std::size_t> index;  // v-monomial -> line, in exponent order
+        for (unsigned j = 0; j < g.cols; ++j)
+            for (const auto& t : g.at(i, j)) {
+                Piece piece{j, std::vector<int>(t.exponents.size(), 0), t};
+                for (std::size_t p = 0; p < t.exponents.size(); ++p)
+                    if (t.exponents[p] != 0 && !onRightSide(split, static_cast<int>(p), t.exponents[p])) {
+                        piece.v[p] = t.exponents[p];
+                        piece.u.exponents[p] = 0;
+                    }
+                index.try_emplace(piece.v, 0);
+                pieces.push_back(std::move(piece));
+            }
+        for (auto& [v, line] : index) {
+            line = lines.size();
+            monomials.push_back(v);
+            rowOf.push_back(i);
+            lines.emplace_back(g.cols);
+        }
+        for (const auto& piece : pieces) lines[index[piece.v]][piece.col].push_back(piece.u);
+    }
+    for (auto& line : lines)
+        for (auto& e : line)
+            std::sort(e.begin(), e.end(), [](const auto& x, const auto& y) { return x.exponents < y.exponents; });
+    // Algorithm 4: a line of U equal to c times an earlier one is removed, its v-monomial (times c)
+    // added to the earlier line's column of V.
+    std::vector<std::vector<std::pair<std::size_t, numeric>>> columnOfV(lines.size());  // (line, factor)
+    std::vector<bool> removed(lines.size(), false);
+    for (std::size_t a = 0; a < lines.size(); ++a) {
+        if (removed[a]) continue;
+        columnOfV[a].push_back({a, 1});
+        for (std::size_t b = a + 1; b < lines.size(); ++b) {
+            if (removed[b]) continue;
+            numeric c = proportion(lines[a], lines[b]);
+            if (c.is_zero()) continue;
+            removed[b] = true;
+            columnOfV[a].push_back({b, c});
+        }
+    }
+    std::vector<std::size_t> kept;
+    for (std::size_t a = 0; a < lines.size(); ++a)
+        if (!removed[a]) kept.push_back(a);
+    TermMatrix V(g.rows, kept.size()), U(kept.size(), g.cols);
+    for (std::size_t c = 0; c < kept.size(); ++c) {
+        for (const auto& [line, factor] : columnOfV[kept[c]]) V.at(rowOf[line], c).push_back({factor, monomials[line]});
+        for (unsigned j = 0; j < g.cols; ++j) U.at(c, j) = lines[kept[c]][j];
+    }
+    for (auto& e : V.entries)
+        std::sort(e.begin(), e.end(), [](const auto& x, const auto& y) { return x.exponents < y.exponents; });
+    return {V, U};
+}
+
+}  // namespace
+
+Split parseSplit(const std::string& text, const std::vector<symbol>& parameters) {
+    Split split{std::vector<bool>(2 * parameters.size(), false)};
+    auto slash = text.find('/');
+    if (slash == std::string::npos) throw Error("--split '" + text + "': write the two sides as a,b/c,d");
+    std::vector<bool> seen(parameters.size(), false);
+    for (int side = 0; side < 2; ++side) {
+        std::stringstream list(side == 0 ? text.substr(0, slash) : text.substr(slash + 1));
+        std::string name;
+        while (std::getline(list, name, ',')) {
+            if (name.empty()) continue;
+            bool reciprocal = name.size() > 2 && name.compare(name.size() - 2, 2, "^-") == 0;
+            std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;
+            auto it = std::find_if(parameters.begin(), parameters.end(), [&](const symbol& s) { return s.get_name() == base; });
+            if (it == parameters.end()) throw Error("--split: '" + base + "' is not a parameter of the model");
+            const std::size_t p = it - parameters.begin();
+            split.side[2 * p + 1] = side == 1;
+            if (!reciprocal) split.side[2 * p] = side == 1;
+            seen[p] = true;
+        }
+    }
+    for (std::size_t p = 0; p < parameters.size(); ++p)
+        if (!seen[p]) throw Error("--split: parameter '" + parameters[p].get_name() + "' is on neither side");
+    return split;
+}
+
+std::string describeSplit(const Split& split, const std::vector<symbol>& parameters) {
+    std::string sides[2];
+    for (std::size_t p = 0; p < parameters.size(); ++p) {
+        const bool positive = split.side[2 * p], negative = split.side[2 * p + 1];
+        const std::string& name = parameters[p].get_name();
+        if (positive == negative) sides[positive] += (sides[positive].empty() ? "" : ",") + name;
+        else {
+            sides[positive] += (sides[positive].empty() ? "" : ",") + name;
+            sides[negative] += (sides[negative].empty() ? "" : ",") + name + "^-";
+        }
+    }
+    return sides[0] + "/" + sides[1];
+}
+
+std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
+    const std::size_t variables = separateReciprocals ? 2 * parameters : parameters;
+    std::vector<Split> out;
+    // Mirror images give V U versus U^T V^T of the transpose: both orientations are tried anyway,
+    // so the first variable stays on the v side.
+    for (unsigned long mask = 0; mask < (1UL << variables) / 2 || (variables == 0 && mask == 0); ++mask) {
+        Split s{std::vector<bool>(2 * parameters, false)};
+        for (std::size_t p = 0; p < parameters; ++p) {
+            if (separateReciprocals) {
+                s.side[2 * p] = (mask >> (2 * p)) & 1;
+                s.side[2 * p + 1] = (mask >> (2 * p + 1)) & 1;
+            } else {
+                s.side[2 * p] = s.side[2 * p + 1] = (mask >> p) & 1;
+            }
+        }
+        out.push_back(s);
+        if (variables == 0) break;
+    }
+    return out;
+}
+
+Form variableSplitting(const TermMatrix& m, const Split& split, const std::vector<symbol>& parameters,
+                       const DecompositionOptions& options) {
+    auto [V, U] = splitRows(m, split);
+    Form rowWise = Form::combine(Form::Kind::Product, {decomposeTerms(V, parameters, options), decomposeTerms(U, parameters, options)});
+    // Column-wise: the row-wise factorization of G^T, transposed: G = U'^T V'^T.
+    auto [Vt, Ut] = splitRows(transposed(m), split);
+    Form columnWise = Form::combine(Form::Kind::Product, {decomposeTerms(transposed(Ut), parameters, options),
+                                                          decomposeTerms(transposed(Vt), parameters, options)});
+    return totalWrittenOrder(columnWise, parameters) < totalWrittenOrder(rowWise, parameters) ? columnWise : rowWise;
+}
+
+}  // namespace lfrc::reduce
