@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
                       "horner/parfrac/confrac: search all orderings of each entry's parameters (the 8 with the highest "
                       "powers when there are more); vs_etd: all splits of parameters and reciprocals; in parallel, "
                       "Ctrl-C keeps the best so far");
+    realize->add_option("--descriptor", options.descriptor,
+                        "descriptor (system) models: general (2.4.1, any E) or invertible (2.4.2: the passes see [N D] "
+                        "of the whole system); the integrator block 1/s comes first in Delta")
+        ->capture_default_str();
     realize->add_option("--split", options.split,
                         "vs_etd: the variable split, v side / u side, e.g. m,V/Xcg,Zcg (x^- puts the reciprocal of x on "
                         "that side); default: the best split of the parameters, --tryhard: of parameters and reciprocals");

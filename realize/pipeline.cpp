@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "cas/error.hpp"
+#include "realize/descriptor.hpp"
 #include "realize/minimize.hpp"
 #include "realize/normalize.hpp"
 #include "reduce/direct.hpp"
@@ -100,28 +101,32 @@ Lfr reduceLfr(const Lfr& lfr, const RealizeOptions& options, const cas::Model& m
 }  // namespace
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
-    if (!model.hasMatrix())
-        throw Error(model.origin + ": descriptor ('system') models are read and checked, but their realization "
-                    "(section 2.4) is not available yet; give the model as a 'matrix'");
     if (options.normalize && options.normalizeFirst) throw Error("choose one of --normalize and --normalize-first");
     if (options.normalize || options.normalizeFirst) model.checkNominalPoint();
     const auto start = std::chrono::steady_clock::now();
     RealizeResult result;
     result.method = options.method;
     const auto parameters = model.symbols();
-    GiNaC::matrix m = options.normalizeFirst ? normalizeExpressions(model.matrix(), model) : model.matrix();
+    const bool descriptor = !model.hasMatrix();
+    const DescriptorProcedure procedure = descriptorProcedure(options.descriptor);
+    GiNaC::matrix m = descriptor ? descriptorMatrix(*model.system(), procedure) : model.matrix();
+    if (options.normalizeFirst) m = normalizeExpressions(m, model);
     if (options.tryHard && !reduce::scalarRewrite(options.method) && options.method != "vs_etd")
         throw Error("--tryhard applies to the methods horner, parfrac, confrac and vs_etd");
     if (!options.split.empty() && options.method != "vs_etd") throw Error("--split applies to the method vs_etd");
     result.form = rewrite(options.method, m, parameters, options, result);
+    if (descriptor && procedure == DescriptorProcedure::Invertible)  // Corollary 2.3: diag(E, I)^-1 [A B; C D]
+        result.form = reduce::Form::fraction(reduce::Form::Kind::LeftFraction, result.form, m.rows());
     result.lfr = realizeForm(result.form, parameters, options.maxOrder);
+    if (descriptor) result.lfr = closeDescriptorLoops(result.lfr, model.system()->A.rows(), procedure);
     result.normalized = options.normalize || options.normalizeFirst;
     // Reduction after normalization: the normalized LFR is well scaled and has no constant block.
     if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
     result.unreduced = result.lfr;
     result.lfr = reduceLfr(result.lfr, options, model, result.normalized);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.check = verify(result.lfr, model, matrixReference(model), result.normalized, options.samples, options.seed);
+    result.check = verify(result.lfr, model, descriptor ? descriptorReference(model) : matrixReference(model),
+                          result.normalized, options.samples, options.seed);
     return result;
 }
 

@@ -23,6 +23,7 @@ struct RealizeOptions {
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
     std::string reduce = "none";        // --reduce none|1d|nd|approx:TOL, before normalization
     double rankTolerance = 1e-10;       // rank decisions of the exact reductions
+    std::string descriptor = "invertible";  // --descriptor general|invertible (section 2.4)
     std::string split;                  // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
     bool tryHard = false;               // --tryhard: all orderings per entry, or all splits
     TryHardOptions tryHardOptions;

@@ -10,7 +10,7 @@ namespace lfrc {
 
 Reference matrixReference(const cas::Model& model) {
     auto compiled = std::make_shared<cas::CompiledMatrix>(model.matrix(), model.symbols());
-    return [compiled](const std::vector<long double>& values) {
+    return [compiled](const std::vector<long double>& values, double) {
         auto flat = (*compiled)(values);
         MatrixXd G(compiled->rows(), compiled->cols());
         for (unsigned i = 0; i < compiled->rows(); ++i)
@@ -24,7 +24,8 @@ Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& re
     const auto& parameters = model.parameters();
     const auto maps = normalizationMaps(model);
     std::mt19937_64 gen(seed);
-    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0), laplace(0.5, 5.0);
+    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
     Verification result;
     std::vector<long double> delta(parameters.size());
     std::vector<double> lfrValues(parameters.size());
@@ -35,7 +36,8 @@ Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& re
             delta[i] = normalized ? maps[i](t) : lo + (hi - lo) * (t + 1) / 2;
             lfrValues[i] = normalized ? t : static_cast<double>(delta[i]);
         }
-        MatrixXd G = reference(delta);
+        const double inverseS = dynamic ? 1 / laplace(gen) : 0;
+        MatrixXd G = reference(delta, inverseS);
         if (!G.allFinite()) {
             ++result.skipped;
             continue;
@@ -43,7 +45,7 @@ Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& re
         ++result.samples;
         double absolute;
         try {
-            MatrixXd F = evaluate(lfr, [&](int p) { return lfrValues.at(p); });
+            MatrixXd F = evaluate(lfr, [&](int p) { return p == kIntegratorBlock ? inverseS : lfrValues.at(p); });
             absolute = Eigen::JacobiSVD<MatrixXd>(G - F).singularValues()(0);
         } catch (const Error&) {
             absolute = INFINITY;

@@ -18,11 +18,12 @@ struct Verification {
     int skipped = 0;  // points where the model itself is not finite
 };
 
-// The reference: the model's matrix at a parameter point (one value per parameter).
-using Reference = std::function<MatrixXd(const std::vector<long double>& values)>;
+// The reference: the model's matrix at a parameter point (one value per parameter); for descriptor
+// models at the Laplace variable s given as inverseS = 1/s (the value of the integrator block).
+using Reference = std::function<MatrixXd(const std::vector<long double>& values, double inverseS)>;
 Reference matrixReference(const cas::Model& model);
 
-// Samples t uniformly in [-1, 1]^k. For a normalized LFR the LFR is evaluated at t and the model at
+// Samples t uniformly in [-1, 1]^k (and, when the LFR has an integrator block, s in [0.5, 5]). For a normalized LFR the LFR is evaluated at t and the model at
 // delta = map(t); otherwise both at delta = the point of [min, max] that t stands for.
 Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
                     int samples, std::uint64_t seed);
