@@ -107,7 +107,31 @@ int main(int argc, char** argv) {
     bound->add_flag("--json", boundJson, "print one JSON object (lower_bound, blocks, simple_bound)");
     bound->add_option("--seed", boundSeed, "seed of the random points")->capture_default_str();
 
+    auto* compare = app.add_subcommand("compare", "every method on one model side by side (order, n-D reduced order, error, time)");
+    std::string comparePath;
+    bool compareJson = false, compareNoTiming = false;
+    lfrc::CompareOptions compareOptions;
+    compare->add_option("model", comparePath, "model file")->required();
+    compare->add_flag("--quick", compareOptions.quick, "no try-hard searches");
+    compare->add_flag("--json", compareJson, "the same table as JSON");
+    compare->add_option("--samples", compareOptions.samples, "random points of each accuracy check")->capture_default_str();
+    compare->add_option("--descriptor", compareOptions.descriptor, "descriptor models: general or invertible")->capture_default_str();
+    compare->add_option("--workers", compareOptions.tryHard.workers, "worker processes of the try-hard searches")->capture_default_str();
+    compare->add_flag("--no-timing", compareNoTiming, "omit the times, so output is identical on every run");
+
     CLI11_PARSE(app, argc, argv);
+    if (*compare) {
+        try {
+            auto model = lfrc::cas::readModelFile(comparePath);
+            auto comparison = lfrc::compareMethods(model, compareOptions);
+            if (compareJson) std::cout << lfrc::comparisonJson(model, comparison, !compareNoTiming).dump(2) << "\n";
+            else std::cout << lfrc::comparisonText(model, comparison, !compareNoTiming);
+        } catch (const std::exception& e) {
+            std::cerr << "lfrc: error: " << e.what() << "\n";
+            return kExitInputError;
+        }
+        return 0;
+    }
     if (*bound) {
         try {
             auto model = lfrc::cas::readModelFile(boundPath);

@@ -100,6 +100,10 @@ Lfr reduceLfr(const Lfr& lfr, const RealizeOptions& options, const cas::Model& m
 
 }  // namespace
 
+Reference modelReference(const cas::Model& model) {
+    return model.hasMatrix() ? matrixReference(model) : descriptorReference(model);
+}
+
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
     if (options.normalize && options.normalizeFirst) throw Error("choose one of --normalize and --normalize-first");
     if (options.normalize || options.normalizeFirst) model.checkNominalPoint();
@@ -125,8 +129,7 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     result.unreduced = result.lfr;
     result.lfr = reduceLfr(result.lfr, options, model, result.normalized);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.check = verify(result.lfr, model, descriptor ? descriptorReference(model) : matrixReference(model),
-                          result.normalized, options.samples, options.seed);
+    result.check = verify(result.lfr, model, modelReference(model), result.normalized, options.samples, options.seed);
     return result;
 }
 

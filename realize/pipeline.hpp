@@ -47,4 +47,7 @@ const std::vector<std::string>& methodNames();
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
 
+// What every LFR of the model is checked against: its matrix, or G(s, delta) of its descriptor system.
+Reference modelReference(const cas::Model& model);
+
 }  // namespace lfrc

@@ -144,4 +144,79 @@ std::string boundText(const cas::Model& model, const OrderBound& bound) {
            perParameter(model, bound.simpleBlocks).dump() + "  (largest degree per parameter)\n";
 }
 
+namespace {
+std::string sizesText(const std::vector<long>& sizes) {
+    std::string out = "{";
+    for (std::size_t i = 0; i < sizes.size(); ++i) out += (i ? "," : "") + std::to_string(sizes[i]);
+    return out + "}";
+}
+std::vector<long> blockSizes(const cas::Model& model, const Lfr& lfr) {
+    std::vector<long> sizes;
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) sizes.push_back(lfr.blockSize(static_cast<int>(i)));
+    return sizes;
+}
+}  // namespace
+
+std::string comparisonText(const cas::Model& model, const Comparison& c, bool timing) {
+    std::ostringstream os;
+    std::string names;
+    for (const auto& p : model.parameters()) names += (names.empty() ? "" : ",") + p.name;
+    os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, reduced: exact n-D\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-19s %6s %-22s %8s %-22s %10s %9s\n", "method", "order", "blocks", "reduced",
+                  "reduced blocks", "max error", "seconds");
+    os << line;
+    for (std::size_t k = 0; k < c.rows.size(); ++k) {
+        const auto& row = c.rows[k];
+        std::string name = row.method + (row.tryHard ? " (try-hard)" : "");
+        if (!row.result) {
+            os << "  " << name << ": failed: " << row.failure << "\n";
+            continue;
+        }
+        const auto& r = *row.result;
+        std::string seconds = timing ? [&] {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.3f", r.seconds);
+            return std::string(b);
+        }() : "-";
+        std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %8ld %-22s %10s %9s\n", static_cast<int>(k) == c.best ? "*" : " ",
+                      name.c_str(), static_cast<long>(r.unreduced.order()), sizesText(blockSizes(model, r.unreduced)).c_str(),
+                      static_cast<long>(r.lfr.order()), sizesText(blockSizes(model, r.lfr)).c_str(),
+                      formatError(std::max(r.check.maxRelativeError, row.unreducedError)).c_str(), seconds.c_str());
+        os << line;
+    }
+    if (c.bound) {
+        os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks) << " (section 3.6); simple bound "
+           << c.bound->simpleBound << " " << sizesText(c.bound->simpleBlocks) << "\n";
+        if (c.best >= 0)
+            os << "gap of the best row to the lower bound: " << c.rows[c.best].result->lfr.order() - c.bound->lowerBound << "\n";
+    } else if (!c.boundNote.empty()) {
+        os << "lower bound: " << c.boundNote << "\n";
+    }
+    return os.str();
+}
+
+Json comparisonJson(const cas::Model& model, const Comparison& c, bool timing) {
+    Json rows = Json::array();
+    for (std::size_t k = 0; k < c.rows.size(); ++k) {
+        const auto& row = c.rows[k];
+        Json j{{"method", row.method}, {"tryhard", row.tryHard}, {"best", static_cast<int>(k) == c.best}};
+        if (!row.result) {
+            j["failure"] = row.failure;
+        } else {
+            const auto& r = *row.result;
+            j["order"] = r.unreduced.order();
+            j["blocks"] = perParameter(model, blockSizes(model, r.unreduced));
+            j["reduced_order"] = r.lfr.order();
+            j["reduced_blocks"] = perParameter(model, blockSizes(model, r.lfr));
+            j["max_error"] = std::max(r.check.maxRelativeError, row.unreducedError);
+            j["seconds"] = timing ? Json(r.seconds) : Json(nullptr);
+        }
+        rows.push_back(j);
+    }
+    Json out{{"model", model.name()}, {"rows", rows}};
+    if (c.bound) out["lower_bound"] = boundJson(model, *c.bound);
+    return out;
+}
+
 }  // namespace lfrc

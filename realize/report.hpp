@@ -5,6 +5,7 @@
 
 #include "cas/model.hpp"
 #include "realize/bound.hpp"
+#include "realize/compare.hpp"
 #include "realize/pipeline.hpp"
 
 namespace lfrc {
@@ -23,5 +24,9 @@ std::string formatError(double e);
 // `lfrc bound`: lower_bound, blocks, simple_bound, simple_blocks (blocks keyed by parameter name).
 nlohmann::ordered_json boundJson(const cas::Model& model, const OrderBound& bound);
 std::string boundText(const cas::Model& model, const OrderBound& bound);
+
+// `lfrc compare`: one table like Table 5.8 (best row marked with *), or the same as JSON.
+std::string comparisonText(const cas::Model& model, const Comparison& comparison, bool timing);
+nlohmann::ordered_json comparisonJson(const cas::Model& model, const Comparison& comparison, bool timing);
 
 }  // namespace lfrc

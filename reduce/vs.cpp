@@ -107,21 +107,24 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
     auto slash = text.find('/');
     if (slash == std::string::npos) throw Error("--split '" + text + "': write the two sides as a,b/c,d");
     std::vector<bool> seen(parameters.size(), false);
-    for (int side = 0; side < 2; ++side) {
-        std::stringstream list(side == 0 ? text.substr(0, slash) : text.substr(slash + 1));
-        std::string name;
-        while (std::getline(list, name, ',')) {
-            if (name.empty()) continue;
-            bool reciprocal = name.size() > 2 && name.compare(name.size() - 2, 2, "^-") == 0;
-            std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;
-            auto it = std::find_if(parameters.begin(), parameters.end(), [&](const symbol& s) { return s.get_name() == base; });
-            if (it == parameters.end()) throw Error("--split: '" + base + "' is not a parameter of the model");
-            const std::size_t p = it - parameters.begin();
-            split.side[2 * p + 1] = side == 1;
-            if (!reciprocal) split.side[2 * p] = side == 1;
-            seen[p] = true;
+    // Plain names place a parameter and its reciprocal; "x^-" then places the reciprocal alone.
+    for (bool reciprocals : {false, true})
+        for (int side = 0; side < 2; ++side) {
+            std::stringstream list(side == 0 ? text.substr(0, slash) : text.substr(slash + 1));
+            std::string name;
+            while (std::getline(list, name, ',')) {
+                if (name.empty()) continue;
+                const bool reciprocal = name.size() > 2 && name.compare(name.size() - 2, 2, "^-") == 0;
+                if (reciprocal != reciprocals) continue;
+                std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;
+                auto it = std::find_if(parameters.begin(), parameters.end(), [&](const symbol& s) { return s.get_name() == base; });
+                if (it == parameters.end()) throw Error("--split: '" + base + "' is not a parameter of the model");
+                const std::size_t p = it - parameters.begin();
+                split.side[2 * p + 1] = side == 1;
+                if (!reciprocal) split.side[2 * p] = side == 1;
+                seen[p] = true;
+            }
         }
-    }
     for (std::size_t p = 0; p < parameters.size(); ++p)
         if (!seen[p]) throw Error("--split: parameter '" + parameters[p].get_name() + "' is on neither side");
     return split;

@@ -95,3 +95,14 @@ TEST_CASE("option --tolerance turns a large error into exit status 3", "[cli]") 
     CHECK(lfrc("realize --tolerance 1e-10 " + example("hecker_ex2_3")).status == 0);
     CHECK(lfrc("realize --tolerance 0 -e \"1/3 + d/7\" -p d").status == 3);
 }
+
+TEST_CASE("compare prints every method with the best row marked, and the bound", "[cli]") {
+    Run r = lfrc("compare --quick --no-timing " + example("hecker_ex3_7"));
+    REQUIRE(r.status == 0);
+    for (const char* method : {"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd", "vs_etd"})
+        CHECK_THAT(r.output, Catch::Contains(std::string("  ") + method) || Catch::Contains(std::string("* ") + method));
+    CHECK_THAT(r.output, Catch::Contains("lower bound 1"));
+    CHECK(lfrc("compare --quick --no-timing " + example("hecker_ex3_7")).output == r.output);
+    Run json = lfrc("compare --quick --json " + example("hecker_ex3_7"));
+    CHECK_THAT(json.output, Catch::Contains("\"reduced_order\"") && Catch::Contains("\"best\": true"));
+}

@@ -114,9 +114,6 @@ TEST_CASE("off-centre nominal values normalize with beta != 0", "[realize][pipel
     CHECK(n.check.maxRelativeError <= 1e-12);
 }
 
-TEST_CASE("descriptor models say clearly that they are not realized yet", "[realize][pipeline]") {
-    CHECK_THROWS_WITH(run(example("hecker_single_track_descriptor"), "none"), Catch::Contains("descriptor"));
-}
 
 TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline][minimize]") {
     auto m = example("hecker_rcam_a29");

@@ -1,0 +1,66 @@
+// Variable splitting (section 3.5): factorizations, condensation, splits.
+#include <catch2/catch.hpp>
+
+#include "cas/error.hpp"
+#include "reduce/matrix.hpp"
+
+using namespace GiNaC;
+using namespace lfrc;
+
+namespace {
+struct Vars {
+    symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
+    std::vector<symbol> all{d1, d2, d3};
+};
+reduce::Form split(const matrix& m, const std::string& text, const std::vector<symbol>& p) {
+    return reduce::variableSplitting(reduce::termMatrix(m, p), reduce::parseSplit(text, p), p);
+}
+double at(const reduce::Form& f, const std::vector<symbol>& p, unsigned i, unsigned j) {
+    exmap point;
+    for (std::size_t k = 0; k < p.size(); ++k) point[p[k]] = numeric(2 + k, 5);
+    return ex_to<numeric>(reduce::formMatrix(f)(i, j).subs(point).evalf()).to_double();
+}
+double at(const matrix& m, const std::vector<symbol>& p, unsigned i, unsigned j) {
+    exmap point;
+    for (std::size_t k = 0; k < p.size(); ++k) point[p[k]] = numeric(2 + k, 5);
+    return ex_to<numeric>(m(i, j).subs(point).evalf()).to_double();
+}
+}  // namespace
+
+TEST_CASE("Example 3.9: [d1 1] ([1;1] d2 + [1;0]) has order 2", "[reduce][vs]") {
+    Vars v;
+    matrix g{{v.d1 + v.d1 * v.d2 + v.d2}};
+    const std::vector<symbol> two{v.d1, v.d2};
+    auto f = split(g, "d1/d2", two);
+    CHECK(reduce::totalWrittenOrder(f, two) == 2);
+    CHECK(at(f, two, 0, 0) == Approx(at(g, two, 0, 0)));
+}
+
+TEST_CASE("Example 3.10: condensation gives the minimal order 3", "[reduce][vs]") {
+    Vars v;
+    matrix g{{2 * v.d1 * v.d2 + 2 * v.d2, v.d1 * v.d2 + v.d1 * v.d3 + v.d2}};
+    auto f = split(g, "d1/d2,d3", v.all);
+    CHECK(reduce::totalWrittenOrder(f, v.all) == 3);
+    for (unsigned j = 0; j < 2; ++j) CHECK(at(f, v.all, 0, j) == Approx(at(g, v.all, 0, j)));
+}
+
+TEST_CASE("matrix case: rows whose U parts are proportional are condensed (Algorithm 4)", "[reduce][vs]") {
+    Vars v;
+    // Both rows have the same u-factor [d2, d3] up to constants: V = [d1; 3 d1^-1 + 2] in one column.
+    matrix g{{v.d1 * v.d2, v.d1 * v.d3}, {3 * v.d2 / v.d1 + 2 * v.d2, 3 * v.d3 / v.d1 + 2 * v.d3}};
+    auto f = split(g, "d1/d2,d3", v.all);
+    CHECK(reduce::totalWrittenOrder(f, v.all) <= 4);
+    for (unsigned i = 0; i < 2; ++i)
+        for (unsigned j = 0; j < 2; ++j) CHECK(at(f, v.all, i, j) == Approx(at(g, v.all, i, j)));
+}
+
+TEST_CASE("splits: parsing, reciprocals, enumeration without mirror images", "[reduce][vs]") {
+    Vars v;
+    auto s = reduce::parseSplit("d1,d2^-/d2,d3", v.all);
+    CHECK(s.side == std::vector<bool>{false, false, true, false, true, true});
+    CHECK(reduce::describeSplit(s, v.all) == "d1,d2^-/d2,d3");
+    CHECK_THROWS_AS(reduce::parseSplit("d1/d2", v.all), Error);     // d3 on neither side
+    CHECK_THROWS_AS(reduce::parseSplit("d1,q/d2,d3", v.all), Error);  // unknown name
+    CHECK(reduce::allSplits(3, false).size() == 4);
+    CHECK(reduce::allSplits(3, true).size() == 32);
+}
