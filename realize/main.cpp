@@ -91,6 +91,12 @@ int main(int argc, char** argv) {
                         "descriptor (system) models: general (2.4.1, any E) or invertible (2.4.2: the passes see [N D] "
                         "of the whole system); the integrator block 1/s comes first in Delta")
         ->capture_default_str();
+    realize->add_option("--coefficients", options.coefficients,
+                        "morton: the coefficient functions c_i, comma-separated (default: the distinct monomials)")
+        ->delimiter(',');
+    realize->add_option("--svd-tol", options.svdTolerance,
+                        "morton/td/etd/vs_etd: rank of the SVD factorizations, relative to the largest singular value")
+        ->capture_default_str();
     realize->add_option("--split", options.split,
                         "vs_etd: the variable split, v side / u side, e.g. m,V/Xcg,Zcg (x^- puts the reciprocal of x on "
                         "that side); default: the best split of the parameters, --tryhard: of parameters and reciprocals");

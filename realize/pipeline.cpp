@@ -29,7 +29,7 @@ reduce::Form splitForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>&
                                             : std::vector<reduce::Split>{reduce::parseSplit(options.split, parameters)};
     auto formOf = [&](const reduce::Split& split) {
         return reduce::rationalDecomposition(m, parameters, false, [&](const reduce::TermMatrix& t) {
-            return reduce::variableSplitting(t, split, parameters);
+            return reduce::variableSplitting(t, split, parameters, {true, true, options.svdTolerance});
         });
     };
     SearchOptions search = options.tryHardOptions;
@@ -43,13 +43,19 @@ reduce::Form splitForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>&
     return formOf(splits[best.best[0]]);
 }
 
-reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
+reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const cas::Model& model,
                      const RealizeOptions& options, RealizeResult& result) {
+    const auto parameters = model.symbols();
     if (method == "none") return reduce::directForm(m, parameters);
     if (method == "written") return reduce::writtenForm(m);
-    if (method == "morton") return reduce::mortonForm(m, parameters);
-    if (method == "etd") return reduce::treeDecomposition(m, parameters);
-    if (method == "td") return reduce::treeDecomposition(m, parameters, {false, false});
+    if (method == "morton") {
+        if (options.coefficients.empty()) return reduce::mortonForm(m, parameters, options.svdTolerance);
+        std::vector<GiNaC::ex> functions;
+        for (const auto& c : options.coefficients) functions.push_back(model.parse(c, "--coefficients"));
+        return reduce::mortonForm(m, parameters, functions, options.svdTolerance);
+    }
+    if (method == "etd") return reduce::treeDecomposition(m, parameters, {true, true, options.svdTolerance});
+    if (method == "td") return reduce::treeDecomposition(m, parameters, {false, false, options.svdTolerance});
     if (method == "vs_etd") return splitForm(m, parameters, options, result);
     if (auto entryRewrite = reduce::scalarRewrite(method)) {
         if (options.tryHard) {
@@ -118,7 +124,8 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     if (options.tryHard && !reduce::scalarRewrite(options.method) && options.method != "vs_etd")
         throw Error("--tryhard applies to the methods horner, parfrac, confrac and vs_etd");
     if (!options.split.empty() && options.method != "vs_etd") throw Error("--split applies to the method vs_etd");
-    result.form = rewrite(options.method, m, parameters, options, result);
+    if (!options.coefficients.empty() && options.method != "morton") throw Error("--coefficients applies to the method morton");
+    result.form = rewrite(options.method, m, model, options, result);
     if (descriptor && procedure == DescriptorProcedure::Invertible)  // Corollary 2.3: diag(E, I)^-1 [A B; C D]
         result.form = reduce::Form::fraction(reduce::Form::Kind::LeftFraction, result.form, m.rows());
     result.lfr = realizeForm(result.form, parameters, options.maxOrder);

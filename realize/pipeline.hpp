@@ -10,6 +10,7 @@
 #include "realize/tryhard.hpp"
 #include "realize/verify.hpp"
 #include "reduce/form.hpp"
+#include "reduce/matrix.hpp"
 
 namespace lfrc {
 
@@ -24,6 +25,8 @@ struct RealizeOptions {
     std::string reduce = "none";        // --reduce none|1d|nd|approx:TOL, before normalization
     double rankTolerance = 1e-10;       // rank decisions of the exact reductions
     std::string descriptor = "invertible";  // --descriptor general|invertible (section 2.4)
+    std::vector<std::string> coefficients;  // --coefficients: Morton's c_i(delta), as expressions
+    double svdTolerance = reduce::kDefaultMortonTolerance;  // --svd-tol: rank of Morton's G_i
     std::string split;                  // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
     bool tryHard = false;               // --tryhard: all orderings per entry, or all splits
     TryHardOptions tryHardOptions;

@@ -36,6 +36,10 @@ constexpr double kDefaultMortonTolerance = 1e-12;
 // counts as one coefficient function of its own (shared by the entries proportional to it).
 Form mortonForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                 double tolerance = kDefaultMortonTolerance);
+// The same with the coefficient functions c_i given (Laurent polynomials): every entry must be a
+// constant combination a_0 + sum a_i c_i of them, found exactly; otherwise lfrc::Error names the entry.
+Form mortonForm(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters, const std::vector<GiNaC::ex>& functions,
+                double tolerance = kDefaultMortonTolerance);
 
 struct DecompositionOptions {
     bool morton = true;       // ETD: Morton's method wherever c(delta) * constant matrix appears

@@ -1,6 +1,7 @@
 // Section 3.4.1: Morton's method and its extension to rational coefficient functions [21].
 #include <map>
 
+#include "cas/error.hpp"
 #include "cas/expression.hpp"
 #include "reduce/matrix.hpp"
 
@@ -56,6 +57,49 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, double t
     if (!constant.isZero()) parts.push_back(Form::ofConstant(constant));
     for (const auto& [key, group] : groups) addRankFactorization(group.matrix, Form::ofEntries(matrix{{group.function}}), tolerance, parts);
     if (parts.empty()) return Form::ofConstant(constant);
+    return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
+}
+
+Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const std::vector<ex>& functions, double tolerance) {
+    const unsigned p = m.rows(), q = m.cols();
+    std::vector<Eigen::MatrixXd> G(functions.size() + 1, Eigen::MatrixXd::Zero(p, q));  // G[0]: the constant part
+    for (unsigned i = 0; i < p; ++i)
+        for (unsigned j = 0; j < q; ++j) {
+            // m(i,j) - a_0 - sum a_k c_k == 0 as a Laurent polynomial: linear equations in the a_k.
+            lst unknowns;
+            std::vector<symbol> a(functions.size() + 1);
+            ex residual = m(i, j) - a[0];
+            unknowns.append(a[0]);
+            for (std::size_t k = 0; k < functions.size(); ++k) {
+                residual -= a[k + 1] * functions[k];
+                unknowns.append(a[k + 1]);
+            }
+            std::vector<symbol> all = parameters;
+            all.insert(all.end(), a.begin(), a.end());
+            cas::Fraction f = cas::laurentOrFraction(residual, parameters);
+            lst equations;
+            if (f.denominator != 1) throw Error("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") is not a Laurent polynomial");
+            for (const auto& t : cas::laurentTerms(f.numerator, parameters)) equations.append(t.coefficient == 0);
+            ex solution;
+            try {
+                solution = lsolve(equations, unknowns);
+            } catch (const std::exception&) {
+                solution = lst{};
+            }
+            if (solution.nops() != unknowns.nops())
+                throw Error("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
+                            ") is not a constant combination of the given coefficient functions");
+            for (std::size_t k = 0; k <= functions.size(); ++k) {
+                ex value = unknowns.op(k).subs(solution);
+                if (!is_a<numeric>(value)) value = 0;  // undetermined: the functions are dependent
+                G[k](i, j) = ex_to<numeric>(value).to_double();
+            }
+        }
+    std::vector<Form> parts;
+    if (!G[0].isZero()) parts.push_back(Form::ofConstant(G[0]));
+    for (std::size_t k = 0; k < functions.size(); ++k)
+        addRankFactorization(G[k + 1], Form::ofEntries(matrix{{functions[k]}}), tolerance, parts);
+    if (parts.empty()) return Form::ofConstant(G[0]);
     return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
 }
 

@@ -8,6 +8,7 @@
 
 #include "cas/error.hpp"
 #include "cas/model.hpp"
+#include "realize/compare.hpp"
 #include "realize/minimize.hpp"
 #include "realize/pipeline.hpp"
 
@@ -113,6 +114,38 @@ int main(int argc, char** argv) {
             best = std::min(best, seconds(t0));
         }
         std::printf("%-34s %6ld %8ld %12.4f\n", "synthetic 4 parameters, nd", (long)synthetic.order(), to, best);
+    }
+
+    // Matrix decompositions (targets: compare on a29 under 3 s; vs_etd try-hard on a29 under 1 s).
+    std::printf("\n%-34s %6s %12s\n", "decomposition (a29)", "order", "seconds");
+    for (const char* method : {"td", "etd", "vs_etd"}) {
+        for (bool tryHard : {false, true}) {
+            if (tryHard && std::string(method) != "vs_etd") continue;
+            double best = 1e9;
+            long order = 0;
+            for (int r = 0; r < repeats; ++r) {
+                lfrc::RealizeOptions options;
+                options.method = method;
+                options.tryHard = tryHard;
+                options.tryHardOptions.progress = false;
+                options.samples = 1;
+                auto t0 = Clock::now();
+                order = lfrc::realizeModel(model, options).lfr.order();
+                best = std::min(best, seconds(t0));
+            }
+            std::printf("%-34s %6ld %12.4f\n", (std::string(method) + (tryHard ? " try-hard" : "")).c_str(), order, best);
+        }
+    }
+    {
+        double best = 1e9;
+        for (int r = 0; r < repeats; ++r) {
+            lfrc::CompareOptions options;
+            options.tryHard.progress = false;
+            auto t0 = Clock::now();
+            lfrc::compareMethods(model, options);
+            best = std::min(best, seconds(t0));
+        }
+        std::printf("%-34s %6s %12.4f\n", "compare (all methods, try-hard)", "", best);
     }
     return 0;
 }
