@@ -55,7 +55,7 @@ reduce::Form rewrite(const std::string& method, const GiNaC::matrix& m, const ca
         return reduce::mortonForm(m, parameters, functions, options.svdTolerance);
     }
     if (method == "etd") return reduce::treeDecomposition(m, parameters, {true, true, options.svdTolerance});
-    if (method == "td") return reduce::treeDecomposition(m, parameters, {false, false, options.svdTolerance});
+    if (method == "td") return reduce::treeDecomposition(m, parameters, {false, false, options.svdTolerance, false});
     if (method == "vs_etd") return splitForm(m, parameters, options, result);
     if (auto entryRewrite = reduce::scalarRewrite(method)) {
         if (options.tryHard) {

@@ -9,7 +9,10 @@
 #include <optional>
 #include <set>
 
+#include <limits>
+
 #include "cas/error.hpp"
+#include "cas/expression.hpp"
 #include "reduce/matrix.hpp"
 
 namespace lfrc::reduce {
@@ -256,7 +259,192 @@ Form decomposeTerms(const TermMatrix& m, const std::vector<symbol>& parameters, 
     return Decomposer(parameters, options).decompose(m);
 }
 
+namespace {
+
+// An entry as written: coefficient * prod base_i^power_i, each base in its canonical sign.
+struct WrittenFactor {
+    ex base;
+    long power;
+    std::string key;
+    bool polynomial;  // a positive power: may be pulled out of a row or column
+};
+struct WrittenEntry {
+    numeric coefficient = 1;
+    std::vector<WrittenFactor> factors;
+};
+
+WrittenEntry splitWritten(const ex& e) {
+    WrittenEntry w;
+    exvector operands = is_a<mul>(e) ? exvector(e.begin(), e.end()) : exvector{e};
+    for (const auto& op : operands) {
+        if (is_a<numeric>(op)) {
+            w.coefficient *= ex_to<numeric>(op);
+            continue;
+        }
+        ex base = op;
+        long power = 1;
+        bool polynomial = true;
+        if (is_a<GiNaC::power>(op)) {
+            const long k = ex_to<numeric>(op.op(1)).to_long();
+            if (k > 0) {
+                base = op.op(0);
+                power = k;
+            } else {
+                polynomial = false;
+            }
+        }
+        const cas::Canonical c = cas::canonical(base);
+        if (c.sign < 0) {
+            base = -base;  // a sum: GiNaC distributes the -1
+            if (power % 2) w.coefficient = -w.coefficient;
+        }
+        w.factors.push_back({base, power, c.key, polynomial});
+    }
+    std::sort(w.factors.begin(), w.factors.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+    return w;
+}
+
+ex joinWritten(const WrittenEntry& w) {
+    ex out = w.coefficient;
+    for (const auto& f : w.factors) out *= pow(f.base, f.power);
+    return out;
+}
+
+long powerOf(const WrittenEntry& w, const std::string& key) {
+    for (const auto& f : w.factors)
+        if (f.key == key && f.polynomial) return f.power;
+    return 0;
+}
+
+class WholeExpressions {
+public:
+    WholeExpressions(const std::vector<symbol>& parameters, const DecompositionOptions& options)
+        : parameters_(parameters), options_(options) {
+        termLevel_ = options;
+        termLevel_.wholeExpressions = false;
+    }
+
+    Form decompose(const matrix& g) {
+        Form plain = treeDecomposition(g, parameters_, termLevel_);
+        std::optional<Form> whole = commonFactor(g);
+        if (!whole) whole = products(g);
+        if (whole && totalWrittenOrder(*whole, parameters_) < totalWrittenOrder(plain, parameters_)) return *whole;
+        return plain;
+    }
+
+private:
+    // A whole expression f common to every nonzero entry of some rows (or columns): G = Q(f) H.
+    std::optional<Form> commonFactor(const matrix& g) {
+        std::vector<WrittenEntry> entries;
+        for (unsigned i = 0; i < g.rows(); ++i)
+            for (unsigned j = 0; j < g.cols(); ++j) entries.push_back(splitWritten(g(i, j)));
+        auto at = [&](unsigned i, unsigned j) -> const WrittenEntry& { return entries[i * g.cols() + j]; };
+        struct Choice {
+            long saving = 0;
+            bool rows = true;
+            WrittenFactor factor;
+            std::vector<unsigned> lines;
+        } best;
+        std::map<std::string, WrittenFactor> candidates;  // ordered: deterministic
+        for (const auto& e : entries)
+            for (const auto& f : e.factors)
+                if (f.polynomial) candidates.try_emplace(f.key, f);
+        for (const auto& [key, factor] : candidates) {
+            const long order = totalWrittenOrder(factor.base, parameters_);
+            for (bool byRows : {true, false}) {
+                Choice c{0, byRows, factor, {}};
+                const unsigned lines = byRows ? g.rows() : g.cols(), length = byRows ? g.cols() : g.rows();
+                long common = std::numeric_limits<long>::max();
+                for (unsigned l = 0; l < lines; ++l) {
+                    long count = 0, least = std::numeric_limits<long>::max();
+                    bool all = true;
+                    for (unsigned x = 0; x < length && all; ++x) {
+                        const ex& value = byRows ? g(l, x) : g(x, l);
+                        if (value.is_zero()) continue;
+                        const long k = powerOf(byRows ? at(l, x) : at(x, l), key);
+                        all = k > 0;
+                        least = std::min(least, k);
+                        ++count;
+                    }
+                    if (all && count > 1) {
+                        c.lines.push_back(l);
+                        common = std::min(common, least);
+                        c.saving += (count - 1);
+                    }
+                }
+                if (c.lines.empty()) continue;
+                c.factor.power = common;
+                c.saving *= common * order;
+                if (c.saving > best.saving) best = c;
+            }
+        }
+        if (best.saving <= 0) return std::nullopt;
+        matrix h = g;
+        const unsigned length = best.rows ? g.cols() : g.rows();
+        for (unsigned l : best.lines)
+            for (unsigned x = 0; x < length; ++x) {
+                ex& value = best.rows ? h(l, x) : h(x, l);
+                if (value.is_zero()) continue;
+                WrittenEntry w = splitWritten(value);
+                for (auto& f : w.factors)
+                    if (f.key == best.factor.key && f.polynomial) f.power -= best.factor.power;
+                value = joinWritten(w);
+            }
+        const unsigned count = best.rows ? g.rows() : g.cols(), k = best.lines.size();
+        Eigen::MatrixXd select = Eigen::MatrixXd::Zero(count, k);
+        for (unsigned a = 0; a < k; ++a) select(best.lines[a], a) = 1;
+        Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
+        Form factor = decompose(matrix{{pow(best.factor.base, best.factor.power)}});
+        std::vector<Form> q{Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(factor, k),
+                                                               Form::ofConstant(select.transpose())})};
+        if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
+        Form Q = q.size() == 1 ? q[0] : Form::combine(Form::Kind::Sum, q);
+        return best.rows ? Form::combine(Form::Kind::Product, {Q, decompose(h)})
+                         : Form::combine(Form::Kind::Product, {decompose(h), Q});
+    }
+
+    // Entries that are products of several factors (or powers of a sum) stay products: each factor
+    // decomposed on its own, the rest of the matrix at the term level.
+    std::optional<Form> products(const matrix& g) {
+        matrix rest = g;
+        std::vector<Form> parts;
+        for (unsigned i = 0; i < g.rows(); ++i)
+            for (unsigned j = 0; j < g.cols(); ++j) {
+                WrittenEntry w = splitWritten(g(i, j));
+                long pieces = 0;
+                for (const auto& f : w.factors) pieces += f.power;
+                if (pieces < 2) continue;
+                std::vector<Form> factors{Form::ofConstant(Eigen::MatrixXd::Constant(1, 1, w.coefficient.to_double()))};
+                for (const auto& f : w.factors) {
+                    Form one = decompose(matrix{{f.base}});
+                    for (long k = 0; k < (f.polynomial ? f.power : 1); ++k) factors.push_back(f.polynomial ? one : decompose(matrix{{pow(f.base, f.power)}}));
+                }
+                Form product = Form::combine(Form::Kind::Product, factors);
+                Form direct = treeDecomposition(matrix{{g(i, j)}}, parameters_, termLevel_);
+                if (totalWrittenOrder(product, parameters_) >= totalWrittenOrder(direct, parameters_)) continue;
+                Eigen::MatrixXd left = Eigen::MatrixXd::Zero(g.rows(), 1), right = Eigen::MatrixXd::Zero(1, g.cols());
+                left(i, 0) = 1;
+                right(0, j) = 1;
+                parts.push_back(Form::combine(Form::Kind::Product, {Form::ofConstant(left), product, Form::ofConstant(right)}));
+                rest(i, j) = 0;
+            }
+        if (parts.empty()) return std::nullopt;
+        bool restZero = true;
+        for (unsigned i = 0; i < rest.rows(); ++i)
+            for (unsigned j = 0; j < rest.cols(); ++j) restZero &= rest(i, j).is_zero();
+        if (!restZero) parts.insert(parts.begin(), treeDecomposition(rest, parameters_, termLevel_));
+        return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
+    }
+
+    const std::vector<symbol>& parameters_;
+    const DecompositionOptions& options_;
+    DecompositionOptions termLevel_;
+};
+
+}  // namespace
+
 Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, const DecompositionOptions& options) {
+    if (options.wholeExpressions) return WholeExpressions(parameters, options).decompose(m);
     return rationalDecomposition(m, parameters, !options.reciprocals,
                                  [&](const TermMatrix& t) { return decomposeTerms(t, parameters, options); });
 }

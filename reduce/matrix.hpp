@@ -45,6 +45,7 @@ struct DecompositionOptions {
     bool morton = true;       // ETD: Morton's method wherever c(delta) * constant matrix appears
     bool reciprocals = true;  // ETD: delta^-1 as a variable of its own (Laurent matrices directly)
     double tolerance = kDefaultMortonTolerance;
+    bool wholeExpressions = true;  // ETD: factorizations on whole expressions first (TD expands first)
 };
 
 // 3.4.2, Algorithm 2 (enhanced tree decomposition); with morton = reciprocals = false, Algorithm 1

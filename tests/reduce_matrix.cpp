@@ -29,7 +29,9 @@ void represents(const reduce::Form& f, const matrix& m, const std::vector<symbol
         }
 }
 reduce::Form etd(const matrix& m, const std::vector<symbol>& p) { return reduce::treeDecomposition(m, p); }
-reduce::Form td(const matrix& m, const std::vector<symbol>& p) { return reduce::treeDecomposition(m, p, {false, false}); }
+reduce::Form td(const matrix& m, const std::vector<symbol>& p) {
+    return reduce::treeDecomposition(m, p, {false, false, reduce::kDefaultMortonTolerance, false});
+}
 }  // namespace
 
 TEST_CASE("Examples 3.7 and 3.8: Morton 1, TD 2, ETD 1", "[reduce][morton][etd]") {
@@ -87,4 +89,19 @@ TEST_CASE("rational matrices go through the smaller polynomial fraction", "[redu
     auto f = etd(g, v.all);
     represents(f, g, v.all);
     CHECK(order(f, v.all) <= 6);
+}
+
+TEST_CASE("ETD factorizes whole expressions first: (d1+d2)^5 (d3+d4)^5 stays 20, TD expands", "[reduce][etd]") {
+    symbol d1("d1"), d2("d2"), d3("d3"), d4("d4");
+    std::vector<symbol> p{d1, d2, d3, d4};
+    matrix g{{pow(d1 + d2, 5) * pow(d3 + d4, 5)}};
+    auto e = etd(g, p);
+    CHECK(order(e, p) == 20);
+    represents(e, g, p);
+    CHECK(order(td(g, p), p) > 20);
+    // A whole factor common to a row: [(d1+d2)^3 d3, (d1+d2)^3 d4] = (d1+d2)^3 [d3, d4].
+    matrix row{{pow(d1 + d2, 3) * d3, pow(d1 + d2, 3) * d4}};
+    auto r = etd(row, p);
+    CHECK(order(r, p) == 6 + 2);
+    represents(r, row, p);
 }
