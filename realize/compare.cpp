@@ -14,7 +14,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
         RealizeOptions o;
         o.method = method;
         o.normalize = true;  // normalization last, then the exact n-D reduction of the normalized LFR
-        o.reduce = "nd";
+        o.reduce = options.reduce;
         o.samples = options.samples;
         o.descriptor = options.descriptor;
         o.tryHard = row.tryHard;

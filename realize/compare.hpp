@@ -27,6 +27,7 @@ struct Comparison {
 
 struct CompareOptions {
     bool quick = false;      // no try-hard searches
+    std::string reduce = "nd";  // the reduced column: nd, 1d, approx:TOL or none
     int samples = 200;
     std::string descriptor = "invertible";
     TryHardOptions tryHard;

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
     compare->add_option("model", comparePath, "model file")->required();
     compare->add_flag("--quick", compareOptions.quick, "no try-hard searches");
     compare->add_flag("--json", compareJson, "the same table as JSON");
+    compare->add_option("--reduce", compareOptions.reduce, "the reduced column: nd, 1d, approx:TOL or none")->capture_default_str();
     compare->add_option("--samples", compareOptions.samples, "random points of each accuracy check")->capture_default_str();
     compare->add_option("--descriptor", compareOptions.descriptor, "descriptor models: general or invertible")->capture_default_str();
     compare->add_option("--workers", compareOptions.tryHard.workers, "worker processes of the try-hard searches")->capture_default_str();
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
             auto model = lfrc::cas::readModelFile(comparePath);
             auto comparison = lfrc::compareMethods(model, compareOptions);
             if (compareJson) std::cout << lfrc::comparisonJson(model, comparison, !compareNoTiming).dump(2) << "\n";
-            else std::cout << lfrc::comparisonText(model, comparison, !compareNoTiming);
+            else std::cout << lfrc::comparisonText(model, comparison, !compareNoTiming, compareOptions.reduce);
         } catch (const std::exception& e) {
             std::cerr << "lfrc: error: " << e.what() << "\n";
             return kExitInputError;

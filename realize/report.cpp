@@ -157,11 +157,12 @@ std::vector<long> blockSizes(const cas::Model& model, const Lfr& lfr) {
 }
 }  // namespace
 
-std::string comparisonText(const cas::Model& model, const Comparison& c, bool timing) {
+std::string comparisonText(const cas::Model& model, const Comparison& c, bool timing, const std::string& reduction) {
     std::ostringstream os;
     std::string names;
     for (const auto& p : model.parameters()) names += (names.empty() ? "" : ",") + p.name;
-    os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, reduced: exact n-D\n";
+    os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, reduced: --reduce " << reduction
+       << "\n";
     char line[512];
     std::snprintf(line, sizeof line, "  %-19s %6s %-22s %8s %-22s %10s %9s\n", "method", "order", "blocks", "reduced",
                   "reduced blocks", "max error", "seconds");

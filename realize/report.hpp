@@ -26,7 +26,7 @@ nlohmann::ordered_json boundJson(const cas::Model& model, const OrderBound& boun
 std::string boundText(const cas::Model& model, const OrderBound& bound);
 
 // `lfrc compare`: one table like Table 5.8 (best row marked with *), or the same as JSON.
-std::string comparisonText(const cas::Model& model, const Comparison& comparison, bool timing);
+std::string comparisonText(const cas::Model& model, const Comparison& comparison, bool timing, const std::string& reduction);
 nlohmann::ordered_json comparisonJson(const cas::Model& model, const Comparison& comparison, bool timing);
 
 }  // namespace lfrc
