@@ -1,12 +1,14 @@
 // The figures of the matrix-decomposition issue, through the pipeline (verified LFRs).
 #include <catch2/catch.hpp>
 
+#include "tests/support.hpp"
+
 #include "realize/pipeline.hpp"
 
 using namespace lfrc;
 
 namespace {
-cas::Model example(const std::string& name) { return cas::readModelFile(std::string(LFRC_EXAMPLES) + "/" + name + ".json"); }
+using test::example;
 RealizeResult run(const cas::Model& m, const std::string& method, const std::string& descriptor = "invertible",
                   bool tryHard = false) {
     RealizeOptions o;
@@ -19,11 +21,7 @@ RealizeResult run(const cas::Model& m, const std::string& method, const std::str
     CHECK(r.check.maxRelativeError <= 1e-10);
     return r;
 }
-std::vector<Index> blocks(const cas::Model& m, const Lfr& l) {
-    std::vector<Index> out;
-    for (std::size_t i = 0; i < m.parameters().size(); ++i) out.push_back(l.blockSize(static_cast<int>(i)));
-    return out;
-}
+using test::blockSizes;
 }  // namespace
 
 TEST_CASE("thesis examples: Morton, TD, ETD, VS", "[realize][decompositions]") {
@@ -52,14 +50,14 @@ TEST_CASE("vehicle models: Tables 6.3, 6.4, 6.5", "[realize][decompositions]") {
     for (const char* method : {"etd", "vs_etd"}) {
         auto r = run(standard, method);
         CHECK(r.lfr.order() == 6);
-        CHECK(blocks(standard, r.lfr) == std::vector<Index>{1, 1, 2, 2});
+        CHECK(blockSizes(standard, r.lfr) == std::vector<Index>{1, 1, 2, 2});
     }
     auto descriptor = example("hecker_single_track_descriptor");
     for (const char* procedure : {"invertible", "general"}) {
         INFO(procedure);
         auto none = run(descriptor, "none", procedure);
         CHECK(none.lfr.order() == 13);  // Table 6.5: 13 {1,2,6,4}
-        CHECK(blocks(descriptor, none.lfr) == std::vector<Index>{1, 2, 6, 4});
+        CHECK(blockSizes(descriptor, none.lfr) == std::vector<Index>{1, 2, 6, 4});
         auto etd = run(descriptor, "etd", procedure);
         CHECK(etd.lfr.order() == 6);
         CHECK(etd.lfr.blockSize(kIntegratorBlock) == 2);

@@ -1,6 +1,8 @@
 // The figures of the foundation issue, measured through the pipeline.
 #include <catch2/catch.hpp>
 
+#include "tests/support.hpp"
+
 #include "cas/error.hpp"
 #include "realize/normalize.hpp"
 #include "realize/pipeline.hpp"
@@ -8,9 +10,7 @@
 using namespace lfrc;
 
 namespace {
-cas::Model example(const std::string& name) {
-    return cas::readModelFile(std::string(LFRC_EXAMPLES) + "/" + name + ".json");
-}
+using test::example;
 RealizeResult run(const cas::Model& m, const std::string& method, bool normalizeLast = false, bool first = false) {
     RealizeOptions o;
     o.method = method;
@@ -18,11 +18,7 @@ RealizeResult run(const cas::Model& m, const std::string& method, bool normalize
     o.normalizeFirst = first;
     return realizeModel(m, o);
 }
-std::vector<Index> blockSizes(const cas::Model& m, const Lfr& l) {
-    std::vector<Index> out;
-    for (std::size_t i = 0; i < m.parameters().size(); ++i) out.push_back(l.blockSize(static_cast<int>(i)));
-    return out;
-}
+using test::blockSizes;
 }  // namespace
 
 TEST_CASE("a29 direct: 69 {12,30,18,9}, accurate, normalized without constant block", "[realize][pipeline]") {

@@ -1,11 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include "tests/support.hpp"
+
 #include "realize/pipeline.hpp"
 
 using namespace lfrc;
 
 namespace {
-cas::Model example(const std::string& name) { return cas::readModelFile(std::string(LFRC_EXAMPLES) + "/" + name + ".json"); }
+using test::example;
 RealizeResult tryHard(const cas::Model& m, const std::string& method, int workers = 0) {
     RealizeOptions o;
     o.method = method;

@@ -2,6 +2,8 @@
 // thesis examples, exact equality of the form with the matrix, and the edge cases.
 #include <catch2/catch.hpp>
 
+#include "tests/support.hpp"
+
 #include "cas/model.hpp"
 #include "reduce/matrix.hpp"
 
@@ -9,10 +11,7 @@ using namespace GiNaC;
 using namespace lfrc;
 
 namespace {
-struct Vars {
-    symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
-    std::vector<symbol> all{d1, d2, d3};
-};
+using test::Vars;
 long order(const reduce::Form& f, const std::vector<symbol>& p) { return reduce::totalWrittenOrder(f, p); }
 // The form multiplied out equals the matrix (constants of the SVD agree to rounding).
 void represents(const reduce::Form& f, const matrix& m, const std::vector<symbol>& p) {

@@ -1,6 +1,8 @@
 // The single-element conversions of section 3.3: known rewritten forms, exact equality with the
 // original (GiNaC, not sampling), and the published orders.
 #include <catch2/catch.hpp>
+
+#include "tests/support.hpp"
 #include <numeric>
 
 #include "cas/model.hpp"
@@ -10,10 +12,7 @@ using namespace GiNaC;
 using namespace lfrc;
 
 namespace {
-struct Vars {
-    symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
-    std::vector<symbol> all{d1, d2, d3};
-};
+using test::Vars;
 long order(const ex& e, const std::vector<symbol>& p) { return reduce::totalWrittenOrder(e, p); }
 bool equal(const ex& a, const ex& b) { return (a - b).normal().is_zero(); }
 }  // namespace

@@ -1,6 +1,8 @@
 // Variable splitting (section 3.5): factorizations, condensation, splits.
 #include <catch2/catch.hpp>
 
+#include "tests/support.hpp"
+
 #include "cas/error.hpp"
 #include "reduce/matrix.hpp"
 
@@ -8,10 +10,7 @@ using namespace GiNaC;
 using namespace lfrc;
 
 namespace {
-struct Vars {
-    symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
-    std::vector<symbol> all{d1, d2, d3};
-};
+using test::Vars;
 reduce::Form split(const matrix& m, const std::string& text, const std::vector<symbol>& p) {
     return reduce::variableSplitting(reduce::termMatrix(m, p), reduce::parseSplit(text, p), p);
 }
