@@ -16,6 +16,23 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// Realizes the model `repeats` times; the best time and the order.
+std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const std::string& method, bool tryHard, int repeats) {
+    double best = 1e9;
+    long order = 0;
+    for (int r = 0; r < repeats; ++r) {
+        lfrc::RealizeOptions options;
+        options.method = method;
+        options.tryHard = tryHard;
+        options.tryHardOptions.progress = false;
+        options.samples = 1;
+        auto t0 = Clock::now();
+        order = lfrc::realizeModel(model, options).lfr.order();
+        best = std::min(best, seconds(t0));
+    }
+    return {best, order};
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,19 +80,7 @@ int main(int argc, char** argv) {
     lfrc::cas::Model model = lfrc::cas::readModelFile(a29);
     for (const char* method : {"horner", "parfrac", "confrac"}) {
         for (bool tryHard : {false, true}) {
-            double best = 1e9;
-            long order = 0;
-            for (int r = 0; r < repeats; ++r) {
-                lfrc::RealizeOptions options;
-                options.method = method;
-                options.tryHard = tryHard;
-                options.tryHardOptions.progress = false;
-                options.samples = 1;
-                auto t0 = Clock::now();
-                auto result = lfrc::realizeModel(model, options);
-                best = std::min(best, seconds(t0));
-                order = result.lfr.order();
-            }
+            auto [best, order] = timedRealization(model, method, tryHard, repeats);
             std::printf("%-10s %-9s %6ld %12.4f\n", method, tryHard ? "try-hard" : "default", order, best);
         }
     }
@@ -121,18 +126,7 @@ int main(int argc, char** argv) {
     for (const char* method : {"td", "etd", "vs_etd"}) {
         for (bool tryHard : {false, true}) {
             if (tryHard && std::string(method) != "vs_etd") continue;
-            double best = 1e9;
-            long order = 0;
-            for (int r = 0; r < repeats; ++r) {
-                lfrc::RealizeOptions options;
-                options.method = method;
-                options.tryHard = tryHard;
-                options.tryHardOptions.progress = false;
-                options.samples = 1;
-                auto t0 = Clock::now();
-                order = lfrc::realizeModel(model, options).lfr.order();
-                best = std::min(best, seconds(t0));
-            }
+            auto [best, order] = timedRealization(model, method, tryHard, repeats);
             std::printf("%-34s %6ld %12.4f\n", (std::string(method) + (tryHard ? " try-hard" : "")).c_str(), order, best);
         }
     }
