@@ -54,7 +54,6 @@ int main(int argc, char** argv) {
                     auto t0 = Clock::now();
                     lfrc::cas::Model model = lfrc::cas::readModelFile(file);
                     best[0] = std::min(best[0], seconds(t0));
-                    if (!model.hasMatrix()) throw lfrc::Error("descriptor model");
                     lfrc::RealizeOptions options;
                     options.method = method;
                     options.samples = r == 0 ? 200 : 1;
