@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
                         "horner/parfrac/confrac: ordering of the parameters, e.g. --order V,m,Xcg (others follow)")
         ->delimiter(',');
     realize->add_option("--reduce", options.reduce,
-                        "numerical order reduction before normalization: none, 1d (repeated 1-D), nd (exact n-D, "
-                        "structured Kalman decomposition) or approx:TOL (truncation at relative tolerance TOL)")
+                        "numerical order reduction (after --normalize when given): none, 1d (repeated 1-D), nd (exact "
+                        "n-D, structured Kalman decomposition) or approx:TOL (per-block balanced truncation below TOL)")
         ->capture_default_str();
     realize->add_option("--rank-tol", options.rankTolerance, "relative rank tolerance of the exact reductions")
         ->capture_default_str();

@@ -22,7 +22,7 @@ struct RealizeOptions {
     std::uint64_t seed = 1;
     long maxOrder = kDefaultMaxOrder;
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
-    std::string reduce = "none";        // --reduce none|1d|nd|approx:TOL, before normalization
+    std::string reduce = "none";        // --reduce none|1d|nd|approx:TOL, after --normalize when given
     double rankTolerance = 1e-10;       // rank decisions of the exact reductions
     std::string descriptor = "invertible";  // --descriptor general|invertible (section 2.4)
     std::vector<std::string> coefficients;  // --coefficients: Morton's c_i(delta), as expressions
