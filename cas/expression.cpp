@@ -29,18 +29,30 @@ Canonical canonical(const ex& e) {
         const long k = ex_to<numeric>(e.op(1)).to_long();
         return {k % 2 == 0 ? 1 : base.sign, "^(" + base.key + "," + std::to_string(k) + ")"};
     }
-    std::vector<Canonical> parts;
-    for (const auto& operand : e) parts.push_back(canonical(operand));
-    std::sort(parts.begin(), parts.end(), [](const Canonical& a, const Canonical& b) { return a.key < b.key; });
     if (is_a<mul>(e)) {
-        int sign = 1;
+        // The numeric factors folded into one coefficient, so (-1)*y*(z - 1) and y*(1 - z), which
+        // GiNaC produces in different runs, get the same key.
+        numeric coefficient = 1;
+        std::vector<Canonical> parts;
+        for (const auto& operand : e) {
+            if (is_a<numeric>(operand)) coefficient *= ex_to<numeric>(operand);
+            else parts.push_back(canonical(operand));
+        }
+        std::sort(parts.begin(), parts.end(), [](const Canonical& a, const Canonical& b) { return a.key < b.key; });
+        int sign = coefficient.is_negative() ? -1 : 1;
+        // -z inside a sum arrives as the product z*(-1): the key of z.
+        if (abs(coefficient) == 1 && parts.size() == 1) return {sign * parts[0].sign, parts[0].key};
         std::string key = "*(";
+        if (abs(coefficient) != 1) key += "#" + numericText(abs(coefficient)) + ",";
         for (const auto& p : parts) {
             sign *= p.sign;
             key += p.key + ",";
         }
         return {sign, key + ")"};
     }
+    std::vector<Canonical> parts;
+    for (const auto& operand : e) parts.push_back(canonical(operand));
+    std::sort(parts.begin(), parts.end(), [](const Canonical& a, const Canonical& b) { return a.key < b.key; });
     // A sum: signs of the terms relative to the leading one.
     const int lead = parts.empty() ? 1 : parts.front().sign;
     std::string key = "+(";
@@ -98,27 +110,50 @@ double expandedTermBound(const ex& e, double cap) {
     return total;
 }
 
-std::string toText(const ex& e) {
+namespace {
+// The text of the canonical version of e (canonical(e).sign times it is e): signs are printed
+// where the canonical key puts them, so the text is the same whichever sign GiNaC pulled out.
+std::string canonicalText(const ex& e) {
     if (is_a<numeric>(e)) {
-        std::string s = numericText(ex_to<numeric>(e));
-        return ex_to<numeric>(e).is_integer() && ex_to<numeric>(e) >= 0 ? s : "(" + s + ")";
+        const numeric n = abs(ex_to<numeric>(e));
+        return n.is_integer() ? numericText(n) : "(" + numericText(n) + ")";
     }
     if (is_a<symbol>(e)) return ex_to<symbol>(e).get_name();
     if (is_a<power>(e)) {
         const numeric k = ex_to<numeric>(e.op(1));
-        std::string base = toText(e.op(0));
+        std::string base = canonicalText(e.op(0));
         if (is_a<add>(e.op(0)) || is_a<mul>(e.op(0))) base = "(" + base + ")";
+        else if (canonical(e.op(0)).sign < 0) base = "(-" + base + ")";
         return base + "^" + (k < 0 ? "(" + numericText(k) + ")" : numericText(k));
     }
     std::string out;
-    const bool sum = is_a<add>(e);
+    if (is_a<mul>(e)) {
+        numeric coefficient = 1;
+        for (const auto& operand : e)
+            if (is_a<numeric>(operand)) coefficient *= ex_to<numeric>(operand);
+        if (abs(coefficient) != 1) out = canonicalText(coefficient);
+        for (const auto& operand : sortedOperands(e)) {
+            if (is_a<numeric>(operand)) continue;
+            std::string t = canonicalText(operand);
+            if (is_a<add>(operand)) t = "(" + t + ")";
+            out += (out.empty() ? "" : "*") + t;
+        }
+        return out;
+    }
+    const int lead = canonical(e).sign;
     for (const auto& operand : sortedOperands(e)) {
-        std::string t = toText(operand);
-        if (!sum && is_a<add>(operand)) t = "(" + t + ")";
-        if (!out.empty()) out += sum ? " + " : "*";
-        out += t;
+        const bool negative = canonical(operand).sign != lead;
+        const std::string t = canonicalText(operand);
+        out += out.empty() ? (negative ? "-" + t : t) : (negative ? " - " : " + ") + t;
     }
     return out;
+}
+}  // namespace
+
+std::string toText(const ex& e) {
+    const std::string text = canonicalText(e);
+    if (canonical(e).sign > 0) return text;
+    return is_a<add>(e) ? "-(" + text + ")" : "-" + text;
 }
 
 }  // namespace lfrc::cas
