@@ -1,11 +1,14 @@
 cmake_minimum_required(VERSION 3.18)
-project(lfrc VERSION 0.1 LANGUAGES CXX)
+project(lfrc VERSION 0.2.0 DESCRIPTION "Low-order Linear Fractional Representations of symbolic parametric matrices"
+        LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+include(GNUInstallDirs)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
@@ -13,39 +16,93 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# cas/ knows nothing of LFRs; reduce/ builds on cas/; realize/ on both (NOTES: one-way layers).
+set(LFRC_WARNINGS -Wall -Wextra -Wshadow)
+set(LFRC_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/lfrc)
+
+# The layers build on each other one way: cas/ (expressions, models) knows nothing of LFRs;
+# reduce/ (symbolic rewriting to a form) uses cas/; realize/ (LFR objects, checks, the driver) uses
+# both; the program realize/cli/ sits on top and is the only user of CLI11.
+function(lfrc_layer name)
+  cmake_parse_arguments(LAYER "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} STATIC ${LAYER_SOURCES})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${LFRC_INCLUDE_DIR}>)
+  target_link_libraries(${name} PUBLIC ${LAYER_PUBLIC} PRIVATE ${LAYER_PRIVATE})
+  target_compile_options(${name} PRIVATE ${LFRC_WARNINGS})
+endfunction()
+
 file(GLOB CAS_SOURCES CONFIGURE_DEPENDS cas/*.cpp)
-add_library(lfrc_cas STATIC ${CAS_SOURCES})
-target_include_directories(lfrc_cas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfrc_cas PUBLIC PkgConfig::GINAC nlohmann_json::nlohmann_json)
+lfrc_layer(lfrc_cas SOURCES ${CAS_SOURCES} PUBLIC PkgConfig::GINAC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
-file(GLOB REDUCE_SOURCES CONFIGURE_DEPENDS reduce/*.cpp)
-add_library(lfrc_reduce STATIC ${REDUCE_SOURCES})
-target_link_libraries(lfrc_reduce PUBLIC lfrc_cas Eigen3::Eigen)
+file(GLOB REDUCE_SOURCES CONFIGURE_DEPENDS reduce/*.cpp reduce/internal/*.cpp)
+lfrc_layer(lfrc_reduce SOURCES ${REDUCE_SOURCES} PUBLIC lfrc_cas)
 
-file(GLOB REALIZE_SOURCES CONFIGURE_DEPENDS realize/*.cpp)
-list(REMOVE_ITEM REALIZE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/realize/main.cpp)
-add_library(lfrc_realize STATIC ${REALIZE_SOURCES})
-target_link_libraries(lfrc_realize PUBLIC lfrc_reduce)
+file(GLOB REALIZE_SOURCES CONFIGURE_DEPENDS realize/lfr/*.cpp realize/check/*.cpp realize/driver/*.cpp)
+lfrc_layer(lfrc_realize SOURCES ${REALIZE_SOURCES} PUBLIC lfrc_reduce)
 
-add_executable(lfrc realize/main.cpp)
-target_link_libraries(lfrc PRIVATE lfrc_realize CLI11::CLI11)
+# lfrc::lfrc: the whole library.
+add_library(lfrc_library INTERFACE)
+target_link_libraries(lfrc_library INTERFACE lfrc_realize)
+set_target_properties(lfrc_library PROPERTIES EXPORT_NAME lfrc)
+add_library(lfrc::lfrc ALIAS lfrc_library)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS realize/cli/*.cpp)
+add_executable(lfrc ${CLI_SOURCES})
+target_link_libraries(lfrc PRIVATE lfrc_realize CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(lfrc PRIVATE ${LFRC_WARNINGS})
+target_compile_definitions(lfrc PRIVATE LFRC_VERSION="${PROJECT_VERSION}")
 
 add_executable(lfrc-bench tests/benchmark.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)
+target_compile_options(lfrc-bench PRIVATE ${LFRC_WARNINGS})
 target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples")
+
+# --- C++ examples (examples/*.cpp), built here and run by the test suite ---
+file(GLOB EXAMPLE_SOURCES CONFIGURE_DEPENDS examples/*.cpp)
+foreach(source ${EXAMPLE_SOURCES})
+  get_filename_component(example ${source} NAME_WE)
+  add_executable(example_${example} ${source})
+  target_link_libraries(example_${example} PRIVATE lfrc::lfrc)
+  target_compile_options(example_${example} PRIVATE ${LFRC_WARNINGS})
+  target_compile_definitions(example_${example} PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples")
+endforeach()
+
+# --- Installation: libraries, public headers (not reduce/internal), the program, CMake and pkg-config files ---
+include(CMakePackageConfigHelpers)
+install(TARGETS lfrc_cas lfrc_reduce lfrc_realize lfrc_library EXPORT lfrcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS lfrc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir cas reduce realize/lfr realize/check realize/driver)
+  file(GLOB headers ${dir}/*.hpp)
+  install(FILES ${headers} DESTINATION ${LFRC_INCLUDE_DIR}/${dir})
+endforeach()
+install(EXPORT lfrcTargets NAMESPACE lfrc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lfrc)
+configure_package_config_file(cmake/lfrcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/lfrcConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lfrc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lfrcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lfrcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/lfrcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lfrc)
+configure_file(cmake/lfrc.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lfrc.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lfrc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 option(LFRC_TESTS "build the unit tests" ON)
 if(LFRC_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()
-  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/cas_*.cpp tests/reduce_*.cpp tests/realize_*.cpp tests/cli_*.cpp)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/cas_*.cpp tests/reduce_*.cpp tests/realize_*.cpp tests/cli_*.cpp
+       tests/conformance_*.cpp tests/docs_*.cpp)
   add_executable(lfrc-tests tests/main.cpp ${TEST_SOURCES})
-  target_link_libraries(lfrc-tests PRIVATE lfrc_realize Catch2::Catch2)
+  target_link_libraries(lfrc-tests PRIVATE lfrc_realize Catch2::Catch2 nlohmann_json::nlohmann_json)
+  target_compile_options(lfrc-tests PRIVATE ${LFRC_WARNINGS})
   target_compile_definitions(lfrc-tests PRIVATE
     LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples"
+    LFRC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     LFRC_BINARY="$<TARGET_FILE:lfrc>")
   add_dependencies(lfrc-tests lfrc)
   include(Catch)
   catch_discover_tests(lfrc-tests)
+  foreach(source ${EXAMPLE_SOURCES})
+    get_filename_component(example ${source} NAME_WE)
+    add_test(NAME "example ${example}" COMMAND example_${example})
+  endforeach()
 endif()

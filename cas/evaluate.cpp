@@ -21,7 +21,7 @@ CompiledExpression::CompiledExpression(const ex& e, const std::vector<symbol>& p
 void CompiledExpression::compile(const ex& e, const std::vector<symbol>& parameters) {
     if (is_a<numeric>(e)) {
         const numeric& n = ex_to<numeric>(e);
-        if (!n.is_real()) throw Error("complex number in expression");
+        if (!n.is_real()) throw InputError("complex number in expression");
         program_.push_back({Op::Constant, static_cast<long double>(n.to_double()), 0});
         return;
     }
@@ -31,7 +31,7 @@ void CompiledExpression::compile(const ex& e, const std::vector<symbol>& paramet
                 program_.push_back({Op::Parameter, 0, static_cast<int>(i)});
                 return;
             }
-        throw Error("cannot evaluate: '" + ex_to<symbol>(e).get_name() + "' is not a parameter");
+        throw InputError("cannot evaluate: '" + ex_to<symbol>(e).get_name() + "' is not a parameter");
     }
     if (is_a<power>(e)) {
         compile(e.op(0), parameters);
@@ -43,7 +43,7 @@ void CompiledExpression::compile(const ex& e, const std::vector<symbol>& paramet
         program_.push_back({is_a<add>(e) ? Op::Add : Op::Mul, 0, static_cast<int>(e.nops())});
         return;
     }
-    throw Error("cannot evaluate a non-rational expression");
+    throw InputError("cannot evaluate a non-rational expression");
 }
 
 long double CompiledExpression::operator()(const std::vector<long double>& values) const {

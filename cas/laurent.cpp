@@ -50,7 +50,7 @@ bool splitMonomial(const ex& term, const std::vector<symbol>& parameters, Lauren
 
 ex expandGuarded(const ex& e) {
     if (expandedTermBound(e) > kMaxExpandedTerms)
-        throw Error("expanding '" + toText(e).substr(0, 80) + "' could give more than 2e6 terms");
+        throw InputError("expanding '" + toText(e).substr(0, 80) + "' could give more than 2e6 terms");
     return e.expand();
 }
 
@@ -61,7 +61,7 @@ std::vector<LaurentTerm> laurentTerms(const ex& e, const std::vector<symbol>& pa
     std::vector<LaurentTerm> terms;
     auto add1 = [&](const ex& t) {
         LaurentTerm term;
-        if (!splitMonomial(t, parameters, term)) throw Error("not a Laurent polynomial: " + toText(e).substr(0, 120));
+        if (!splitMonomial(t, parameters, term)) throw InputError("not a Laurent polynomial: " + toText(e).substr(0, 120));
         terms.push_back(term);
     };
     if (expanded.is_zero()) return terms;

@@ -24,8 +24,8 @@ const char* toString(EntryKind kind) {
 Model::Model(std::string name) : name_(std::move(name)) {}
 
 void Model::declare(const std::string& name, const ex& value, const char* what) {
-    if (!isIdentifier(name)) throw Error(std::string(what) + " name '" + name + "' is not an identifier");
-    if (names_.count(name)) throw Error(std::string(what) + " '" + name + "' is declared twice");
+    if (!isIdentifier(name)) throw InputError(std::string(what) + " name '" + name + "' is not an identifier");
+    if (names_.count(name)) throw InputError(std::string(what) + " '" + name + "' is declared twice");
     names_[name] = value;
 }
 
@@ -35,8 +35,8 @@ void Model::addParameter(const std::string& name, const numeric& min, const nume
 
 void Model::addParameter(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
     if (!(min < max))
-        throw Error("parameter '" + name + "': min must be less than max");
-    if (nominal < min || nominal > max) throw Error("parameter '" + name + "': nominal value lies outside [min, max]");
+        throw InputError("parameter '" + name + "': min must be less than max");
+    if (nominal < min || nominal > max) throw InputError("parameter '" + name + "': nominal value lies outside [min, max]");
     Parameter p{name, symbol(name), min, max, nominal};
     declare(name, p.symbol, "parameter");
     parameters_.push_back(p);
@@ -44,7 +44,7 @@ void Model::addParameter(const std::string& name, const numeric& min, const nume
 
 void Model::addConstant(const std::string& name, const std::string& value) {
     ex v = parse(value, "constant '" + name + "'");
-    if (!is_a<numeric>(v)) throw Error("constant '" + name + "' = \"" + value + "\" is not a number");
+    if (!is_a<numeric>(v)) throw InputError("constant '" + name + "' = \"" + value + "\" is not a number");
     declare(name, v, "constant");
 }
 
@@ -59,16 +59,16 @@ ex Model::parse(const std::string& text, const std::string& where) const {
         return parseExpression(text, names_);
     } catch (const ParseError& e) {
         std::string prefix = origin.empty() ? "" : origin + ": ";
-        throw Error(prefix + where + " \"" + text + "\": " + e.what());
+        throw InputError(prefix + where + " \"" + text + "\": " + e.what());
     }
 }
 
 GiNaC::matrix Model::parseMatrix(const std::vector<std::vector<std::string>>& rows, const std::string& label) const {
-    if (rows.empty() || rows[0].empty()) throw Error(label + " is empty");
+    if (rows.empty() || rows[0].empty()) throw InputError(label + " is empty");
     GiNaC::matrix out(rows.size(), rows[0].size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].size() != rows[0].size())
-            throw Error(label + ": row " + std::to_string(i + 1) + " has " + std::to_string(rows[i].size()) +
+            throw InputError(label + ": row " + std::to_string(i + 1) + " has " + std::to_string(rows[i].size()) +
                         " entries, row 1 has " + std::to_string(rows[0].size()));
         for (std::size_t j = 0; j < rows[i].size(); ++j)
             out(i, j) = parse(rows[i][j], label + " entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")");
@@ -87,7 +87,7 @@ void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std:
                        parseMatrix(C, "system C"), parseMatrix(D, "system D")};
     const unsigned n = s.A.rows();
     auto check = [&](bool ok, const std::string& why) {
-        if (!ok) throw Error((origin.empty() ? "" : origin + ": ") + "system: " + why);
+        if (!ok) throw InputError((origin.empty() ? "" : origin + ": ") + "system: " + why);
     };
     check(s.A.cols() == n, "A must be square");
     check(s.E.rows() == n && s.E.cols() == n, "E must have the size of A");
@@ -98,13 +98,19 @@ void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std:
 }
 
 const GiNaC::matrix& Model::matrix() const {
-    if (!matrix_) throw Error("model '" + name_ + "' is a descriptor system, not a matrix");
+    if (!matrix_) throw InputError("model '" + name_ + "' is a descriptor system, not a matrix");
     return *matrix_;
 }
 
 int Model::parameterIndex(const ex& s) const {
     for (std::size_t i = 0; i < parameters_.size(); ++i)
         if (parameters_[i].symbol == s) return static_cast<int>(i);
+    return -1;
+}
+
+int Model::parameterIndex(const std::string& name) const {
+    for (std::size_t i = 0; i < parameters_.size(); ++i)
+        if (parameters_[i].name == name) return static_cast<int>(i);
     return -1;
 }
 
@@ -123,7 +129,7 @@ void Model::checkNominalPoint() const {
                 try {
                     m(i, j).subs(nominal);
                 } catch (const std::domain_error&) {
-                    throw Error((origin.empty() ? "" : origin + ": ") + label + " entry (" + std::to_string(i + 1) + "," +
+                    throw InputError((origin.empty() ? "" : origin + ": ") + label + " entry (" + std::to_string(i + 1) + "," +
                                 std::to_string(j + 1) + ") has a pole at the nominal point, so the model cannot be "
                                 "normalized there (choose another nominal value)");
                 }
@@ -171,23 +177,23 @@ numeric exactNumber(const Json& value, const std::string& where, const Model& mo
     }
     if (value.is_string()) {
         ex v = model.parse(value.get<std::string>(), where);
-        if (!is_a<numeric>(v)) throw Error(where + " \"" + value.get<std::string>() + "\" is not a number");
+        if (!is_a<numeric>(v)) throw InputError(where + " \"" + value.get<std::string>() + "\" is not a number");
         return ex_to<numeric>(v);
     }
-    throw Error(where + " must be a number, not " + std::string(value.type_name()) + " " + value.dump());
+    throw InputError(where + " must be a number, not " + std::string(value.type_name()) + " " + value.dump());
 }
 
 std::vector<std::vector<std::string>> stringMatrix(const Json& j, const std::string& label) {
-    if (!j.is_array() || j.empty()) throw Error(label + " must be a non-empty list of rows");
+    if (!j.is_array() || j.empty()) throw InputError(label + " must be a non-empty list of rows");
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 0; i < j.size(); ++i) {
-        if (!j[i].is_array()) throw Error(label + ": row " + std::to_string(i + 1) + " is not a list");
+        if (!j[i].is_array()) throw InputError(label + ": row " + std::to_string(i + 1) + " is not a list");
         std::vector<std::string> row;
         for (std::size_t k = 0; k < j[i].size(); ++k) {
             const Json& e = j[i][k];
             if (e.is_string()) row.push_back(e.get<std::string>());
             else if (e.is_number()) row.push_back(e.dump());
-            else throw Error(label + " entry (" + std::to_string(i + 1) + "," + std::to_string(k + 1) + ") must be a string");
+            else throw InputError(label + " entry (" + std::to_string(i + 1) + "," + std::to_string(k + 1) + ") must be a string");
         }
         rows.push_back(row);
     }
@@ -203,15 +209,15 @@ Model readModelText(const std::string& text, const std::string& origin) {
     } catch (const nlohmann::json::parse_error& e) {
         std::string what = e.what();
         auto cut = what.find("] ");
-        throw Error(origin + ": invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+        throw InputError(origin + ": invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
     }
     try {
-        if (!j.is_object()) throw Error("the model must be a JSON object");
+        if (!j.is_object()) throw InputError("the model must be a JSON object");
         Model model(j.value("name", std::string("model")));
         model.origin = origin;
         model.source = j.value("source", std::string());
         if (!j.contains("parameters") || !j["parameters"].is_array())
-            throw Error("'parameters' must be a list");
+            throw InputError("'parameters' must be a list");
         // Names first, so ranges given as strings cannot refer to parameters.
         for (const auto& p : j["parameters"]) {
             if (p.is_string()) {
@@ -219,41 +225,41 @@ Model readModelText(const std::string& text, const std::string& origin) {
                 continue;
             }
             if (!p.is_object() || !p.contains("name") || !p["name"].is_string())
-                throw Error("each parameter must be a name or an object with a 'name'");
+                throw InputError("each parameter must be a name or an object with a 'name'");
             std::string name = p["name"].get<std::string>();
             for (const char* key : {"min", "max"})
-                if (!p.contains(key)) throw Error("parameter '" + name + "': '" + key + "' is missing");
+                if (!p.contains(key)) throw InputError("parameter '" + name + "': '" + key + "' is missing");
             numeric min = exactNumber(p["min"], "parameter '" + name + "' min", model);
             numeric max = exactNumber(p["max"], "parameter '" + name + "' max", model);
-            if (!(min < max)) throw Error("parameter '" + name + "': min must be less than max");
+            if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
             numeric nominal = p.contains("nominal") ? exactNumber(p["nominal"], "parameter '" + name + "' nominal", model)
                                                     : (min + max) / 2;
             model.addParameter(name, min, max, nominal);
         }
         if (j.contains("constants")) {
-            if (!j["constants"].is_object()) throw Error("'constants' must be an object");
+            if (!j["constants"].is_object()) throw InputError("'constants' must be an object");
             for (const auto& [name, value] : j["constants"].items()) {
                 if (value.is_string()) model.addConstant(name, value.get<std::string>());
                 else if (value.is_number()) model.addConstant(name, exactNumber(value, "constant '" + name + "'", model));
-                else throw Error("constant '" + name + "' must be a number or a string");
+                else throw InputError("constant '" + name + "' must be a number or a string");
             }
         }
         if (j.contains("definitions")) {
-            if (!j["definitions"].is_array()) throw Error("'definitions' must be a list");
+            if (!j["definitions"].is_array()) throw InputError("'definitions' must be a list");
             for (const auto& d : j["definitions"]) {
                 if (!d.is_object() || !d.contains("name") || !d.contains("value") || !d["value"].is_string())
-                    throw Error("each definition must be an object with 'name' and a string 'value'");
+                    throw InputError("each definition must be an object with 'name' and a string 'value'");
                 model.addDefinition(d["name"].get<std::string>(), d["value"].get<std::string>());
             }
         }
         if (j.contains("matrix") == j.contains("system"))
-            throw Error("the model needs exactly one of 'matrix' and 'system'");
+            throw InputError("the model needs exactly one of 'matrix' and 'system'");
         if (j.contains("matrix")) {
             model.setMatrix(stringMatrix(j["matrix"], "matrix"));
         } else {
             const Json& s = j["system"];
             for (const char* key : {"E", "A", "B", "C", "D"})
-                if (!s.is_object() || !s.contains(key)) throw Error(std::string("system: matrix '") + key + "' is missing");
+                if (!s.is_object() || !s.contains(key)) throw InputError(std::string("system: matrix '") + key + "' is missing");
             model.setSystem(stringMatrix(s["E"], "system E"), stringMatrix(s["A"], "system A"),
                             stringMatrix(s["B"], "system B"), stringMatrix(s["C"], "system C"),
                             stringMatrix(s["D"], "system D"));
@@ -263,15 +269,15 @@ Model readModelText(const std::string& text, const std::string& origin) {
     } catch (const Error& e) {
         std::string what = e.what();
         if (what.rfind(origin + ":", 0) == 0) throw;
-        throw Error(origin + ": " + what);
+        throw InputError(origin + ": " + what);
     } catch (const nlohmann::json::exception& e) {
-        throw Error(origin + ": " + e.what());
+        throw InputError(origin + ": " + e.what());
     }
 }
 
 Model readModelFile(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw Error(path + ": cannot open the file (does it exist?)");
+    if (!in) throw InputError(path + ": cannot open the file (does it exist?)");
     std::stringstream buffer;
     buffer << in.rdbuf();
     return readModelText(buffer.str(), path);

@@ -54,6 +54,7 @@ public:
     std::string origin;  // the file the model came from, for messages
     const std::vector<Parameter>& parameters() const { return parameters_; }
     int parameterIndex(const GiNaC::ex& symbol) const;  // -1 when not a parameter
+    int parameterIndex(const std::string& name) const;  // -1 when not a parameter
     std::vector<GiNaC::symbol> symbols() const;
 
     bool hasMatrix() const { return matrix_.has_value(); }

@@ -238,24 +238,24 @@ numeric parseDecimal(const std::string& literal) {
     for (; pos < literal.size() && literal[pos] != 'e' && literal[pos] != 'E'; ++pos) {
         char c = literal[pos];
         if (c == '.') {
-            if (inFraction) throw Error("malformed number '" + literal + "'");
+            if (inFraction) throw InputError("malformed number '" + literal + "'");
             inFraction = true;
         } else if (std::isdigit(static_cast<unsigned char>(c))) {
             mantissa += c;
             fractionDigits += inFraction;
         } else {
-            throw Error("malformed number '" + literal + "'");
+            throw InputError("malformed number '" + literal + "'");
         }
     }
-    if (mantissa.empty()) throw Error("malformed number '" + literal + "'");
+    if (mantissa.empty()) throw InputError("malformed number '" + literal + "'");
     long exponent = 0;
     if (pos < literal.size()) {
         std::string e = literal.substr(pos + 1);
-        if (e.empty() || e.size() > 6) throw Error("exponent of '" + literal + "' is malformed or too large");
+        if (e.empty() || e.size() > 6) throw InputError("exponent of '" + literal + "' is malformed or too large");
         exponent = std::stol(e);
     }
     long scale = exponent - fractionDigits;
-    if (std::labs(scale) > 1000) throw Error("number '" + literal + "' is out of range (decimal exponent beyond 1000)");
+    if (std::labs(scale) > 1000) throw InputError("number '" + literal + "' is out of range (decimal exponent beyond 1000)");
     // Strip leading zeros so CLN reads the mantissa as a decimal integer.
     std::size_t nz = mantissa.find_first_not_of('0');
     numeric value = nz == std::string::npos ? numeric(0) : numeric(mantissa.substr(nz).c_str());

@@ -1,21 +1,22 @@
 // Section 3.3.3: continued-fraction form w.r.t. one parameter, g = P0 + c1/(P1 + c2/(P2 + ...)),
 // each remainder split into its content c_k (free of the parameter) and primitive part, so the
 // coefficients stay outside the nested denominators (Example 3.6 reaches order 4 this way).
-#include "reduce/scalar.hpp"
-#include "reduce/univariate.hpp"
+#include "reduce/confrac.hpp"
+#include "reduce/horner.hpp"
+#include "reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
 
 namespace {
 
-ex confrac(const ex& e, const Ordering& order, std::size_t i);
+ex continuedFractionFrom(const ex& e, const Ordering& order, std::size_t i);
 
 // Coefficients (free of order[i]) nested in the remaining parameters: the smaller of the
 // continued-fraction and the Horner form.
 ex coefficientForm(const ex& c, const Ordering& order, std::size_t i) {
     Ordering rest(order.begin() + i + 1, order.end());
-    ex viaConfrac = confrac(c, order, i + 1), viaHorner = hornerEntry(c, rest);
+    ex viaConfrac = continuedFractionFrom(c, order, i + 1), viaHorner = hornerEntry(c, rest);
     return totalWrittenOrder(viaHorner, rest) < totalWrittenOrder(viaConfrac, rest) ? viaHorner : viaConfrac;
 }
 
@@ -32,7 +33,7 @@ ex fraction(const UnivariatePolynomial& a, const UnivariatePolynomial& b, const 
     return part + inner((content / nd.op(1)).normal()) * pow(fraction(b, univariate(primitive, x), order, i), -1);
 }
 
-ex confrac(const ex& e, const Ordering& order, std::size_t i) {
+ex continuedFractionFrom(const ex& e, const Ordering& order, std::size_t i) {
     while (i < order.size() && !e.has(order[i])) ++i;
     if (i == order.size()) return e.normal();
     const symbol& x = order[i];
@@ -52,6 +53,14 @@ ex confrac(const ex& e, const Ordering& order, std::size_t i) {
 
 }  // namespace
 
-ex continuedFractionEntry(const ex& entry, const Ordering& order) { return confrac(entry, order, 0); }
+ex continuedFractionEntry(const ex& entry, const Ordering& order) { return continuedFractionFrom(entry, order, 0); }
+
+}  // namespace lfrc::reduce
+
+namespace lfrc::reduce {
+
+Rewritten confrac(const GiNaC::matrix& m, const PassOptions& options) { return scalarPass(m, continuedFractionEntry, options); }
+
+SearchSpace confracSearch(const GiNaC::matrix& m, const PassOptions& options) { return orderingSearch(m, continuedFractionEntry, options); }
 
 }  // namespace lfrc::reduce

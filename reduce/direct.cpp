@@ -19,4 +19,8 @@ Form directForm(const matrix& m, const std::vector<symbol>& parameters) {
 
 Form writtenForm(const matrix& m) { return Form::ofEntries(m); }
 
+Rewritten none(const matrix& m, const PassOptions& options) { return {directForm(m, options.parameters), {}}; }
+
+Rewritten written(const matrix& m, const PassOptions&) { return {writtenForm(m), {}}; }
+
 }  // namespace lfrc::reduce

@@ -13,7 +13,9 @@
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
-#include "reduce/matrix.hpp"
+#include "cas/linear_algebra.hpp"
+#include "reduce/etd.hpp"
+#include "reduce/internal/terms.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -125,13 +127,10 @@ private:
         if (nonzero < 2) return std::nullopt;
         TermMatrix c(1, 1);
         c.at(0, 0) = *base;
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeThinU | Eigen::ComputeThinV);
-        Eigen::Index r = 0;
-        while (r < svd.singularValues().size() && svd.singularValues()(r) > options_.tolerance * svd.singularValues()(0)) ++r;
-        Eigen::MatrixXd L = svd.matrixU().leftCols(r) * svd.singularValues().head(r).asDiagonal();
-        Eigen::MatrixXd R = svd.matrixV().leftCols(r).transpose();
-        return Form::combine(Form::Kind::Product,
-                             {Form::ofConstant(L), Form::scalarIdentity(decompose(c), r), Form::ofConstant(R)});
+        const cas::RankFactorization LR = cas::rankFactorization(S, options_.tolerance);
+        return Form::combine(Form::Kind::Product, {Form::ofConstant(LR.left),
+                                                   Form::scalarIdentity(decompose(c), LR.left.cols()),
+                                                   Form::ofConstant(LR.right)});
     }
 
     Form variableForm(const Variable& v) const {
@@ -325,7 +324,7 @@ public:
     }
 
     Form decompose(const matrix& g) {
-        Form plain = treeDecomposition(g, parameters_, termLevel_);
+        Form plain = decomposeMatrix(g, parameters_, termLevel_);
         std::optional<Form> whole = commonFactor(g);
         if (!whole) whole = products(g);
         if (whole && totalWrittenOrder(*whole, parameters_) < totalWrittenOrder(plain, parameters_)) return *whole;
@@ -420,7 +419,7 @@ private:
                     for (long k = 0; k < (f.polynomial ? f.power : 1); ++k) factors.push_back(f.polynomial ? one : decompose(matrix{{pow(f.base, f.power)}}));
                 }
                 Form product = Form::combine(Form::Kind::Product, factors);
-                Form direct = treeDecomposition(matrix{{g(i, j)}}, parameters_, termLevel_);
+                Form direct = decomposeMatrix(matrix{{g(i, j)}}, parameters_, termLevel_);
                 if (totalWrittenOrder(product, parameters_) >= totalWrittenOrder(direct, parameters_)) continue;
                 Eigen::MatrixXd left = Eigen::MatrixXd::Zero(g.rows(), 1), right = Eigen::MatrixXd::Zero(1, g.cols());
                 left(i, 0) = 1;
@@ -432,7 +431,7 @@ private:
         bool restZero = true;
         for (unsigned i = 0; i < rest.rows(); ++i)
             for (unsigned j = 0; j < rest.cols(); ++j) restZero &= rest(i, j).is_zero();
-        if (!restZero) parts.insert(parts.begin(), treeDecomposition(rest, parameters_, termLevel_));
+        if (!restZero) parts.insert(parts.begin(), decomposeMatrix(rest, parameters_, termLevel_));
         return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
     }
 
@@ -443,10 +442,26 @@ private:
 
 }  // namespace
 
-Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, const DecompositionOptions& options) {
+Form decomposeMatrix(const matrix& m, const std::vector<symbol>& parameters, const DecompositionOptions& options) {
     if (options.wholeExpressions) return WholeExpressions(parameters, options).decompose(m);
     return rationalDecomposition(m, parameters, !options.reciprocals,
                                  [&](const TermMatrix& t) { return decomposeTerms(t, parameters, options); });
+}
+
+Form enhancedTreeDecomposition(const matrix& m, const std::vector<symbol>& parameters, double tolerance) {
+    return decomposeMatrix(m, parameters, {true, true, tolerance, true});
+}
+
+Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, double tolerance) {
+    return decomposeMatrix(m, parameters, {false, false, tolerance, false});
+}
+
+Rewritten etd(const matrix& m, const PassOptions& options) {
+    return {enhancedTreeDecomposition(m, options.parameters, options.svdTolerance), {}};
+}
+
+Rewritten td(const matrix& m, const PassOptions& options) {
+    return {treeDecomposition(m, options.parameters, options.svdTolerance), {}};
 }
 
 Form rationalDecomposition(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly,

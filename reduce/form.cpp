@@ -25,7 +25,7 @@ Form Form::ofConstant(const Eigen::MatrixXd& c) {
 }
 
 Form Form::combine(Kind kind, std::vector<Form> parts) {
-    if (parts.empty()) throw Error("a combined form needs at least one part");
+    if (parts.empty()) LFRC_ASSERT(!parts.empty(), "a combined form needs at least one part");
     Form f;
     f.kind = kind;
     f.parts = std::move(parts);

@@ -1,8 +1,8 @@
 // Section 3.3.1: nested multivariate Horner form (negative powers like positive ones).
 #include "cas/expression.hpp"
 #include "cas/laurent.hpp"
-#include "reduce/scalar.hpp"
-#include "reduce/univariate.hpp"
+#include "reduce/horner.hpp"
+#include "reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -47,5 +47,13 @@ ex hornerEntry(const ex& entry, const Ordering& order) {
     if (f.denominator == 1) return numerator;
     return numerator * pow(hornerOfFactors(f.denominator, order), -1);
 }
+
+}  // namespace lfrc::reduce
+
+namespace lfrc::reduce {
+
+Rewritten horner(const GiNaC::matrix& m, const PassOptions& options) { return scalarPass(m, hornerEntry, options); }
+
+SearchSpace hornerSearch(const GiNaC::matrix& m, const PassOptions& options) { return orderingSearch(m, hornerEntry, options); }
 
 }  // namespace lfrc::reduce

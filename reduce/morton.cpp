@@ -3,7 +3,9 @@
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
-#include "reduce/matrix.hpp"
+#include "cas/linear_algebra.hpp"
+#include "reduce/internal/terms.hpp"
+#include "reduce/morton.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -11,15 +13,11 @@ using namespace GiNaC;
 namespace {
 // L (c I_r) R from the SVD of S; an empty form list when S is zero.
 void addRankFactorization(const Eigen::MatrixXd& S, const Form& coefficient, double tolerance, std::vector<Form>& parts) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const auto& sigma = svd.singularValues();
-    Eigen::Index r = 0;
-    while (r < sigma.size() && sigma(r) > tolerance * sigma(0)) ++r;
+    const cas::RankFactorization LR = cas::rankFactorization(S, tolerance);
+    const auto r = static_cast<unsigned>(LR.left.cols());
     if (r == 0) return;
-    Eigen::MatrixXd L = svd.matrixU().leftCols(r) * sigma.head(r).asDiagonal();
-    Eigen::MatrixXd R = svd.matrixV().leftCols(r).transpose();
-    parts.push_back(Form::combine(Form::Kind::Product, {Form::ofConstant(L), Form::scalarIdentity(coefficient, r),
-                                                        Form::ofConstant(R)}));
+    parts.push_back(Form::combine(Form::Kind::Product, {Form::ofConstant(LR.left), Form::scalarIdentity(coefficient, r),
+                                                        Form::ofConstant(LR.right)}));
 }
 }  // namespace
 
@@ -78,7 +76,7 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
             all.insert(all.end(), a.begin(), a.end());
             cas::Fraction f = cas::laurentOrFraction(residual, parameters);
             lst equations;
-            if (f.denominator != 1) throw Error("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") is not a Laurent polynomial");
+            if (f.denominator != 1) throw InputError("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") is not a Laurent polynomial");
             for (const auto& t : cas::laurentTerms(f.numerator, parameters)) equations.append(t.coefficient == 0);
             ex solution;
             try {
@@ -87,7 +85,7 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
                 solution = lst{};
             }
             if (solution.nops() != unknowns.nops())
-                throw Error("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
+                throw InputError("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
                             ") is not a constant combination of the given coefficient functions");
             for (std::size_t k = 0; k <= functions.size(); ++k) {
                 ex value = unknowns.op(k).subs(solution);
@@ -101,6 +99,11 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
         addRankFactorization(G[k + 1], Form::ofEntries(matrix{{functions[k]}}), tolerance, parts);
     if (parts.empty()) return Form::ofConstant(G[0]);
     return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
+}
+
+Rewritten morton(const matrix& m, const PassOptions& options) {
+    if (options.coefficients.empty()) return {mortonForm(m, options.parameters, options.svdTolerance), {}};
+    return {mortonForm(m, options.parameters, options.coefficients, options.svdTolerance), {}};
 }
 
 }  // namespace lfrc::reduce

@@ -3,8 +3,9 @@
 // split into its polynomial part and the sum of A_ij / f_i^j (deg_x A_ij < deg_x f_i, found by
 // comparing coefficients), and every coefficient is treated again w.r.t. the next parameter.
 #include "cas/expression.hpp"
-#include "reduce/scalar.hpp"
-#include "reduce/univariate.hpp"
+#include "reduce/horner.hpp"
+#include "reduce/parfrac.hpp"
+#include "reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -16,11 +17,11 @@ struct Factor {
     int multiplicity;
 };
 
-ex parfrac(const ex& e, const Ordering& order, std::size_t i) {
+ex partialFractionsFrom(const ex& e, const Ordering& order, std::size_t i) {
     while (i < order.size() && !e.has(order[i])) ++i;
     if (i == order.size()) return e.normal();
     const symbol& x = order[i];
-    auto inner = [&](const ex& c) { return parfrac(c, order, i + 1); };
+    auto inner = [&](const ex& c) { return partialFractionsFrom(c, order, i + 1); };
     ex nd = e.normal().numer_denom();
     const ex numerator = nd.op(0), denominator = nd.op(1);
     if (!denominator.has(x)) return hornerInOne(univariate(numerator / denominator, x).coefficients, 0, x, inner);
@@ -90,6 +91,14 @@ ex parfrac(const ex& e, const Ordering& order, std::size_t i) {
 
 }  // namespace
 
-ex partialFractionEntry(const ex& entry, const Ordering& order) { return parfrac(entry, order, 0); }
+ex partialFractionEntry(const ex& entry, const Ordering& order) { return partialFractionsFrom(entry, order, 0); }
+
+}  // namespace lfrc::reduce
+
+namespace lfrc::reduce {
+
+Rewritten parfrac(const GiNaC::matrix& m, const PassOptions& options) { return scalarPass(m, partialFractionEntry, options); }
+
+SearchSpace parfracSearch(const GiNaC::matrix& m, const PassOptions& options) { return orderingSearch(m, partialFractionEntry, options); }
 
 }  // namespace lfrc::reduce

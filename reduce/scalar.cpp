@@ -9,13 +9,6 @@
 namespace lfrc::reduce {
 using namespace GiNaC;
 
-EntryRewrite scalarRewrite(const std::string& method) {
-    if (method == "horner") return hornerEntry;
-    if (method == "parfrac") return partialFractionEntry;
-    if (method == "confrac") return continuedFractionEntry;
-    return nullptr;
-}
-
 Ordering entryParameters(const ex& entry, const std::vector<symbol>& parameters) {
     Ordering out;
     for (const auto& p : parameters)
@@ -61,13 +54,107 @@ ex smallestForm(const ex& entry, const ex& rewritten, const std::vector<symbol>&
     return best;
 }
 
-Form scalarPass(const matrix& m, const EntryRewrite& rewrite, const std::function<Ordering(unsigned, unsigned)>& orderFor,
-                const std::vector<symbol>& parameters) {
+Rewritten scalarPass(const matrix& m, const EntryRewrite& rewrite, const PassOptions& options) {
+    const auto& parameters = options.parameters;
     matrix out(m.rows(), m.cols());
     for (unsigned i = 0; i < m.rows(); ++i)
-        for (unsigned j = 0; j < m.cols(); ++j)
-            out(i, j) = smallestForm(m(i, j), rewrite(m(i, j), orderFor(i, j)), parameters);
-    return Form::ofEntries(out);
+        for (unsigned j = 0; j < m.cols(); ++j) {
+            const Ordering order = options.ordering.empty() ? defaultOrdering(m(i, j), parameters)
+                                                            : restrictOrdering(options.ordering, m(i, j), parameters);
+            out(i, j) = smallestForm(m(i, j), rewrite(m(i, j), order), parameters);
+        }
+    return {Form::ofEntries(out), {}};
+}
+
+namespace {
+
+// One entry of the ordering search: its searched parameters (the kMaxPermutedParameters of the
+// highest powers) and the ones appended in model order.
+struct SearchedEntry {
+    unsigned row, col;
+    Ordering permuted, fixed;
+    long count;  // permuted.size()!
+};
+
+long factorial(std::size_t k) { return k <= 1 ? 1 : static_cast<long>(k) * factorial(k - 1); }
+
+// The rank-th permutation (lexicographic in model order) of the entry's searched parameters.
+Ordering orderingOf(const SearchedEntry& e, long rank, const std::vector<symbol>& parameters) {
+    std::vector<int> index;
+    for (const auto& p : e.permuted)
+        index.push_back(static_cast<int>(std::find(parameters.begin(), parameters.end(), p) - parameters.begin()));
+    std::sort(index.begin(), index.end());
+    // Factorial number system: no need to step through the earlier permutations.
+    Ordering out;
+    for (std::size_t k = index.size(); k > 0; --k) {
+        const long f = factorial(k - 1);
+        const long digit = rank / f;
+        rank %= f;
+        out.push_back(parameters[index[digit]]);
+        index.erase(index.begin() + digit);
+    }
+    out.insert(out.end(), e.fixed.begin(), e.fixed.end());
+    return out;
+}
+
+std::vector<SearchedEntry> searchedEntries(const matrix& m, const std::vector<symbol>& parameters) {
+    std::vector<SearchedEntry> entries;
+    for (unsigned i = 0; i < m.rows(); ++i)
+        for (unsigned j = 0; j < m.cols(); ++j) {
+            const Ordering used = defaultOrdering(m(i, j), parameters);  // highest power first
+            SearchedEntry e{i, j, {}, {}, 1};
+            e.permuted.assign(used.begin(), used.begin() + std::min(used.size(), kMaxPermutedParameters));
+            if (used.size() > kMaxPermutedParameters)
+                for (const auto& p : parameters)
+                    if (std::find(used.begin() + kMaxPermutedParameters, used.end(), p) != used.end()) e.fixed.push_back(p);
+            e.count = factorial(e.permuted.size());
+            entries.push_back(e);
+        }
+    return entries;
+}
+
+}  // namespace
+
+SearchSpace orderingSearch(const matrix& m, const EntryRewrite& rewrite, const PassOptions& options) {
+    const auto& parameters = options.parameters;
+    auto entries = std::make_shared<std::vector<SearchedEntry>>(searchedEntries(m, parameters));
+    auto offset = std::make_shared<std::vector<long>>(1, 0);
+    for (const auto& e : *entries) offset->push_back(offset->back() + e.count);
+    // Candidate t is ordering number t - offset[e] of entry e.
+    auto locate = [offset](long t) {
+        const std::size_t e = std::upper_bound(offset->begin(), offset->end(), t) - offset->begin() - 1;
+        return std::pair<std::size_t, long>{e, t - (*offset)[e]};
+    };
+    SearchSpace space;
+    space.candidates = offset->back();
+    space.groups = entries->size();
+    space.what = "orderings";
+    space.groupOf = [locate](long t) { return locate(t).first; };
+    space.score = [=](long t) {
+        auto [e, rank] = locate(t);
+        const SearchedEntry& entry = (*entries)[e];
+        return totalWrittenOrder(rewrite(m(entry.row, entry.col), orderingOf(entry, rank, parameters)), parameters);
+    };
+    space.assemble = [=](const std::vector<long>& winners) {
+        Rewritten out;
+        matrix chosen(m.rows(), m.cols());
+        for (std::size_t e = 0; e < entries->size(); ++e) {
+            const SearchedEntry& entry = (*entries)[e];
+            const ex& original = m(entry.row, entry.col);
+            Ordering ordering;
+            ex form = original;  // not reached before an interruption: the entry as it is
+            if (winners[e] >= 0) {
+                ordering = orderingOf(entry, locate(winners[e]).second, parameters);
+                form = rewrite(original, ordering);
+            }
+            chosen(entry.row, entry.col) = smallestForm(original, form, parameters);
+            out.choices.orderings.push_back(
+                {entry.row, entry.col, ordering, totalWrittenOrder(chosen(entry.row, entry.col), parameters)});
+        }
+        out.form = Form::ofEntries(chosen);
+        return out;
+    };
+    return space;
 }
 
 }  // namespace lfrc::reduce

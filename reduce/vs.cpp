@@ -4,7 +4,8 @@
 #include <sstream>
 
 #include "cas/error.hpp"
-#include "reduce/matrix.hpp"
+#include "reduce/internal/terms.hpp"
+#include "reduce/vs.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -105,7 +106,7 @@ std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& sp
 Split parseSplit(const std::string& text, const std::vector<symbol>& parameters) {
     Split split{std::vector<bool>(2 * parameters.size(), false)};
     auto slash = text.find('/');
-    if (slash == std::string::npos) throw Error("--split '" + text + "': write the two sides as a,b/c,d");
+    if (slash == std::string::npos) throw InputError("--split '" + text + "': write the two sides as a,b/c,d");
     std::vector<bool> seen(parameters.size(), false);
     // Plain names place a parameter and its reciprocal; "x^-" then places the reciprocal alone.
     for (bool reciprocals : {false, true})
@@ -118,7 +119,7 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
                 if (reciprocal != reciprocals) continue;
                 std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;
                 auto it = std::find_if(parameters.begin(), parameters.end(), [&](const symbol& s) { return s.get_name() == base; });
-                if (it == parameters.end()) throw Error("--split: '" + base + "' is not a parameter of the model");
+                if (it == parameters.end()) throw InputError("--split: '" + base + "' is not a parameter of the model");
                 const std::size_t p = it - parameters.begin();
                 split.side[2 * p + 1] = side == 1;
                 if (!reciprocal) split.side[2 * p] = side == 1;
@@ -126,7 +127,7 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
             }
         }
     for (std::size_t p = 0; p < parameters.size(); ++p)
-        if (!seen[p]) throw Error("--split: parameter '" + parameters[p].get_name() + "' is on neither side");
+        if (!seen[p]) throw InputError("--split: parameter '" + parameters[p].get_name() + "' is on neither side");
     return split;
 }
 
@@ -165,8 +166,8 @@ std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
     return out;
 }
 
-Form variableSplitting(const TermMatrix& m, const Split& split, const std::vector<symbol>& parameters,
-                       const DecompositionOptions& options) {
+Form splitTerms(const TermMatrix& m, const Split& split, const std::vector<symbol>& parameters,
+                const DecompositionOptions& options) {
     auto [V, U] = splitRows(m, split);
     Form rowWise = Form::combine(Form::Kind::Product, {decomposeTerms(V, parameters, options), decomposeTerms(U, parameters, options)});
     // Column-wise: the row-wise factorization of G^T, transposed: G = U'^T V'^T.
@@ -174,6 +175,46 @@ Form variableSplitting(const TermMatrix& m, const Split& split, const std::vecto
     Form columnWise = Form::combine(Form::Kind::Product, {decomposeTerms(transposed(Ut), parameters, options),
                                                           decomposeTerms(transposed(Vt), parameters, options)});
     return totalWrittenOrder(columnWise, parameters) < totalWrittenOrder(rowWise, parameters) ? columnWise : rowWise;
+}
+
+Form variableSplitting(const matrix& m, const Split& split, const std::vector<symbol>& parameters, double tolerance) {
+    // Rational matrices through a polynomial fraction whose [N D] or [N; D] is split.
+    return rationalDecomposition(m, parameters, false, [&](const TermMatrix& t) {
+        return splitTerms(t, split, parameters, {true, true, tolerance, true});
+    });
+}
+
+namespace {
+// The candidates: every split of `splits`, scored by the written order of its form.
+SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::vector<Split> splits) {
+    auto shared = std::make_shared<std::vector<Split>>(std::move(splits));
+    auto formOf = [m, options, shared](long k) {
+        return variableSplitting(m, (*shared)[k], options.parameters, options.svdTolerance);
+    };
+    SearchSpace space;
+    space.candidates = static_cast<long>(shared->size());
+    space.what = "splits";
+    space.groupOf = [](long) { return std::size_t{0}; };
+    space.score = [formOf, options](long k) { return totalWrittenOrder(formOf(k), options.parameters); };
+    space.assemble = [formOf, options, shared](const std::vector<long>& winners) {
+        if (winners[0] < 0) throw InputError("variable splitting: no split could be evaluated");
+        Rewritten out{formOf(winners[0]), {}};
+        out.choices.split = describeSplit((*shared)[winners[0]], options.parameters);
+        out.choices.splitsSearched = static_cast<long>(shared->size());
+        return out;
+    };
+    return space;
+}
+}  // namespace
+
+Rewritten vsEtd(const matrix& m, const PassOptions& options) {
+    if (!options.split.empty()) return searchInProcess(splitSpace(m, options, {parseSplit(options.split, options.parameters)}));
+    return searchInProcess(splitSpace(m, options, allSplits(options.parameters.size(), false)));
+}
+
+SearchSpace vsEtdSearch(const matrix& m, const PassOptions& options) {
+    if (!options.split.empty()) return splitSpace(m, options, {parseSplit(options.split, options.parameters)});
+    return splitSpace(m, options, allSplits(options.parameters.size(), true));
 }
 
 }  // namespace lfrc::reduce

@@ -8,9 +8,9 @@
 
 #include "cas/error.hpp"
 #include "cas/model.hpp"
-#include "realize/compare.hpp"
-#include "realize/minimize.hpp"
-#include "realize/pipeline.hpp"
+#include "realize/driver/compare.hpp"
+#include "realize/lfr/minimize.hpp"
+#include "realize/driver/pipeline.hpp"
 
 using Clock = std::chrono::steady_clock;
 
@@ -22,13 +22,13 @@ std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const st
     double best = 1e9;
     long order = 0;
     for (int r = 0; r < repeats; ++r) {
-        lfrc::RealizeOptions options;
+        lfrc::realize::RealizeOptions options;
         options.method = method;
         options.tryHard = tryHard;
-        options.tryHardOptions.progress = false;
+        options.search.progress = false;
         options.samples = 1;
         auto t0 = Clock::now();
-        order = lfrc::realizeModel(model, options).lfr.order();
+        order = lfrc::realize::realizeModel(model, options).lfr.order();
         best = std::min(best, seconds(t0));
     }
     return {best, order};
@@ -54,13 +54,13 @@ int main(int argc, char** argv) {
                     auto t0 = Clock::now();
                     lfrc::cas::Model model = lfrc::cas::readModelFile(file);
                     best[0] = std::min(best[0], seconds(t0));
-                    lfrc::RealizeOptions options;
+                    lfrc::realize::RealizeOptions options;
                     options.method = method;
                     options.samples = r == 0 ? 200 : 1;
-                    auto result = lfrc::realizeModel(model, options);
+                    auto result = lfrc::realize::realizeModel(model, options);
                     best[1] = std::min(best[1], result.seconds);
                     options.normalize = true;
-                    auto normalized = lfrc::realizeModel(model, options);
+                    auto normalized = lfrc::realize::realizeModel(model, options);
                     best[2] = std::min(best[2], normalized.seconds);
                     order = result.lfr.order();
                     if (r == 0) error = std::max(result.check.maxRelativeError, normalized.check.maxRelativeError);
@@ -88,16 +88,16 @@ int main(int argc, char** argv) {
     // order-400 LFR with four parameters under 0.5 s).
     std::printf("\n%-34s %6s %8s %12s\n", "reduction", "from", "to", "seconds");
     {
-        lfrc::RealizeOptions options;
+        lfrc::realize::RealizeOptions options;
         options.samples = 1;
         options.normalize = true;
-        lfrc::Lfr none = lfrc::realizeModel(model, options).lfr;
+        lfrc::realize::Lfr none = lfrc::realize::realizeModel(model, options).lfr;
         for (const char* how : {"nd", "1d"}) {
             double best = 1e9;
             long to = 0;
             for (int r = 0; r < repeats; ++r) {
                 auto t0 = Clock::now();
-                lfrc::Lfr reduced = std::string(how) == "nd" ? lfrc::reduceNd(none) : lfrc::reduce1d(none);
+                lfrc::realize::Lfr reduced = std::string(how) == "nd" ? lfrc::realize::minimizeNd(none) : lfrc::realize::minimize1d(none);
                 best = std::min(best, seconds(t0));
                 to = reduced.order();
             }
@@ -105,16 +105,16 @@ int main(int argc, char** argv) {
         }
         // Order 400, four parameters, 100 of them redundant: a random core of order 300 in a sum with
         // an uncontrollable random part.
-        lfrc::Lfr core = lfrc::randomLfr({{0, 75}, {1, 75}, {2, 75}, {3, 75}}, 4, 4, 11);
-        lfrc::Lfr hidden = lfrc::multiply(lfrc::multiply(lfrc::constantLfr(lfrc::MatrixXd::Zero(4, 4)),
-                                                         lfrc::randomLfr({{0, 25}, {1, 25}, {2, 25}, {3, 25}}, 4, 4, 12)),
-                                          lfrc::constantLfr(lfrc::MatrixXd::Identity(4, 4)));
-        lfrc::Lfr synthetic = lfrc::mergeBlocks(lfrc::add(core, hidden));
+        lfrc::realize::Lfr core = lfrc::realize::randomLfr({{0, 75}, {1, 75}, {2, 75}, {3, 75}}, 4, 4, 11);
+        lfrc::realize::Lfr hidden = lfrc::realize::multiply(lfrc::realize::multiply(lfrc::realize::constantLfr(lfrc::realize::MatrixXd::Zero(4, 4)),
+                                                         lfrc::realize::randomLfr({{0, 25}, {1, 25}, {2, 25}, {3, 25}}, 4, 4, 12)),
+                                          lfrc::realize::constantLfr(lfrc::realize::MatrixXd::Identity(4, 4)));
+        lfrc::realize::Lfr synthetic = lfrc::realize::mergeBlocks(lfrc::realize::add(core, hidden));
         double best = 1e9;
         long to = 0;
         for (int r = 0; r < repeats; ++r) {
             auto t0 = Clock::now();
-            to = lfrc::reduceNd(synthetic).order();
+            to = lfrc::realize::minimizeNd(synthetic).order();
             best = std::min(best, seconds(t0));
         }
         std::printf("%-34s %6ld %8ld %12.4f\n", "synthetic 4 parameters, nd", (long)synthetic.order(), to, best);
@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
     {
         double best = 1e9;
         for (int r = 0; r < repeats; ++r) {
-            lfrc::CompareOptions options;
-            options.tryHard.progress = false;
+            lfrc::realize::CompareOptions options;
+            options.search.progress = false;
             auto t0 = Clock::now();
-            lfrc::compareMethods(model, options);
+            lfrc::realize::compareMethods(model, options);
             best = std::min(best, seconds(t0));
         }
         std::printf("%-34s %6s %12.4f\n", "compare (all methods, try-hard)", "", best);

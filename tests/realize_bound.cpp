@@ -1,8 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include "realize/bound.hpp"
+#include "realize/check/bound.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 OrderBound boundOf(const std::string& name) {

@@ -3,9 +3,10 @@
 
 #include "tests/support.hpp"
 
-#include "realize/pipeline.hpp"
+#include "realize/driver/pipeline.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 using test::example;
@@ -16,7 +17,7 @@ RealizeResult run(const cas::Model& m, const std::string& method, const std::str
     o.normalize = true;
     o.descriptor = descriptor;
     o.tryHard = tryHard;
-    o.tryHardOptions.progress = false;
+    o.search.progress = false;
     auto r = realizeModel(m, o);
     CHECK(r.check.maxRelativeError <= 1e-10);
     return r;
@@ -41,7 +42,7 @@ TEST_CASE("a29: Table 5.8 (TD 31, ETD 23, VS+ETD 11)", "[realize][decompositions
     CHECK(run(m, "etd").lfr.order() <= 23);
     auto vs = run(m, "vs_etd");
     CHECK(vs.lfr.order() <= 11);
-    CHECK(vs.split == "Xcg,Zcg/m,V");
+    CHECK(vs.choices.split == "Xcg,Zcg/m,V");
     CHECK(run(m, "vs_etd", "invertible", true).lfr.order() <= 11);
 }
 

@@ -3,9 +3,10 @@
 #include <random>
 
 #include "cas/error.hpp"
-#include "realize/lfr.hpp"
+#include "realize/lfr/lfr.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 

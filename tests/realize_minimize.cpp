@@ -2,9 +2,10 @@
 // cannot, and the non-commuting Example 3.2 left alone.
 #include <catch2/catch.hpp>
 
-#include "realize/minimize.hpp"
+#include "realize/lfr/minimize.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 double valueOf(int p) { return p == kConstantBlock ? 1.0 : 0.35 - 0.2 * p; }
@@ -19,7 +20,7 @@ void sameMatrix(const Lfr& a, const Lfr& b) {
 TEST_CASE("Example 3.1: d1 + d1 built with the object API reduces to order 1", "[realize][minimize]") {
     Lfr twice = mergeBlocks(add(elementary(0), elementary(0)));
     REQUIRE(twice.order() == 2);
-    for (const Lfr& r : {reduceNd(twice), reduce1d(twice)}) {
+    for (const Lfr& r : {minimizeNd(twice), minimize1d(twice)}) {
         CHECK(r.order() == 1);
         sameMatrix(twice, r);
     }
@@ -30,9 +31,9 @@ TEST_CASE("a shared rational function of two parameters: 1-D leaves it, n-D redu
     Lfr g = inverse(add(elementary(0), elementary(1)));
     Lfr column = mergeBlocks(rows({g, g}));
     REQUIRE(column.order() == 4);
-    Lfr oneD = reduce1d(column);
+    Lfr oneD = minimize1d(column);
     CHECK(oneD.order() == 4);
-    Lfr nD = reduceNd(column);
+    Lfr nD = minimizeNd(column);
     CHECK(nD.order() == 2);
     CHECK(nD.blockSize(0) == 1);
     CHECK(nD.blockSize(1) == 1);
@@ -44,25 +45,25 @@ TEST_CASE("Example 3.2: d1 d2 - d2 d1 cannot be reduced by structured transforma
     Lfr d1d2 = multiply(elementary(0), elementary(1)), d2d1 = multiply(elementary(1), elementary(0));
     Lfr difference = mergeBlocks(subtract(d1d2, d2d1));
     REQUIRE(difference.order() == 4);
-    CHECK(reduceNd(difference).order() == 4);
+    CHECK(minimizeNd(difference).order() == 4);
 }
 
 TEST_CASE("an LFR with a known non-minimal part reduces to its minimal core", "[realize][minimize]") {
     // A random (generically minimal) core of order {2, 3} hidden behind a block-diagonal similarity
     // and extended by uncontrollable and unobservable coordinates.
     Lfr core = randomLfr({{0, 2}, {1, 3}}, 2, 2, 5);
-    REQUIRE(reduceNd(core).order() == 5);
+    REQUIRE(minimizeNd(core).order() == 5);
     Lfr redundant = mergeBlocks(columns({core, core}));  // [G, G] = G [I, I]
     REQUIRE(redundant.order() == 10);
     Lfr extended = mergeBlocks(add(core, multiply(multiply(constantLfr(MatrixXd::Zero(2, 1)), randomLfr({{0, 1}, {1, 1}}, 1, 1, 6)),
                                                   constantLfr(MatrixXd::Zero(1, 2)))));
     REQUIRE(extended.order() == 7);
-    Lfr reduced = reduceNd(extended);
+    Lfr reduced = minimizeNd(extended);
     CHECK(reduced.order() == 5);
     CHECK(reduced.blockSize(0) == 2);
     CHECK(reduced.blockSize(1) == 3);
     sameMatrix(extended, reduced);
-    Lfr halved = reduceNd(redundant);
+    Lfr halved = minimizeNd(redundant);
     CHECK(halved.order() == 5);
     sameMatrix(redundant, halved);
 }
@@ -82,12 +83,12 @@ TEST_CASE("approximation truncates by balanced values and changes the matrix lit
     // d0 + 1e-7 * d0^2 * d1: the second term is nearly invisible on [-1, 1].
     Lfr small = scale(1e-7, multiply(power(elementary(0), 2), elementary(1)));
     Lfr g = mergeBlocks(add(elementary(0), small));
-    REQUIRE(reduceNd(g).order() >= 3);
+    REQUIRE(minimizeNd(g).order() >= 3);
     Lfr approx = approximate(g, 1e-4);
     CHECK(approx.order() == 1);
     for (double t : {-1.0, 0.3, 1.0}) {
         auto at = [&](const Lfr& x) { return evaluate(x, [&](int p) { return p == 0 ? t : -t; })(0, 0); };
         CHECK(std::abs(at(approx) - at(g)) < 1e-6);
     }
-    CHECK(approximate(g, 1e-12).order() == reduceNd(g).order());
+    CHECK(approximate(g, 1e-12).order() == minimizeNd(g).order());
 }

@@ -1,10 +1,11 @@
 #include <catch2/catch.hpp>
 
 #include "cas/error.hpp"
-#include "realize/lfr.hpp"
-#include "realize/normalize.hpp"
+#include "realize/lfr/lfr.hpp"
+#include "realize/lfr/normalize.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 TEST_CASE("Lemma 2.8: the normalized LFR at t equals the LFR at delta = map(t)", "[realize][normalize]") {
     // 1/d0 + d0*d1^2 + d1: needs the constant block before normalization.

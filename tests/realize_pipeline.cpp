@@ -4,10 +4,11 @@
 #include "tests/support.hpp"
 
 #include "cas/error.hpp"
-#include "realize/normalize.hpp"
-#include "realize/pipeline.hpp"
+#include "realize/lfr/normalize.hpp"
+#include "realize/driver/pipeline.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 using test::example;
@@ -116,14 +117,14 @@ TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline]
     auto with = [&](const std::string& method, const std::string& reduce, bool tryHard) {
         RealizeOptions o;
         o.method = method;
-        o.reduce = reduce;
+        o.minimize = reduce;
         o.normalize = true;
         o.tryHard = tryHard;
-        o.tryHardOptions.progress = false;
+        o.search.progress = false;
         return realizeModel(m, o);
     };
     auto none = with("none", "nd", false);
-    CHECK(none.unreduced.order() == 69);
+    CHECK(none.unminimized.order() == 69);
     CHECK(none.lfr.order() <= 20);
     CHECK(none.check.maxRelativeError <= 1e-10);
     for (const char* method : {"horner", "confrac"}) {

@@ -2,9 +2,10 @@
 
 #include "tests/support.hpp"
 
-#include "realize/pipeline.hpp"
+#include "realize/driver/pipeline.hpp"
 
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 using test::example;
@@ -12,8 +13,8 @@ RealizeResult tryHard(const cas::Model& m, const std::string& method, int worker
     RealizeOptions o;
     o.method = method;
     o.tryHard = true;
-    o.tryHardOptions.workers = workers;
-    o.tryHardOptions.progress = false;
+    o.search.workers = workers;
+    o.search.progress = false;
     return realizeModel(m, o);
 }
 }  // namespace
@@ -34,9 +35,9 @@ TEST_CASE("try-hard on a29 meets Table 5.8 (Horner 26, confrac 34, parfrac 48)",
         auto r = tryHard(m, method);
         CHECK(r.lfr.order() <= bar);
         CHECK(r.check.maxRelativeError <= 1e-10);
-        REQUIRE(r.tryHard);
-        CHECK(r.tryHard->candidates == 24);
-        CHECK(r.tryHard->evaluated == 24);
+        REQUIRE(r.search);
+        CHECK(r.search->candidates == 24);
+        CHECK(r.search->evaluated == 24);
     }
 }
 
@@ -45,7 +46,7 @@ TEST_CASE("the try-hard result does not depend on the number of workers", "[real
     auto one = tryHard(m, "horner", 1), three = tryHard(m, "horner", 3);
     CHECK(one.lfr.order() == three.lfr.order());
     CHECK(one.lfr.M() == three.lfr.M());
-    REQUIRE(one.tryHard->orderings.size() == three.tryHard->orderings.size());
-    for (std::size_t k = 0; k < one.tryHard->orderings.size(); ++k)
-        CHECK(one.tryHard->orderings[k].ordering == three.tryHard->orderings[k].ordering);
+    REQUIRE(one.choices.orderings.size() == three.choices.orderings.size());
+    for (std::size_t k = 0; k < one.choices.orderings.size(); ++k)
+        CHECK(one.choices.orderings[k].ordering == three.choices.orderings[k].ordering);
 }

@@ -5,10 +5,14 @@
 #include "tests/support.hpp"
 
 #include "cas/model.hpp"
-#include "reduce/matrix.hpp"
+#include "reduce/internal/terms.hpp"
+#include "reduce/etd.hpp"
+#include "reduce/morton.hpp"
+#include "reduce/vs.hpp"
 
 using namespace GiNaC;
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 using test::Vars;
@@ -27,9 +31,9 @@ void represents(const reduce::Form& f, const matrix& m, const std::vector<symbol
             CHECK(a == Approx(b).margin(1e-12));
         }
 }
-reduce::Form etd(const matrix& m, const std::vector<symbol>& p) { return reduce::treeDecomposition(m, p); }
+reduce::Form etd(const matrix& m, const std::vector<symbol>& p) { return reduce::enhancedTreeDecomposition(m, p); }
 reduce::Form td(const matrix& m, const std::vector<symbol>& p) {
-    return reduce::treeDecomposition(m, p, {false, false, reduce::kDefaultMortonTolerance, false});
+    return reduce::treeDecomposition(m, p);
 }
 }  // namespace
 

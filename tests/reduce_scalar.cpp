@@ -7,14 +7,26 @@
 
 #include "cas/model.hpp"
 #include "reduce/scalar.hpp"
+#include "reduce/horner.hpp"
+#include "reduce/parfrac.hpp"
+#include "reduce/confrac.hpp"
 
 using namespace GiNaC;
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 using test::Vars;
 long order(const ex& e, const std::vector<symbol>& p) { return reduce::totalWrittenOrder(e, p); }
 bool equal(const ex& a, const ex& b) { return (a - b).normal().is_zero(); }
+}  // namespace
+
+namespace {
+// The entry rewrites of the three scalar passes [Hecker, §3.3].
+std::vector<std::pair<std::string, reduce::EntryRewrite>> entryRewrites() {
+    return {{"horner", reduce::hornerEntry}, {"parfrac", reduce::partialFractionEntry},
+            {"confrac", reduce::continuedFractionEntry}};
+}
 }  // namespace
 
 TEST_CASE("Horner: Example 3.4, the two orderings give 5 and 6", "[reduce][horner]") {
@@ -88,11 +100,12 @@ TEST_CASE("a pass never makes an entry worse, and keeps constants and zeros", "[
     m(0, 1) = numeric(3, 7);
     m(0, 2) = pow(v.d1 + v.d2, 5);  // as written (5 + 5) beats any expanded form
     m(0, 3) = v.d1 * v.d2;
-    for (const char* method : {"horner", "parfrac", "confrac"}) {
+    reduce::PassOptions options;
+    options.parameters = v.all;
+    options.ordering = {v.d1, v.d2};
+    for (const auto& [method, rewrite] : entryRewrites()) {
         INFO(method);
-        auto form = reduce::scalarPass(m, reduce::scalarRewrite(method),
-                                       [&](unsigned, unsigned) { return reduce::Ordering{v.d1, v.d2}; }, v.all);
-        matrix out = reduce::formMatrix(form);
+        matrix out = reduce::formMatrix(reduce::scalarPass(m, rewrite, options).form);
         for (unsigned j = 0; j < 4; ++j) CHECK(equal(out(0, j), m(0, j)));
         CHECK(order(out(0, 2), v.all) == 10);
         CHECK(order(out(0, 3), v.all) == 2);
@@ -102,8 +115,9 @@ TEST_CASE("a pass never makes an entry worse, and keeps constants and zeros", "[
 TEST_CASE("a parameter that appears only with negative powers", "[reduce][scalar]") {
     Vars v;
     ex g = 1 / pow(v.d1, 2) + v.d2 / v.d1;
-    for (const char* method : {"horner", "parfrac", "confrac"}) {
-        ex r = reduce::scalarRewrite(method)(g, {v.d1, v.d2});
+    for (const auto& [method, rewrite] : entryRewrites()) {
+        INFO(method);
+        ex r = rewrite(g, {v.d1, v.d2});
         CHECK(equal(r, g));
         CHECK(order(r, v.all) == 3);  // d1^-1 (d2 + d1^-1)
     }

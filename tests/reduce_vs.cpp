@@ -4,15 +4,19 @@
 #include "tests/support.hpp"
 
 #include "cas/error.hpp"
-#include "reduce/matrix.hpp"
+#include "reduce/internal/terms.hpp"
+#include "reduce/etd.hpp"
+#include "reduce/morton.hpp"
+#include "reduce/vs.hpp"
 
 using namespace GiNaC;
 using namespace lfrc;
+using namespace lfrc::realize;
 
 namespace {
 using test::Vars;
 reduce::Form split(const matrix& m, const std::string& text, const std::vector<symbol>& p) {
-    return reduce::variableSplitting(reduce::termMatrix(m, p), reduce::parseSplit(text, p), p);
+    return reduce::variableSplitting(m, reduce::parseSplit(text, p), p);
 }
 double at(const reduce::Form& f, const std::vector<symbol>& p, unsigned i, unsigned j) {
     exmap point;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cas/model.hpp"
-#include "realize/lfr.hpp"
+#include "realize/lfr/lfr.hpp"
 
 namespace lfrc::test {
 
@@ -21,8 +21,8 @@ inline cas::Model example(const std::string& name) {
 }
 
 // Block sizes of an LFR in the model's parameter order.
-inline std::vector<Index> blockSizes(const cas::Model& m, const Lfr& l) {
-    std::vector<Index> out;
+inline std::vector<realize::Index> blockSizes(const cas::Model& m, const realize::Lfr& l) {
+    std::vector<realize::Index> out;
     for (std::size_t i = 0; i < m.parameters().size(); ++i) out.push_back(l.blockSize(static_cast<int>(i)));
     return out;
 }

@@ -1,0 +1,22 @@
+// Lower bounds of the LFR order (section 3.6).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "cas/model.hpp"
+
+namespace lfrc::realize {
+
+struct OrderBound {
+    long lowerBound = 0;             // sum of the one-parameter minimal orders
+    std::vector<long> blocks;        // per parameter
+    long simpleBound = 0;            // sum over parameters of the largest degree of an entry
+    std::vector<long> simpleBlocks;
+};
+
+// For each parameter, the others are fixed at random rational points of the box and the minimal
+// order of the one-parameter matrix G_i(delta_i) is computed exactly: its McMillan degree, the rank
+// of the block Hankel matrix of its Taylor coefficients at a regular rational point.
+OrderBound orderBound(const cas::Model& model, std::uint64_t seed = 1);
+
+}  // namespace lfrc::realize

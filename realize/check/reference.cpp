@@ -1,0 +1,46 @@
+#include "realize/check/reference.hpp"
+
+#include <memory>
+
+#include "cas/evaluate.hpp"
+
+namespace lfrc::realize {
+using Eigen::MatrixXd;
+
+Reference matrixReference(const cas::Model& model) {
+    auto compiled = std::make_shared<cas::CompiledMatrix>(model.matrix(), model.symbols());
+    return [compiled](const std::vector<long double>& values, double) {
+        auto flat = (*compiled)(values);
+        MatrixXd G(compiled->rows(), compiled->cols());
+        for (unsigned i = 0; i < compiled->rows(); ++i)
+            for (unsigned j = 0; j < compiled->cols(); ++j) G(i, j) = static_cast<double>(flat[i * compiled->cols() + j]);
+        return G;
+    };
+}
+
+Reference descriptorReference(const cas::Model& model) {
+    const auto& s = *model.system();
+    auto symbols = model.symbols();
+    auto E = std::make_shared<cas::CompiledMatrix>(s.E, symbols), A = std::make_shared<cas::CompiledMatrix>(s.A, symbols),
+         B = std::make_shared<cas::CompiledMatrix>(s.B, symbols), C = std::make_shared<cas::CompiledMatrix>(s.C, symbols),
+         D = std::make_shared<cas::CompiledMatrix>(s.D, symbols);
+    auto numeric = [](const cas::CompiledMatrix& c, const std::vector<long double>& values) {
+        auto flat = c(values);
+        MatrixXd out(c.rows(), c.cols());
+        for (unsigned i = 0; i < c.rows(); ++i)
+            for (unsigned j = 0; j < c.cols(); ++j) out(i, j) = static_cast<double>(flat[i * c.cols() + j]);
+        return out;
+    };
+    return [=](const std::vector<long double>& values, double inverseS) {
+        // D + C (sE - A)^-1 B = D + C (E - A/s)^-1 B / s.
+        MatrixXd pencil = numeric(*E, values) - inverseS * numeric(*A, values);
+        MatrixXd X = pencil.fullPivLu().solve(numeric(*B, values));
+        return MatrixXd(numeric(*D, values) + inverseS * numeric(*C, values) * X);
+    };
+}
+
+Reference modelReference(const cas::Model& model) {
+    return model.hasMatrix() ? matrixReference(model) : descriptorReference(model);
+}
+
+}  // namespace lfrc::realize

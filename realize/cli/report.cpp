@@ -1,0 +1,227 @@
+#include "realize/cli/report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "realize/lfr/normalize.hpp"
+
+namespace lfrc::cli {
+using namespace lfrc::realize;
+using Json = nlohmann::ordered_json;
+
+std::string blockName(const cas::Model& model, int param) {
+    if (param == kConstantBlock) return "1";
+    if (param == kIntegratorBlock) return "1/s";
+    return model.parameters().at(param).name;
+}
+
+std::string formatError(double e) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2e", e);
+    return buf;
+}
+
+Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
+    const auto maps = normalizationMaps(model);
+    Json blocks = Json::array();
+    for (const auto& b : lfr.blocks()) {
+        Json block{{"name", blockName(model, b.param)}, {"size", b.size}};
+        if (normalized && b.param >= 0) {
+            block["gamma"] = maps[b.param].gamma;
+            block["alpha"] = maps[b.param].alpha;
+            block["beta"] = maps[b.param].beta;
+        }
+        blocks.push_back(block);
+    }
+    return blocks;
+}
+
+Json resultJson(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
+    const Lfr& lfr = result.lfr;
+    Json M = Json::array();
+    for (Index i = 0; i < lfr.M().rows(); ++i) {
+        Json row = Json::array();
+        for (Index j = 0; j < lfr.M().cols(); ++j) row.push_back(lfr.M()(i, j));
+        M.push_back(row);
+    }
+    Json out{{"model", model.name()},
+             {"method", result.method},
+             {"normalized", result.normalized},
+             {"order", lfr.order()},
+             {"blocks", blocksJson(model, lfr, result.normalized)},
+             {"rows", lfr.rows()},
+             {"cols", lfr.cols()},
+             {"convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"},
+             {"M", M},
+             {"unreduced_order", result.unminimized.order()},
+             {"max_error", result.check.maxAbsoluteError},
+             {"max_relative_error", result.check.maxRelativeError},
+             {"samples", result.check.samples}};
+    out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
+    const auto& choices = result.choices;
+    if (!choices.split.empty()) out["split"] = Json{{"split", choices.split}, {"searched", choices.splitsSearched}};
+    if (result.search) {
+        Json orderings = Json::array();
+        for (const auto& e : choices.orderings) {
+            Json names = Json::array();
+            for (const auto& s : e.ordering) names.push_back(s.get_name());
+            orderings.push_back(Json{{"row", e.row + 1}, {"col", e.col + 1}, {"ordering", names}, {"order", e.order}});
+        }
+        out["tryhard"] = Json{{"candidates", result.search->candidates},
+                              {"evaluated", result.search->evaluated},
+                              {"interrupted", result.search->interrupted},
+                              {"orderings", orderings}};
+    }
+    if (options.showForm && result.form) out["form"] = reduce::describe(*result.form);
+    return out;
+}
+
+std::string resultText(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
+    const Lfr& lfr = result.lfr;
+    std::ostringstream os;
+    os << "model     " << model.name() << "\n";
+    os << "method    " << result.method << (result.normalized ? " (normalized to [-1, 1])" : "") << "\n";
+    os << "order     " << lfr.order() << "  {";
+    bool first = true;
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) {
+        os << (first ? "" : ", ") << model.parameters()[i].name << " " << lfr.blockSize(static_cast<int>(i));
+        first = false;
+    }
+    os << "}";
+    if (lfr.constantSize() > 0) os << "  + constant block 1 of size " << lfr.constantSize();
+    if (lfr.blockSize(kIntegratorBlock) > 0) os << "  + integrator block 1/s of size " << lfr.blockSize(kIntegratorBlock);
+    os << "\n";
+    if (result.unminimized.n() != lfr.n() || result.unminimized.order() != lfr.order()) {
+        os << "minimized from order " << result.unminimized.order() << "  {";
+        for (std::size_t i = 0; i < model.parameters().size(); ++i)
+            os << (i ? ", " : "") << model.parameters()[i].name << " " << result.unminimized.blockSize(static_cast<int>(i));
+        os << "}\n";
+    }
+    os << "size      M is " << lfr.M().rows() << " x " << lfr.M().cols() << ", G is " << lfr.rows() << " x " << lfr.cols()
+       << "\n";
+    os << "error     " << formatError(result.check.maxAbsoluteError) << " absolute, "
+       << formatError(result.check.maxRelativeError) << " relative (max over " << result.check.samples
+       << " random points" << (result.check.skipped ? ", " + std::to_string(result.check.skipped) + " skipped at poles" : "")
+       << ")\n";
+    if (options.timing) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4f", result.seconds);
+        os << "time      " << buf << " s\n";
+    }
+    const auto& choices = result.choices;
+    if (!choices.split.empty())
+        os << "split     " << choices.split << " (best of " << choices.splitsSearched << " searched)\n";
+    if (result.search) {
+        os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates
+           << (choices.split.empty() ? " orderings" : " splits")
+           << (result.search->interrupted ? " (interrupted: best so far)" : "") << "\n";
+        for (const auto& e : choices.orderings) {
+            if (e.ordering.size() < 2) continue;
+            os << "  entry (" << e.row + 1 << "," << e.col + 1 << "): order " << e.order << ", ordering ";
+            for (std::size_t k = 0; k < e.ordering.size(); ++k) os << (k ? "," : "") << e.ordering[k].get_name();
+            os << "\n";
+        }
+    }
+    if (options.showForm && result.form) os << "form      " << reduce::describe(*result.form) << "\n";
+    return os.str();
+}
+
+namespace {
+Json perParameter(const cas::Model& model, const std::vector<long>& sizes) {
+    Json out = Json::object();
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) out[model.parameters()[i].name] = sizes[i];
+    return out;
+}
+}  // namespace
+
+Json boundJson(const cas::Model& model, const OrderBound& bound) {
+    return Json{{"model", model.name()},
+                {"lower_bound", bound.lowerBound},
+                {"blocks", perParameter(model, bound.blocks)},
+                {"simple_bound", bound.simpleBound},
+                {"simple_blocks", perParameter(model, bound.simpleBlocks)}};
+}
+
+std::string boundText(const cas::Model& model, const OrderBound& bound) {
+    return "model        " + model.name() + "\nlower bound  " + std::to_string(bound.lowerBound) + "  " +
+           perParameter(model, bound.blocks).dump() + "\nsimple bound " + std::to_string(bound.simpleBound) + "  " +
+           perParameter(model, bound.simpleBlocks).dump() + "  (largest degree per parameter)\n";
+}
+
+namespace {
+std::string sizesText(const std::vector<long>& sizes) {
+    std::string out = "{";
+    for (std::size_t i = 0; i < sizes.size(); ++i) out += (i ? "," : "") + std::to_string(sizes[i]);
+    return out + "}";
+}
+std::vector<long> blockSizes(const cas::Model& model, const Lfr& lfr) {
+    std::vector<long> sizes;
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) sizes.push_back(lfr.blockSize(static_cast<int>(i)));
+    return sizes;
+}
+}  // namespace
+
+std::string comparisonText(const cas::Model& model, const Comparison& c, bool timing, const std::string& reduction) {
+    std::ostringstream os;
+    std::string names;
+    for (const auto& p : model.parameters()) names += (names.empty() ? "" : ",") + p.name;
+    os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, minimized: --minimize " << reduction
+       << "\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-19s %6s %-22s %8s %-22s %10s %9s\n", "method", "order", "blocks", "reduced",
+                  "reduced blocks", "max error", "seconds");
+    os << line;
+    for (std::size_t k = 0; k < c.rows.size(); ++k) {
+        const auto& row = c.rows[k];
+        std::string name = row.method + (row.tryHard ? " (try-hard)" : "");
+        if (!row.result) {
+            os << "  " << name << ": failed: " << row.failure << "\n";
+            continue;
+        }
+        const auto& r = *row.result;
+        std::string seconds = timing ? [&] {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.3f", r.seconds);
+            return std::string(b);
+        }() : "-";
+        std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %8ld %-22s %10s %9s\n", static_cast<int>(k) == c.best ? "*" : " ",
+                      name.c_str(), static_cast<long>(r.unminimized.order()), sizesText(blockSizes(model, r.unminimized)).c_str(),
+                      static_cast<long>(r.lfr.order()), sizesText(blockSizes(model, r.lfr)).c_str(),
+                      formatError(std::max(r.check.maxRelativeError, row.unminimizedError)).c_str(), seconds.c_str());
+        os << line;
+    }
+    if (c.bound) {
+        os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks) << " (section 3.6); simple bound "
+           << c.bound->simpleBound << " " << sizesText(c.bound->simpleBlocks) << "\n";
+        if (c.best >= 0)
+            os << "gap of the best row to the lower bound: " << c.rows[c.best].result->lfr.order() - c.bound->lowerBound << "\n";
+    } else if (!c.boundNote.empty()) {
+        os << "lower bound: " << c.boundNote << "\n";
+    }
+    return os.str();
+}
+
+Json comparisonJson(const cas::Model& model, const Comparison& c, bool timing) {
+    Json rows = Json::array();
+    for (std::size_t k = 0; k < c.rows.size(); ++k) {
+        const auto& row = c.rows[k];
+        Json j{{"method", row.method}, {"tryhard", row.tryHard}, {"best", static_cast<int>(k) == c.best}};
+        if (!row.result) {
+            j["failure"] = row.failure;
+        } else {
+            const auto& r = *row.result;
+            j["order"] = r.unminimized.order();
+            j["blocks"] = perParameter(model, blockSizes(model, r.unminimized));
+            j["reduced_order"] = r.lfr.order();
+            j["reduced_blocks"] = perParameter(model, blockSizes(model, r.lfr));
+            j["max_error"] = std::max(r.check.maxRelativeError, row.unminimizedError);
+            j["seconds"] = timing ? Json(r.seconds) : Json(nullptr);
+        }
+        rows.push_back(j);
+    }
+    Json out{{"model", model.name()}, {"rows", rows}};
+    if (c.bound) out["lower_bound"] = boundJson(model, *c.bound);
+    return out;
+}
+
+}  // namespace lfrc::cli

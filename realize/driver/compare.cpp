@@ -1,0 +1,59 @@
+#include "realize/driver/compare.hpp"
+
+#include "cas/error.hpp"
+
+namespace lfrc::realize {
+
+namespace {
+
+// One method, normalized last and then minimized. Any failure of the method (bad input for it, a
+// numerical failure, GiNaC's own exceptions, a broken invariant) fails its row, not the table.
+ComparisonRow compareRow(const cas::Model& model, const Method& method, const CompareOptions& options) {
+    ComparisonRow row;
+    row.method = method.name;
+    row.tryHard = !options.quick && method.accepts(kTakesTryHard);
+    RealizeOptions o;
+    o.method = method.name;
+    o.normalize = true;
+    o.minimize = options.minimize;
+    o.samples = options.samples;
+    o.descriptor = options.descriptor;
+    o.tryHard = row.tryHard;
+    o.search = options.search;
+    try {
+        row.result = realizeModel(model, o);
+        row.unminimizedError =
+            verify(row.result->unminimized, model, modelReference(model), true, options.samples, o.seed).maxRelativeError;
+    } catch (const std::exception& e) {
+        row.result.reset();
+        row.failure = e.what();
+    }
+    return row;
+}
+
+bool betterRow(const RealizeResult& a, const RealizeResult& b) {
+    return a.lfr.order() < b.lfr.order() || (a.lfr.order() == b.lfr.order() && a.unminimized.order() < b.unminimized.order());
+}
+
+}  // namespace
+
+Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
+    Comparison out;
+    for (const auto& method : methods()) out.rows.push_back(compareRow(model, method, options));
+    for (std::size_t k = 0; k < out.rows.size(); ++k) {
+        const auto& r = out.rows[k].result;
+        if (r && (out.best < 0 || betterRow(*r, *out.rows[out.best].result))) out.best = static_cast<int>(k);
+    }
+    if (!model.hasMatrix()) {
+        out.boundNote = "the lower bound of section 3.6 is computed for matrix models";
+        return out;
+    }
+    try {
+        out.bound = orderBound(model);
+    } catch (const Error& e) {
+        out.boundNote = e.what();
+    }
+    return out;
+}
+
+}  // namespace lfrc::realize

@@ -1,0 +1,66 @@
+#include "realize/driver/methods.hpp"
+
+#include "cas/error.hpp"
+#include "reduce/confrac.hpp"
+#include "reduce/direct.hpp"
+#include "reduce/etd.hpp"
+#include "reduce/horner.hpp"
+#include "reduce/morton.hpp"
+#include "reduce/parfrac.hpp"
+#include "reduce/vs.hpp"
+
+namespace lfrc::realize {
+
+const std::vector<Method>& methods() {
+    static const std::vector<Method> list{
+        {"none", "every entry expanded (a rational one as numerator over denominator): the order metric [Hecker, §3.2]",
+         0, true, reduce::none},
+        {"written", "the entries as written: sums in parallel, products in series, nothing expanded", 0, false,
+         reduce::written},
+        {"horner", "nested multivariate Horner forms [Hecker, §3.3.1], also of the rational factors",
+         kTakesTryHard | kTakesOrder, true, reduce::horner, reduce::hornerSearch},
+        {"parfrac", "multivariate partial fractions [Hecker, §3.3.2]", kTakesTryHard | kTakesOrder, true,
+         reduce::parfrac, reduce::parfracSearch},
+        {"confrac", "continued fractions w.r.t. the first parameter [Hecker, §3.3.3]", kTakesTryHard | kTakesOrder,
+         true, reduce::confrac, reduce::confracSearch},
+        {"morton", "Morton's method: G0 + sum c_i(delta) L_i R_i from the SVD [Hecker, §3.4.1]", kTakesCoefficients,
+         false, reduce::morton},
+        {"td", "tree decomposition [Hecker, §3.4.2, Algorithm 1]", 0, false, reduce::td},
+        {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", 0, false, reduce::etd},
+        {"vs_etd", "variable splitting G = V U with condensation, both factors by the ETD [Hecker, §3.5]",
+         kTakesTryHard | kTakesSplit, false, reduce::vsEtd, reduce::vsEtdSearch},
+    };
+    return list;
+}
+
+const char* optionName(MethodOption option) {
+    switch (option) {
+        case kTakesTryHard: return "--tryhard";
+        case kTakesSplit: return "--split";
+        case kTakesOrder: return "--order";
+        case kTakesCoefficients: return "--coefficients";
+    }
+    LFRC_ASSERT(false, "unknown method option");
+    return "";
+}
+
+std::string methodNames(const std::string& separator) {
+    std::string out;
+    for (const auto& m : methods()) out += (out.empty() ? "" : separator) + m.name;
+    return out;
+}
+
+const Method& findMethod(const std::string& name) {
+    for (const auto& m : methods())
+        if (name == m.name) return m;
+    throw InputError("unknown method '" + name + "' (known: " + methodNames(", ") + ")");
+}
+
+std::string methodsTaking(MethodOption option) {
+    std::string out;
+    for (const auto& m : methods())
+        if (m.accepts(option)) out += (out.empty() ? "" : ", ") + std::string(m.name);
+    return out.empty() ? "no method" : out;
+}
+
+}  // namespace lfrc::realize

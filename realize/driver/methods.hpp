@@ -1,0 +1,48 @@
+// The one list of methods. Everything that names a method iterates it: `realize --method`,
+// `compare`, `--help`, the README check and the conformance tests. Adding a method is its own
+// files plus one entry in methods.cpp.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cas/model.hpp"
+#include "realize/lfr/lfr.hpp"
+#include "reduce/pass.hpp"
+
+namespace lfrc::realize {
+
+struct RealizeOptions;
+
+// The method options a user may give; a method lists the ones it takes.
+enum MethodOption : unsigned {
+    kTakesTryHard = 1u << 0,       // --tryhard
+    kTakesSplit = 1u << 1,         // --split
+    kTakesOrder = 1u << 2,         // --order
+    kTakesCoefficients = 1u << 3,  // --coefficients
+};
+const char* optionName(MethodOption option);  // "--tryhard", ...
+
+// A numerical method: the model's matrix (the descriptor matrix for systems) straight to an LFR,
+// without a symbolic form.
+using NumericalMethod = Lfr (*)(const GiNaC::matrix& m, const cas::Model& model, const RealizeOptions& options);
+
+struct Method {
+    const char* name;
+    const char* summary;  // one line, for --help and the README
+    unsigned takes;       // MethodOption bits
+    bool neverWorseThanNone;              // a promise the conformance suite checks
+    reduce::MatrixPass rewrite = nullptr;       // symbolic: matrix -> form
+    reduce::SearchSpaceOf search = nullptr;     // its --tryhard search space
+    NumericalMethod numerical = nullptr;        // numerical: matrix -> LFR
+    bool accepts(MethodOption option) const { return (takes & option) != 0; }
+};
+
+const std::vector<Method>& methods();
+// The method of that name; InputError listing the known ones otherwise.
+const Method& findMethod(const std::string& name);
+// "horner, parfrac, confrac": the methods that take an option, for messages.
+std::string methodsTaking(MethodOption option);
+// "none|written|...": the names, joined.
+std::string methodNames(const std::string& separator);
+
+}  // namespace lfrc::realize

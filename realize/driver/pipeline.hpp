@@ -1,0 +1,56 @@
+// The three-step procedure for one model [Hecker, §1]: rewrite (reduce/, or a numerical method),
+// realize, normalize last, minimize numerically, verify.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cas/model.hpp"
+#include "cas/tolerances.hpp"
+#include "realize/check/reference.hpp"
+#include "realize/check/verify.hpp"
+#include "realize/driver/methods.hpp"
+#include "realize/driver/search.hpp"
+#include "realize/lfr/lfr.hpp"
+#include "realize/lfr/realize_form.hpp"
+#include "reduce/pass.hpp"
+
+namespace lfrc::realize {
+
+struct RealizeOptions {
+    std::string method = "none";  // a name of methods()
+    bool normalize = false;       // [Hecker, Lemma 2.8] as the last step
+    bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
+    int samples = 200;
+    std::uint64_t seed = 1;
+    long maxOrder = kDefaultMaxOrder;
+    std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
+    std::string minimize = "none";      // --minimize (--reduce) none|1d|nd|approx:TOL, after --normalize when given
+    double rankTolerance = cas::kRankTolerance;  // rank decisions of the exact minimization
+    std::string descriptor = "invertible";       // --descriptor general|invertible [Hecker, §2.4]
+    std::vector<std::string> coefficients;       // --coefficients: Morton's c_i(delta), as expressions
+    double svdTolerance = cas::kSvdTolerance;    // --svd-tol: rank of the SVD factorizations
+    std::string split;                           // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
+    bool tryHard = false;                        // --tryhard: the method's search space, in workers
+    SearchOptions search;
+};
+
+struct RealizeResult {
+    std::string method;
+    std::optional<reduce::Form> form;  // the rewritten form (symbolic methods)
+    reduce::PassChoices choices;       // what the pass chose: split, orderings
+    std::optional<SearchSummary> search;  // with --tryhard
+    Lfr lfr;
+    Lfr unminimized;  // the realization before --minimize (the same as lfr without it)
+    bool normalized = false;
+    Verification check;
+    double seconds = 0;  // rewriting, realization, normalization, minimization (not the verification)
+};
+
+RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
+
+// The numerical minimization of --minimize on an LFR of the model.
+Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model, bool normalized);
+
+}  // namespace lfrc::realize

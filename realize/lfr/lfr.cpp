@@ -1,0 +1,408 @@
+#include "realize/lfr/lfr.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include <Eigen/Sparse>
+
+#include "cas/error.hpp"
+
+namespace lfrc::realize {
+
+namespace {
+
+Index totalSize(const std::vector<Block>& blocks) {
+    Index n = 0;
+    for (const auto& b : blocks) n += b.size;
+    return n;
+}
+
+std::vector<Block> concatBlocks(const std::vector<Lfr>& parts) {
+    std::vector<Block> out;
+    for (const auto& p : parts) out.insert(out.end(), p.blocks().begin(), p.blocks().end());
+    return out;
+}
+
+// One label per coordinate of Delta.
+std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
+    std::vector<int> labels;
+    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b.param);
+    return labels;
+}
+
+std::vector<Block> blocksOfLabels(const std::vector<int>& labels) {
+    std::vector<Block> out;
+    for (int label : labels) {
+        if (!out.empty() && out.back().param == label) ++out.back().size;
+        else out.push_back({label, 1});
+    }
+    return out;
+}
+
+MatrixXd identity(Index n) { return MatrixXd::Identity(n, n); }
+
+}  // namespace
+
+Lfr::Lfr(MatrixXd M, std::vector<Block> blocks, Index rows, Index cols)
+    : M_(std::move(M)), blocks_(std::move(blocks)), n_(totalSize(blocks_)), rows_(rows), cols_(cols) {
+    blocks_.erase(std::remove_if(blocks_.begin(), blocks_.end(), [](const Block& b) { return b.size == 0; }), blocks_.end());
+    if (M_.rows() != n_ + rows_ || M_.cols() != n_ + cols_)
+        throw InputError("LFR matrix of size " + std::to_string(M_.rows()) + "x" + std::to_string(M_.cols()) +
+                    " does not fit Delta of size " + std::to_string(n_));
+}
+
+Index Lfr::order() const {
+    Index r = 0;
+    for (const auto& b : blocks_)
+        if (b.param >= 0) r += b.size;
+    return r;
+}
+
+Index Lfr::blockSize(int param) const {
+    Index r = 0;
+    for (const auto& b : blocks_)
+        if (b.param == param) r += b.size;
+    return r;
+}
+
+Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const {
+    Eigen::VectorXd d(n_);
+    Index k = 0;
+    for (const auto& b : blocks_) {
+        double v = b.param == kConstantBlock ? 1.0 : valueOf(b.param);
+        d.segment(k, b.size).setConstant(v);
+        k += b.size;
+    }
+    return d;
+}
+
+Lfr constantLfr(const MatrixXd& D) { return Lfr(D, {}, D.rows(), D.cols()); }
+
+Lfr elementary(int param) { return scalarIdentity(param, 1); }
+
+Lfr scalarIdentity(int param, Index size) {
+    MatrixXd M = MatrixXd::Zero(2 * size, 2 * size);
+    M.topRightCorner(size, size).setIdentity();
+    M.bottomLeftCorner(size, size).setIdentity();
+    return Lfr(M, {{param, size}}, size, size);
+}
+
+Lfr sum(const std::vector<Lfr>& terms) {
+    if (terms.empty()) throw InputError("sum of no LFRs");
+    const Index p = terms[0].rows(), m = terms[0].cols();
+    Index n = 0;
+    for (const auto& t : terms) {
+        if (t.rows() != p || t.cols() != m) throw InputError("sum of LFRs of different sizes");
+        n += t.n();
+    }
+    MatrixXd M = MatrixXd::Zero(n + p, n + m);
+    Index k = 0;
+    for (const auto& t : terms) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n, t.n(), m) = t.B();
+        M.block(n, k, p, t.n()) = t.C();
+        M.bottomRightCorner(p, m) += t.D();
+        k += t.n();
+    }
+    return Lfr(std::move(M), concatBlocks(terms), p, m);
+}
+
+Lfr add(const Lfr& a, const Lfr& b) { return sum({a, b}); }
+Lfr subtract(const Lfr& a, const Lfr& b) { return sum({a, negate(b)}); }
+Lfr negate(const Lfr& a) { return scale(-1.0, a); }
+
+Lfr scale(double c, const Lfr& a) {
+    MatrixXd M = a.M();
+    M.bottomRows(a.rows()) *= c;
+    return Lfr(std::move(M), a.blocks(), a.rows(), a.cols());
+}
+
+Lfr leftMultiply(const MatrixXd& K, const Lfr& a) {
+    if (K.cols() != a.rows()) throw InputError("product of matrices of incompatible sizes");
+    MatrixXd M(a.n() + K.rows(), a.n() + a.cols());
+    M.topRows(a.n()) = a.M().topRows(a.n());
+    M.bottomRows(K.rows()) = K * a.M().bottomRows(a.rows());
+    return Lfr(std::move(M), a.blocks(), K.rows(), a.cols());
+}
+
+Lfr rightMultiply(const Lfr& a, const MatrixXd& K) {
+    if (a.cols() != K.rows()) throw InputError("product of matrices of incompatible sizes");
+    MatrixXd M(a.n() + a.rows(), a.n() + K.cols());
+    M.leftCols(a.n()) = a.M().leftCols(a.n());
+    M.rightCols(K.cols()) = a.M().rightCols(a.cols()) * K;
+    return Lfr(std::move(M), a.blocks(), a.rows(), K.cols());
+}
+
+Lfr multiply(const Lfr& a, const Lfr& b) {
+    if (a.cols() != b.rows()) throw InputError("product of matrices of incompatible sizes");
+    if (a.n() == 0) return leftMultiply(a.D(), b);
+    if (b.n() == 0) return rightMultiply(a, b.D());
+    const Index n1 = a.n(), n2 = b.n(), p = a.rows(), m = b.cols(), n = n1 + n2;
+    MatrixXd M = MatrixXd::Zero(n + p, n + m);
+    M.block(0, 0, n1, n1) = a.A();
+    M.block(0, n1, n1, n2) = a.B() * b.C();
+    M.block(0, n, n1, m) = a.B() * b.D();
+    M.block(n1, n1, n2, n2) = b.A();
+    M.block(n1, n, n2, m) = b.B();
+    M.block(n, 0, p, n1) = a.C();
+    M.block(n, n1, p, n2) = a.D() * b.C();
+    M.block(n, n, p, m) = a.D() * b.D();
+    return Lfr(std::move(M), concatBlocks({a, b}), p, m);
+}
+
+Lfr power(const Lfr& a, int k) {
+    if (k < 1) throw InputError("power of an LFR needs k >= 1");
+    Lfr out = a;
+    for (int i = 1; i < k; ++i) out = multiply(out, a);
+    return out;
+}
+
+Lfr columns(const std::vector<Lfr>& parts) {
+    if (parts.empty()) throw InputError("concatenation of no LFRs");
+    const Index p = parts[0].rows();
+    Index n = 0, m = 0;
+    for (const auto& t : parts) {
+        if (t.rows() != p) throw InputError("column concatenation of LFRs with different numbers of rows");
+        n += t.n();
+        m += t.cols();
+    }
+    MatrixXd M = MatrixXd::Zero(n + p, n + m);
+    Index k = 0, c = 0;
+    for (const auto& t : parts) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n + c, t.n(), t.cols()) = t.B();
+        M.block(n, k, p, t.n()) = t.C();
+        M.block(n, n + c, p, t.cols()) = t.D();
+        k += t.n();
+        c += t.cols();
+    }
+    return Lfr(std::move(M), concatBlocks(parts), p, m);
+}
+
+Lfr rows(const std::vector<Lfr>& parts) {
+    std::vector<Lfr> transposed;
+    for (const auto& p : parts) transposed.push_back(transpose(p));
+    return transpose(columns(transposed));
+}
+
+Lfr blockDiagonal(const std::vector<Lfr>& parts) {
+    Index n = 0, p = 0, m = 0;
+    for (const auto& t : parts) {
+        n += t.n();
+        p += t.rows();
+        m += t.cols();
+    }
+    MatrixXd M = MatrixXd::Zero(n + p, n + m);
+    Index k = 0, r = 0, c = 0;
+    for (const auto& t : parts) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n + c, t.n(), t.cols()) = t.B();
+        M.block(n + r, k, t.rows(), t.n()) = t.C();
+        M.block(n + r, n + c, t.rows(), t.cols()) = t.D();
+        k += t.n();
+        r += t.rows();
+        c += t.cols();
+    }
+    return Lfr(std::move(M), concatBlocks(parts), p, m);
+}
+
+Lfr transpose(const Lfr& a) { return Lfr(a.M().transpose(), a.blocks(), a.cols(), a.rows()); }
+
+Lfr inverse(const Lfr& a) {
+    if (a.rows() != a.cols()) throw InputError("inverse of a non-square matrix");
+    const Index p = a.rows(), n = a.n();
+    MatrixXd M = MatrixXd::Zero(p + n + p, p + n + p);
+    M.block(0, 0, p, p) = a.D() + identity(p);
+    M.block(0, p, p, n) = a.C();
+    M.block(0, p + n, p, p) = identity(p);
+    M.block(p, 0, n, p) = a.B();
+    M.block(p, p, n, n) = a.A();
+    M.block(p + n, 0, p, p) = -identity(p);
+    std::vector<Block> blocks{{kConstantBlock, p}};
+    blocks.insert(blocks.end(), a.blocks().begin(), a.blocks().end());
+    return Lfr(std::move(M), blocks, p, p);
+}
+
+Lfr leftFraction(const Lfr& ND, Index p) {
+    const Index m = ND.cols() - p, n = ND.n();
+    if (ND.rows() != p || m < 0) throw InputError("left fraction: [N D] needs a square D of the row size");
+    MatrixXd M = MatrixXd::Zero(p + n + p, p + n + m);
+    M.block(0, 0, p, p) = ND.D().rightCols(p) + identity(p);
+    M.block(0, p, p, n) = ND.C();
+    M.block(0, p + n, p, m) = ND.D().leftCols(m);
+    M.block(p, 0, n, p) = ND.B().rightCols(p);
+    M.block(p, p, n, n) = ND.A();
+    M.block(p, p + n, n, m) = ND.B().leftCols(m);
+    M.block(p + n, 0, p, p) = -identity(p);
+    std::vector<Block> blocks{{kConstantBlock, p}};
+    blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
+    return Lfr(std::move(M), blocks, p, m);
+}
+
+Lfr rightFraction(const Lfr& ND, Index p) {
+    const Index q = ND.rows() - p, n = ND.n();
+    if (ND.cols() != p || q < 0) throw InputError("right fraction: [N; D] needs a square D of the column size");
+    MatrixXd M = MatrixXd::Zero(p + n + q, p + n + p);
+    M.block(0, 0, p, p) = ND.D().bottomRows(p) + identity(p);
+    M.block(0, p, p, n) = ND.C().bottomRows(p);
+    M.block(0, p + n, p, p) = -identity(p);
+    M.block(p, 0, n, p) = ND.B();
+    M.block(p, p, n, n) = ND.A();
+    M.block(p + n, 0, q, p) = ND.D().topRows(q);
+    M.block(p + n, p, q, n) = ND.C().topRows(q);
+    std::vector<Block> blocks{{kConstantBlock, p}};
+    blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
+    return Lfr(std::move(M), blocks, q, p);
+}
+
+Lfr permuteDelta(const Lfr& a, const std::vector<Index>& order) {
+    const Index n = a.n();
+    Eigen::VectorXi indices(n + a.rows()), colIndices(n + a.cols());
+    for (Index k = 0; k < n; ++k) indices[k] = colIndices[k] = static_cast<int>(order[k]);
+    for (Index k = 0; k < a.rows(); ++k) indices[n + k] = static_cast<int>(n + k);
+    for (Index k = 0; k < a.cols(); ++k) colIndices[n + k] = static_cast<int>(n + k);
+    MatrixXd M = a.M()(indices, colIndices);
+    auto labels = coordinateLabels(a.blocks());
+    std::vector<int> permuted(n);
+    for (Index k = 0; k < n; ++k) permuted[k] = labels[order[k]];
+    return Lfr(std::move(M), blocksOfLabels(permuted), a.rows(), a.cols());
+}
+
+Lfr mergeBlocks(const Lfr& a) {
+    auto labels = coordinateLabels(a.blocks());
+    std::vector<Index> order(labels.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](Index x, Index y) { return labels[x] < labels[y]; });
+    return permuteDelta(a, order);
+}
+
+MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
+    if (a.n() == 0) return a.D();
+    const char* singular = "the LFR is singular at this point (I - A Delta is not invertible)";
+    Eigen::VectorXd d = a.deltaDiagonal(valueOf);
+    MatrixXd X;
+    // Realizations are mostly sparse: beyond small sizes a sparse LU is far cheaper than a dense one.
+    const Index n = a.n();
+    const Index nonZeros = (a.A().array() != 0).count();
+    if (n > 64 && nonZeros < n * n / 8) {
+        Eigen::SparseMatrix<double> S = (MatrixXd(a.A() * d.asDiagonal())).sparseView();
+        S = -S;
+        for (Index i = 0; i < n; ++i) S.coeffRef(i, i) += 1.0;
+        S.makeCompressed();
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+        lu.compute(S);
+        if (lu.info() != Eigen::Success) throw NumericalError(singular);
+        X = lu.solve(MatrixXd(a.B()));
+    } else {
+        // Rows and columns equilibrated first, so the singularity test does not depend on the
+        // parameters' units.
+        MatrixXd S = identity(n) - a.A() * d.asDiagonal();
+        Eigen::VectorXd rowScale = S.rowwise().lpNorm<Eigen::Infinity>().cwiseInverse();
+        MatrixXd R = rowScale.asDiagonal() * S;
+        Eigen::VectorXd colScale = R.colwise().lpNorm<Eigen::Infinity>().cwiseInverse().transpose();
+        Eigen::PartialPivLU<MatrixXd> lu(R * colScale.asDiagonal());
+        if (!(lu.rcond() > 1e-14)) throw NumericalError(singular);
+        X = colScale.asDiagonal() * lu.solve(rowScale.asDiagonal() * MatrixXd(a.B()));
+    }
+    MatrixXd G = a.D() + a.C() * (d.asDiagonal() * X);
+    if (!G.allFinite()) throw NumericalError(singular);
+    return G;
+}
+
+Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf) {
+    auto labels = coordinateLabels(a.blocks());
+    std::vector<int> closed, open, openLabels;
+    std::vector<double> values;
+    for (std::size_t k = 0; k < labels.size(); ++k) {
+        std::optional<double> v = labels[k] == kConstantBlock ? std::optional<double>(1.0) : std::nullopt;
+        if (auto given = valueOf(labels[k])) v = given;
+        if (v) {
+            closed.push_back(static_cast<int>(k));
+            values.push_back(*v);
+        } else {
+            open.push_back(static_cast<int>(k));
+            openLabels.push_back(labels[k]);
+        }
+    }
+    if (closed.empty()) return a;
+    const Index n = a.n();
+    std::vector<int> outRows(a.rows()), outCols(a.cols());
+    std::iota(outRows.begin(), outRows.end(), static_cast<int>(n));
+    std::iota(outCols.begin(), outCols.end(), static_cast<int>(n));
+    const MatrixXd& M = a.M();
+    Eigen::VectorXd dc = Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Index>(values.size()));
+    MatrixXd Acc = M(closed, closed);
+    MatrixXd S = identity(Acc.rows()) - Acc * dc.asDiagonal();
+    Eigen::PartialPivLU<MatrixXd> lu(S);
+    if (!(lu.rcond() > 1e-15)) throw NumericalError("closing blocks: I - A Delta is singular at the given values");
+    // K = Dc (I - Acc Dc)^-1, applied to [A_co B_c] at once.
+    std::vector<int> openAndIn = open;
+    openAndIn.insert(openAndIn.end(), outCols.begin(), outCols.end());
+    MatrixXd right = dc.asDiagonal() * lu.solve(MatrixXd(M(closed, openAndIn)));
+    std::vector<int> openAndOut = open;
+    openAndOut.insert(openAndOut.end(), outRows.begin(), outRows.end());
+    MatrixXd out = M(openAndOut, openAndIn) + M(openAndOut, closed) * right;
+    return Lfr(std::move(out), blocksOfLabels(openLabels), a.rows(), a.cols());
+}
+
+Lfr substitute(const Lfr& a, int param, const Lfr& by) {
+    if (by.rows() != 1 || by.cols() != 1) throw InputError("substitution needs a scalar LFR");
+    auto labels = coordinateLabels(a.blocks());
+    std::vector<int> rest, replaced;
+    std::vector<int> restLabels;
+    for (std::size_t k = 0; k < labels.size(); ++k) {
+        if (labels[k] == param) replaced.push_back(static_cast<int>(k));
+        else {
+            rest.push_back(static_cast<int>(k));
+            restLabels.push_back(labels[k]);
+        }
+    }
+    if (replaced.empty()) return a;
+    const Index nR = rest.size(), r = replaced.size(), nb = by.n(), n = a.n();
+    const Index nNew = nR + r + r * nb, p = a.rows(), m = a.cols();
+    std::vector<int> outRows(p), outCols(m);
+    std::iota(outRows.begin(), outRows.end(), static_cast<int>(n));
+    std::iota(outCols.begin(), outCols.end(), static_cast<int>(n));
+    const MatrixXd& M = a.M();
+    // I_r (x) C_by and friends.
+    MatrixXd IC = MatrixXd::Zero(r, r * nb), IB = MatrixXd::Zero(r * nb, r), IA = MatrixXd::Zero(r * nb, r * nb);
+    for (Index k = 0; k < r; ++k) {
+        IC.block(k, k * nb, 1, nb) = by.C();
+        IB.block(k * nb, k, nb, 1) = by.B();
+        IA.block(k * nb, k * nb, nb, nb) = by.A();
+    }
+    const double Db = by.D()(0, 0);
+    std::vector<int> restAndOut = rest;
+    restAndOut.insert(restAndOut.end(), outRows.begin(), outRows.end());
+    MatrixXd out = MatrixXd::Zero(nNew + p, nNew + m);
+    // Row groups: rest (z_R), constant block (z_J), copies of `by` (z_hat), outputs.
+    auto place = [&](const std::vector<int>& rowSel, Index rowAt) {
+        out.block(rowAt, 0, rowSel.size(), nR) = M(rowSel, rest);
+        out.block(rowAt, nR, rowSel.size(), r) = Db * M(rowSel, replaced);
+        out.block(rowAt, nR + r, rowSel.size(), r * nb) = M(rowSel, replaced) * IC;
+        out.block(rowAt, nNew, rowSel.size(), m) = M(rowSel, outCols);
+    };
+    place(rest, 0);
+    place(replaced, nR);
+    out.block(nR + r, nR, r * nb, r) = IB;
+    out.block(nR + r, nR + r, r * nb, r * nb) = IA;
+    place(outRows, nNew);
+    std::vector<int> newLabels = restLabels;
+    newLabels.insert(newLabels.end(), r, kConstantBlock);
+    auto byLabels = coordinateLabels(by.blocks());
+    for (Index k = 0; k < r; ++k) newLabels.insert(newLabels.end(), byLabels.begin(), byLabels.end());
+    return mergeBlocks(Lfr(std::move(out), blocksOfLabels(newLabels), p, m));
+}
+
+Lfr randomLfr(const std::vector<Block>& blocks, Index rows, Index cols, unsigned seed) {
+    std::mt19937 gen(seed);
+    std::normal_distribution<double> normal;
+    const Index n = totalSize(blocks);
+    MatrixXd M(n + rows, n + cols);
+    for (Index i = 0; i < M.rows(); ++i)
+        for (Index j = 0; j < M.cols(); ++j) M(i, j) = normal(gen) / std::sqrt(double(std::max<Index>(n, 1)));
+    return Lfr(std::move(M), blocks, rows, cols);
+}
+
+}  // namespace lfrc::realize

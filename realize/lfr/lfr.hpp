@@ -1,0 +1,97 @@
+// Generalized LFR objects in the special form of section 2.3.5: a standard upper LFT
+// G = D + C Delta (I - A Delta)^-1 B whose Delta = diag(I_r0, delta_1 I_r1, ...) may hold the
+// constant block `1` (and, for descriptor models, the integrator block `1/s`).
+#pragma once
+#include <Eigen/Dense>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace lfrc::realize {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+
+constexpr int kIntegratorBlock = -2;  // 1/s, first in Delta (2.52)
+constexpr int kConstantBlock = -1;    // the constant identity block of (2.37)
+
+struct Block {
+    int param;   // parameter index (>= 0), kConstantBlock or kIntegratorBlock
+    Index size;
+    bool operator==(const Block& o) const { return param == o.param && size == o.size; }
+};
+
+class Lfr {
+public:
+    Lfr() = default;
+    // M is (n + rows) x (n + cols), n the sum of the block sizes.
+    Lfr(MatrixXd M, std::vector<Block> blocks, Index rows, Index cols);
+
+    Index n() const { return n_; }
+    Index rows() const { return rows_; }
+    Index cols() const { return cols_; }
+    const MatrixXd& M() const { return M_; }
+    const std::vector<Block>& blocks() const { return blocks_; }
+
+    auto A() const { return M_.topLeftCorner(n_, n_); }
+    auto B() const { return M_.topRightCorner(n_, cols_); }
+    auto C() const { return M_.bottomLeftCorner(rows_, n_); }
+    auto D() const { return M_.bottomRightCorner(rows_, cols_); }
+
+    // Total order: parameter blocks only (neither the constant nor the integrator block).
+    Index order() const;
+    Index blockSize(int param) const;  // total size of that parameter's blocks
+    Index constantSize() const { return blockSize(kConstantBlock); }
+
+    // The diagonal of Delta for given parameter values (constant block 1, integrator 1/s).
+    Eigen::VectorXd deltaDiagonal(const std::function<double(int)>& valueOf) const;
+
+private:
+    MatrixXd M_;
+    std::vector<Block> blocks_;
+    Index n_ = 0, rows_ = 0, cols_ = 0;
+};
+
+// --- Elementary objects (Example 2.1) ---
+Lfr constantLfr(const MatrixXd& D);
+Lfr elementary(int param);                   // delta = Fu([0 1; 1 0], delta)
+Lfr scalarIdentity(int param, Index size);   // delta * I_size
+
+// --- Lemma 2.1 ---
+Lfr sum(const std::vector<Lfr>& terms);      // (i) parallel connection, any number of terms
+Lfr add(const Lfr& a, const Lfr& b);
+Lfr subtract(const Lfr& a, const Lfr& b);
+Lfr negate(const Lfr& a);
+Lfr multiply(const Lfr& a, const Lfr& b);    // (ii) series connection a * b
+Lfr scale(double c, const Lfr& a);
+Lfr leftMultiply(const MatrixXd& K, const Lfr& a);   // K * a
+Lfr rightMultiply(const Lfr& a, const MatrixXd& K);  // a * K
+Lfr power(const Lfr& a, int k);              // a^k by repeated products, k >= 1
+Lfr columns(const std::vector<Lfr>& parts);  // (iii) [a b ...]
+Lfr rows(const std::vector<Lfr>& parts);     // (iv) [a; b; ...]
+Lfr blockDiagonal(const std::vector<Lfr>& parts);
+Lfr transpose(const Lfr& a);                 // (v)
+
+// --- Inversion and fractions without numeric inversion (Corollaries 2.2-2.4) ---
+Lfr inverse(const Lfr& a);                        // a must be square
+Lfr leftFraction(const Lfr& ND, Index p);         // [N D] (D: last p columns) -> D^-1 N
+Lfr rightFraction(const Lfr& ND, Index p);        // [N; D] (D: last p rows) -> N D^-1
+
+// --- Lemma 2.4: permutation of Delta; merging the blocks of one parameter ---
+Lfr permuteDelta(const Lfr& a, const std::vector<Index>& order);  // new coordinate k = old order[k]
+Lfr mergeBlocks(const Lfr& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ...) in index order
+
+// --- Evaluation and partial closing ---
+// Fu(M, Delta) at given values (valueOf(param); the constant block is 1). Throws lfrc::Error when
+// I - A Delta is singular there.
+MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf);
+// Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
+Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf);
+// Nested substitution of parameter `param` by the scalar LFR `by` (Lemma 2 of
+// 001_63a39b9a8a792755.txt); the interconnection is kept in a constant block, so nothing is inverted.
+Lfr substitute(const Lfr& a, int param, const Lfr& by);
+
+// Random matrices for tests and benchmarks.
+Lfr randomLfr(const std::vector<Block>& blocks, Index rows, Index cols, unsigned seed);
+
+}  // namespace lfrc::realize

@@ -1,0 +1,231 @@
+#include "realize/lfr/minimize.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include "cas/error.hpp"
+#include "cas/linear_algebra.hpp"
+
+namespace lfrc::realize {
+
+namespace {
+
+struct Span {
+    Index offset, size;
+};
+
+std::vector<Span> coordinateSpans(const Lfr& a) {
+    std::vector<Span> spans;
+    Index k = 0;
+    for (const auto& b : a.blocks()) {
+        spans.push_back({k, b.size});
+        k += b.size;
+    }
+    return spans;
+}
+
+double scaleOf(const Lfr& a) {
+    return std::max({1e-300, a.A().norm(), a.B().norm(), a.C().norm()});
+}
+
+// Which blocks are reduced: all of them (n-D), or the blocks of one parameter (1-D).
+struct Reduced {
+    bool all;
+    int param;
+    bool operator()(int p) const { return all || p == param; }
+};
+
+// Removes the structurally uncontrollable part of the reduced blocks; the others keep all their
+// coordinates.
+Lfr controllablePart(const Lfr& a, double tolerance, Reduced reduced) {
+    const auto spans = coordinateSpans(a);
+    const double threshold = tolerance * scaleOf(a);
+    std::vector<MatrixXd> basis(spans.size());
+    for (std::size_t b = 0; b < spans.size(); ++b)
+        basis[b] = !reduced(a.blocks()[b].param) ? MatrixXd::Identity(spans[b].size, spans[b].size)
+                                : cas::orthonormalBasis(a.B().middleRows(spans[b].offset, spans[b].size), threshold);
+    for (bool grown = true; grown;) {
+        grown = false;
+        // A applied to the current subspace, all blocks at once.
+        Index columns = 0;
+        for (const auto& v : basis) columns += v.cols();
+        MatrixXd W = MatrixXd::Zero(a.n(), columns);
+        Index c = 0;
+        for (std::size_t b = 0; b < spans.size(); ++b) {
+            W.block(spans[b].offset, c, spans[b].size, basis[b].cols()) = basis[b];
+            c += basis[b].cols();
+        }
+        MatrixXd AW = a.A() * W;
+        for (std::size_t b = 0; b < spans.size(); ++b) {
+            if (basis[b].cols() == spans[b].size) continue;
+            MatrixXd part = AW.middleRows(spans[b].offset, spans[b].size);
+            MatrixXd outside = part - basis[b] * (basis[b].transpose() * part);
+            MatrixXd extra = cas::orthonormalBasis(outside, threshold);
+            if (extra.cols() == 0) continue;
+            MatrixXd joined(spans[b].size, basis[b].cols() + extra.cols());
+            joined << basis[b], extra;
+            basis[b] = cas::orthonormalBasis(joined, 0.5);  // re-orthonormalize; all singular values near 1
+            grown = true;
+        }
+    }
+    Index kept = 0;
+    for (const auto& v : basis) kept += v.cols();
+    if (kept == a.n()) return a;
+    MatrixXd T = MatrixXd::Zero(a.n(), kept);
+    std::vector<Block> blocks;
+    Index c = 0;
+    for (std::size_t b = 0; b < spans.size(); ++b) {
+        T.block(spans[b].offset, c, spans[b].size, basis[b].cols()) = basis[b];
+        blocks.push_back({a.blocks()[b].param, basis[b].cols()});
+        c += basis[b].cols();
+    }
+    MatrixXd M(kept + a.rows(), kept + a.cols());
+    M.topLeftCorner(kept, kept) = T.transpose() * a.A() * T;
+    M.topRightCorner(kept, a.cols()) = T.transpose() * a.B();
+    M.bottomLeftCorner(a.rows(), kept) = a.C() * T;
+    M.bottomRightCorner(a.rows(), a.cols()) = a.D();
+    return Lfr(std::move(M), blocks, a.rows(), a.cols());
+}
+
+Lfr structuredPart(const Lfr& a, double tolerance, Reduced reduced) {
+    Lfr controllable = controllablePart(a, tolerance, reduced);
+    return transpose(controllablePart(transpose(controllable), tolerance, reduced));
+}
+
+// Fu(M, Delta) = Fu(M', Delta / c) with the block columns of A and C multiplied by c.
+Lfr rescaled(const Lfr& a, const ParameterScale& scale, bool inverse) {
+    Eigen::VectorXd c = a.deltaDiagonal([&](int p) { return p >= 0 ? scale(p) : 1.0; });  // constant block: 1
+    if (inverse) c = c.cwiseInverse();
+    MatrixXd M = a.M();
+    M.leftCols(a.n()) = M.leftCols(a.n()) * c.asDiagonal();
+    return Lfr(std::move(M), a.blocks(), a.rows(), a.cols());
+}
+
+// Repeats `step` (in scaled parameters) until the size of Delta stops shrinking.
+template <class Step>
+Lfr untilStable(const Lfr& original, const ParameterScale& scale, Step step) {
+    Lfr a = rescaled(mergeBlocks(original), scale, false);
+    for (;;) {
+        Lfr next = step(a);
+        if (next.n() == a.n()) return rescaled(next, scale, true);
+        a = std::move(next);
+    }
+}
+
+}  // namespace
+
+Lfr balance(const Lfr& a) {
+    const Index n = a.n();
+    MatrixXd M = a.M();
+    for (int sweep = 0; sweep < 30; ++sweep) {
+        bool changed = false;
+        for (Index k = 0; k < n; ++k) {
+            // Coordinate k scaled by s: column k of [A; C] times s, row k of [A B] divided by s.
+            double column = 0, row = 0;
+            for (Index i = 0; i < M.rows(); ++i)
+                if (i != k) column += M(i, k) * M(i, k);
+            for (Index j = 0; j < M.cols(); ++j)
+                if (j != k) row += M(k, j) * M(k, j);
+            if (column == 0 || row == 0) continue;
+            const double s = std::exp2(std::round(std::log2(std::sqrt(std::sqrt(row / column)))));
+            if (s == 1) continue;
+            M.col(k) *= s;
+            M.row(k) /= s;
+            changed = true;
+        }
+        if (!changed) break;
+    }
+    return Lfr(std::move(M), a.blocks(), a.rows(), a.cols());
+}
+
+double unitScale(int) { return 1.0; }
+
+Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
+    return untilStable(a, scale, [&](const Lfr& x) {
+        return structuredPart(balance(x), tolerance, Reduced{true, 0});
+    });
+}
+
+Lfr minimize1d(const Lfr& a, double tolerance, const ParameterScale& scale) {
+    return untilStable(a, scale, [&](Lfr x) {
+        std::vector<int> params;
+        for (const auto& b : x.blocks()) params.push_back(b.param);
+        for (int p : params) x = structuredPart(balance(x), tolerance, Reduced{false, p});
+        return x;
+    });
+}
+
+namespace {
+
+// Solution of X = F X F^T + G G^T by Smith's doubling (spectral radius of F below 1).
+MatrixXd steinSolution(MatrixXd F, const MatrixXd& G) {
+    MatrixXd X = G * G.transpose();
+    for (int k = 0; k < 60; ++k) {
+        MatrixXd next = X + F * X * F.transpose();
+        F = F * F;
+        const bool converged = (next - X).norm() <= 1e-15 * next.norm() || F.norm() == 0;
+        X = std::move(next);
+        if (converged) break;
+        if (!X.allFinite()) throw NumericalError("approximation: the spectral radius of A is not below 1");
+    }
+    return X;
+}
+
+// Factor F with F F^T = X for a positive semidefinite X.
+MatrixXd squareRoot(const MatrixXd& X) {
+    Eigen::SelfAdjointEigenSolver<MatrixXd> eig(X);
+    return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+}
+
+}  // namespace
+
+Lfr approximate(const Lfr& a, double tolerance, const ParameterScale& scale) {
+    Lfr exact = minimizeNd(a, cas::kRankTolerance, scale);
+    Lfr x = rescaled(exact, scale, false);
+    Eigen::EigenSolver<MatrixXd> spectrum(x.A());
+    if (x.n() > 0 && spectrum.eigenvalues().cwiseAbs().maxCoeff() >= 1)
+        throw NumericalError("approximation: the spectral radius of A (normalized) is not below 1, the Gramians do not exist");
+    const MatrixXd P = steinSolution(x.A(), x.B()), Q = steinSolution(x.A().transpose(), x.C().transpose());
+    const auto spans = coordinateSpans(x);
+    struct Balanced {
+        MatrixXd left, right;      // T^-1 rows and T columns of the kept directions
+        Eigen::VectorXd values;
+    };
+    std::vector<Balanced> blocks;
+    double largest = 0;
+    for (const auto& s : spans) {
+        MatrixXd U = squareRoot(P.block(s.offset, s.offset, s.size, s.size));
+        MatrixXd L = squareRoot(Q.block(s.offset, s.offset, s.size, s.size));
+        Eigen::JacobiSVD<MatrixXd> svd(L.transpose() * U, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::VectorXd sigma = svd.singularValues();
+        const Index keep = (sigma.array() > 1e-300).count();
+        Eigen::VectorXd root = sigma.head(keep).cwiseSqrt().cwiseInverse();
+        blocks.push_back({root.asDiagonal() * svd.matrixU().leftCols(keep).transpose() * L.transpose(),
+                          U * svd.matrixV().leftCols(keep) * root.asDiagonal(), sigma.head(keep)});
+        if (keep > 0) largest = std::max(largest, sigma(0));
+    }
+    Index kept = 0;
+    std::vector<Index> counts;
+    for (const auto& b : blocks) {
+        const Index k = (b.values.array() > tolerance * largest).count();
+        counts.push_back(k);
+        kept += k;
+    }
+    MatrixXd left = MatrixXd::Zero(kept, x.n()), right = MatrixXd::Zero(x.n(), kept);
+    std::vector<Block> newBlocks;
+    Index c = 0;
+    for (std::size_t b = 0; b < spans.size(); ++b) {
+        left.block(c, spans[b].offset, counts[b], spans[b].size) = blocks[b].left.topRows(counts[b]);
+        right.block(spans[b].offset, c, spans[b].size, counts[b]) = blocks[b].right.leftCols(counts[b]);
+        newBlocks.push_back({x.blocks()[b].param, counts[b]});
+        c += counts[b];
+    }
+    MatrixXd M(kept + x.rows(), kept + x.cols());
+    M.topLeftCorner(kept, kept) = left * x.A() * right;
+    M.topRightCorner(kept, x.cols()) = left * x.B();
+    M.bottomLeftCorner(x.rows(), kept) = x.C() * right;
+    M.bottomRightCorner(x.rows(), x.cols()) = x.D();
+    return rescaled(Lfr(std::move(M), newBlocks, x.rows(), x.cols()), scale, true);
+}
+
+}  // namespace lfrc::realize

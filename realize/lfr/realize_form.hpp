@@ -1,0 +1,22 @@
+// Object-oriented realization (section 2.3.3) of a rewritten form: every expression realized as
+// written from elementary LFRs, entries joined by concatenation, blocks merged (Lemma 2.4).
+#pragma once
+#include <ginac/ginac.h>
+
+#include "realize/lfr/lfr.hpp"
+#include "reduce/form.hpp"
+
+namespace lfrc::realize {
+
+// Largest order the realizer builds (a dense M of that size must fit in memory).
+constexpr long kDefaultMaxOrder = 5000;
+
+// A scalar expression as written: sums in parallel, products in series, positive powers as
+// repeated products, factors with negative powers joined as a left fraction (Lemma 2.6).
+Lfr realizeExpression(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
+
+// A whole form; refuses (lfrc::Error) a form whose order would exceed maxOrder.
+Lfr realizeForm(const reduce::Form& form, const std::vector<GiNaC::symbol>& parameters,
+                long maxOrder = kDefaultMaxOrder);
+
+}  // namespace lfrc::realize

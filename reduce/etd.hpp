@@ -1,0 +1,20 @@
+// Tree decomposition [Hecker, §3.4.2, Algorithm 1] and the enhanced tree decomposition
+// [Hecker, §3.4.2, Algorithm 2].
+#pragma once
+#include "reduce/pass.hpp"
+
+namespace lfrc::reduce {
+
+// Rational matrices: the Laurent entries are decomposed directly, the others through the smaller of
+// a left and a right polynomial fraction [Hecker, Lemmas 2.6, 2.7] whose numerator and denominator
+// are decomposed.
+Form enhancedTreeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
+                               double tolerance = cas::kSvdTolerance);
+// Algorithm 1: no Morton steps, reciprocals through polynomial fractions, products expanded first.
+Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
+                       double tolerance = cas::kSvdTolerance);
+
+Rewritten etd(const GiNaC::matrix& m, const PassOptions& options);  // method `etd`
+Rewritten td(const GiNaC::matrix& m, const PassOptions& options);   // method `td`
+
+}  // namespace lfrc::reduce

@@ -1,0 +1,74 @@
+// What every symbolic pass of reduce/ is: a function from a matrix (and the options a user may
+// give) to a rewritten form. A pass that can be searched (--tryhard) also describes its candidates
+// as a SearchSpace; the driver (realize/driver) runs such searches in worker processes.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cas/tolerances.hpp"
+#include "reduce/form.hpp"
+
+namespace lfrc::reduce {
+
+using Ordering = std::vector<GiNaC::symbol>;
+
+struct PassOptions {
+    std::vector<GiNaC::symbol> parameters;  // the model's, in model order
+    Ordering ordering;                      // --order: preferred ordering of the scalar passes
+    std::vector<GiNaC::ex> coefficients;    // --coefficients: Morton's c_i(delta)
+    std::string split;                      // --split: the variable split, e.g. "m,V/Xcg,Zcg"
+    double svdTolerance = cas::kSvdTolerance;
+};
+
+// What a pass chose, for the report.
+struct EntryOrdering {
+    unsigned row, col;
+    Ordering ordering;  // empty: the entry as it was (not reached before an interruption)
+    long order;         // of the chosen form
+};
+struct PassChoices {
+    std::string split;       // variable splitting: the split used
+    long splitsSearched = 0;
+    std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
+};
+
+struct Rewritten {
+    Form form;
+    PassChoices choices;
+};
+
+using MatrixPass = Rewritten (*)(const GiNaC::matrix& m, const PassOptions& options);
+
+// The candidates of a try-hard search, in independent groups (the entries of a scalar pass, or one
+// group of splits): per group the candidate of the lowest score wins, ties to the lower index, so
+// the result does not depend on the order in which candidates are scored.
+struct SearchSpace {
+    long candidates = 0;
+    std::size_t groups = 1;
+    std::string what;  // what a candidate is, for progress lines: "orderings", "splits"
+    std::function<std::size_t(long)> groupOf;
+    std::function<long(long)> score;  // the written order of a candidate's form
+    std::function<Rewritten(const std::vector<long>& winners)> assemble;  // winners[g] == -1: none scored
+};
+using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions& options);
+
+// The one catch policy of every search: a candidate whose pass throws (bad input for that
+// candidate, a numerical failure, GiNaC's own exceptions) has failed and scores -1; an internal
+// error is a bug and propagates.
+long scoreOrFailed(const SearchSpace& space, long candidate);
+
+// Winners of a search, group by group (kept by the in-process and the parallel search alike).
+struct Winners {
+    explicit Winners(std::size_t groups) : best(groups, -1), bestScore(groups, -1) {}
+    std::vector<long> best;       // per group: the winning candidate, -1 when none was scored
+    std::vector<long> bestScore;  // its score
+    void record(const SearchSpace& space, long candidate, long score);
+};
+
+// The whole search in this process, candidate after candidate.
+Rewritten searchInProcess(const SearchSpace& space);
+
+}  // namespace lfrc::reduce

@@ -1,0 +1,28 @@
+// Variable-splitting factorization [Hecker, §3.5]: G = V U (scalar 3.14, vector 3.18, matrix
+// 3.20) with the condensation of Algorithms 3 and 4, both factors then decomposed by the ETD.
+#pragma once
+#include "reduce/pass.hpp"
+
+namespace lfrc::reduce {
+
+// A split assigns every variable (a parameter, and separately its reciprocal) to the left factor v
+// or the right factor u: side[2p] for delta_p, side[2p+1] for delta_p^-1, false = v.
+struct Split {
+    std::vector<bool> side;
+};
+Split parseSplit(const std::string& text, const std::vector<GiNaC::symbol>& parameters);  // "m,V/Xcg,Zcg"
+std::string describeSplit(const Split& split, const std::vector<GiNaC::symbol>& parameters);
+// All splits up to mirror images; each parameter with its reciprocal unless `separateReciprocals`.
+std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals);
+
+// G = V U for one split, row- or column-wise (the smaller), each factor by the ETD.
+Form variableSplitting(const GiNaC::matrix& m, const Split& split, const std::vector<GiNaC::symbol>& parameters,
+                       double tolerance = cas::kSvdTolerance);
+
+// Method `vs_etd`: the split of options.split, or the best split of the parameters (each with its
+// reciprocal), searched in this process.
+Rewritten vsEtd(const GiNaC::matrix& m, const PassOptions& options);
+// --tryhard: every split of every variable and every reciprocal separately.
+SearchSpace vsEtdSearch(const GiNaC::matrix& m, const PassOptions& options);
+
+}  // namespace lfrc::reduce
