@@ -1,5 +1,5 @@
 // Expanded (Laurent) polynomial forms over an ordered list of parameters, and the order metric of
-// section 3.2 (Definition 3.3): the sum of |exponents| over the monomials, per parameter.
+// [Hecker, §3.2, Definition 3.3]: the sum of |exponents| over the monomials, per parameter.
 #pragma once
 #include <ginac/ginac.h>
 

@@ -23,7 +23,7 @@ struct Parameter {
     GiNaC::numeric min, max, nominal;
 };
 
-// Section 3.2: the classes of matrices the passes distinguish.
+// [Hecker, §3.2]: the classes of matrices the passes distinguish.
 enum class EntryKind { Constant, Polynomial, Laurent, Rational };
 const char* toString(EntryKind kind);
 
@@ -79,7 +79,7 @@ private:
     std::optional<DescriptorSystem> system_;
 };
 
-// Reads a model file (format of shared/benchmarks/README.md); errors name the file and the item.
+// Reads a model file (the JSON model format of the README); errors name the file and the item.
 Model readModelFile(const std::string& path);
 Model readModelText(const std::string& json, const std::string& origin);
 

@@ -1,5 +1,5 @@
 // Recursive-descent reader (GiNaC's own parser turns decimals into floats, reads x^-2*y as
-// x^(-2*y), knows I/Pi/beta as built-ins and reports no positions: see NOTES.md).
+// x^(-2*y), knows I/Pi/beta as built-ins and reports no positions).
 #include "cas/parser.hpp"
 
 #include <cctype>

@@ -1,6 +1,6 @@
 // The direct methods [Hecker, §3.2]: `none`, every entry in its expanded Laurent form (a rational
 // entry as expanded numerator over expanded denominator of its normal form), so its order is the
-// order metric of Definition 3.3; and `written`, the entries as the model writes them.
+// order metric of [Hecker, Definition 3.3]; and `written`, the entries as the model writes them.
 #pragma once
 #include "reduce/pass.hpp"
 

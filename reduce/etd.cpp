@@ -1,5 +1,5 @@
-// Section 3.4.2: tree decomposition (Algorithm 1, after Cockburn and Morton) and the enhanced
-// tree decomposition (Algorithm 2): direct sums over a partition of the variables, Morton's method
+// [Hecker, §3.4.2]: tree decomposition ([Hecker, Algorithm 1], after Cockburn and Morton) and the enhanced
+// tree decomposition ([Hecker, Algorithm 2]): direct sums over a partition of the variables, Morton's method
 // where c(delta) * S appears, affine row/column factorizations, and weighted sums that prepare one.
 // A reciprocal delta^-1 is a variable of its own (Sub-Reciproc); nothing is ever expanded that was
 // not already expanded, and a node keeps the plain realization when its decomposition is not smaller.
@@ -88,14 +88,14 @@ private:
         return out;
     }
 
-    // Algorithm 2, lines 5-18, for one component without constant terms.
+    // [Hecker, Algorithm 2], lines 5-18, for one component without constant terms.
     Form decomposeConnected(const TermMatrix& g) {
         Form plain = leafForm(g, parameters_);
         std::optional<Form> best;
         if (options_.morton) best = morton(g);
         if (!best) {
             // The affine factorization or the weighted sum, whichever saves more (a factor of one
-            // column can hide a larger saving across the whole matrix: Example 3.10).
+            // column can hide a larger saving across the whole matrix: [Hecker, Example 3.10]).
             Choice factor = bestAffineFactor(g);
             auto [sumSaving, sumVariable] = bestWeightedSum(g);
             if (factor.saving > 0 && factor.saving >= sumSaving) best = factorLines(g, factor.v, factor.rows, factor.lines);
@@ -105,7 +105,7 @@ private:
         return *best;
     }
 
-    // c(delta) * S with S constant: L (c I_r) R (Algorithm 2, lines 6-8).
+    // c(delta) * S with S constant: L (c I_r) R ([Hecker, Algorithm 2], lines 6-8).
     std::optional<Form> morton(const TermMatrix& g) {
         const Terms* base = nullptr;
         unsigned nonzero = 0;
@@ -158,7 +158,7 @@ private:
         std::vector<unsigned> lines;
     };
 
-    // Affine factorization (Algorithm 2, lines 10-12): the variable and the set of rows (or
+    // Affine factorization ([Hecker, Algorithm 2], lines 10-12): the variable and the set of rows (or
     // columns) all of whose terms contain it, with the largest saving.
     Choice bestAffineFactor(const TermMatrix& g) const {
         Choice best;
@@ -211,7 +211,7 @@ private:
                       : Form::combine(Form::Kind::Product, {decompose(h), Q});
     }
 
-    // Weighted-sum decomposition (Algorithm 2, lines 14-16): G = G1 + G2, G1 the terms with the
+    // Weighted-sum decomposition ([Hecker, Algorithm 2], lines 14-16): G = G1 + G2, G1 the terms with the
     // variable whose affine factorization of G1 saves most (G2 must not be empty: then the affine
     // factorization is the step).
     std::pair<long, Variable> bestWeightedSum(const TermMatrix& g) const {

@@ -10,7 +10,7 @@ namespace lfrc::reduce {
 // are decomposed.
 Form enhancedTreeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                                double tolerance = cas::kSvdTolerance);
-// Algorithm 1: no Morton steps, reciprocals through polynomial fractions, products expanded first.
+// [Hecker, Algorithm 1]: no Morton steps, reciprocals through polynomial fractions, products expanded first.
 Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                        double tolerance = cas::kSvdTolerance);
 

@@ -20,8 +20,8 @@ struct Form {
         Rows,      // [parts[0]; parts[1]; ...]
         Inverse,   // parts[0]^-1
         ScalarIdentity,  // parts[0] (1 x 1) times I_size: Morton's c_i(delta) I_ri (3.11)
-        LeftFraction,    // parts[0] = [N D], D of size `size`: D^-1 N (Lemma 2.6)
-        RightFraction,   // parts[0] = [N; D], D of size `size`: N D^-1 (Lemma 2.7)
+        LeftFraction,    // parts[0] = [N D], D of size `size`: D^-1 N ([Hecker, Lemma 2.6])
+        RightFraction,   // parts[0] = [N; D], D of size `size`: N D^-1 ([Hecker, Lemma 2.7])
     };
     Kind kind = Kind::Entries;
     GiNaC::matrix entries;
@@ -40,7 +40,7 @@ struct Form {
 std::pair<unsigned, unsigned> formSize(const Form& form);
 
 // The order the realizer will give the form, per parameter, without building anything: each
-// occurrence of a parameter counts once, a power by |exponent| (NOTES.md, "Orders to expect").
+// occurrence of a parameter counts once, a power by |exponent|.
 std::vector<long> writtenOrder(const Form& form, const std::vector<GiNaC::symbol>& parameters);
 std::vector<long> writtenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
 long totalWrittenOrder(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);

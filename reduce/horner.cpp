@@ -1,4 +1,4 @@
-// Section 3.3.1: nested multivariate Horner form (negative powers like positive ones).
+// [Hecker, §3.3.1]: nested multivariate Horner form (negative powers like positive ones).
 #include "cas/expression.hpp"
 #include "cas/laurent.hpp"
 #include "reduce/horner.hpp"
@@ -22,7 +22,7 @@ ex hornerPolynomial(const ex& p, const Ordering& order, std::size_t i) {
 }
 
 // The Horner form of p, or the product of the Horner forms of its factors over the rationals
-// when that is smaller (Example 3.5: the denominator factors as (d1^2 - 4 d1 + 3)(d1 + d2)).
+// when that is smaller ([Hecker, Example 3.5]: the denominator factors as (d1^2 - 4 d1 + 3)(d1 + d2)).
 ex hornerOfFactors(const ex& p, const Ordering& order) {
     ex whole = hornerPolynomial(p, order, 0);
     if (!p.info(info_flags::polynomial)) return whole;

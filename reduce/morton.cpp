@@ -1,4 +1,4 @@
-// Section 3.4.1: Morton's method and its extension to rational coefficient functions [21].
+// [Hecker, §3.4.1]: Morton's method and its extension to rational coefficient functions (Hecker's ref. [21]).
 #include <map>
 
 #include "cas/error.hpp"

@@ -1,4 +1,4 @@
-// Section 3.3.2: multivariate partial fractions. W.r.t. the first parameter x of the ordering the
+// [Hecker, §3.3.2]: multivariate partial fractions. W.r.t. the first parameter x of the ordering the
 // denominator is factored over the rationals (factors that do not split stay whole), the entry is
 // split into its polynomial part and the sum of A_ij / f_i^j (deg_x A_ij < deg_x f_i, found by
 // comparing coefficients), and every coefficient is treated again w.r.t. the next parameter.

@@ -1,4 +1,4 @@
-// Section 3.5: variable-splitting factorization G = V U (scalar 3.14, vector 3.18, matrix 3.20)
+// [Hecker, §3.5]: variable-splitting factorization G = V U (scalar 3.14, vector 3.18, matrix 3.20)
 // with the condensation algorithms 3 and 4, both factors processed by the ETD.
 #include <map>
 #include <sstream>
@@ -73,7 +73,7 @@ std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& sp
     for (auto& line : lines)
         for (auto& e : line)
             std::sort(e.begin(), e.end(), [](const auto& x, const auto& y) { return x.exponents < y.exponents; });
-    // Algorithm 4: a line of U equal to c times an earlier one is removed, its v-monomial (times c)
+    // [Hecker, Algorithm 4]: a line of U equal to c times an earlier one is removed, its v-monomial (times c)
     // added to the earlier line's column of V.
     std::vector<std::vector<std::pair<std::size_t, numeric>>> columnOfV(lines.size());  // (line, factor)
     std::vector<bool> removed(lines.size(), false);

@@ -1,5 +1,5 @@
 // Variable-splitting factorization [Hecker, §3.5]: G = V U (scalar 3.14, vector 3.18, matrix
-// 3.20) with the condensation of Algorithms 3 and 4, both factors then decomposed by the ETD.
+// 3.20) with the condensation of [Hecker, Algorithms 3] and 4, both factors then decomposed by the ETD.
 #pragma once
 #include "reduce/pass.hpp"
 

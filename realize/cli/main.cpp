@@ -82,7 +82,7 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                    "with --expression: parameters as name or name:min:max[:nominal], comma-separated");
     app.add_option("--method,-m", o.method, "rewriting method: " + realize::methodNames("|"))->capture_default_str();
     app.add_flag("--normalize", o.normalize,
-                 "normalize the parameters to [-1, 1] as the last step (Lemma 2.8); removes the constant block");
+                 "normalize the parameters to [-1, 1] as the last step [Hecker, Lemma 2.8]; removes the constant block");
     app.add_flag("--normalize-first", o.normalizeFirst,
                  "substitute the normalized parameters symbolically before realizing (usually a higher order)");
     app.add_flag("--json", c.json, "print one JSON object instead of the summary");
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
     addRealizeOptions(*realizeApp, realizeCommand);
 
     BoundCommand boundCommand;
-    auto* boundApp = app.add_subcommand("bound", "lower bounds of the LFR order (section 3.6) and the simple bound");
+    auto* boundApp = app.add_subcommand("bound", "lower bounds of the LFR order [Hecker, §3.6] and the simple bound");
     boundApp->add_option("model", boundCommand.modelPath, "model file")->required();
     boundApp->add_flag("--json", boundCommand.json, "print one JSON object (lower_bound, blocks, simple_bound)");
     boundApp->add_option("--seed", boundCommand.seed, "seed of the random points")->capture_default_str();

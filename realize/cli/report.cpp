@@ -191,7 +191,7 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
         os << line;
     }
     if (c.bound) {
-        os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks) << " (section 3.6); simple bound "
+        os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks) << " [Hecker, §3.6]; simple bound "
            << c.bound->simpleBound << " " << sizesText(c.bound->simpleBlocks) << "\n";
         if (c.best >= 0)
             os << "gap of the best row to the lower bound: " << c.rows[c.best].result->lfr.order() - c.bound->lowerBound << "\n";

@@ -25,7 +25,7 @@ std::string formatError(double e);
 nlohmann::ordered_json boundJson(const cas::Model& model, const realize::OrderBound& bound);
 std::string boundText(const cas::Model& model, const realize::OrderBound& bound);
 
-// `lfrc compare`: one table like Table 5.8 (best row marked with *), or the same as JSON.
+// `lfrc compare`: one table like [Hecker, Table 5.8] (best row marked with *), or the same as JSON.
 std::string comparisonText(const cas::Model& model, const realize::Comparison& comparison, bool timing, const std::string& reduction);
 nlohmann::ordered_json comparisonJson(const cas::Model& model, const realize::Comparison& comparison, bool timing);
 

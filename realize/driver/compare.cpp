@@ -45,7 +45,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
         if (r && (out.best < 0 || betterRow(*r, *out.rows[out.best].result))) out.best = static_cast<int>(k);
     }
     if (!model.hasMatrix()) {
-        out.boundNote = "the lower bound of section 3.6 is computed for matrix models";
+        out.boundNote = "the lower bound [Hecker, §3.6] is computed for matrix models";
         return out;
     }
     try {

@@ -1,4 +1,4 @@
-// Section 2.4: LFRs of parametric descriptor systems E x' = A x + B u, y = C x + D u, i.e.
+// [Hecker, §2.4]: LFRs of parametric descriptor systems E x' = A x + B u, y = C x + D u, i.e.
 // G(s, delta) = D + C (sE - A)^-1 B = Fu(M, diag(I_n/s, 1, delta_1 I, ...)).
 #pragma once
 #include <ginac/ginac.h>
@@ -19,11 +19,11 @@ DescriptorProcedure descriptorProcedure(const std::string& name);  // "general" 
 // The parametric matrix the symbolic passes rewrite:
 //  general:    P = [0 I 0; A I-E B; C 0 D]: with x = (1/s) v and v in the constant block,
 //              z_c = (I - E) v + A x + B u and w_c = z_c give E v = A x + B u;
-//  invertible: [N D] with N = [A B; C D], D = diag(E, I) (then Corollary 2.3 gives D^-1 N).
+//  invertible: [N D] with N = [A B; C D], D = diag(E, I) (then [Hecker, Corollary 2.3] gives D^-1 N).
 GiNaC::matrix descriptorMatrix(const cas::DescriptorSystem& system, DescriptorProcedure procedure);
 
 // The LFR of G(s, delta) from the LFR of the matrix above (realized, for invertible after the left
-// fraction): its first n rows and columns are closed through the integrator (Lemma 2.1 (vi)), and for
+// fraction): its first n rows and columns are closed through the integrator ([Hecker, Lemma 2.1] (vi)), and for
 // the general procedure the next n through the constant block.
 Lfr closeDescriptorLoops(const Lfr& matrixLfr, Index states, DescriptorProcedure procedure);
 

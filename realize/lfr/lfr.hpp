@@ -1,4 +1,4 @@
-// Generalized LFR objects in the special form of section 2.3.5: a standard upper LFT
+// Generalized LFR objects in the special form of [Hecker, §2.3.5]: a standard upper LFT
 // G = D + C Delta (I - A Delta)^-1 B whose Delta = diag(I_r0, delta_1 I_r1, ...) may hold the
 // constant block `1` (and, for descriptor models, the integrator block `1/s`).
 #pragma once
@@ -52,12 +52,12 @@ private:
     Index n_ = 0, rows_ = 0, cols_ = 0;
 };
 
-// --- Elementary objects (Example 2.1) ---
+// --- Elementary objects ([Hecker, Example 2.1]) ---
 Lfr constantLfr(const MatrixXd& D);
 Lfr elementary(int param);                   // delta = Fu([0 1; 1 0], delta)
 Lfr scalarIdentity(int param, Index size);   // delta * I_size
 
-// --- Lemma 2.1 ---
+// --- [Hecker, Lemma 2.1] ---
 Lfr sum(const std::vector<Lfr>& terms);      // (i) parallel connection, any number of terms
 Lfr add(const Lfr& a, const Lfr& b);
 Lfr subtract(const Lfr& a, const Lfr& b);
@@ -72,12 +72,12 @@ Lfr rows(const std::vector<Lfr>& parts);     // (iv) [a; b; ...]
 Lfr blockDiagonal(const std::vector<Lfr>& parts);
 Lfr transpose(const Lfr& a);                 // (v)
 
-// --- Inversion and fractions without numeric inversion (Corollaries 2.2-2.4) ---
+// --- Inversion and fractions without numeric inversion ([Hecker, Corollaries 2.2-2.4]) ---
 Lfr inverse(const Lfr& a);                        // a must be square
 Lfr leftFraction(const Lfr& ND, Index p);         // [N D] (D: last p columns) -> D^-1 N
 Lfr rightFraction(const Lfr& ND, Index p);        // [N; D] (D: last p rows) -> N D^-1
 
-// --- Lemma 2.4: permutation of Delta; merging the blocks of one parameter ---
+// --- [Hecker, Lemma 2.4]: permutation of Delta; merging the blocks of one parameter ---
 Lfr permuteDelta(const Lfr& a, const std::vector<Index>& order);  // new coordinate k = old order[k]
 Lfr mergeBlocks(const Lfr& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ...) in index order
 
@@ -87,8 +87,8 @@ Lfr mergeBlocks(const Lfr& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ..
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf);
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
 Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf);
-// Nested substitution of parameter `param` by the scalar LFR `by` (Lemma 2 of
-// 001_63a39b9a8a792755.txt); the interconnection is kept in a constant block, so nothing is inverted.
+// Nested substitution of parameter `param` by the scalar LFR `by`
+// [Marcos et al., Lemma 2]); the interconnection is kept in a constant block, so nothing is inverted.
 Lfr substitute(const Lfr& a, int param, const Lfr& by);
 
 // Random matrices for tests and benchmarks.

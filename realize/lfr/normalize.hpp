@@ -1,5 +1,5 @@
-// Normalization of the parameters to [-1, 1] (section 2.3.4): delta = (gamma + alpha t)/(1 + beta t)
-// of (2.31), applied to the LFR as its last step (Lemma 2.8) or to the expressions first.
+// Normalization of the parameters to [-1, 1] ([Hecker, §2.3.4]): delta = (gamma + alpha t)/(1 + beta t)
+// of (2.31), applied to the LFR as its last step ([Hecker, Lemma 2.8]) or to the expressions first.
 #pragma once
 #include "cas/model.hpp"
 #include "realize/lfr/lfr.hpp"
@@ -19,7 +19,7 @@ struct ExactNormalizationMap {
 ExactNormalizationMap exactNormalizationMap(const cas::Parameter& p);
 std::vector<NormalizationMap> normalizationMaps(const cas::Model& model);
 
-// Lemma 2.8 with E = I (special form): the constant block disappears, the parameter blocks become
+// [Hecker, Lemma 2.8] with E = I (special form): the constant block disappears, the parameter blocks become
 // the normalized t_i; an integrator block is kept as it is. Throws lfrc::Error on a pole at the
 // nominal point (I - A Delta_nom singular).
 Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps);
