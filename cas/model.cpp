@@ -1,6 +1,8 @@
 #include "cas/model.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <numeric>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -200,74 +202,141 @@ std::vector<std::vector<std::string>> stringMatrix(const Json& j, const std::str
     return rows;
 }
 
+
+// The keys a model file may have; any other key is an error naming the closest known one.
+const std::vector<std::string> kModelKeys{"name",        "source", "parameters", "constants",
+                                          "definitions", "matrix", "system",     "published",
+                                          "published_standard_form"};
+const std::vector<std::string> kParameterKeys{"name", "min", "max", "nominal"};
+const std::vector<std::string> kDefinitionKeys{"name", "value"};
+const std::vector<std::string> kSystemKeys{"E", "A", "B", "C", "D"};
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    std::iota(row.begin(), row.end(), 0);
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+void checkKeys(const Json& object, const std::vector<std::string>& known, const std::string& where) {
+    for (const auto& [key, value] : object.items()) {
+        if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+        // A known key the unknown one abbreviates ("nom") is the closest; else the fewest edits.
+        auto distance = [&](const std::string& k) { return k.rfind(key, 0) == 0 ? 0 : editDistance(key, k); };
+        const auto closest = std::min_element(known.begin(), known.end(),
+                                              [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+        std::string known_list;
+        for (const auto& k : known) known_list += (known_list.empty() ? "'" : ", '") + k + "'";
+        throw InputError(where + ": unknown key '" + key + "' (did you mean '" + *closest + "'? known: " + known_list +
+                         ")");
+    }
+}
+
+Json parseJson(const std::string& text, const std::string& origin) {
+    try {
+        return Json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        const std::string what = e.what();
+        const auto cut = what.find("] ");
+        throw InputError(origin + ": invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+    }
+}
+
+// Names first, so ranges given as strings cannot refer to parameters.
+void readParameters(const Json& list, Model& model) {
+    if (!list.is_array()) throw InputError("'parameters' must be a list");
+    for (const auto& p : list) {
+        if (p.is_string()) {
+            model.addParameter(p.get<std::string>());
+            continue;
+        }
+        if (!p.is_object() || !p.contains("name") || !p["name"].is_string())
+            throw InputError("each parameter must be a name or an object with a 'name'");
+        const std::string name = p["name"].get<std::string>();
+        checkKeys(p, kParameterKeys, "parameter '" + name + "'");
+        for (const char* key : {"min", "max"})
+            if (!p.contains(key)) throw InputError("parameter '" + name + "': '" + key + "' is missing");
+        const numeric min = exactNumber(p["min"], "parameter '" + name + "' min", model);
+        const numeric max = exactNumber(p["max"], "parameter '" + name + "' max", model);
+        if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
+        const numeric nominal =
+            p.contains("nominal") ? exactNumber(p["nominal"], "parameter '" + name + "' nominal", model) : (min + max) / 2;
+        model.addParameter(name, min, max, nominal);
+    }
+}
+
+void readConstants(const Json& object, Model& model) {
+    if (!object.is_object()) throw InputError("'constants' must be an object");
+    for (const auto& [name, value] : object.items()) {
+        if (value.is_string()) model.addConstant(name, value.get<std::string>());
+        else if (value.is_number()) model.addConstant(name, exactNumber(value, "constant '" + name + "'", model));
+        else throw InputError("constant '" + name + "' must be a number or a string");
+    }
+}
+
+void readDefinitions(const Json& list, Model& model) {
+    if (!list.is_array()) throw InputError("'definitions' must be a list");
+    for (const auto& d : list) {
+        if (!d.is_object() || !d.contains("name") || !d["name"].is_string() || !d.contains("value") ||
+            !d["value"].is_string())
+            throw InputError("each definition must be an object with a string 'name' and a string 'value'");
+        checkKeys(d, kDefinitionKeys, "definition '" + d["name"].get<std::string>() + "'");
+        model.addDefinition(d["name"].get<std::string>(), d["value"].get<std::string>());
+    }
+}
+
+// A descriptor system; E may be left out (the identity).
+void readSystem(const Json& s, Model& model) {
+    if (!s.is_object()) throw InputError("'system' must be an object with the matrices E, A, B, C, D");
+    checkKeys(s, kSystemKeys, "system");
+    for (const char* key : {"A", "B", "C", "D"})
+        if (!s.contains(key)) throw InputError(std::string("system: matrix '") + key + "' is missing");
+    const auto A = stringMatrix(s["A"], "system A");
+    std::vector<std::vector<std::string>> E;
+    if (s.contains("E")) {
+        E = stringMatrix(s["E"], "system E");
+    } else {
+        E.assign(A.size(), std::vector<std::string>(A.size(), "0"));
+        for (std::size_t i = 0; i < A.size(); ++i) E[i][i] = "1";
+    }
+    model.setSystem(E, A, stringMatrix(s["B"], "system B"), stringMatrix(s["C"], "system C"),
+                    stringMatrix(s["D"], "system D"));
+}
+
+Model readModelObject(const Json& j, const std::string& origin) {
+    if (!j.is_object()) throw InputError("the model must be a JSON object");
+    checkKeys(j, kModelKeys, "the model");
+    if (j.contains("name") && !j["name"].is_string()) throw InputError("'name' must be a string");
+    Model model(j.value("name", std::string("model")));
+    model.origin = origin;
+    if (j.contains("source") && j["source"].is_string()) model.source = j["source"].get<std::string>();
+    if (!j.contains("parameters")) throw InputError("'parameters' is missing (a list of parameters)");
+    readParameters(j["parameters"], model);
+    if (j.contains("constants")) readConstants(j["constants"], model);
+    if (j.contains("definitions")) readDefinitions(j["definitions"], model);
+    if (j.contains("matrix") == j.contains("system")) throw InputError("the model needs exactly one of 'matrix' and 'system'");
+    if (j.contains("matrix")) model.setMatrix(stringMatrix(j["matrix"], "matrix"));
+    else readSystem(j["system"], model);
+    if (j.contains("published")) model.publishedJson = j["published"].dump();
+    return model;
+}
+
 }  // namespace
 
 Model readModelText(const std::string& text, const std::string& origin) {
-    Json j;
+    const Json j = parseJson(text, origin);
     try {
-        j = Json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        std::string what = e.what();
-        auto cut = what.find("] ");
-        throw InputError(origin + ": invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
-    }
-    try {
-        if (!j.is_object()) throw InputError("the model must be a JSON object");
-        Model model(j.value("name", std::string("model")));
-        model.origin = origin;
-        model.source = j.value("source", std::string());
-        if (!j.contains("parameters") || !j["parameters"].is_array())
-            throw InputError("'parameters' must be a list");
-        // Names first, so ranges given as strings cannot refer to parameters.
-        for (const auto& p : j["parameters"]) {
-            if (p.is_string()) {
-                model.addParameter(p.get<std::string>());
-                continue;
-            }
-            if (!p.is_object() || !p.contains("name") || !p["name"].is_string())
-                throw InputError("each parameter must be a name or an object with a 'name'");
-            std::string name = p["name"].get<std::string>();
-            for (const char* key : {"min", "max"})
-                if (!p.contains(key)) throw InputError("parameter '" + name + "': '" + key + "' is missing");
-            numeric min = exactNumber(p["min"], "parameter '" + name + "' min", model);
-            numeric max = exactNumber(p["max"], "parameter '" + name + "' max", model);
-            if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
-            numeric nominal = p.contains("nominal") ? exactNumber(p["nominal"], "parameter '" + name + "' nominal", model)
-                                                    : (min + max) / 2;
-            model.addParameter(name, min, max, nominal);
-        }
-        if (j.contains("constants")) {
-            if (!j["constants"].is_object()) throw InputError("'constants' must be an object");
-            for (const auto& [name, value] : j["constants"].items()) {
-                if (value.is_string()) model.addConstant(name, value.get<std::string>());
-                else if (value.is_number()) model.addConstant(name, exactNumber(value, "constant '" + name + "'", model));
-                else throw InputError("constant '" + name + "' must be a number or a string");
-            }
-        }
-        if (j.contains("definitions")) {
-            if (!j["definitions"].is_array()) throw InputError("'definitions' must be a list");
-            for (const auto& d : j["definitions"]) {
-                if (!d.is_object() || !d.contains("name") || !d.contains("value") || !d["value"].is_string())
-                    throw InputError("each definition must be an object with 'name' and a string 'value'");
-                model.addDefinition(d["name"].get<std::string>(), d["value"].get<std::string>());
-            }
-        }
-        if (j.contains("matrix") == j.contains("system"))
-            throw InputError("the model needs exactly one of 'matrix' and 'system'");
-        if (j.contains("matrix")) {
-            model.setMatrix(stringMatrix(j["matrix"], "matrix"));
-        } else {
-            const Json& s = j["system"];
-            for (const char* key : {"E", "A", "B", "C", "D"})
-                if (!s.is_object() || !s.contains(key)) throw InputError(std::string("system: matrix '") + key + "' is missing");
-            model.setSystem(stringMatrix(s["E"], "system E"), stringMatrix(s["A"], "system A"),
-                            stringMatrix(s["B"], "system B"), stringMatrix(s["C"], "system C"),
-                            stringMatrix(s["D"], "system D"));
-        }
-        if (j.contains("published")) model.publishedJson = j["published"].dump();
-        return model;
+        return readModelObject(j, origin);
     } catch (const Error& e) {
-        std::string what = e.what();
+        const std::string what = e.what();
         if (what.rfind(origin + ":", 0) == 0) throw;
         throw InputError(origin + ": " + what);
     } catch (const nlohmann::json::exception& e) {

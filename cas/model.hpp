@@ -38,7 +38,9 @@ public:
     void addParameter(const std::string& name, const GiNaC::numeric& min = -1, const GiNaC::numeric& max = 1);
     void addParameter(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
                       const GiNaC::numeric& nominal);
+    // A constant from its exact text ("9.81" is 981/100) or from a number.
     void addConstant(const std::string& name, const std::string& value);
+    void addConstant(const std::string& name, const char* value) { addConstant(name, std::string(value)); }
     void addConstant(const std::string& name, const GiNaC::numeric& value);
     void addDefinition(const std::string& name, const std::string& value);
     void setMatrix(const std::vector<std::vector<std::string>>& entries);

@@ -1,5 +1,5 @@
 // [Hecker, §3.4.2]: tree decomposition ([Hecker, Algorithm 1], after Cockburn and Morton) and the enhanced
-// tree decomposition ([Hecker, Algorithm 2]): direct sums over a partition of the variables, Morton's method
+// tree decomposition [Hecker, Algorithm 2]: direct sums over a partition of the variables, Morton's method
 // where c(delta) * S appears, affine row/column factorizations, and weighted sums that prepare one.
 // A reciprocal delta^-1 is a variable of its own (Sub-Reciproc); nothing is ever expanded that was
 // not already expanded, and a node keeps the plain realization when its decomposition is not smaller.
@@ -199,7 +199,7 @@ private:
                 Terms& e = byRows ? h.at(l, x) : h.at(x, l);
                 for (auto& t : e) t = divided(t, v);
                 // One power of v less in every term: the order by exponents may have changed.
-                std::sort(e.begin(), e.end(), [](const auto& x, const auto& y) { return x.exponents < y.exponents; });
+                std::sort(e.begin(), e.end(), [](const auto& s, const auto& t) { return s.exponents < t.exponents; });
             }
         }
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();

@@ -20,8 +20,8 @@ struct Form {
         Rows,      // [parts[0]; parts[1]; ...]
         Inverse,   // parts[0]^-1
         ScalarIdentity,  // parts[0] (1 x 1) times I_size: Morton's c_i(delta) I_ri (3.11)
-        LeftFraction,    // parts[0] = [N D], D of size `size`: D^-1 N ([Hecker, Lemma 2.6])
-        RightFraction,   // parts[0] = [N; D], D of size `size`: N D^-1 ([Hecker, Lemma 2.7])
+        LeftFraction,    // parts[0] = [N D], D of size `size`: D^-1 N [Hecker, Lemma 2.6]
+        RightFraction,   // parts[0] = [N; D], D of size `size`: N D^-1 [Hecker, Lemma 2.7]
     };
     Kind kind = Kind::Entries;
     GiNaC::matrix entries;

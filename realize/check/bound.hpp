@@ -1,4 +1,4 @@
-// Lower bounds of the LFR order ([Hecker, §3.6]).
+// Lower bounds of the LFR order [Hecker, §3.6].
 #pragma once
 #include <cstdint>
 #include <vector>

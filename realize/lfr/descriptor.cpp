@@ -49,7 +49,7 @@ Lfr closeDescriptorLoops(const Lfr& inner, Index n, DescriptorProcedure procedur
     // Fu(Fu(M, Delta), diag(outer)) = Fu(M, diag(Delta, outer)) with the outer channels moved into
     // the state partition ([Hecker, Lemma 2.1] (vi)).
     const Index loops = procedure == DescriptorProcedure::General ? 2 * n : n;
-    const Index k = inner.n(), rows = inner.rows() - loops, cols = inner.cols() - loops;
+    const Index rows = inner.rows() - loops, cols = inner.cols() - loops;
     LFRC_ASSERT(rows >= 0 && cols >= 0, "descriptor matrix too small");
     std::vector<Block> blocks = inner.blocks();
     blocks.push_back({kIntegratorBlock, n});

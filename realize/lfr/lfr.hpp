@@ -52,7 +52,7 @@ private:
     Index n_ = 0, rows_ = 0, cols_ = 0;
 };
 
-// --- Elementary objects ([Hecker, Example 2.1]) ---
+// --- Elementary objects [Hecker, Example 2.1] ---
 Lfr constantLfr(const MatrixXd& D);
 Lfr elementary(int param);                   // delta = Fu([0 1; 1 0], delta)
 Lfr scalarIdentity(int param, Index size);   // delta * I_size
@@ -72,7 +72,7 @@ Lfr rows(const std::vector<Lfr>& parts);     // (iv) [a; b; ...]
 Lfr blockDiagonal(const std::vector<Lfr>& parts);
 Lfr transpose(const Lfr& a);                 // (v)
 
-// --- Inversion and fractions without numeric inversion ([Hecker, Corollaries 2.2-2.4]) ---
+// --- Inversion and fractions without numeric inversion [Hecker, Corollaries 2.2-2.4] ---
 Lfr inverse(const Lfr& a);                        // a must be square
 Lfr leftFraction(const Lfr& ND, Index p);         // [N D] (D: last p columns) -> D^-1 N
 Lfr rightFraction(const Lfr& ND, Index p);        // [N; D] (D: last p rows) -> N D^-1

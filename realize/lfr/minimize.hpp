@@ -1,6 +1,6 @@
 // Numerical minimization of LFRs (order reduction by similarity) [Hecker, §3.1, §4.3, §5.1.1]: transformations that are
 // block-diagonal w.r.t. Delta (so they commute with it) remove what is not structurally
-// controllable or observable. The constant block `1` is one more dimension ([Hecker, Remark 3.2]).
+// controllable or observable. The constant block `1` is one more dimension [Hecker, Remark 3.2].
 #pragma once
 #include <functional>
 
@@ -28,7 +28,7 @@ Lfr minimizeNd(const Lfr& a, double tolerance = cas::kRankTolerance, const Param
 // kept whole; weaker than minimizeNd: it cannot see a redundancy that spans two parameters.
 Lfr minimize1d(const Lfr& a, double tolerance = cas::kRankTolerance, const ParameterScale& scale = unitScale);
 
-// Approximation ([Hecker, Table 5.10]): exact n-D reduction, then per-block balanced truncation. The
+// Approximation [Hecker, Table 5.10]: exact n-D reduction, then per-block balanced truncation. The
 // Gramians are those of A P A^T - P + B B^T = 0 and its dual (delta in [-1, 1] treated like a
 // shift), of which each block keeps its diagonal part, so the transformation commutes with Delta.
 // Hankel-like values below tolerance times the largest are truncated. This is a heuristic without an

@@ -1,5 +1,5 @@
-// Object-oriented realization ([Hecker, §2.3.3]) of a rewritten form: every expression realized as
-// written from elementary LFRs, entries joined by concatenation, blocks merged ([Hecker, Lemma 2.4]).
+// Object-oriented realization [Hecker, §2.3.3] of a rewritten form: every expression realized as
+// written from elementary LFRs, entries joined by concatenation, blocks merged [Hecker, Lemma 2.4].
 #pragma once
 #include <ginac/ginac.h>
 
@@ -12,7 +12,7 @@ namespace lfrc::realize {
 constexpr long kDefaultMaxOrder = 5000;
 
 // A scalar expression as written: sums in parallel, products in series, positive powers as
-// repeated products, factors with negative powers joined as a left fraction ([Hecker, Lemma 2.6]).
+// repeated products, factors with negative powers joined as a left fraction [Hecker, Lemma 2.6].
 Lfr realizeExpression(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
 
 // A whole form; refuses (lfrc::Error) a form whose order would exceed maxOrder.

@@ -23,7 +23,7 @@ GiNaC::ex expression(const UnivariatePolynomial& p, const GiNaC::symbol& x);
 void divide(const UnivariatePolynomial& a, const UnivariatePolynomial& b, UnivariatePolynomial& q,
             UnivariatePolynomial& r);
 
-// Horner form in x ([Hecker, §3.3.1]) of sum_k c_k x^k, k from `lowest` (may be negative), each
+// Horner form in x [Hecker, §3.3.1] of sum_k c_k x^k, k from `lowest` (may be negative), each
 // coefficient rewritten by `inner` first: c_0 + x (c_1 + x (...)) + x^-1 (c_-1 + x^-1 (...)).
 GiNaC::ex hornerInOne(const std::vector<GiNaC::ex>& coefficients, int lowest, const GiNaC::symbol& x,
                       const std::function<GiNaC::ex(const GiNaC::ex&)>& inner);
