@@ -464,74 +464,91 @@ Rewritten td(const matrix& m, const PassOptions& options) {
     return {treeDecomposition(m, options.parameters, options.svdTolerance), {}};
 }
 
-Form rationalDecomposition(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly,
-                           const std::function<Form(const TermMatrix&)>& decomposeLaurent) {
-    const unsigned p = m.rows(), q = m.cols();
-    // Laurent entries directly (ETD) or through the monomial common denominator (TD); the others
-    // through a polynomial fraction.
-    TermMatrix laurent(p, q);
-    std::vector<std::vector<cas::Fraction>> fractions(p, std::vector<cas::Fraction>(q));
+namespace {
+
+// Step 1 of a rational decomposition: every entry as a Laurent polynomial (the Laurent part) or as
+// a polynomial fraction (TD: Laurent entries with negative powers too).
+struct SplitEntries {
+    TermMatrix laurent;
+    std::vector<std::vector<cas::Fraction>> fractions;  // per entry; denominator 1 for the Laurent ones
     bool anyRational = false;
+};
+SplitEntries splitEntries(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly) {
+    const unsigned p = m.rows(), q = m.cols();
+    SplitEntries out{TermMatrix(p, q), std::vector<std::vector<cas::Fraction>>(p, std::vector<cas::Fraction>(q)), false};
     for (unsigned i = 0; i < p; ++i)
         for (unsigned j = 0; j < q; ++j) {
-            fractions[i][j] = cas::laurentOrFraction(m(i, j), parameters);
-            bool polynomial = isLaurent(fractions[i][j]);
+            cas::Fraction& f = out.fractions[i][j];
+            f = cas::laurentOrFraction(m(i, j), parameters);
+            bool polynomial = isLaurent(f);
             if (polynomial && polynomialOnly) {
                 // TD works on polynomials: a negative power makes the entry a fraction.
-                for (const auto& t : cas::laurentTerms(fractions[i][j].numerator, parameters))
+                for (const auto& t : cas::laurentTerms(f.numerator, parameters))
                     for (int k : t.exponents) polynomial &= k >= 0;
                 if (!polynomial) {
-                    ex nd = fractions[i][j].numerator.normal().numer_denom();
-                    fractions[i][j] = {nd.op(0).expand(), nd.op(1).expand()};
+                    const ex nd = f.numerator.normal().numer_denom();
+                    f = {nd.op(0).expand(), nd.op(1).expand()};
                 }
             }
-            if (polynomial) laurent.at(i, j) = cas::laurentTerms(fractions[i][j].numerator, parameters);
-            else anyRational = true;
+            if (polynomial) out.laurent.at(i, j) = cas::laurentTerms(f.numerator, parameters);
+            else out.anyRational = true;
         }
-    Form laurentPart = decomposeLaurent(laurent);
-    if (!anyRational) return laurentPart;
+    return out;
+}
 
-    // Right fraction N D^-1 over the columns with fractions (D_j: lcm of their denominators), or
-    // left fraction D^-1 N over such rows; the smaller one.
-    auto fractionPart = [&](bool right) {
-        const unsigned lines = right ? q : p, length = right ? p : q;
-        std::vector<unsigned> used;
-        std::vector<ex> denominators;
-        for (unsigned l = 0; l < lines; ++l) {
-            ex d = 1;
-            bool any = false;
-            for (unsigned k = 0; k < length; ++k) {
-                const cas::Fraction& f = right ? fractions[k][l] : fractions[l][k];
-                if (isLaurent(f)) continue;
-                d = lcm(d, f.denominator);
-                any = true;
-            }
-            if (any) {
-                used.push_back(l);
-                denominators.push_back(d.expand());
-            }
+// Step 2: the entries with fractions as a right fraction N D^-1 over the columns that hold them
+// (D_j: lcm of their denominators) or a left fraction D^-1 N over such rows, [N D] decomposed.
+Form fractionForm(const SplitEntries& split, bool right, const std::vector<symbol>& parameters,
+                  const std::function<Form(const TermMatrix&)>& decomposeLaurent) {
+    const auto& fractions = split.fractions;
+    const unsigned p = split.laurent.rows, q = split.laurent.cols;
+    const unsigned lines = right ? q : p, length = right ? p : q;
+    auto at = [&](unsigned line, unsigned k) -> const cas::Fraction& { return right ? fractions[k][line] : fractions[line][k]; };
+    std::vector<unsigned> used;
+    std::vector<ex> denominators;
+    for (unsigned l = 0; l < lines; ++l) {
+        ex d = 1;
+        bool any = false;
+        for (unsigned k = 0; k < length; ++k) {
+            if (isLaurent(at(l, k))) continue;
+            d = lcm(d, at(l, k).denominator);
+            any = true;
         }
-        const unsigned k = used.size();
-        matrix nd(right ? p + k : k, right ? k : q + k);
-        for (unsigned a = 0; a < k; ++a) {
-            const unsigned l = used[a];
-            for (unsigned x = 0; x < length; ++x) {
-                const cas::Fraction& f = right ? fractions[x][l] : fractions[l][x];
-                ex value = f.denominator == 1 ? ex(0) : (f.numerator * denominators[a] / f.denominator).normal().expand();
-                (right ? nd(x, a) : nd(a, x)) = value;
-            }
-            (right ? nd(p + a, a) : nd(a, q + a)) = denominators[a];
+        if (any) {
+            used.push_back(l);
+            denominators.push_back(d.expand());
         }
-        Form inner = decomposeLaurent(termMatrix(nd, parameters));
-        Form frac = Form::fraction(right ? Form::Kind::RightFraction : Form::Kind::LeftFraction, inner, k);
-        Eigen::MatrixXd select = Eigen::MatrixXd::Zero(k, lines);
-        for (unsigned a = 0; a < k; ++a) select(a, used[a]) = 1;
-        return right ? Form::combine(Form::Kind::Product, {frac, Form::ofConstant(select)})
-                     : Form::combine(Form::Kind::Product, {Form::ofConstant(select.transpose()), frac});
-    };
-    Form right = fractionPart(true), left = fractionPart(false);
-    Form rational = totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? left : right;
-    if (laurent.isZero()) return rational;
+    }
+    const unsigned k = used.size();
+    matrix nd(right ? p + k : k, right ? k : q + k);
+    for (unsigned a = 0; a < k; ++a) {
+        for (unsigned x = 0; x < length; ++x) {
+            const cas::Fraction& f = at(used[a], x);
+            const ex value = f.denominator == 1 ? ex(0) : (f.numerator * denominators[a] / f.denominator).normal().expand();
+            (right ? nd(x, a) : nd(a, x)) = value;
+        }
+        (right ? nd(p + a, a) : nd(a, q + a)) = denominators[a];
+    }
+    const Form inner = decomposeLaurent(termMatrix(nd, parameters));
+    const Form fraction = Form::fraction(right ? Form::Kind::RightFraction : Form::Kind::LeftFraction, inner, k);
+    Eigen::MatrixXd select = Eigen::MatrixXd::Zero(k, lines);
+    for (unsigned a = 0; a < k; ++a) select(a, used[a]) = 1;
+    return right ? Form::combine(Form::Kind::Product, {fraction, Form::ofConstant(select)})
+                 : Form::combine(Form::Kind::Product, {Form::ofConstant(select.transpose()), fraction});
+}
+
+}  // namespace
+
+Form rationalDecomposition(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly,
+                           const std::function<Form(const TermMatrix&)>& decomposeLaurent) {
+    const SplitEntries split = splitEntries(m, parameters, polynomialOnly);
+    const Form laurentPart = decomposeLaurent(split.laurent);
+    if (!split.anyRational) return laurentPart;
+    // Step 3: the smaller of the two fractions, beside the Laurent part.
+    const Form right = fractionForm(split, true, parameters, decomposeLaurent);
+    const Form left = fractionForm(split, false, parameters, decomposeLaurent);
+    const Form rational = totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? left : right;
+    if (split.laurent.isZero()) return rational;
     return Form::combine(Form::Kind::Sum, {laurentPart, rational});
 }
 

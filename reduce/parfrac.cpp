@@ -17,49 +17,48 @@ struct Factor {
     int multiplicity;
 };
 
-ex partialFractionsFrom(const ex& e, const Ordering& order, std::size_t i) {
-    while (i < order.size() && !e.has(order[i])) ++i;
-    if (i == order.size()) return e.normal();
-    const symbol& x = order[i];
-    auto inner = [&](const ex& c) { return partialFractionsFrom(c, order, i + 1); };
-    ex nd = e.normal().numer_denom();
-    const ex numerator = nd.op(0), denominator = nd.op(1);
-    if (!denominator.has(x)) return hornerInOne(univariate(numerator / denominator, x).coefficients, 0, x, inner);
-
-    // Factors of the denominator that depend on x, in canonical order; the rest is x-free.
+// Step 1: the denominator factored over the rationals into the factors that depend on x (in
+// canonical order) and the x-free rest.
+struct FactoredDenominator {
     std::vector<Factor> factors;
     ex free = 1;
-    ex factored = factor(denominator);
-    exvector parts = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
-    for (const auto& f : parts) {
-        ex base = is_a<power>(f) ? f.op(0) : f;
-        int k = is_a<power>(f) ? ex_to<numeric>(f.op(1)).to_int() : 1;
-        if (base.has(x)) factors.push_back({base, k});
-        else free *= f;
+    ex product() const {  // of the x factors
+        ex out = 1;
+        for (const auto& f : factors) out *= pow(f.base, f.multiplicity);
+        return out;
     }
-    std::sort(factors.begin(), factors.end(),
+};
+FactoredDenominator factorDenominator(const ex& denominator, const symbol& x) {
+    FactoredDenominator out;
+    const ex factored = factor(denominator);
+    const exvector parts = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
+    for (const auto& f : parts) {
+        const ex base = is_a<power>(f) ? f.op(0) : f;
+        const int k = is_a<power>(f) ? ex_to<numeric>(f.op(1)).to_int() : 1;
+        if (base.has(x)) out.factors.push_back({base, k});
+        else out.free *= f;
+    }
+    std::sort(out.factors.begin(), out.factors.end(),
               [](const Factor& a, const Factor& b) { return cas::canonicalKey(a.base) < cas::canonicalKey(b.base); });
-    ex dx = 1;
-    for (const auto& f : factors) dx *= pow(f.base, f.multiplicity);
-    UnivariatePolynomial quotient, remainder;
-    divide(univariate(numerator, x), univariate(dx.expand(), x), quotient, remainder);
-    for (auto& c : quotient.coefficients) c = (c / free).normal();
-    ex result = hornerInOne(quotient.coefficients, 0, x, inner);
-    if (remainder.isZero()) return result;
+    return out;
+}
 
-    // remainder = sum_ij A_ij * dx / f_i^j, unknown coefficients of the A_ij.
+// Step 2: remainder = sum_ij A_ij * dx / f_i^j with deg_x A_ij < deg_x f_i; the coefficients of
+// every A_ij (coefficients[f][j-1], lowest power first) by comparing coefficients (lsolve).
+std::vector<std::vector<std::vector<ex>>> partialFractionNumerators(const UnivariatePolynomial& remainder,
+                                                                    const FactoredDenominator& d, const symbol& x) {
+    const auto& factors = d.factors;
     lst unknowns;
     std::vector<std::vector<std::vector<symbol>>> a(factors.size());
     ex sum = 0;
     for (std::size_t f = 0; f < factors.size(); ++f) {
         const int degree = factors[f].base.degree(x);
         for (int j = 1; j <= factors[f].multiplicity; ++j) {
-            std::vector<symbol> coefficients;
+            std::vector<symbol> coefficients(degree);
             ex A = 0;
             for (int l = 0; l < degree; ++l) {
-                coefficients.emplace_back();
-                unknowns.append(coefficients.back());
-                A += coefficients.back() * pow(x, l);
+                unknowns.append(coefficients[l]);
+                A += coefficients[l] * pow(x, l);
             }
             a[f].push_back(coefficients);
             ex cofactor = pow(factors[f].base, factors[f].multiplicity - j);
@@ -68,20 +67,45 @@ ex partialFractionsFrom(const ex& e, const Ordering& order, std::size_t i) {
             sum += A * cofactor;
         }
     }
-    ex difference = (sum - expression(remainder, x)).expand();
+    const ex difference = (sum - expression(remainder, x)).expand();
     lst equations;
     for (int k = 0; k < static_cast<int>(unknowns.nops()); ++k) equations.append(difference.coeff(x, k) == 0);
-    ex solution = lsolve(equations, unknowns);
     exmap values;
-    for (const auto& s : solution) values[s.op(0)] = s.op(1);
-    for (std::size_t f = 0; f < factors.size(); ++f) {
-        // Nested in 1/f: (A_1 + (A_2 + ... A_p / f) / f) / f, so f counts p times, not p(p+1)/2.
-        const ex base = hornerEntry(factors[f].base, Ordering(order.begin() + i, order.end()));
+    for (const auto& s : lsolve(equations, unknowns)) values[s.op(0)] = s.op(1);
+    std::vector<std::vector<std::vector<ex>>> out(factors.size());
+    for (std::size_t f = 0; f < factors.size(); ++f)
+        for (const auto& coefficients : a[f]) {
+            std::vector<ex> solved;
+            for (const auto& c : coefficients) solved.push_back((c.subs(values) / d.free).normal());
+            out[f].push_back(solved);
+        }
+    return out;
+}
+
+ex partialFractionsFrom(const ex& e, const Ordering& order, std::size_t i) {
+    while (i < order.size() && !e.has(order[i])) ++i;
+    if (i == order.size()) return e.normal();
+    const symbol& x = order[i];
+    auto inner = [&](const ex& c) { return partialFractionsFrom(c, order, i + 1); };
+    const ex nd = e.normal().numer_denom();
+    const ex numerator = nd.op(0), denominator = nd.op(1);
+    if (!denominator.has(x)) return hornerInOne(univariate(numerator / denominator, x).coefficients, 0, x, inner);
+
+    const FactoredDenominator d = factorDenominator(denominator, x);
+    UnivariatePolynomial quotient, remainder;
+    divide(univariate(numerator, x), univariate(d.product().expand(), x), quotient, remainder);
+    for (auto& c : quotient.coefficients) c = (c / d.free).normal();
+    ex result = hornerInOne(quotient.coefficients, 0, x, inner);  // the polynomial part
+    if (remainder.isZero()) return result;
+
+    // Step 3: each factor's terms nested in 1/f: (A_1 + (A_2 + ... A_p / f) / f) / f, so f counts
+    // p times, not p(p+1)/2; the A_ij again w.r.t. the next parameter.
+    const auto numerators = partialFractionNumerators(remainder, d, x);
+    for (std::size_t f = 0; f < d.factors.size(); ++f) {
+        const ex base = hornerEntry(d.factors[f].base, Ordering(order.begin() + i, order.end()));
         ex acc = 0;
-        for (int j = factors[f].multiplicity; j >= 1; --j) {
-            std::vector<ex> coefficients;
-            for (const auto& s : a[f][j - 1]) coefficients.push_back((s.subs(values) / free).normal());
-            acc = hornerInOne(coefficients, 0, x, inner) + acc;
+        for (int j = d.factors[f].multiplicity; j >= 1; --j) {
+            acc = hornerInOne(numerators[f][j - 1], 0, x, inner) + acc;
             acc = acc * pow(base, -1);
         }
         result += acc;
