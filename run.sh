@@ -26,6 +26,23 @@ build() {
     cmake --build build -j"$(nproc)"
 }
 
+# The installed package must serve an outside project: install into build/prefix, build
+# examples/consumer against it with find_package(lfrc), run it; and compile the same program
+# with the pkg-config file.
+check_install() {
+    local prefix="$PWD/build/prefix"
+    rm -rf "$prefix" build/consumer
+    cmake --install build --prefix "$prefix" >/dev/null
+    cmake -S examples/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build/consumer -j"$(nproc)" >/dev/null
+    ./build/consumer/readme_demo
+    PKG_CONFIG_PATH="$prefix/lib/pkgconfig" g++ -o build/consumer/readme_demo_pc examples/readme_demo.cpp \
+        $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs lfrc)
+    ./build/consumer/readme_demo_pc
+    "$prefix/bin/lfrc" --version
+    echo "run.sh: the installed package builds and runs an outside project (find_package and pkg-config)"
+}
+
 case "${1:-demo}" in
     demo)
         install_missing
@@ -35,7 +52,8 @@ case "${1:-demo}" in
     test)
         install_missing
         build
-        cd build && ctest --output-on-failure -j"$(nproc)"
+        (cd build && ctest --output-on-failure -j"$(nproc)")
+        check_install
         ;;
     bench)
         install_missing

@@ -88,7 +88,7 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf);
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
 Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf);
 // Nested substitution of parameter `param` by the scalar LFR `by`
-// [Marcos et al., Lemma 2]); the interconnection is kept in a constant block, so nothing is inverted.
+// [Marcos et al., Lemma 2]; the interconnection is kept in a constant block, so nothing is inverted.
 Lfr substitute(const Lfr& a, int param, const Lfr& by);
 
 // Random matrices for tests and benchmarks.
