@@ -94,3 +94,16 @@ TEST_CASE("descriptor systems are read and checked", "[cas][model]") {
                                     "s.json"),
                       Catch::Contains("C must have as many columns as A"));
 }
+
+TEST_CASE("errors are typed, each with its exit status", "[cas][error]") {
+    CHECK(lfrc::InputError("x").exitStatus() == lfrc::kExitInputError);
+    CHECK(lfrc::NumericalError("x").exitStatus() == lfrc::kExitNumericalFailure);
+    CHECK(lfrc::InternalError("x").exitStatus() == lfrc::kExitInternalError);
+    CHECK(lfrc::ParseError("x", 3).kind() == lfrc::Error::Kind::Input);
+    CHECK_THROWS_AS([] { LFRC_ASSERT(1 + 1 == 3, "arithmetic"); }(), lfrc::InternalError);
+    Model m("t");
+    m.addConstant("g", "9.81");  // a string literal: the exact text, not an ambiguous overload
+    m.addParameter("d");
+    m.setMatrix({{"g*d"}});
+    CHECK(m.matrix()(0, 0) == GiNaC::numeric(981, 100) * m.parameters()[0].symbol);
+}

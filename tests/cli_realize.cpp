@@ -66,7 +66,39 @@ TEST_CASE("bad inputs give a message that says where and why, and exit 1", "[cli
     CHECK(missing.status == 1);
     CHECK_THAT(missing.output, Catch::Contains("cannot open"));
     CHECK(lfrc("realize --method nosuch " + example("hecker_ex2_2")).status == 1);
-    CHECK(lfrc("nosuchcommand").status != 0);
+}
+
+TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method does not take, 0 for --help", "[cli]") {
+    for (const char* args : {"nosuchcommand", "realize --bogus x.json", "realize --samples 0 x.json", ""}) {
+        INFO(args);
+        CHECK(lfrc(args).status == 2);
+    }
+    Run order = lfrc("realize -m etd --order m " + example("hecker_rcam_a29"));
+    CHECK(order.status == 1);
+    CHECK_THAT(order.output, Catch::Contains("--order applies to the methods horner, parfrac, confrac, not to etd"));
+    Run split = lfrc("realize -m horner --split m/V " + example("hecker_rcam_a29"));
+    CHECK(split.status == 1);
+    CHECK_THAT(split.output, Catch::Contains("--split applies to the methods vs_etd"));
+    CHECK(lfrc("--help").status == 0);
+    CHECK(lfrc("realize --help").status == 0);
+    Run version = lfrc("--version");
+    CHECK(version.status == 0);
+    CHECK_THAT(version.output, Catch::StartsWith("lfrc "));
+}
+
+TEST_CASE("model files are read strictly", "[cli]") {
+    Run typo = lfrc("realize " + writeModel("typo", "{\"name\": \"t\", \"paramters\": [\"d\"], \"matrix\": [[\"d\"]]}"));
+    CHECK(typo.status == 1);
+    CHECK_THAT(typo.output, Catch::Contains("unknown key 'paramters' (did you mean 'parameters'?"));
+    Run nom = lfrc("realize " + writeModel("nom", model("{\"name\": \"d\", \"min\": 0, \"max\": 1, \"nom\": 0.5}", "d")));
+    CHECK(nom.status == 1);
+    CHECK_THAT(nom.output, Catch::Contains("unknown key 'nom' (did you mean 'nominal'?"));
+    // E may be left out of a descriptor system: the identity.
+    Run noE = lfrc("realize --json --no-timing " +
+                   writeModel("noE", "{\"name\": \"s\", \"parameters\": [\"d\"], \"system\": {\"A\": [[\"d - 2\"]], "
+                                     "\"B\": [[\"1\"]], \"C\": [[\"1\"]], \"D\": [[\"0\"]]}}"));
+    CHECK(noE.status == 0);
+    CHECK_THAT(noE.output, Catch::Contains("\"name\": \"1/s\""));
 }
 
 TEST_CASE("the same input gives the same output, byte for byte", "[cli]") {

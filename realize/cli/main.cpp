@@ -20,6 +20,7 @@ struct RealizeCommand {
     cli::ReportOptions report;
     bool json = false, noTiming = false;
     double tolerance = -1;
+    std::string ordering, coefficients;  // comma-separated lists; one argument each, so a model path after them stays a path
 };
 
 struct BoundCommand {
@@ -34,17 +35,19 @@ struct CompareCommand {
     realize::CompareOptions options;
 };
 
+std::vector<std::string> splitList(const std::string& text, char separator) {
+    std::vector<std::string> items;
+    std::stringstream list(text);
+    for (std::string item; std::getline(list, item, separator);) items.push_back(item);
+    return items;
+}
+
 // --parameters "m:100000:150000,V:70:90:80,d1": name[:min:max[:nominal]]
 cas::Model modelOfExpression(const std::string& expression, const std::string& parameters) {
     cas::Model model("expression");
     model.origin = "--expression";
-    std::stringstream list(parameters);
-    std::string item;
-    while (std::getline(list, item, ',')) {
-        std::vector<std::string> fields;
-        std::stringstream parts(item);
-        std::string field;
-        while (std::getline(parts, field, ':')) fields.push_back(field);
+    for (const auto& item : splitList(parameters, ',')) {
+        const auto fields = splitList(item, ':');
         auto number = [&](const std::string& text) {
             GiNaC::ex v = model.parse(text, "--parameters value");
             if (!GiNaC::is_a<GiNaC::numeric>(v)) throw InputError("--parameters: '" + text + "' is not a number");
@@ -93,10 +96,10 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_option("--tolerance", c.tolerance, "exit with status 3 when the relative error exceeds this");
     app.add_option("--max-order", o.maxOrder, "refuse realizations above this order")->capture_default_str();
     app.add_flag("--show-form", c.report.showForm, "print the rewritten form that was realized");
-    app.add_option("--order", o.ordering,
+    app.add_option("--order", c.ordering,
                    realize::methodsTaking(realize::kTakesOrder) +
                        ": ordering of the parameters, e.g. --order V,m,Xcg (others follow)")
-        ->delimiter(',');
+        ;
     app.add_option("--minimize,--reduce", o.minimize,
                    "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nd (exact n-D, "
                    "structured Kalman decomposition) or approx:TOL (per-block balanced truncation below TOL)")
@@ -112,12 +115,12 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                    "descriptor (system) models: general (2.4.1, any E) or invertible (2.4.2: the passes see [N D] "
                    "of the whole system); the integrator block 1/s comes first in Delta")
         ->capture_default_str();
-    app.add_option("--coefficients", o.coefficients,
+    app.add_option("--coefficients", c.coefficients,
                    realize::methodsTaking(realize::kTakesCoefficients) +
                        ": the coefficient functions c_i, comma-separated (default: the distinct monomials)")
-        ->delimiter(',');
+        ;
     app.add_option("--svd-tol", o.svdTolerance,
-                   "morton/td/etd/vs_etd: rank of the SVD factorizations, relative to the largest singular value")
+                   "rank of the SVD factorizations of the matrix decompositions, relative to the largest singular value")
         ->capture_default_str();
     app.add_option("--split", o.split,
                    realize::methodsTaking(realize::kTakesSplit) +
@@ -132,6 +135,8 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
 
 int runRealize(RealizeCommand& c) {
     c.report.timing = !c.noTiming;
+    c.options.ordering = splitList(c.ordering, ',');
+    c.options.coefficients = splitList(c.coefficients, ',');
     if (c.modelPath.empty() == c.expression.empty())
         throw InputError("give either a model file or --expression (with --parameters)");
     const cas::Model model =

@@ -168,8 +168,8 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
     os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, minimized: --minimize " << reduction
        << "\n";
     char line[512];
-    std::snprintf(line, sizeof line, "  %-19s %6s %-22s %8s %-22s %10s %9s\n", "method", "order", "blocks", "reduced",
-                  "reduced blocks", "max error", "seconds");
+    std::snprintf(line, sizeof line, "  %-19s %6s %-22s %9s %-21s %10s %9s\n", "method", "order", "blocks", "minimized",
+                  "minimized blocks", "max error", "seconds");
     os << line;
     for (std::size_t k = 0; k < c.rows.size(); ++k) {
         const auto& row = c.rows[k];
@@ -184,7 +184,7 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
             std::snprintf(b, sizeof b, "%.3f", r.seconds);
             return std::string(b);
         }() : "-";
-        std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %8ld %-22s %10s %9s\n", static_cast<int>(k) == c.best ? "*" : " ",
+        std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %9ld %-21s %10s %9s\n", static_cast<int>(k) == c.best ? "*" : " ",
                       name.c_str(), static_cast<long>(r.unminimized.order()), sizesText(blockSizes(model, r.unminimized)).c_str(),
                       static_cast<long>(r.lfr.order()), sizesText(blockSizes(model, r.lfr)).c_str(),
                       formatError(std::max(r.check.maxRelativeError, row.unminimizedError)).c_str(), seconds.c_str());

@@ -26,28 +26,6 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
     if (options.normalize && options.normalizeFirst) throw InputError("choose one of --normalize and --normalize-first");
 }
 
-// The user's words turned into the pass's inputs: names into symbols, texts into expressions.
-reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options) {
-    reduce::PassOptions out;
-    out.parameters = model.symbols();
-    for (const auto& name : options.ordering) {
-        const int p = model.parameterIndex(name);
-        if (p < 0) throw InputError("--order: '" + name + "' is not a parameter of the model");
-        out.ordering.push_back(out.parameters[p]);
-    }
-    for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
-    out.split = options.split;
-    out.svdTolerance = options.svdTolerance;
-    return out;
-}
-
-// Step 1: the matrix the method sees (the descriptor matrix of a system, normalized first if asked).
-GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options) {
-    GiNaC::matrix m = model.hasMatrix() ? model.matrix()
-                                        : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
-    return options.normalizeFirst ? normalizeExpressions(m, model) : m;
-}
-
 // Step 2: the method's LFR of that matrix (symbolic: its form realized; numerical: directly).
 Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& model, const RealizeOptions& options,
               RealizeResult& result) {
@@ -72,6 +50,28 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
 }
 
 }  // namespace
+
+// The user's words turned into the pass's inputs: names into symbols, texts into expressions.
+reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options) {
+    reduce::PassOptions out;
+    out.parameters = model.symbols();
+    for (const auto& name : options.ordering) {
+        const int p = model.parameterIndex(name);
+        if (p < 0) throw InputError("--order: '" + name + "' is not a parameter of the model");
+        out.ordering.push_back(out.parameters[p]);
+    }
+    for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
+    out.split = options.split;
+    out.svdTolerance = options.svdTolerance;
+    return out;
+}
+
+// Step 1: the matrix the method sees (the descriptor matrix of a system, normalized first if asked).
+GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options) {
+    GiNaC::matrix m = model.hasMatrix() ? model.matrix()
+                                        : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
+    return options.normalizeFirst ? normalizeExpressions(m, model) : m;
+}
 
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model, bool normalized) {
     // Normalized LFRs are minimized as they are; others in parameters scaled by their magnitude.

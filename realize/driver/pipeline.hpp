@@ -50,6 +50,11 @@ struct RealizeResult {
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
 
+// The steps of realizeModel a caller may want alone: the matrix a method sees (the descriptor
+// matrix of a system, normalized first when asked) and the options of its pass.
+GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options);
+reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options);
+
 // The numerical minimization of --minimize on an LFR of the model.
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model, bool normalized);
 

@@ -1,0 +1,125 @@
+// What every registered method must satisfy, on every model in examples/ (like Eigen's
+// svd_common.h for its SVDs): a new method gets all of it by being registered.
+//  - its form multiplies back to the model's matrix (exactly when the form's constants are
+//    exact integers, otherwise to 1e-9 relative at random rational points: SVD factors and large
+//    coefficients are doubles);
+//  - the order predicted from the form is the order realized;
+//  - the normalized LFR, and its n-D minimization, verify to 1e-9 relative;
+//  - the program prints the same bytes on two runs;
+//  - a method that promises never to be worse than `none` is not.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <sys/wait.h>
+
+#include "tests/support.hpp"
+
+#include "cas/error.hpp"
+#include "realize/driver/methods.hpp"
+#include "realize/driver/pipeline.hpp"
+
+using namespace lfrc;
+using namespace lfrc::realize;
+
+namespace {
+
+std::vector<std::string> exampleFiles() {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(LFRC_EXAMPLES))
+        if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// Constants that are integers small enough to be exact doubles: the form is then exact.
+bool exactConstants(const reduce::Form& form) {
+    if (form.kind == reduce::Form::Kind::Constant)
+        return (form.constant.array() == form.constant.array().round()).all() &&
+               (form.constant.array().abs() < 0x1p52).all();
+    return std::all_of(form.parts.begin(), form.parts.end(), exactConstants);
+}
+
+// The largest |form - model| at random rational points of the box, relative to max(1, |model|).
+double formError(const reduce::Form& form, const GiNaC::matrix& m, const cas::Model& model) {
+    const GiNaC::matrix difference = (reduce::formMatrix(form).sub(m));
+    if (exactConstants(form)) {
+        for (unsigned k = 0; k < difference.nops(); ++k)
+            if (!difference.op(k).normal().is_zero()) return INFINITY;
+        return 0;
+    }
+    std::mt19937_64 gen(7);
+    std::uniform_int_distribution<int> step(1, 96);
+    double worst = 0;
+    for (int sample = 0; sample < 5; ++sample) {
+        GiNaC::exmap point;
+        for (const auto& p : model.parameters()) point[p.symbol] = p.min + (p.max - p.min) * GiNaC::numeric(step(gen), 97);
+        for (unsigned k = 0; k < difference.nops(); ++k) {
+            const double d = GiNaC::ex_to<GiNaC::numeric>(difference.op(k).subs(point).evalf()).to_double();
+            const double g = GiNaC::ex_to<GiNaC::numeric>(m.op(k).subs(point).evalf()).to_double();
+            worst = std::max(worst, std::abs(d) / std::max(1.0, std::abs(g)));
+        }
+    }
+    return worst;
+}
+
+std::string runProgram(const std::string& args) {
+    FILE* pipe = popen((std::string(LFRC_BINARY) + " " + args + " 2>&1").c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    pclose(pipe);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("every method conforms on every example", "[conformance]") {
+    for (const auto& file : exampleFiles()) {
+        const cas::Model model = cas::readModelFile(file);
+        long noneOrder = -1;
+        for (const auto& method : methods()) {
+            INFO(file << ", method " << method.name);
+            RealizeOptions options;
+            options.method = method.name;
+            options.normalize = true;
+            const RealizeResult result = realizeModel(model, options);
+
+            if (method.rewrite) {
+                REQUIRE(result.form);
+                const GiNaC::matrix m = methodMatrix(model, options);
+                const reduce::Form rewritten = method.rewrite(m, passOptions(model, options)).form;
+                CHECK(formError(rewritten, m, model) <= 1e-9);
+                CHECK(reduce::totalWrittenOrder(*result.form, model.symbols()) == result.lfr.order());
+            }
+            CHECK(result.check.samples == options.samples);
+            CHECK(result.check.maxRelativeError <= 1e-9);
+            const Lfr minimized = minimizeLfr(result.lfr, "nd", options.rankTolerance, model, true);
+            CHECK(minimized.order() <= result.lfr.order());
+            CHECK(verify(minimized, model, modelReference(model), true, 200, 3).maxRelativeError <= 1e-9);
+
+            if (std::string(method.name) == "none") noneOrder = result.lfr.order();
+            if (method.neverWorseThanNone && noneOrder >= 0) CHECK(result.lfr.order() <= noneOrder);
+
+            const std::string args = "realize " + file + " --normalize --json --no-timing -m " + method.name;
+            const std::string first = runProgram(args);
+            CHECK_THAT(first, Catch::Contains("\"max_relative_error\""));
+            CHECK(runProgram(args) == first);
+        }
+    }
+}
+
+TEST_CASE("the registry: unique names, a summary each, every option taken by some method", "[conformance]") {
+    std::set<std::string> names;
+    for (const auto& m : methods()) {
+        CHECK(names.insert(m.name).second);
+        CHECK(std::string(m.summary).size() > 10);
+        CHECK((m.rewrite != nullptr) != (m.numerical != nullptr));
+        CHECK(m.accepts(kTakesTryHard) == (m.search != nullptr));
+        CHECK(&findMethod(m.name) == &m);
+    }
+    CHECK(methods().front().name == std::string("none"));  // the reference of neverWorseThanNone
+    for (MethodOption o : {kTakesTryHard, kTakesSplit, kTakesOrder, kTakesCoefficients})
+        CHECK(methodsTaking(o) != "no method");
+    CHECK_THROWS_AS(findMethod("nosuch"), InputError);
+}
