@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev)
+PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev clang-format)
 
 install_missing() {
     local missing=()
@@ -43,6 +43,12 @@ check_install() {
     echo "run.sh: the installed package builds and runs an outside project (find_package and pkg-config)"
 }
 
+# The sources follow .clang-format.
+check_format() {
+    find cas reduce realize tests examples -name '*.cpp' -o -name '*.hpp' | sort | xargs clang-format --dry-run --Werror
+    echo "run.sh: the sources follow .clang-format"
+}
+
 case "${1:-demo}" in
     demo)
         install_missing
@@ -52,6 +58,7 @@ case "${1:-demo}" in
     test)
         install_missing
         build
+        check_format
         (cd build && ctest --output-on-failure -j"$(nproc)")
         check_install
         ;;

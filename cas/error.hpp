@@ -75,7 +75,7 @@ private:
 
 // An invariant of the code (never a property of the input): a failure is a bug and throws
 // InternalError. Checked in every build: the checks are cheap and guard the results we print.
-#define LFRC_ASSERT(condition, what)                                                  \
-    do {                                                                              \
+#define LFRC_ASSERT(condition, what)                                                     \
+    do {                                                                                 \
         if (!(condition)) ::lfrc::assertionFailed(#condition, __FILE__, __LINE__, what); \
     } while (false)

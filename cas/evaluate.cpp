@@ -75,7 +75,8 @@ long double CompiledExpression::operator()(const std::vector<long double>& value
     return stack.back();
 }
 
-CompiledMatrix::CompiledMatrix(const matrix& m, const std::vector<symbol>& parameters) : rows_(m.rows()), cols_(m.cols()) {
+CompiledMatrix::CompiledMatrix(const matrix& m, const std::vector<symbol>& parameters)
+    : rows_(m.rows()), cols_(m.cols()) {
     for (unsigned i = 0; i < rows_; ++i)
         for (unsigned j = 0; j < cols_; ++j) entries_.emplace_back(m(i, j), parameters);
 }

@@ -65,8 +65,7 @@ std::string canonicalKey(const ex& e) { return canonical(e).key; }
 std::vector<ex> sortedOperands(const ex& e) {
     std::vector<std::pair<std::string, ex>> keyed;
     for (const auto& operand : e) keyed.emplace_back(canonicalKey(operand), operand);
-    std::stable_sort(keyed.begin(), keyed.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<ex> out;
     for (auto& [key, operand] : keyed) out.push_back(operand);
     return out;

@@ -61,23 +61,25 @@ std::vector<LaurentTerm> laurentTerms(const ex& e, const std::vector<symbol>& pa
     std::vector<LaurentTerm> terms;
     auto add1 = [&](const ex& t) {
         LaurentTerm term;
-        if (!splitMonomial(t, parameters, term)) throw InputError("not a Laurent polynomial: " + toText(e).substr(0, 120));
+        if (!splitMonomial(t, parameters, term))
+            throw InputError("not a Laurent polynomial: " + toText(e).substr(0, 120));
         terms.push_back(term);
     };
     if (expanded.is_zero()) return terms;
     if (is_a<add>(expanded))
         for (const auto& t : expanded) add1(t);
-    else
-        add1(expanded);
-    std::sort(terms.begin(), terms.end(), [](const LaurentTerm& a, const LaurentTerm& b) { return a.exponents < b.exponents; });
+    else add1(expanded);
+    std::sort(terms.begin(), terms.end(),
+              [](const LaurentTerm& a, const LaurentTerm& b) { return a.exponents < b.exponents; });
     // Merge terms with equal exponents (a non-parameter symbol in a coefficient can split them).
     std::vector<LaurentTerm> merged;
     for (auto& t : terms) {
         if (!merged.empty() && merged.back().exponents == t.exponents) merged.back().coefficient += t.coefficient;
         else merged.push_back(t);
     }
-    merged.erase(std::remove_if(merged.begin(), merged.end(), [](const LaurentTerm& t) { return t.coefficient.is_zero(); }),
-                 merged.end());
+    merged.erase(
+        std::remove_if(merged.begin(), merged.end(), [](const LaurentTerm& t) { return t.coefficient.is_zero(); }),
+        merged.end());
     return merged;
 }
 
@@ -96,7 +98,8 @@ Fraction laurentOrFraction(const ex& e, const std::vector<symbol>& parameters) {
     ex nd = e.normal().numer_denom();
     ex den = nd.op(1);
     LaurentTerm probe;
-    if (splitMonomial(den, parameters, probe)) return {laurentExpression(laurentTerms(nd.op(0) / den, parameters), parameters), 1};
+    if (splitMonomial(den, parameters, probe))
+        return {laurentExpression(laurentTerms(nd.op(0) / den, parameters), parameters), 1};
     return {expandGuarded(nd.op(0)), expandGuarded(den)};
 }
 

@@ -8,8 +8,8 @@
 namespace lfrc::cas {
 
 struct LaurentTerm {
-    GiNaC::ex coefficient;        // free of the parameters
-    std::vector<int> exponents;   // one per parameter, negative for reciprocal powers
+    GiNaC::ex coefficient;       // free of the parameters
+    std::vector<int> exponents;  // one per parameter, negative for reciprocal powers
 };
 
 // The expanded form of a Laurent polynomial, terms sorted by exponent vector (never by GiNaC's

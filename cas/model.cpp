@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
-#include <numeric>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <sstream>
 
 #include "cas/error.hpp"
@@ -36,9 +36,9 @@ void Model::addParameter(const std::string& name, const numeric& min, const nume
 }
 
 void Model::addParameter(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
-    if (!(min < max))
-        throw InputError("parameter '" + name + "': min must be less than max");
-    if (nominal < min || nominal > max) throw InputError("parameter '" + name + "': nominal value lies outside [min, max]");
+    if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
+    if (nominal < min || nominal > max)
+        throw InputError("parameter '" + name + "': nominal value lies outside [min, max]");
     Parameter p{name, symbol(name), min, max, nominal};
     declare(name, p.symbol, "parameter");
     parameters_.push_back(p);
@@ -71,9 +71,10 @@ GiNaC::matrix Model::parseMatrix(const std::vector<std::vector<std::string>>& ro
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].size() != rows[0].size())
             throw InputError(label + ": row " + std::to_string(i + 1) + " has " + std::to_string(rows[i].size()) +
-                        " entries, row 1 has " + std::to_string(rows[0].size()));
+                             " entries, row 1 has " + std::to_string(rows[0].size()));
         for (std::size_t j = 0; j < rows[i].size(); ++j)
-            out(i, j) = parse(rows[i][j], label + " entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")");
+            out(i, j) =
+                parse(rows[i][j], label + " entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")");
     }
     return out;
 }
@@ -131,16 +132,20 @@ void Model::checkNominalPoint() const {
                 try {
                     m(i, j).subs(nominal);
                 } catch (const std::domain_error&) {
-                    throw InputError((origin.empty() ? "" : origin + ": ") + label + " entry (" + std::to_string(i + 1) + "," +
-                                std::to_string(j + 1) + ") has a pole at the nominal point, so the model cannot be "
-                                "normalized there (choose another nominal value)");
+                    throw InputError((origin.empty() ? "" : origin + ": ") + label + " entry (" +
+                                     std::to_string(i + 1) + "," + std::to_string(j + 1) +
+                                     ") has a pole at the nominal point, so the model cannot be "
+                                     "normalized there (choose another nominal value)");
                 }
             }
     };
     if (matrix_) check(*matrix_, "matrix");
     if (system_)
-        for (auto [m, label] : {std::pair{&system_->E, "system E"}, {&system_->A, "system A"}, {&system_->B, "system B"},
-                                {&system_->C, "system C"}, {&system_->D, "system D"}})
+        for (auto [m, label] : {std::pair{&system_->E, "system E"},
+                                {&system_->A, "system A"},
+                                {&system_->B, "system B"},
+                                {&system_->C, "system C"},
+                                {&system_->D, "system D"}})
             check(*m, label);
 }
 
@@ -195,18 +200,19 @@ std::vector<std::vector<std::string>> stringMatrix(const Json& j, const std::str
             const Json& e = j[i][k];
             if (e.is_string()) row.push_back(e.get<std::string>());
             else if (e.is_number()) row.push_back(e.dump());
-            else throw InputError(label + " entry (" + std::to_string(i + 1) + "," + std::to_string(k + 1) + ") must be a string");
+            else
+                throw InputError(label + " entry (" + std::to_string(i + 1) + "," + std::to_string(k + 1) +
+                                 ") must be a string");
         }
         rows.push_back(row);
     }
     return rows;
 }
 
-
 // The keys a model file may have; any other key is an error naming the closest known one.
-const std::vector<std::string> kModelKeys{"name",        "source", "parameters", "constants",
-                                          "definitions", "matrix", "system",     "published",
-                                          "published_standard_form"};
+const std::vector<std::string> kModelKeys{"name",      "source",      "parameters",
+                                          "constants", "definitions", "matrix",
+                                          "system",    "published",   "published_standard_form"};
 const std::vector<std::string> kParameterKeys{"name", "min", "max", "nominal"};
 const std::vector<std::string> kDefinitionKeys{"name", "value"};
 const std::vector<std::string> kSystemKeys{"E", "A", "B", "C", "D"};
@@ -267,8 +273,9 @@ void readParameters(const Json& list, Model& model) {
         const numeric min = exactNumber(p["min"], "parameter '" + name + "' min", model);
         const numeric max = exactNumber(p["max"], "parameter '" + name + "' max", model);
         if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
-        const numeric nominal =
-            p.contains("nominal") ? exactNumber(p["nominal"], "parameter '" + name + "' nominal", model) : (min + max) / 2;
+        const numeric nominal = p.contains("nominal")
+                                    ? exactNumber(p["nominal"], "parameter '" + name + "' nominal", model)
+                                    : (min + max) / 2;
         model.addParameter(name, min, max, nominal);
     }
 }
@@ -322,7 +329,8 @@ Model readModelObject(const Json& j, const std::string& origin) {
     readParameters(j["parameters"], model);
     if (j.contains("constants")) readConstants(j["constants"], model);
     if (j.contains("definitions")) readDefinitions(j["definitions"], model);
-    if (j.contains("matrix") == j.contains("system")) throw InputError("the model needs exactly one of 'matrix' and 'system'");
+    if (j.contains("matrix") == j.contains("system"))
+        throw InputError("the model needs exactly one of 'matrix' and 'system'");
     if (j.contains("matrix")) model.setMatrix(stringMatrix(j["matrix"], "matrix"));
     else readSystem(j["system"], model);
     if (j.contains("published")) model.publishedJson = j["published"].dump();

@@ -35,9 +35,7 @@ public:
     }
 
 private:
-    [[noreturn]] void fail(const std::string& why, std::size_t at) const {
-        throw ParseError(why, at + 1);
-    }
+    [[noreturn]] void fail(const std::string& why, std::size_t at) const { throw ParseError(why, at + 1); }
     std::string snippet(const Parsed& p) const { return text_.substr(p.begin, p.end - p.begin); }
 
     void skipSpace() {
@@ -129,8 +127,7 @@ private:
         Parsed exponent = primary();
         exponent.begin = expBegin;
         skipSpace();
-        if (pos_ < text_.size() && text_[pos_] == '^')
-            fail("'a^b^c' is ambiguous: write (a^b)^c or a^(b^c)", pos_);
+        if (pos_ < text_.size() && text_[pos_] == '^') fail("'a^b^c' is ambiguous: write (a^b)^c or a^(b^c)", pos_);
         ex k = negative ? -exponent.value : exponent.value;
         if (!is_a<numeric>(k)) {
             std::string why = "exponent '" + snippet(exponent) + "' is not a constant";
@@ -140,7 +137,8 @@ private:
         }
         const numeric& kn = ex_to<numeric>(k);
         if (!kn.is_integer())
-            fail("exponent '" + snippet(exponent) + "' is not an integer: only integer powers are rational", exponent.begin);
+            fail("exponent '" + snippet(exponent) + "' is not an integer: only integer powers are rational",
+                 exponent.begin);
         if (abs(kn) > kMaxExponent)
             fail("exponent '" + snippet(exponent) + "' is too large (at most " + std::to_string(kMaxExponent) + ")",
                  exponent.begin);
@@ -189,7 +187,8 @@ private:
             if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
             if (digits() == 0) pos_ = save;
         }
-        if (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_' || text_[pos_] == '.'))
+        if (pos_ < text_.size() &&
+            (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_' || text_[pos_] == '.'))
             fail("malformed number '" + text_.substr(begin, pos_ + 1 - begin) + "'", begin);
         std::string literal = text_.substr(begin, pos_ - begin);
         try {
@@ -201,7 +200,8 @@ private:
 
     Parsed name() {
         std::size_t begin = pos_;
-        while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) ++pos_;
+        while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_'))
+            ++pos_;
         std::string id = text_.substr(begin, pos_ - begin);
         std::size_t after = pos_;
         skipSpace();
@@ -255,7 +255,8 @@ numeric parseDecimal(const std::string& literal) {
         exponent = std::stol(e);
     }
     long scale = exponent - fractionDigits;
-    if (std::labs(scale) > 1000) throw InputError("number '" + literal + "' is out of range (decimal exponent beyond 1000)");
+    if (std::labs(scale) > 1000)
+        throw InputError("number '" + literal + "' is out of range (decimal exponent beyond 1000)");
     // Strip leading zeros so CLN reads the mantissa as a decimal integer.
     std::size_t nz = mantissa.find_first_not_of('0');
     numeric value = nz == std::string::npos ? numeric(0) : numeric(mantissa.substr(nz).c_str());
@@ -269,8 +270,6 @@ bool isIdentifier(const std::string& name) {
     return true;
 }
 
-ex parseExpression(const std::string& text, const NameTable& names) {
-    return Reader(text, names).run();
-}
+ex parseExpression(const std::string& text, const NameTable& names) { return Reader(text, names).run(); }
 
 }  // namespace lfrc::cas

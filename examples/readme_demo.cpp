@@ -9,8 +9,8 @@
 int main() {
     lfrc::cas::Model model("demo");
     model.addParameter("m", 100000, 150000);  // nominal: the centre
-    model.addParameter("beta", 1, 2);          // the model divides by beta: keep it away from 0
-    model.addConstant("g", "9.81");            // exact: 981/100
+    model.addParameter("beta", 1, 2);         // the model divides by beta: keep it away from 0
+    model.addConstant("g", "9.81");           // exact: 981/100
     model.setMatrix({{"g*m/beta + m", "0"}, {"1", "m^2"}});
 
     lfrc::realize::RealizeOptions options;

@@ -59,8 +59,12 @@ ex continuedFractionEntry(const ex& entry, const Ordering& order) { return conti
 
 namespace lfrc::reduce {
 
-Rewritten confrac(const GiNaC::matrix& m, const PassOptions& options) { return scalarPass(m, continuedFractionEntry, options); }
+Rewritten confrac(const GiNaC::matrix& m, const PassOptions& options) {
+    return scalarPass(m, continuedFractionEntry, options);
+}
 
-SearchSpace confracSearch(const GiNaC::matrix& m, const PassOptions& options) { return orderingSearch(m, continuedFractionEntry, options); }
+SearchSpace confracSearch(const GiNaC::matrix& m, const PassOptions& options) {
+    return orderingSearch(m, continuedFractionEntry, options);
+}
 
 }  // namespace lfrc::reduce

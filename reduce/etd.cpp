@@ -98,7 +98,8 @@ private:
             // column can hide a larger saving across the whole matrix: [Hecker, Example 3.10]).
             Choice factor = bestAffineFactor(g);
             auto [sumSaving, sumVariable] = bestWeightedSum(g);
-            if (factor.saving > 0 && factor.saving >= sumSaving) best = factorLines(g, factor.v, factor.rows, factor.lines);
+            if (factor.saving > 0 && factor.saving >= sumSaving)
+                best = factorLines(g, factor.v, factor.rows, factor.lines);
             else if (sumSaving > 0) best = weightedSum(g, sumVariable);
         }
         if (!best || order(*best) >= order(plain)) return plain;
@@ -128,14 +129,12 @@ private:
         TermMatrix c(1, 1);
         c.at(0, 0) = *base;
         const cas::RankFactorization LR = cas::rankFactorization(S, options_.tolerance);
-        return Form::combine(Form::Kind::Product, {Form::ofConstant(LR.left),
-                                                   Form::scalarIdentity(decompose(c), LR.left.cols()),
-                                                   Form::ofConstant(LR.right)});
+        return Form::combine(Form::Kind::Product,
+                             {Form::ofConstant(LR.left), Form::scalarIdentity(decompose(c), LR.left.cols()),
+                              Form::ofConstant(LR.right)});
     }
 
-    Form variableForm(const Variable& v) const {
-        return Form::ofEntries(matrix{{pow(parameters_[v.param], v.sign)}});
-    }
+    Form variableForm(const Variable& v) const { return Form::ofEntries(matrix{{pow(parameters_[v.param], v.sign)}}); }
 
     // Divides the terms of `rows` (or columns) of g by v.
     static cas::LaurentTerm divided(cas::LaurentTerm t, const Variable& v) {
@@ -203,8 +202,9 @@ private:
             }
         }
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
-        std::vector<Form> q{Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
-                                                               Form::ofConstant(select.transpose())})};
+        std::vector<Form> q{
+            Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
+                                                Form::ofConstant(select.transpose())})};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
         Form Q = sumOf(q);
         return byRows ? Form::combine(Form::Kind::Product, {Q, decompose(h)})
@@ -394,8 +394,9 @@ private:
         for (unsigned a = 0; a < k; ++a) select(best.lines[a], a) = 1;
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
         Form factor = decompose(matrix{{pow(best.factor.base, best.factor.power)}});
-        std::vector<Form> q{Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(factor, k),
-                                                               Form::ofConstant(select.transpose())})};
+        std::vector<Form> q{Form::combine(
+            Form::Kind::Product,
+            {Form::ofConstant(select), Form::scalarIdentity(factor, k), Form::ofConstant(select.transpose())})};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
         Form Q = q.size() == 1 ? q[0] : Form::combine(Form::Kind::Sum, q);
         return best.rows ? Form::combine(Form::Kind::Product, {Q, decompose(h)})
@@ -416,7 +417,8 @@ private:
                 std::vector<Form> factors{Form::ofConstant(Eigen::MatrixXd::Constant(1, 1, w.coefficient.to_double()))};
                 for (const auto& f : w.factors) {
                     Form one = decompose(matrix{{f.base}});
-                    for (long k = 0; k < (f.polynomial ? f.power : 1); ++k) factors.push_back(f.polynomial ? one : decompose(matrix{{pow(f.base, f.power)}}));
+                    for (long k = 0; k < (f.polynomial ? f.power : 1); ++k)
+                        factors.push_back(f.polynomial ? one : decompose(matrix{{pow(f.base, f.power)}}));
                 }
                 Form product = Form::combine(Form::Kind::Product, factors);
                 Form direct = decomposeMatrix(matrix{{g(i, j)}}, parameters_, termLevel_);
@@ -424,7 +426,8 @@ private:
                 Eigen::MatrixXd left = Eigen::MatrixXd::Zero(g.rows(), 1), right = Eigen::MatrixXd::Zero(1, g.cols());
                 left(i, 0) = 1;
                 right(0, j) = 1;
-                parts.push_back(Form::combine(Form::Kind::Product, {Form::ofConstant(left), product, Form::ofConstant(right)}));
+                parts.push_back(
+                    Form::combine(Form::Kind::Product, {Form::ofConstant(left), product, Form::ofConstant(right)}));
                 rest(i, j) = 0;
             }
         if (parts.empty()) return std::nullopt;
@@ -475,7 +478,8 @@ struct SplitEntries {
 };
 SplitEntries splitEntries(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly) {
     const unsigned p = m.rows(), q = m.cols();
-    SplitEntries out{TermMatrix(p, q), std::vector<std::vector<cas::Fraction>>(p, std::vector<cas::Fraction>(q)), false};
+    SplitEntries out{TermMatrix(p, q), std::vector<std::vector<cas::Fraction>>(p, std::vector<cas::Fraction>(q)),
+                     false};
     for (unsigned i = 0; i < p; ++i)
         for (unsigned j = 0; j < q; ++j) {
             cas::Fraction& f = out.fractions[i][j];
@@ -503,7 +507,9 @@ Form fractionForm(const SplitEntries& split, bool right, const std::vector<symbo
     const auto& fractions = split.fractions;
     const unsigned p = split.laurent.rows, q = split.laurent.cols;
     const unsigned lines = right ? q : p, length = right ? p : q;
-    auto at = [&](unsigned line, unsigned k) -> const cas::Fraction& { return right ? fractions[k][line] : fractions[line][k]; };
+    auto at = [&](unsigned line, unsigned k) -> const cas::Fraction& {
+        return right ? fractions[k][line] : fractions[line][k];
+    };
     std::vector<unsigned> used;
     std::vector<ex> denominators;
     for (unsigned l = 0; l < lines; ++l) {
@@ -524,7 +530,8 @@ Form fractionForm(const SplitEntries& split, bool right, const std::vector<symbo
     for (unsigned a = 0; a < k; ++a) {
         for (unsigned x = 0; x < length; ++x) {
             const cas::Fraction& f = at(used[a], x);
-            const ex value = f.denominator == 1 ? ex(0) : (f.numerator * denominators[a] / f.denominator).normal().expand();
+            const ex value =
+                f.denominator == 1 ? ex(0) : (f.numerator * denominators[a] / f.denominator).normal().expand();
             (right ? nd(x, a) : nd(a, x)) = value;
         }
         (right ? nd(p + a, a) : nd(a, q + a)) = denominators[a];

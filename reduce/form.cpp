@@ -59,7 +59,8 @@ std::pair<unsigned, unsigned> formSize(const Form& form) {
             auto size = formSize(form.parts[0]);
             for (std::size_t i = 1; i < form.parts.size(); ++i) {
                 auto s = formSize(form.parts[i]);
-                (form.kind == Form::Kind::Columns ? size.second : size.first) += form.kind == Form::Kind::Columns ? s.second : s.first;
+                (form.kind == Form::Kind::Columns ? size.second : size.first) +=
+                    form.kind == Form::Kind::Columns ? s.second : s.first;
             }
             return size;
         }
@@ -156,7 +157,8 @@ matrix formMatrix(const Form& form) {
         else if (form.kind == Form::Kind::Product) acc = acc.mul(next);
         else {
             bool columns = form.kind == Form::Kind::Columns;
-            matrix joined(columns ? acc.rows() : acc.rows() + next.rows(), columns ? acc.cols() + next.cols() : acc.cols());
+            matrix joined(columns ? acc.rows() : acc.rows() + next.rows(),
+                          columns ? acc.cols() + next.cols() : acc.cols());
             for (unsigned i = 0; i < joined.rows(); ++i)
                 for (unsigned j = 0; j < joined.cols(); ++j) {
                     bool first = columns ? j < acc.cols() : i < acc.rows();
@@ -176,7 +178,8 @@ std::string describe(const Form& form) {
             os << "[";
             for (unsigned i = 0; i < form.entries.rows(); ++i) {
                 os << (i ? "; " : "");
-                for (unsigned j = 0; j < form.entries.cols(); ++j) os << (j ? ", " : "") << cas::toText(form.entries(i, j));
+                for (unsigned j = 0; j < form.entries.cols(); ++j)
+                    os << (j ? ", " : "") << cas::toText(form.entries(i, j));
             }
             os << "]";
             return os.str();
@@ -192,7 +195,10 @@ std::string describe(const Form& form) {
         case Form::Kind::RightFraction: return "rightfraction(" + describe(form.parts[0]) + ")";
         default: break;
     }
-    const char* sep = form.kind == Form::Kind::Sum ? " + " : form.kind == Form::Kind::Product ? " * " : form.kind == Form::Kind::Columns ? ", " : "; ";
+    const char* sep = form.kind == Form::Kind::Sum       ? " + "
+                      : form.kind == Form::Kind::Product ? " * "
+                      : form.kind == Form::Kind::Columns ? ", "
+                                                         : "; ";
     const bool bracket = form.kind == Form::Kind::Columns || form.kind == Form::Kind::Rows;
     os << (bracket ? "[" : "(");
     for (std::size_t k = 0; k < form.parts.size(); ++k) os << (k ? sep : "") << describe(form.parts[k]);

@@ -12,13 +12,13 @@ namespace lfrc::reduce {
 
 struct Form {
     enum class Kind {
-        Entries,   // `entries`, realized entry by entry as written, then concatenated
-        Constant,  // `constant`, a numeric matrix (order 0)
-        Sum,       // parts[0] + parts[1] + ...
-        Product,   // parts[0] * parts[1] * ...
-        Columns,   // [parts[0] parts[1] ...]
-        Rows,      // [parts[0]; parts[1]; ...]
-        Inverse,   // parts[0]^-1
+        Entries,         // `entries`, realized entry by entry as written, then concatenated
+        Constant,        // `constant`, a numeric matrix (order 0)
+        Sum,             // parts[0] + parts[1] + ...
+        Product,         // parts[0] * parts[1] * ...
+        Columns,         // [parts[0] parts[1] ...]
+        Rows,            // [parts[0]; parts[1]; ...]
+        Inverse,         // parts[0]^-1
         ScalarIdentity,  // parts[0] (1 x 1) times I_size: Morton's c_i(delta) I_ri (3.11)
         LeftFraction,    // parts[0] = [N D], D of size `size`: D^-1 N [Hecker, Lemma 2.6]
         RightFraction,   // parts[0] = [N; D], D of size `size`: N D^-1 [Hecker, Lemma 2.7]

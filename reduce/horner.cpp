@@ -1,7 +1,7 @@
 // [Hecker, §3.3.1]: nested multivariate Horner form (negative powers like positive ones).
+#include "reduce/horner.hpp"
 #include "cas/expression.hpp"
 #include "cas/laurent.hpp"
-#include "reduce/horner.hpp"
 #include "reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
@@ -54,6 +54,8 @@ namespace lfrc::reduce {
 
 Rewritten horner(const GiNaC::matrix& m, const PassOptions& options) { return scalarPass(m, hornerEntry, options); }
 
-SearchSpace hornerSearch(const GiNaC::matrix& m, const PassOptions& options) { return orderingSearch(m, hornerEntry, options); }
+SearchSpace hornerSearch(const GiNaC::matrix& m, const PassOptions& options) {
+    return orderingSearch(m, hornerEntry, options);
+}
 
 }  // namespace lfrc::reduce

@@ -1,4 +1,5 @@
-// Method `horner`: nested multivariate Horner form [Hecker, §3.3.1]; numerator and denominator of a rational entry apart.
+// Method `horner`: nested multivariate Horner form [Hecker, §3.3.1]; numerator and denominator of a rational entry
+// apart.
 #pragma once
 #include "reduce/scalar.hpp"
 

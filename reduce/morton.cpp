@@ -12,7 +12,8 @@ using namespace GiNaC;
 
 namespace {
 // L (c I_r) R from the SVD of S; an empty form list when S is zero.
-void addRankFactorization(const Eigen::MatrixXd& S, const Form& coefficient, double tolerance, std::vector<Form>& parts) {
+void addRankFactorization(const Eigen::MatrixXd& S, const Form& coefficient, double tolerance,
+                          std::vector<Form>& parts) {
     const cas::RankFactorization LR = cas::rankFactorization(S, tolerance);
     const auto r = static_cast<unsigned>(LR.left.cols());
     if (r == 0) return;
@@ -53,12 +54,14 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, double t
         }
     std::vector<Form> parts;
     if (!constant.isZero()) parts.push_back(Form::ofConstant(constant));
-    for (const auto& [key, group] : groups) addRankFactorization(group.matrix, Form::ofEntries(matrix{{group.function}}), tolerance, parts);
+    for (const auto& [key, group] : groups)
+        addRankFactorization(group.matrix, Form::ofEntries(matrix{{group.function}}), tolerance, parts);
     if (parts.empty()) return Form::ofConstant(constant);
     return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
 }
 
-Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const std::vector<ex>& functions, double tolerance) {
+Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const std::vector<ex>& functions,
+                double tolerance) {
     const unsigned p = m.rows(), q = m.cols();
     std::vector<Eigen::MatrixXd> G(functions.size() + 1, Eigen::MatrixXd::Zero(p, q));  // G[0]: the constant part
     for (unsigned i = 0; i < p; ++i)
@@ -76,7 +79,9 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
             all.insert(all.end(), a.begin(), a.end());
             cas::Fraction f = cas::laurentOrFraction(residual, parameters);
             lst equations;
-            if (f.denominator != 1) throw InputError("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") is not a Laurent polynomial");
+            if (f.denominator != 1)
+                throw InputError("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
+                                 ") is not a Laurent polynomial");
             for (const auto& t : cas::laurentTerms(f.numerator, parameters)) equations.append(t.coefficient == 0);
             ex solution;
             try {
@@ -86,7 +91,7 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
             }
             if (solution.nops() != unknowns.nops())
                 throw InputError("Morton: entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
-                            ") is not a constant combination of the given coefficient functions");
+                                 ") is not a constant combination of the given coefficient functions");
             for (std::size_t k = 0; k <= functions.size(); ++k) {
                 ex value = unknowns.op(k).subs(solution);
                 if (!is_a<numeric>(value)) value = 0;  // undetermined: the functions are dependent

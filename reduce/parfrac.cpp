@@ -2,9 +2,9 @@
 // denominator is factored over the rationals (factors that do not split stay whole), the entry is
 // split into its polynomial part and the sum of A_ij / f_i^j (deg_x A_ij < deg_x f_i, found by
 // comparing coefficients), and every coefficient is treated again w.r.t. the next parameter.
+#include "reduce/parfrac.hpp"
 #include "cas/expression.hpp"
 #include "reduce/horner.hpp"
-#include "reduce/parfrac.hpp"
 #include "reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
@@ -121,8 +121,12 @@ ex partialFractionEntry(const ex& entry, const Ordering& order) { return partial
 
 namespace lfrc::reduce {
 
-Rewritten parfrac(const GiNaC::matrix& m, const PassOptions& options) { return scalarPass(m, partialFractionEntry, options); }
+Rewritten parfrac(const GiNaC::matrix& m, const PassOptions& options) {
+    return scalarPass(m, partialFractionEntry, options);
+}
 
-SearchSpace parfracSearch(const GiNaC::matrix& m, const PassOptions& options) { return orderingSearch(m, partialFractionEntry, options); }
+SearchSpace parfracSearch(const GiNaC::matrix& m, const PassOptions& options) {
+    return orderingSearch(m, partialFractionEntry, options);
+}
 
 }  // namespace lfrc::reduce

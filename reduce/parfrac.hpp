@@ -1,4 +1,5 @@
-// Method `parfrac`: multivariate partial fractions [Hecker, §3.3.2] w.r.t. the first parameter, every term again w.r.t. the next.
+// Method `parfrac`: multivariate partial fractions [Hecker, §3.3.2] w.r.t. the first parameter, every term again w.r.t.
+// the next.
 #pragma once
 #include "reduce/scalar.hpp"
 

@@ -30,7 +30,7 @@ struct EntryOrdering {
     long order;         // of the chosen form
 };
 struct PassChoices {
-    std::string split;       // variable splitting: the split used
+    std::string split;  // variable splitting: the split used
     long splitsSearched = 0;
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
 };
@@ -50,7 +50,7 @@ struct SearchSpace {
     std::size_t groups = 1;
     std::string what;  // what a candidate is, for progress lines: "orderings", "splits"
     std::function<std::size_t(long)> groupOf;
-    std::function<long(long)> score;  // the written order of a candidate's form
+    std::function<long(long)> score;                                      // the written order of a candidate's form
     std::function<Rewritten(const std::vector<long>& winners)> assemble;  // winners[g] == -1: none scored
 };
 using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions& options);

@@ -106,7 +106,8 @@ std::vector<SearchedEntry> searchedEntries(const matrix& m, const std::vector<sy
             e.permuted.assign(used.begin(), used.begin() + std::min(used.size(), kMaxPermutedParameters));
             if (used.size() > kMaxPermutedParameters)
                 for (const auto& p : parameters)
-                    if (std::find(used.begin() + kMaxPermutedParameters, used.end(), p) != used.end()) e.fixed.push_back(p);
+                    if (std::find(used.begin() + kMaxPermutedParameters, used.end(), p) != used.end())
+                        e.fixed.push_back(p);
             e.count = factorial(e.permuted.size());
             entries.push_back(e);
         }

@@ -19,10 +19,12 @@ Ordering entryParameters(const GiNaC::ex& entry, const std::vector<GiNaC::symbol
 // The default ordering: highest power first (ties in model order), as [Hecker, §3.3.1] advises.
 Ordering defaultOrdering(const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);
 // A user ordering restricted to the entry's parameters; the entry's others follow in model order.
-Ordering restrictOrdering(const Ordering& preferred, const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);
+Ordering restrictOrdering(const Ordering& preferred, const GiNaC::ex& entry,
+                          const std::vector<GiNaC::symbol>& parameters);
 
 // The smallest of: the entry as written, its expanded form, the rewritten form (ties: earlier).
-GiNaC::ex smallestForm(const GiNaC::ex& entry, const GiNaC::ex& rewritten, const std::vector<GiNaC::symbol>& parameters);
+GiNaC::ex smallestForm(const GiNaC::ex& entry, const GiNaC::ex& rewritten,
+                       const std::vector<GiNaC::symbol>& parameters);
 
 // The pass on a whole matrix, each entry with options.ordering (restricted to the entry) or,
 // without one, its default ordering.

@@ -41,8 +41,8 @@ numeric proportion(const std::vector<Terms>& a, const std::vector<Terms>& b) {
 // Row-wise (3.20): V (p x L) of monomials in the v-variables, U (L x m) in the u-variables.
 std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& split) {
     std::vector<std::vector<int>> monomials;  // per line of U: its v-monomial
-    std::vector<unsigned> rowOf;               // per line of U: the row of G
-    std::vector<std::vector<Terms>> lines;     // U, line by line
+    std::vector<unsigned> rowOf;              // per line of U: the row of G
+    std::vector<std::vector<Terms>> lines;    // U, line by line
     for (unsigned i = 0; i < g.rows; ++i) {
         struct Piece {
             unsigned col;
@@ -118,7 +118,8 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
                 const bool reciprocal = name.size() > 2 && name.compare(name.size() - 2, 2, "^-") == 0;
                 if (reciprocal != reciprocals) continue;
                 std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;
-                auto it = std::find_if(parameters.begin(), parameters.end(), [&](const symbol& s) { return s.get_name() == base; });
+                auto it = std::find_if(parameters.begin(), parameters.end(),
+                                       [&](const symbol& s) { return s.get_name() == base; });
                 if (it == parameters.end()) throw InputError("--split: '" + base + "' is not a parameter of the model");
                 const std::size_t p = it - parameters.begin();
                 split.side[2 * p + 1] = side == 1;
@@ -169,7 +170,8 @@ std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
 Form splitTerms(const TermMatrix& m, const Split& split, const std::vector<symbol>& parameters,
                 const DecompositionOptions& options) {
     auto [V, U] = splitRows(m, split);
-    Form rowWise = Form::combine(Form::Kind::Product, {decomposeTerms(V, parameters, options), decomposeTerms(U, parameters, options)});
+    Form rowWise = Form::combine(Form::Kind::Product,
+                                 {decomposeTerms(V, parameters, options), decomposeTerms(U, parameters, options)});
     // Column-wise: the row-wise factorization of G^T, transposed: G = U'^T V'^T.
     auto [Vt, Ut] = splitRows(transposed(m), split);
     Form columnWise = Form::combine(Form::Kind::Product, {decomposeTerms(transposed(Ut), parameters, options),
@@ -208,7 +210,8 @@ SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::vector<
 }  // namespace
 
 Rewritten vsEtd(const matrix& m, const PassOptions& options) {
-    if (!options.split.empty()) return searchInProcess(splitSpace(m, options, {parseSplit(options.split, options.parameters)}));
+    if (!options.split.empty())
+        return searchInProcess(splitSpace(m, options, {parseSplit(options.split, options.parameters)}));
     return searchInProcess(splitSpace(m, options, allSplits(options.parameters.size(), false)));
 }
 

@@ -9,8 +9,8 @@
 #include "cas/error.hpp"
 #include "cas/model.hpp"
 #include "realize/driver/compare.hpp"
-#include "realize/lfr/minimize.hpp"
 #include "realize/driver/pipeline.hpp"
+#include "realize/lfr/minimize.hpp"
 
 using Clock = std::chrono::steady_clock;
 
@@ -18,7 +18,8 @@ namespace {
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
 // Realizes the model `repeats` times; the best time and the order.
-std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const std::string& method, bool tryHard, int repeats) {
+std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const std::string& method, bool tryHard,
+                                         int repeats) {
     double best = 1e9;
     long order = 0;
     for (int r = 0; r < repeats; ++r) {
@@ -69,8 +70,8 @@ int main(int argc, char** argv) {
                 std::printf("%-32s %-8s skipped: %s\n", std::filesystem::path(file).stem().c_str(), method, e.what());
                 break;
             }
-            std::printf("%-32s %-8s %6ld %10.5f %12.5f %12.5f %10.1e\n", std::filesystem::path(file).stem().c_str(), method,
-                        order, best[0], best[1], best[2], error);
+            std::printf("%-32s %-8s %6ld %10.5f %12.5f %12.5f %10.1e\n", std::filesystem::path(file).stem().c_str(),
+                        method, order, best[0], best[1], best[2], error);
         }
     }
     // Scalar passes on a29 (issue targets: Horner try-hard, 24 orderings, under 1 s).
@@ -97,18 +98,21 @@ int main(int argc, char** argv) {
             long to = 0;
             for (int r = 0; r < repeats; ++r) {
                 auto t0 = Clock::now();
-                lfrc::realize::Lfr reduced = std::string(how) == "nd" ? lfrc::realize::minimizeNd(none) : lfrc::realize::minimize1d(none);
+                lfrc::realize::Lfr reduced =
+                    std::string(how) == "nd" ? lfrc::realize::minimizeNd(none) : lfrc::realize::minimize1d(none);
                 best = std::min(best, seconds(t0));
                 to = reduced.order();
             }
-            std::printf("%-34s %6ld %8ld %12.4f\n", (std::string("a29 none normalized, ") + how).c_str(), (long)none.order(), to, best);
+            std::printf("%-34s %6ld %8ld %12.4f\n", (std::string("a29 none normalized, ") + how).c_str(),
+                        (long)none.order(), to, best);
         }
         // Order 400, four parameters, 100 of them redundant: a random core of order 300 in a sum with
         // an uncontrollable random part.
         lfrc::realize::Lfr core = lfrc::realize::randomLfr({{0, 75}, {1, 75}, {2, 75}, {3, 75}}, 4, 4, 11);
-        lfrc::realize::Lfr hidden = lfrc::realize::multiply(lfrc::realize::multiply(lfrc::realize::constantLfr(lfrc::realize::MatrixXd::Zero(4, 4)),
-                                                         lfrc::realize::randomLfr({{0, 25}, {1, 25}, {2, 25}, {3, 25}}, 4, 4, 12)),
-                                          lfrc::realize::constantLfr(lfrc::realize::MatrixXd::Identity(4, 4)));
+        lfrc::realize::Lfr hidden = lfrc::realize::multiply(
+            lfrc::realize::multiply(lfrc::realize::constantLfr(lfrc::realize::MatrixXd::Zero(4, 4)),
+                                    lfrc::realize::randomLfr({{0, 25}, {1, 25}, {2, 25}, {3, 25}}, 4, 4, 12)),
+            lfrc::realize::constantLfr(lfrc::realize::MatrixXd::Identity(4, 4)));
         lfrc::realize::Lfr synthetic = lfrc::realize::mergeBlocks(lfrc::realize::add(core, hidden));
         double best = 1e9;
         long to = 0;
@@ -126,7 +130,8 @@ int main(int argc, char** argv) {
         for (bool tryHard : {false, true}) {
             if (tryHard && std::string(method) != "vs_etd") continue;
             auto [best, order] = timedRealization(model, method, tryHard, repeats);
-            std::printf("%-34s %6ld %12.4f\n", (std::string(method) + (tryHard ? " try-hard" : "")).c_str(), order, best);
+            std::printf("%-34s %6ld %12.4f\n", (std::string(method) + (tryHard ? " try-hard" : "")).c_str(), order,
+                        best);
         }
     }
     {

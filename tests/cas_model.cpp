@@ -17,10 +17,26 @@ long total(const std::vector<long>& v) {
 }  // namespace
 
 TEST_CASE("every benchmark model reads", "[cas][model]") {
-    for (const char* name : {"belcastro_generic", "belcastro_missile", "hecker_bound_diag", "hecker_ex2_2", "hecker_ex2_3",
-                             "hecker_ex3_10", "hecker_ex3_11", "hecker_ex3_4", "hecker_ex3_5", "hecker_ex3_6", "hecker_ex3_7",
-                             "hecker_ex3_9", "hecker_rcam_a29", "hecker_roll_descriptor", "hecker_single_track_descriptor",
-                             "hecker_single_track_std", "marcos_aoa", "marcos_lht_ex1", "marcos_lht_ex2", "marcos_lht_ex3"}) {
+    for (const char* name : {"belcastro_generic",
+                             "belcastro_missile",
+                             "hecker_bound_diag",
+                             "hecker_ex2_2",
+                             "hecker_ex2_3",
+                             "hecker_ex3_10",
+                             "hecker_ex3_11",
+                             "hecker_ex3_4",
+                             "hecker_ex3_5",
+                             "hecker_ex3_6",
+                             "hecker_ex3_7",
+                             "hecker_ex3_9",
+                             "hecker_rcam_a29",
+                             "hecker_roll_descriptor",
+                             "hecker_single_track_descriptor",
+                             "hecker_single_track_std",
+                             "marcos_aoa",
+                             "marcos_lht_ex1",
+                             "marcos_lht_ex2",
+                             "marcos_lht_ex3"}) {
         INFO(name);
         CHECK_NOTHROW(readModelFile(example(name)));
     }
@@ -72,9 +88,11 @@ TEST_CASE("model files with errors say where and why", "[cas][model]") {
     };
     fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\"]", "invalid JSON");
     fails("{\"parameters\": [{\"name\": \"d\", \"max\": 1}], \"matrix\": [[\"d\"]]}", "'min' is missing");
-    fails("{\"parameters\": [{\"name\": \"d\", \"min\": \"low\", \"max\": 1}], \"matrix\": [[\"d\"]]}", "unknown name 'low'");
+    fails("{\"parameters\": [{\"name\": \"d\", \"min\": \"low\", \"max\": 1}], \"matrix\": [[\"d\"]]}",
+          "unknown name 'low'");
     fails("{\"parameters\": [{\"name\": \"d\", \"min\": [1], \"max\": 1}], \"matrix\": [[\"d\"]]}", "must be a number");
-    fails("{\"parameters\": [{\"name\": \"d\", \"min\": 2, \"max\": 1}], \"matrix\": [[\"d\"]]}", "min must be less than max");
+    fails("{\"parameters\": [{\"name\": \"d\", \"min\": 2, \"max\": 1}], \"matrix\": [[\"d\"]]}",
+          "min must be less than max");
     fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\", \"sin(d)\"]]}", "matrix entry (1,2)");
     fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\"], [\"d\", \"1\"]]}", "row 2 has 2 entries");
     fails("{\"parameters\": [\"d\", \"d\"], \"matrix\": [[\"d\"]]}", "declared twice");
@@ -89,10 +107,11 @@ TEST_CASE("descriptor systems are read and checked", "[cas][model]") {
     CHECK_FALSE(m.hasMatrix());
     REQUIRE(m.system().has_value());
     CHECK(m.system()->A.rows() == 2);
-    CHECK_THROWS_WITH(readModelText("{\"parameters\": [\"d\"], \"system\": {\"E\": [[\"1\"]], \"A\": [[\"d\"]], \"B\": [[\"1\"]], "
-                                    "\"C\": [[\"1\", \"1\"]], \"D\": [[\"0\"]]}}",
-                                    "s.json"),
-                      Catch::Contains("C must have as many columns as A"));
+    CHECK_THROWS_WITH(
+        readModelText("{\"parameters\": [\"d\"], \"system\": {\"E\": [[\"1\"]], \"A\": [[\"d\"]], \"B\": [[\"1\"]], "
+                      "\"C\": [[\"1\", \"1\"]], \"D\": [[\"0\"]]}}",
+                      "s.json"),
+        Catch::Contains("C must have as many columns as A"));
 }
 
 TEST_CASE("errors are typed, each with its exit status", "[cas][error]") {

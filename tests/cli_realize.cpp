@@ -1,9 +1,9 @@
 // The lfrc program on bad inputs (clear message, non-zero exit, no crash) and its determinism.
+#include <sys/wait.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -87,16 +87,19 @@ TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method doe
 }
 
 TEST_CASE("model files are read strictly", "[cli]") {
-    Run typo = lfrc("realize " + writeModel("typo", "{\"name\": \"t\", \"paramters\": [\"d\"], \"matrix\": [[\"d\"]]}"));
+    Run typo =
+        lfrc("realize " + writeModel("typo", "{\"name\": \"t\", \"paramters\": [\"d\"], \"matrix\": [[\"d\"]]}"));
     CHECK(typo.status == 1);
     CHECK_THAT(typo.output, Catch::Contains("unknown key 'paramters' (did you mean 'parameters'?"));
-    Run nom = lfrc("realize " + writeModel("nom", model("{\"name\": \"d\", \"min\": 0, \"max\": 1, \"nom\": 0.5}", "d")));
+    Run nom =
+        lfrc("realize " + writeModel("nom", model("{\"name\": \"d\", \"min\": 0, \"max\": 1, \"nom\": 0.5}", "d")));
     CHECK(nom.status == 1);
     CHECK_THAT(nom.output, Catch::Contains("unknown key 'nom' (did you mean 'nominal'?"));
     // E may be left out of a descriptor system: the identity.
     Run noE = lfrc("realize --json --no-timing " +
-                   writeModel("noE", "{\"name\": \"s\", \"parameters\": [\"d\"], \"system\": {\"A\": [[\"d - 2\"]], "
-                                     "\"B\": [[\"1\"]], \"C\": [[\"1\"]], \"D\": [[\"0\"]]}}"));
+                   writeModel("noE",
+                              "{\"name\": \"s\", \"parameters\": [\"d\"], \"system\": {\"A\": [[\"d - 2\"]], "
+                              "\"B\": [[\"1\"]], \"C\": [[\"1\"]], \"D\": [[\"0\"]]}}"));
     CHECK(noE.status == 0);
     CHECK_THAT(noE.output, Catch::Contains("\"name\": \"1/s\""));
 }
@@ -116,8 +119,9 @@ TEST_CASE("the same input gives the same output, byte for byte", "[cli]") {
 TEST_CASE("JSON output carries the documented keys", "[cli]") {
     Run r = lfrc("realize --json --normalize " + example("hecker_ex2_3"));
     REQUIRE(r.status == 0);
-    for (const char* key : {"\"model\"", "\"method\"", "\"normalized\": true", "\"order\": 5", "\"blocks\"", "\"rows\": 1",
-                            "\"cols\": 2", "\"M\"", "\"max_error\"", "\"seconds\"", "\"gamma\"", "\"alpha\"", "\"beta\""})
+    for (const char* key :
+         {"\"model\"", "\"method\"", "\"normalized\": true", "\"order\": 5", "\"blocks\"", "\"rows\": 1", "\"cols\": 2",
+          "\"M\"", "\"max_error\"", "\"seconds\"", "\"gamma\"", "\"alpha\"", "\"beta\""})
         CHECK_THAT(r.output, Catch::Contains(key));
     Run raw = lfrc("realize --json " + example("hecker_ex2_3"));
     CHECK_THAT(raw.output, Catch::Contains("\"name\": \"1\""));
@@ -132,7 +136,8 @@ TEST_CASE("compare prints every method with the best row marked, and the bound",
     Run r = lfrc("compare --quick --no-timing " + example("hecker_ex3_7"));
     REQUIRE(r.status == 0);
     for (const char* method : {"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd", "vs_etd"})
-        CHECK_THAT(r.output, Catch::Contains(std::string("  ") + method) || Catch::Contains(std::string("* ") + method));
+        CHECK_THAT(r.output,
+                   Catch::Contains(std::string("  ") + method) || Catch::Contains(std::string("* ") + method));
     CHECK_THAT(r.output, Catch::Contains("lower bound 1"));
     CHECK(lfrc("compare --quick --no-timing " + example("hecker_ex3_7")).output == r.output);
     Run json = lfrc("compare --quick --json " + example("hecker_ex3_7"));

@@ -7,11 +7,11 @@
 //  - the normalized LFR, and its n-D minimization, verify to 1e-9 relative;
 //  - the program prints the same bytes on two runs;
 //  - a method that promises never to be worse than `none` is not.
+#include <sys/wait.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <random>
-#include <sys/wait.h>
 
 #include "tests/support.hpp"
 
@@ -53,7 +53,8 @@ double formError(const reduce::Form& form, const GiNaC::matrix& m, const cas::Mo
     double worst = 0;
     for (int sample = 0; sample < 5; ++sample) {
         GiNaC::exmap point;
-        for (const auto& p : model.parameters()) point[p.symbol] = p.min + (p.max - p.min) * GiNaC::numeric(step(gen), 97);
+        for (const auto& p : model.parameters())
+            point[p.symbol] = p.min + (p.max - p.min) * GiNaC::numeric(step(gen), 97);
         for (unsigned k = 0; k < difference.nops(); ++k) {
             const double d = GiNaC::ex_to<GiNaC::numeric>(difference.op(k).subs(point).evalf()).to_double();
             const double g = GiNaC::ex_to<GiNaC::numeric>(m.op(k).subs(point).evalf()).to_double();

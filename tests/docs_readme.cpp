@@ -48,10 +48,12 @@ std::string programOutput(const std::string& args) {
 
 TEST_CASE("the README's method list is the registry", "[docs]") {
     const std::string text = readme();
-    const std::string section = text.substr(text.find("### Methods"), text.find("### Options of") - text.find("### Methods"));
+    const std::string section =
+        text.substr(text.find("### Methods"), text.find("### Options of") - text.find("### Methods"));
     std::vector<std::string> listed;
     std::regex item(R"(\n- `([a-z_0-9]+)`)");
-    for (std::sregex_iterator it(section.begin(), section.end(), item), end; it != end; ++it) listed.push_back((*it)[1]);
+    for (std::sregex_iterator it(section.begin(), section.end(), item), end; it != end; ++it)
+        listed.push_back((*it)[1]);
     std::vector<std::string> registered;
     for (const auto& m : lfrc::realize::methods()) registered.push_back(m.name);
     CHECK(listed == registered);

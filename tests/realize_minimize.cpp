@@ -55,8 +55,9 @@ TEST_CASE("an LFR with a known non-minimal part reduces to its minimal core", "[
     REQUIRE(minimizeNd(core).order() == 5);
     Lfr redundant = mergeBlocks(columns({core, core}));  // [G, G] = G [I, I]
     REQUIRE(redundant.order() == 10);
-    Lfr extended = mergeBlocks(add(core, multiply(multiply(constantLfr(MatrixXd::Zero(2, 1)), randomLfr({{0, 1}, {1, 1}}, 1, 1, 6)),
-                                                  constantLfr(MatrixXd::Zero(1, 2)))));
+    Lfr extended = mergeBlocks(
+        add(core, multiply(multiply(constantLfr(MatrixXd::Zero(2, 1)), randomLfr({{0, 1}, {1, 1}}, 1, 1, 6)),
+                           constantLfr(MatrixXd::Zero(1, 2)))));
     REQUIRE(extended.order() == 7);
     Lfr reduced = minimizeNd(extended);
     CHECK(reduced.order() == 5);

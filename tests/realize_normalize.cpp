@@ -30,7 +30,9 @@ TEST_CASE("an integrator block is kept by normalization", "[realize][normalize]"
     Lfr n = normalize(a, maps);
     CHECK(n.blockSize(kIntegratorBlock) == 1);
     CHECK(n.constantSize() == 0);
-    auto value = [&](double s, double t) { return evaluate(n, [&](int p) { return p == kIntegratorBlock ? 1 / s : t; })(0, 0); };
+    auto value = [&](double s, double t) {
+        return evaluate(n, [&](int p) { return p == kIntegratorBlock ? 1 / s : t; })(0, 0);
+    };
     double d = maps[0](0.4);
     CHECK(value(3.0, 0.4) == Approx((d + 1 / d) / 3.0));
 }

@@ -4,8 +4,8 @@
 #include "tests/support.hpp"
 
 #include "cas/error.hpp"
-#include "realize/lfr/normalize.hpp"
 #include "realize/driver/pipeline.hpp"
+#include "realize/lfr/normalize.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;
@@ -68,9 +68,10 @@ TEST_CASE("written keeps factors: (d1+d2)^5*(d3+d4)^5 is 20, expanded 360", "[re
 }
 
 TEST_CASE("every matrix example realizes and verifies, raw and normalized", "[realize][pipeline]") {
-    for (const char* name : {"belcastro_generic", "belcastro_missile", "hecker_bound_diag", "hecker_ex3_10", "hecker_ex3_11",
-                             "hecker_ex3_4", "hecker_ex3_5", "hecker_ex3_6", "hecker_ex3_7", "hecker_ex3_9",
-                             "hecker_single_track_std", "marcos_aoa", "marcos_lht_ex1", "marcos_lht_ex2", "marcos_lht_ex3"}) {
+    for (const char* name :
+         {"belcastro_generic", "belcastro_missile", "hecker_bound_diag", "hecker_ex3_10", "hecker_ex3_11",
+          "hecker_ex3_4", "hecker_ex3_5", "hecker_ex3_6", "hecker_ex3_7", "hecker_ex3_9", "hecker_single_track_std",
+          "marcos_aoa", "marcos_lht_ex1", "marcos_lht_ex2", "marcos_lht_ex3"}) {
         INFO(name);
         auto m = example(name);
         for (const char* method : {"none", "written"}) {
@@ -110,7 +111,6 @@ TEST_CASE("off-centre nominal values normalize with beta != 0", "[realize][pipel
     CHECK(n.lfr.order() == 3);
     CHECK(n.check.maxRelativeError <= 1e-12);
 }
-
 
 TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline][minimize]") {
     auto m = example("hecker_rcam_a29");

@@ -5,8 +5,8 @@
 #include "tests/support.hpp"
 
 #include "cas/model.hpp"
-#include "reduce/internal/terms.hpp"
 #include "reduce/etd.hpp"
+#include "reduce/internal/terms.hpp"
 #include "reduce/morton.hpp"
 #include "reduce/vs.hpp"
 
@@ -32,15 +32,14 @@ void represents(const reduce::Form& f, const matrix& m, const std::vector<symbol
         }
 }
 reduce::Form etd(const matrix& m, const std::vector<symbol>& p) { return reduce::enhancedTreeDecomposition(m, p); }
-reduce::Form td(const matrix& m, const std::vector<symbol>& p) {
-    return reduce::treeDecomposition(m, p);
-}
+reduce::Form td(const matrix& m, const std::vector<symbol>& p) { return reduce::treeDecomposition(m, p); }
 }  // namespace
 
 TEST_CASE("Examples 3.7 and 3.8: Morton 1, TD 2, ETD 1", "[reduce][morton][etd]") {
     Vars v;
     matrix g{{v.d1, v.d1}, {2 * v.d1, 2 * v.d1}};
-    for (auto [form, expected] : {std::pair{reduce::mortonForm(g, v.all), 1L}, {td(g, v.all), 2L}, {etd(g, v.all), 1L}}) {
+    for (auto [form, expected] :
+         {std::pair{reduce::mortonForm(g, v.all), 1L}, {td(g, v.all), 2L}, {etd(g, v.all), 1L}}) {
         CHECK(order(form, v.all) == expected);
         represents(form, g, v.all);
     }
@@ -82,7 +81,7 @@ TEST_CASE("edge cases: zero, constant, one parameter, only negative powers", "[r
     auto r = etd(reciprocal, v.all);
     represents(r, reciprocal, v.all);
     CHECK(order(r, v.all) < 2 + 1 + 2 + 1 + 1);  // below the direct 7
-    auto rt = td(reciprocal, v.all);  // TD: through a polynomial fraction
+    auto rt = td(reciprocal, v.all);             // TD: through a polynomial fraction
     represents(rt, reciprocal, v.all);
 }
 

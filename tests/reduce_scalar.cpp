@@ -2,14 +2,14 @@
 // original (GiNaC, not sampling), and the published orders.
 #include <catch2/catch.hpp>
 
-#include "tests/support.hpp"
 #include <numeric>
+#include "tests/support.hpp"
 
 #include "cas/model.hpp"
-#include "reduce/scalar.hpp"
+#include "reduce/confrac.hpp"
 #include "reduce/horner.hpp"
 #include "reduce/parfrac.hpp"
-#include "reduce/confrac.hpp"
+#include "reduce/scalar.hpp"
 
 using namespace GiNaC;
 using namespace lfrc;
@@ -24,7 +24,8 @@ bool equal(const ex& a, const ex& b) { return (a - b).normal().is_zero(); }
 namespace {
 // The entry rewrites of the three scalar passes [Hecker, §3.3].
 std::vector<std::pair<std::string, reduce::EntryRewrite>> entryRewrites() {
-    return {{"horner", reduce::hornerEntry}, {"parfrac", reduce::partialFractionEntry},
+    return {{"horner", reduce::hornerEntry},
+            {"parfrac", reduce::partialFractionEntry},
             {"confrac", reduce::continuedFractionEntry}};
 }
 }  // namespace
@@ -81,7 +82,8 @@ TEST_CASE("partial fractions: Example 3.5 gives 5 for both orderings", "[reduce]
 
 TEST_CASE("continued fraction: Example 3.6 gives 4", "[reduce][confrac]") {
     Vars v;
-    ex g = (8 * pow(v.d1, 2) - 8 * v.d1 + 2 * v.d3 + 2 * v.d1 * v.d2 - v.d2 + 2) / (4 * pow(v.d1, 2) - 4 * v.d1 + v.d3 + 1);
+    ex g = (8 * pow(v.d1, 2) - 8 * v.d1 + 2 * v.d3 + 2 * v.d1 * v.d2 - v.d2 + 2) /
+           (4 * pow(v.d1, 2) - 4 * v.d1 + v.d3 + 1);
     ex c = reduce::continuedFractionEntry(g, {v.d1, v.d2, v.d3});
     CHECK(equal(c, g));
     CHECK(order(c, v.all) == 4);

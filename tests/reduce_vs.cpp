@@ -4,8 +4,8 @@
 #include "tests/support.hpp"
 
 #include "cas/error.hpp"
-#include "reduce/internal/terms.hpp"
 #include "reduce/etd.hpp"
+#include "reduce/internal/terms.hpp"
 #include "reduce/morton.hpp"
 #include "reduce/vs.hpp"
 
@@ -62,7 +62,7 @@ TEST_CASE("splits: parsing, reciprocals, enumeration without mirror images", "[r
     auto s = reduce::parseSplit("d1,d2^-/d2,d3", v.all);
     CHECK(s.side == std::vector<bool>{false, false, true, false, true, true});
     CHECK(reduce::describeSplit(s, v.all) == "d1,d2^-/d2,d3");
-    CHECK_THROWS_AS(reduce::parseSplit("d1/d2", v.all), Error);     // d3 on neither side
+    CHECK_THROWS_AS(reduce::parseSplit("d1/d2", v.all), Error);       // d3 on neither side
     CHECK_THROWS_AS(reduce::parseSplit("d1,q/d2,d3", v.all), Error);  // unknown name
     CHECK(reduce::allSplits(3, false).size() == 4);
     CHECK(reduce::allSplits(3, true).size() == 32);

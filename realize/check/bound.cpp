@@ -61,7 +61,8 @@ OrderBound orderBound(const cas::Model& model, std::uint64_t seed) {
                     }
                 break;
             } catch (const std::domain_error&) {
-                if (attempt > 20) throw NumericalError("lower bound: no regular point found for parameter " + parameters[i].name);
+                if (attempt > 20)
+                    throw NumericalError("lower bound: no regular point found for parameter " + parameters[i].name);
             }
         }
         bound.simpleBlocks.push_back(degreeMax);

@@ -8,9 +8,9 @@
 namespace lfrc::realize {
 
 struct OrderBound {
-    long lowerBound = 0;             // sum of the one-parameter minimal orders
-    std::vector<long> blocks;        // per parameter
-    long simpleBound = 0;            // sum over parameters of the largest degree of an entry
+    long lowerBound = 0;       // sum of the one-parameter minimal orders
+    std::vector<long> blocks;  // per parameter
+    long simpleBound = 0;      // sum over parameters of the largest degree of an entry
     std::vector<long> simpleBlocks;
 };
 

@@ -13,7 +13,8 @@ Reference matrixReference(const cas::Model& model) {
         auto flat = (*compiled)(values);
         MatrixXd G(compiled->rows(), compiled->cols());
         for (unsigned i = 0; i < compiled->rows(); ++i)
-            for (unsigned j = 0; j < compiled->cols(); ++j) G(i, j) = static_cast<double>(flat[i * compiled->cols() + j]);
+            for (unsigned j = 0; j < compiled->cols(); ++j)
+                G(i, j) = static_cast<double>(flat[i * compiled->cols() + j]);
         return G;
     };
 }
@@ -21,8 +22,10 @@ Reference matrixReference(const cas::Model& model) {
 Reference descriptorReference(const cas::Model& model) {
     const auto& s = *model.system();
     auto symbols = model.symbols();
-    auto E = std::make_shared<cas::CompiledMatrix>(s.E, symbols), A = std::make_shared<cas::CompiledMatrix>(s.A, symbols),
-         B = std::make_shared<cas::CompiledMatrix>(s.B, symbols), C = std::make_shared<cas::CompiledMatrix>(s.C, symbols),
+    auto E = std::make_shared<cas::CompiledMatrix>(s.E, symbols),
+         A = std::make_shared<cas::CompiledMatrix>(s.A, symbols),
+         B = std::make_shared<cas::CompiledMatrix>(s.B, symbols),
+         C = std::make_shared<cas::CompiledMatrix>(s.C, symbols),
          D = std::make_shared<cas::CompiledMatrix>(s.D, symbols);
     auto numeric = [](const cas::CompiledMatrix& c, const std::vector<long double>& values) {
         auto flat = c(values);

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "cas/model.hpp"
-#include "realize/lfr/lfr.hpp"
 #include "realize/check/reference.hpp"
+#include "realize/lfr/lfr.hpp"
 #include "realize/lfr/normalize.hpp"
 
 namespace lfrc::realize {
@@ -19,10 +19,10 @@ struct Verification {
     int skipped = 0;  // points where the model itself is not finite
 };
 
-
-// Samples t uniformly in [-1, 1]^k (and, when the LFR has an integrator block, s in [0.5, 5]). For a normalized LFR the LFR is evaluated at t and the model at
-// delta = map(t); otherwise both at delta = the point of [min, max] that t stands for.
-Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
-                    int samples, std::uint64_t seed);
+// Samples t uniformly in [-1, 1]^k (and, when the LFR has an integrator block, s in [0.5, 5]). For a normalized LFR the
+// LFR is evaluated at t and the model at delta = map(t); otherwise both at delta = the point of [min, max] that t
+// stands for.
+Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized, int samples,
+                    std::uint64_t seed);
 
 }  // namespace lfrc::realize

@@ -20,7 +20,8 @@ struct RealizeCommand {
     cli::ReportOptions report;
     bool json = false, noTiming = false;
     double tolerance = -1;
-    std::string ordering, coefficients;  // comma-separated lists; one argument each, so a model path after them stays a path
+    std::string ordering,
+        coefficients;  // comma-separated lists; one argument each, so a model path after them stays a path
 };
 
 struct BoundCommand {
@@ -57,7 +58,8 @@ cas::Model modelOfExpression(const std::string& expression, const std::string& p
             model.addParameter(fields[0]);
         } else if (fields.size() == 3 || fields.size() == 4) {
             const auto min = number(fields[1]), max = number(fields[2]);
-            if (!(min < max)) throw InputError("--parameters: parameter '" + fields[0] + "': min must be less than max");
+            if (!(min < max))
+                throw InputError("--parameters: parameter '" + fields[0] + "': min must be less than max");
             model.addParameter(fields[0], min, max, fields.size() == 4 ? number(fields[3]) : (min + max) / 2);
         } else {
             throw InputError("--parameters: '" + item + "' is not name or name:min:max[:nominal]");
@@ -84,8 +86,9 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_option("--parameters,-p", c.parameterList,
                    "with --expression: parameters as name or name:min:max[:nominal], comma-separated");
     app.add_option("--method,-m", o.method, "rewriting method: " + realize::methodNames("|"))->capture_default_str();
-    app.add_flag("--normalize", o.normalize,
-                 "normalize the parameters to [-1, 1] as the last step [Hecker, Lemma 2.8]; removes the constant block");
+    app.add_flag(
+        "--normalize", o.normalize,
+        "normalize the parameters to [-1, 1] as the last step [Hecker, Lemma 2.8]; removes the constant block");
     app.add_flag("--normalize-first", o.normalizeFirst,
                  "substitute the normalized parameters symbolically before realizing (usually a higher order)");
     app.add_flag("--json", c.json, "print one JSON object instead of the summary");
@@ -98,8 +101,7 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_flag("--show-form", c.report.showForm, "print the rewritten form that was realized");
     app.add_option("--order", c.ordering,
                    realize::methodsTaking(realize::kTakesOrder) +
-                       ": ordering of the parameters, e.g. --order V,m,Xcg (others follow)")
-        ;
+                       ": ordering of the parameters, e.g. --order V,m,Xcg (others follow)");
     app.add_option("--minimize,--reduce", o.minimize,
                    "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nd (exact n-D, "
                    "structured Kalman decomposition) or approx:TOL (per-block balanced truncation below TOL)")
@@ -117,10 +119,10 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
         ->capture_default_str();
     app.add_option("--coefficients", c.coefficients,
                    realize::methodsTaking(realize::kTakesCoefficients) +
-                       ": the coefficient functions c_i, comma-separated (default: the distinct monomials)")
-        ;
-    app.add_option("--svd-tol", o.svdTolerance,
-                   "rank of the SVD factorizations of the matrix decompositions, relative to the largest singular value")
+                       ": the coefficient functions c_i, comma-separated (default: the distinct monomials)");
+    app.add_option(
+           "--svd-tol", o.svdTolerance,
+           "rank of the SVD factorizations of the matrix decompositions, relative to the largest singular value")
         ->capture_default_str();
     app.add_option("--split", o.split,
                    realize::methodsTaking(realize::kTakesSplit) +
@@ -187,14 +189,16 @@ int guarded(const std::function<int()>& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"lfrc: turns symbolic parametric matrices into Linear Fractional Representations of low order.\n"
-                 "Convention: G(delta) = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"
-                 "Delta = diag(1/s, 1, delta_1 I, ..., delta_k I) (constant block `1` and integrator `1/s` only when "
-                 "present)."};
+    CLI::App app{
+        "lfrc: turns symbolic parametric matrices into Linear Fractional Representations of low order.\n"
+        "Convention: G(delta) = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"
+        "Delta = diag(1/s, 1, delta_1 I, ..., delta_k I) (constant block `1` and integrator `1/s` only when "
+        "present)."};
     app.set_version_flag("--version", std::string("lfrc ") + LFRC_VERSION);
     app.require_subcommand(1);
-    app.footer("Exit status: 0 success, 1 bad input, 2 bad command line, 3 error above --tolerance, 4 numerical "
-               "failure, 5 internal error.");
+    app.footer(
+        "Exit status: 0 success, 1 bad input, 2 bad command line, 3 error above --tolerance, 4 numerical "
+        "failure, 5 internal error.");
 
     RealizeCommand realizeCommand;
     auto* realizeApp = app.add_subcommand("realize", "realize one model as an LFR, verified against the model");
@@ -212,15 +216,17 @@ int main(int argc, char** argv) {
     compareApp->add_option("model", compareCommand.modelPath, "model file")->required();
     compareApp->add_flag("--quick", compareCommand.options.quick, "no try-hard searches");
     compareApp->add_flag("--json", compareCommand.json, "the same table as JSON");
-    compareApp->add_option("--minimize,--reduce", compareCommand.options.minimize,
-                           "the minimized column: nd, 1d, approx:TOL or none")
+    compareApp
+        ->add_option("--minimize,--reduce", compareCommand.options.minimize,
+                     "the minimized column: nd, 1d, approx:TOL or none")
         ->capture_default_str();
     compareApp->add_option("--samples", compareCommand.options.samples, "random points of each accuracy check")
         ->capture_default_str();
-    compareApp->add_option("--descriptor", compareCommand.options.descriptor, "descriptor models: general or invertible")
+    compareApp
+        ->add_option("--descriptor", compareCommand.options.descriptor, "descriptor models: general or invertible")
         ->capture_default_str();
-    compareApp->add_option("--workers", compareCommand.options.search.workers,
-                           "worker processes of the try-hard searches")
+    compareApp
+        ->add_option("--workers", compareCommand.options.search.workers, "worker processes of the try-hard searches")
         ->capture_default_str();
     compareApp->add_flag("--no-timing", compareCommand.noTiming, "omit the times, so output is identical on every run");
     compareApp->footer(methodList());

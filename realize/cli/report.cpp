@@ -89,20 +89,22 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     }
     os << "}";
     if (lfr.constantSize() > 0) os << "  + constant block 1 of size " << lfr.constantSize();
-    if (lfr.blockSize(kIntegratorBlock) > 0) os << "  + integrator block 1/s of size " << lfr.blockSize(kIntegratorBlock);
+    if (lfr.blockSize(kIntegratorBlock) > 0)
+        os << "  + integrator block 1/s of size " << lfr.blockSize(kIntegratorBlock);
     os << "\n";
     if (result.unminimized.n() != lfr.n() || result.unminimized.order() != lfr.order()) {
         os << "minimized from order " << result.unminimized.order() << "  {";
         for (std::size_t i = 0; i < model.parameters().size(); ++i)
-            os << (i ? ", " : "") << model.parameters()[i].name << " " << result.unminimized.blockSize(static_cast<int>(i));
+            os << (i ? ", " : "") << model.parameters()[i].name << " "
+               << result.unminimized.blockSize(static_cast<int>(i));
         os << "}\n";
     }
-    os << "size      M is " << lfr.M().rows() << " x " << lfr.M().cols() << ", G is " << lfr.rows() << " x " << lfr.cols()
-       << "\n";
+    os << "size      M is " << lfr.M().rows() << " x " << lfr.M().cols() << ", G is " << lfr.rows() << " x "
+       << lfr.cols() << "\n";
     os << "error     " << formatError(result.check.maxAbsoluteError) << " absolute, "
        << formatError(result.check.maxRelativeError) << " relative (max over " << result.check.samples
-       << " random points" << (result.check.skipped ? ", " + std::to_string(result.check.skipped) + " skipped at poles" : "")
-       << ")\n";
+       << " random points"
+       << (result.check.skipped ? ", " + std::to_string(result.check.skipped) + " skipped at poles" : "") << ")\n";
     if (options.timing) {
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.4f", result.seconds);
@@ -165,8 +167,8 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
     std::ostringstream os;
     std::string names;
     for (const auto& p : model.parameters()) names += (names.empty() ? "" : ",") + p.name;
-    os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, minimized: --minimize " << reduction
-       << "\n";
+    os << "model " << model.name() << ", blocks in the order {" << names << "}, normalized, minimized: --minimize "
+       << reduction << "\n";
     char line[512];
     std::snprintf(line, sizeof line, "  %-19s %6s %-22s %9s %-21s %10s %9s\n", "method", "order", "blocks", "minimized",
                   "minimized blocks", "max error", "seconds");
@@ -184,17 +186,20 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
             std::snprintf(b, sizeof b, "%.3f", r.seconds);
             return std::string(b);
         }() : "-";
-        std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %9ld %-21s %10s %9s\n", static_cast<int>(k) == c.best ? "*" : " ",
-                      name.c_str(), static_cast<long>(r.unminimized.order()), sizesText(blockSizes(model, r.unminimized)).c_str(),
-                      static_cast<long>(r.lfr.order()), sizesText(blockSizes(model, r.lfr)).c_str(),
+        std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %9ld %-21s %10s %9s\n",
+                      static_cast<int>(k) == c.best ? "*" : " ", name.c_str(), static_cast<long>(r.unminimized.order()),
+                      sizesText(blockSizes(model, r.unminimized)).c_str(), static_cast<long>(r.lfr.order()),
+                      sizesText(blockSizes(model, r.lfr)).c_str(),
                       formatError(std::max(r.check.maxRelativeError, row.unminimizedError)).c_str(), seconds.c_str());
         os << line;
     }
     if (c.bound) {
-        os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks) << " [Hecker, §3.6]; simple bound "
-           << c.bound->simpleBound << " " << sizesText(c.bound->simpleBlocks) << "\n";
+        os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks)
+           << " [Hecker, §3.6]; simple bound " << c.bound->simpleBound << " " << sizesText(c.bound->simpleBlocks)
+           << "\n";
         if (c.best >= 0)
-            os << "gap of the best row to the lower bound: " << c.rows[c.best].result->lfr.order() - c.bound->lowerBound << "\n";
+            os << "gap of the best row to the lower bound: " << c.rows[c.best].result->lfr.order() - c.bound->lowerBound
+               << "\n";
     } else if (!c.boundNote.empty()) {
         os << "lower bound: " << c.boundNote << "\n";
     }

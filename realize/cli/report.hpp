@@ -17,7 +17,8 @@ struct ReportOptions {
 
 std::string blockName(const cas::Model& model, int param);
 nlohmann::ordered_json blocksJson(const cas::Model& model, const realize::Lfr& lfr, bool normalized);
-nlohmann::ordered_json resultJson(const cas::Model& model, const realize::RealizeResult& result, const ReportOptions& options);
+nlohmann::ordered_json resultJson(const cas::Model& model, const realize::RealizeResult& result,
+                                  const ReportOptions& options);
 std::string resultText(const cas::Model& model, const realize::RealizeResult& result, const ReportOptions& options);
 std::string formatError(double e);
 
@@ -26,7 +27,8 @@ nlohmann::ordered_json boundJson(const cas::Model& model, const realize::OrderBo
 std::string boundText(const cas::Model& model, const realize::OrderBound& bound);
 
 // `lfrc compare`: one table like [Hecker, Table 5.8] (best row marked with *), or the same as JSON.
-std::string comparisonText(const cas::Model& model, const realize::Comparison& comparison, bool timing, const std::string& reduction);
+std::string comparisonText(const cas::Model& model, const realize::Comparison& comparison, bool timing,
+                           const std::string& reduction);
 nlohmann::ordered_json comparisonJson(const cas::Model& model, const realize::Comparison& comparison, bool timing);
 
 }  // namespace lfrc::cli

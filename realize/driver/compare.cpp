@@ -23,7 +23,8 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
     try {
         row.result = realizeModel(model, o);
         row.unminimizedError =
-            verify(row.result->unminimized, model, modelReference(model), true, options.samples, o.seed).maxRelativeError;
+            verify(row.result->unminimized, model, modelReference(model), true, options.samples, o.seed)
+                .maxRelativeError;
     } catch (const std::exception& e) {
         row.result.reset();
         row.failure = e.what();
@@ -32,7 +33,8 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
 }
 
 bool betterRow(const RealizeResult& a, const RealizeResult& b) {
-    return a.lfr.order() < b.lfr.order() || (a.lfr.order() == b.lfr.order() && a.unminimized.order() < b.unminimized.order());
+    return a.lfr.order() < b.lfr.order() ||
+           (a.lfr.order() == b.lfr.order() && a.unminimized.order() < b.unminimized.order());
 }
 
 }  // namespace

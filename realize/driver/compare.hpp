@@ -26,7 +26,7 @@ struct Comparison {
 };
 
 struct CompareOptions {
-    bool quick = false;          // no try-hard searches
+    bool quick = false;           // no try-hard searches
     std::string minimize = "nd";  // the minimized column: nd, 1d, approx:TOL or none
     int samples = 200;
     std::string descriptor = "invertible";

@@ -28,12 +28,12 @@ using NumericalMethod = Lfr (*)(const GiNaC::matrix& m, const cas::Model& model,
 
 struct Method {
     const char* name;
-    const char* summary;  // one line, for --help and the README
-    unsigned takes;       // MethodOption bits
-    bool neverWorseThanNone;              // a promise the conformance suite checks
-    reduce::MatrixPass rewrite = nullptr;       // symbolic: matrix -> form
-    reduce::SearchSpaceOf search = nullptr;     // its --tryhard search space
-    NumericalMethod numerical = nullptr;        // numerical: matrix -> LFR
+    const char* summary;                     // one line, for --help and the README
+    unsigned takes;                          // MethodOption bits
+    bool neverWorseThanNone;                 // a promise the conformance suite checks
+    reduce::MatrixPass rewrite = nullptr;    // symbolic: matrix -> form
+    reduce::SearchSpaceOf search = nullptr;  // its --tryhard search space
+    NumericalMethod numerical = nullptr;     // numerical: matrix -> LFR
     bool accepts(MethodOption option) const { return (takes & option) != 0; }
 };
 

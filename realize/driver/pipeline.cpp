@@ -23,7 +23,8 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
             throw InputError(std::string(optionName(option)) + " applies to the methods " + methodsTaking(option) +
                              ", not to " + method.name);
     if (options.tryHard && !options.ordering.empty()) throw InputError("choose one of --order and --tryhard");
-    if (options.normalize && options.normalizeFirst) throw InputError("choose one of --normalize and --normalize-first");
+    if (options.normalize && options.normalizeFirst)
+        throw InputError("choose one of --normalize and --normalize-first");
 }
 
 // Step 2: the method's LFR of that matrix (symbolic: its form realized; numerical: directly).
@@ -68,12 +69,13 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
 
 // Step 1: the matrix the method sees (the descriptor matrix of a system, normalized first if asked).
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options) {
-    GiNaC::matrix m = model.hasMatrix() ? model.matrix()
-                                        : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
+    GiNaC::matrix m =
+        model.hasMatrix() ? model.matrix() : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
     return options.normalizeFirst ? normalizeExpressions(m, model) : m;
 }
 
-Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model, bool normalized) {
+Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model,
+                bool normalized) {
     // Normalized LFRs are minimized as they are; others in parameters scaled by their magnitude.
     ParameterScale scale = unitScale;
     if (!normalized)
@@ -107,7 +109,8 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     const GiNaC::matrix m = methodMatrix(model, options);
     result.lfr = methodLfr(method, m, model, options, result);
     if (!model.hasMatrix())
-        result.lfr = closeDescriptorLoops(result.lfr, model.system()->A.rows(), descriptorProcedure(options.descriptor));
+        result.lfr =
+            closeDescriptorLoops(result.lfr, model.system()->A.rows(), descriptorProcedure(options.descriptor));
     result.normalized = options.normalize || options.normalizeFirst;
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
     if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));

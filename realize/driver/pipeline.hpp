@@ -38,8 +38,8 @@ struct RealizeOptions {
 
 struct RealizeResult {
     std::string method;
-    std::optional<reduce::Form> form;  // the rewritten form (symbolic methods)
-    reduce::PassChoices choices;       // what the pass chose: split, orderings
+    std::optional<reduce::Form> form;     // the rewritten form (symbolic methods)
+    reduce::PassChoices choices;          // what the pass chose: split, orderings
     std::optional<SearchSummary> search;  // with --tryhard
     Lfr lfr;
     Lfr unminimized;  // the realization before --minimize (the same as lfr without it)

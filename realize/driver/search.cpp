@@ -183,7 +183,8 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
 
 SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int workers = static_cast<int>(std::min<long>(options.workers > 0 ? options.workers : cores, space.candidates));
+    const int workers =
+        static_cast<int>(std::min<long>(options.workers > 0 ? options.workers : cores, space.candidates));
     SearchSummary summary;
     summary.candidates = space.candidates;
     reduce::Winners winners(space.groups);

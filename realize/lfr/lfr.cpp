@@ -46,10 +46,11 @@ MatrixXd identity(Index n) { return MatrixXd::Identity(n, n); }
 
 Lfr::Lfr(MatrixXd M, std::vector<Block> blocks, Index rows, Index cols)
     : M_(std::move(M)), blocks_(std::move(blocks)), n_(totalSize(blocks_)), rows_(rows), cols_(cols) {
-    blocks_.erase(std::remove_if(blocks_.begin(), blocks_.end(), [](const Block& b) { return b.size == 0; }), blocks_.end());
+    blocks_.erase(std::remove_if(blocks_.begin(), blocks_.end(), [](const Block& b) { return b.size == 0; }),
+                  blocks_.end());
     if (M_.rows() != n_ + rows_ || M_.cols() != n_ + cols_)
         throw InputError("LFR matrix of size " + std::to_string(M_.rows()) + "x" + std::to_string(M_.cols()) +
-                    " does not fit Delta of size " + std::to_string(n_));
+                         " does not fit Delta of size " + std::to_string(n_));
 }
 
 Index Lfr::order() const {

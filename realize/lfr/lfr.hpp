@@ -16,7 +16,7 @@ constexpr int kIntegratorBlock = -2;  // 1/s, first in Delta (2.52)
 constexpr int kConstantBlock = -1;    // the constant identity block of (2.37)
 
 struct Block {
-    int param;   // parameter index (>= 0), kConstantBlock or kIntegratorBlock
+    int param;  // parameter index (>= 0), kConstantBlock or kIntegratorBlock
     Index size;
     bool operator==(const Block& o) const { return param == o.param && size == o.size; }
 };
@@ -54,28 +54,28 @@ private:
 
 // --- Elementary objects [Hecker, Example 2.1] ---
 Lfr constantLfr(const MatrixXd& D);
-Lfr elementary(int param);                   // delta = Fu([0 1; 1 0], delta)
-Lfr scalarIdentity(int param, Index size);   // delta * I_size
+Lfr elementary(int param);                  // delta = Fu([0 1; 1 0], delta)
+Lfr scalarIdentity(int param, Index size);  // delta * I_size
 
 // --- [Hecker, Lemma 2.1] ---
-Lfr sum(const std::vector<Lfr>& terms);      // (i) parallel connection, any number of terms
+Lfr sum(const std::vector<Lfr>& terms);  // (i) parallel connection, any number of terms
 Lfr add(const Lfr& a, const Lfr& b);
 Lfr subtract(const Lfr& a, const Lfr& b);
 Lfr negate(const Lfr& a);
-Lfr multiply(const Lfr& a, const Lfr& b);    // (ii) series connection a * b
+Lfr multiply(const Lfr& a, const Lfr& b);  // (ii) series connection a * b
 Lfr scale(double c, const Lfr& a);
 Lfr leftMultiply(const MatrixXd& K, const Lfr& a);   // K * a
 Lfr rightMultiply(const Lfr& a, const MatrixXd& K);  // a * K
-Lfr power(const Lfr& a, int k);              // a^k by repeated products, k >= 1
-Lfr columns(const std::vector<Lfr>& parts);  // (iii) [a b ...]
-Lfr rows(const std::vector<Lfr>& parts);     // (iv) [a; b; ...]
+Lfr power(const Lfr& a, int k);                      // a^k by repeated products, k >= 1
+Lfr columns(const std::vector<Lfr>& parts);          // (iii) [a b ...]
+Lfr rows(const std::vector<Lfr>& parts);             // (iv) [a; b; ...]
 Lfr blockDiagonal(const std::vector<Lfr>& parts);
-Lfr transpose(const Lfr& a);                 // (v)
+Lfr transpose(const Lfr& a);  // (v)
 
 // --- Inversion and fractions without numeric inversion [Hecker, Corollaries 2.2-2.4] ---
-Lfr inverse(const Lfr& a);                        // a must be square
-Lfr leftFraction(const Lfr& ND, Index p);         // [N D] (D: last p columns) -> D^-1 N
-Lfr rightFraction(const Lfr& ND, Index p);        // [N; D] (D: last p rows) -> N D^-1
+Lfr inverse(const Lfr& a);                  // a must be square
+Lfr leftFraction(const Lfr& ND, Index p);   // [N D] (D: last p columns) -> D^-1 N
+Lfr rightFraction(const Lfr& ND, Index p);  // [N; D] (D: last p rows) -> N D^-1
 
 // --- [Hecker, Lemma 2.4]: permutation of Delta; merging the blocks of one parameter ---
 Lfr permuteDelta(const Lfr& a, const std::vector<Index>& order);  // new coordinate k = old order[k]

@@ -24,9 +24,7 @@ std::vector<Span> coordinateSpans(const Lfr& a) {
     return spans;
 }
 
-double scaleOf(const Lfr& a) {
-    return std::max({1e-300, a.A().norm(), a.B().norm(), a.C().norm()});
-}
+double scaleOf(const Lfr& a) { return std::max({1e-300, a.A().norm(), a.B().norm(), a.C().norm()}); }
 
 // Which blocks are reduced: all of them (n-D), or the blocks of one parameter (1-D).
 struct Reduced {
@@ -42,8 +40,9 @@ Lfr controllablePart(const Lfr& a, double tolerance, Reduced reduced) {
     const double threshold = tolerance * scaleOf(a);
     std::vector<MatrixXd> basis(spans.size());
     for (std::size_t b = 0; b < spans.size(); ++b)
-        basis[b] = !reduced(a.blocks()[b].param) ? MatrixXd::Identity(spans[b].size, spans[b].size)
-                                : cas::orthonormalBasis(a.B().middleRows(spans[b].offset, spans[b].size), threshold);
+        basis[b] = !reduced(a.blocks()[b].param)
+                       ? MatrixXd::Identity(spans[b].size, spans[b].size)
+                       : cas::orthonormalBasis(a.B().middleRows(spans[b].offset, spans[b].size), threshold);
     for (bool grown = true; grown;) {
         grown = false;
         // A applied to the current subspace, all blocks at once.
@@ -141,9 +140,7 @@ Lfr balance(const Lfr& a) {
 double unitScale(int) { return 1.0; }
 
 Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
-    return untilStable(a, scale, [&](const Lfr& x) {
-        return structuredPart(balance(x), tolerance, Reduced{true, 0});
-    });
+    return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, 0}); });
 }
 
 Lfr minimize1d(const Lfr& a, double tolerance, const ParameterScale& scale) {
@@ -184,11 +181,12 @@ Lfr approximate(const Lfr& a, double tolerance, const ParameterScale& scale) {
     Lfr x = rescaled(exact, scale, false);
     Eigen::EigenSolver<MatrixXd> spectrum(x.A());
     if (x.n() > 0 && spectrum.eigenvalues().cwiseAbs().maxCoeff() >= 1)
-        throw NumericalError("approximation: the spectral radius of A (normalized) is not below 1, the Gramians do not exist");
+        throw NumericalError(
+            "approximation: the spectral radius of A (normalized) is not below 1, the Gramians do not exist");
     const MatrixXd P = steinSolution(x.A(), x.B()), Q = steinSolution(x.A().transpose(), x.C().transpose());
     const auto spans = coordinateSpans(x);
     struct Balanced {
-        MatrixXd left, right;      // T^-1 rows and T columns of the kept directions
+        MatrixXd left, right;  // T^-1 rows and T columns of the kept directions
         Eigen::VectorXd values;
     };
     std::vector<Balanced> blocks;

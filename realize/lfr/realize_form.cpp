@@ -82,14 +82,16 @@ Lfr realizeParts(const reduce::Form& form, const std::vector<symbol>& parameters
             std::vector<Lfr> rowLfrs;
             for (unsigned i = 0; i < form.entries.rows(); ++i) {
                 std::vector<Lfr> entries;
-                for (unsigned j = 0; j < form.entries.cols(); ++j) entries.push_back(realizeExpression(form.entries(i, j), parameters));
+                for (unsigned j = 0; j < form.entries.cols(); ++j)
+                    entries.push_back(realizeExpression(form.entries(i, j), parameters));
                 rowLfrs.push_back(columns(entries));
             }
             return mergeBlocks(rows(rowLfrs));
         }
         case Kind::Constant: return constantLfr(form.constant);
         case Kind::Inverse: return mergeBlocks(inverse(realizeParts(form.parts[0], parameters)));
-        case Kind::ScalarIdentity: return mergeBlocks(blockDiagonal(std::vector<Lfr>(form.size, realizeParts(form.parts[0], parameters))));
+        case Kind::ScalarIdentity:
+            return mergeBlocks(blockDiagonal(std::vector<Lfr>(form.size, realizeParts(form.parts[0], parameters))));
         case Kind::LeftFraction: return mergeBlocks(leftFraction(realizeParts(form.parts[0], parameters), form.size));
         case Kind::RightFraction: return mergeBlocks(rightFraction(realizeParts(form.parts[0], parameters), form.size));
         default: break;
@@ -111,7 +113,7 @@ Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters,
     const long total = reduce::totalWrittenOrder(form, parameters);
     if (total > maxOrder)
         throw InputError("the realization would have order " + std::to_string(total) + ", above the limit " +
-                    std::to_string(maxOrder) + " (--max-order)");
+                         std::to_string(maxOrder) + " (--max-order)");
     return realizeParts(form, parameters);
 }
 
