@@ -1,26 +1,16 @@
 // The lfrc program on bad inputs (clear message, non-zero exit, no crash) and its determinism.
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include "tests/support.hpp"
 
 namespace {
 
-struct Run {
-    int status;
-    std::string output;  // stdout and stderr
-};
-
-Run lfrc(const std::string& args) {
-    std::string command = std::string(LFRC_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-    int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
+using Run = lfrc::test::ProgramRun;
+Run program(const std::string& args) { return lfrc::test::runProgram(args); }
 
 std::string writeModel(const std::string& name, const std::string& json) {
     std::string path = "/tmp/lfrc-test-" + name + ".json";
@@ -55,51 +45,51 @@ TEST_CASE("bad inputs give a message that says where and why, and exit 1", "[cli
     };
     for (const auto& c : cases) {
         INFO(c.label);
-        Run r = lfrc("realize " + writeModel(c.label, c.json));
+        Run r = program("realize " + writeModel(c.label, c.json));
         CHECK(r.status == 1);
         CHECK_THAT(r.output, Catch::Contains(c.expected) && Catch::Contains("lfrc: error: /tmp/lfrc-test-" + c.label));
     }
-    Run pole = lfrc("realize --normalize " + writeModel("pole", model(d, "1/(d - 3/2)")));
+    Run pole = program("realize --normalize " + writeModel("pole", model(d, "1/(d - 3/2)")));
     CHECK(pole.status == 1);
     CHECK_THAT(pole.output, Catch::Contains("pole at the nominal point"));
-    Run missing = lfrc("realize /nonexistent/model.json");
+    Run missing = program("realize /nonexistent/model.json");
     CHECK(missing.status == 1);
     CHECK_THAT(missing.output, Catch::Contains("cannot open"));
-    CHECK(lfrc("realize --method nosuch " + example("hecker_ex2_2")).status == 1);
+    CHECK(program("realize --method nosuch " + example("hecker_ex2_2")).status == 1);
 }
 
 TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method does not take, 0 for --help", "[cli]") {
     for (const char* args : {"nosuchcommand", "realize --bogus x.json", "realize --samples 0 x.json", ""}) {
         INFO(args);
-        CHECK(lfrc(args).status == 2);
+        CHECK(program(args).status == 2);
     }
-    Run order = lfrc("realize -m etd --order m " + example("hecker_rcam_a29"));
+    Run order = program("realize -m etd --order m " + example("hecker_rcam_a29"));
     CHECK(order.status == 1);
     CHECK_THAT(order.output, Catch::Contains("--order applies to the methods horner, parfrac, confrac, not to etd"));
-    Run split = lfrc("realize -m horner --split m/V " + example("hecker_rcam_a29"));
+    Run split = program("realize -m horner --split m/V " + example("hecker_rcam_a29"));
     CHECK(split.status == 1);
     CHECK_THAT(split.output, Catch::Contains("--split applies to the methods vs_etd"));
-    CHECK(lfrc("--help").status == 0);
-    CHECK(lfrc("realize --help").status == 0);
-    Run version = lfrc("--version");
+    CHECK(program("--help").status == 0);
+    CHECK(program("realize --help").status == 0);
+    Run version = program("--version");
     CHECK(version.status == 0);
     CHECK_THAT(version.output, Catch::StartsWith("lfrc "));
 }
 
 TEST_CASE("model files are read strictly", "[cli]") {
     Run typo =
-        lfrc("realize " + writeModel("typo", "{\"name\": \"t\", \"paramters\": [\"d\"], \"matrix\": [[\"d\"]]}"));
+        program("realize " + writeModel("typo", "{\"name\": \"t\", \"paramters\": [\"d\"], \"matrix\": [[\"d\"]]}"));
     CHECK(typo.status == 1);
     CHECK_THAT(typo.output, Catch::Contains("unknown key 'paramters' (did you mean 'parameters'?"));
     Run nom =
-        lfrc("realize " + writeModel("nom", model("{\"name\": \"d\", \"min\": 0, \"max\": 1, \"nom\": 0.5}", "d")));
+        program("realize " + writeModel("nom", model("{\"name\": \"d\", \"min\": 0, \"max\": 1, \"nom\": 0.5}", "d")));
     CHECK(nom.status == 1);
     CHECK_THAT(nom.output, Catch::Contains("unknown key 'nom' (did you mean 'nominal'?"));
     // E may be left out of a descriptor system: the identity.
-    Run noE = lfrc("realize --json --no-timing " +
-                   writeModel("noE",
-                              "{\"name\": \"s\", \"parameters\": [\"d\"], \"system\": {\"A\": [[\"d - 2\"]], "
-                              "\"B\": [[\"1\"]], \"C\": [[\"1\"]], \"D\": [[\"0\"]]}}"));
+    Run noE = program("realize --json --no-timing " +
+                      writeModel("noE",
+                                 "{\"name\": \"s\", \"parameters\": [\"d\"], \"system\": {\"A\": [[\"d - 2\"]], "
+                                 "\"B\": [[\"1\"]], \"C\": [[\"1\"]], \"D\": [[\"0\"]]}}"));
     CHECK(noE.status == 0);
     CHECK_THAT(noE.output, Catch::Contains("\"name\": \"1/s\""));
 }
@@ -109,37 +99,37 @@ TEST_CASE("the same input gives the same output, byte for byte", "[cli]") {
         for (const char* flags : {"", "--normalize", "--method written --normalize"}) {
             std::string args = std::string("realize --json --no-timing ") + flags + " " + example(name);
             // Several runs: GiNaC's term order changes with the address layout of each process.
-            Run first = lfrc(args);
+            Run first = program(args);
             CHECK(first.status == 0);
-            for (int k = 0; k < 3; ++k) CHECK(lfrc(args).output == first.output);
+            for (int k = 0; k < 3; ++k) CHECK(program(args).output == first.output);
         }
     }
 }
 
 TEST_CASE("JSON output carries the documented keys", "[cli]") {
-    Run r = lfrc("realize --json --normalize " + example("hecker_ex2_3"));
+    Run r = program("realize --json --normalize " + example("hecker_ex2_3"));
     REQUIRE(r.status == 0);
     for (const char* key :
          {"\"model\"", "\"method\"", "\"normalized\": true", "\"order\": 5", "\"blocks\"", "\"rows\": 1", "\"cols\": 2",
           "\"M\"", "\"max_error\"", "\"seconds\"", "\"gamma\"", "\"alpha\"", "\"beta\""})
         CHECK_THAT(r.output, Catch::Contains(key));
-    Run raw = lfrc("realize --json " + example("hecker_ex2_3"));
+    Run raw = program("realize --json " + example("hecker_ex2_3"));
     CHECK_THAT(raw.output, Catch::Contains("\"name\": \"1\""));
 }
 
 TEST_CASE("option --tolerance turns a large error into exit status 3", "[cli]") {
-    CHECK(lfrc("realize --tolerance 1e-10 " + example("hecker_ex2_3")).status == 0);
-    CHECK(lfrc("realize --tolerance 0 -e \"1/3 + d/7\" -p d").status == 3);
+    CHECK(program("realize --tolerance 1e-10 " + example("hecker_ex2_3")).status == 0);
+    CHECK(program("realize --tolerance 0 -e \"1/3 + d/7\" -p d").status == 3);
 }
 
 TEST_CASE("compare prints every method with the best row marked, and the bound", "[cli]") {
-    Run r = lfrc("compare --quick --no-timing " + example("hecker_ex3_7"));
+    Run r = program("compare --quick --no-timing " + example("hecker_ex3_7"));
     REQUIRE(r.status == 0);
     for (const char* method : {"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd", "vs_etd"})
         CHECK_THAT(r.output,
                    Catch::Contains(std::string("  ") + method) || Catch::Contains(std::string("* ") + method));
     CHECK_THAT(r.output, Catch::Contains("lower bound 1"));
-    CHECK(lfrc("compare --quick --no-timing " + example("hecker_ex3_7")).output == r.output);
-    Run json = lfrc("compare --quick --json " + example("hecker_ex3_7"));
+    CHECK(program("compare --quick --no-timing " + example("hecker_ex3_7")).output == r.output);
+    Run json = program("compare --quick --json " + example("hecker_ex3_7"));
     CHECK_THAT(json.output, Catch::Contains("\"reduced_order\"") && Catch::Contains("\"best\": true"));
 }

@@ -64,15 +64,6 @@ double formError(const reduce::Form& form, const GiNaC::matrix& m, const cas::Mo
     return worst;
 }
 
-std::string runProgram(const std::string& args) {
-    FILE* pipe = popen((std::string(LFRC_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    std::string out;
-    char buf[4096];
-    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-    pclose(pipe);
-    return out;
-}
-
 }  // namespace
 
 TEST_CASE("every method conforms on every example", "[conformance]") {
@@ -103,9 +94,9 @@ TEST_CASE("every method conforms on every example", "[conformance]") {
             if (method.neverWorseThanNone && noneOrder >= 0) CHECK(result.lfr.order() <= noneOrder);
 
             const std::string args = "realize " + file + " --normalize --json --no-timing -m " + method.name;
-            const std::string first = runProgram(args);
+            const std::string first = test::runProgram(args).output;
             CHECK_THAT(first, Catch::Contains("\"max_relative_error\""));
-            CHECK(runProgram(args) == first);
+            CHECK(test::runProgram(args).output == first);
         }
     }
 }

@@ -11,6 +11,7 @@
 #include "cas/error.hpp"
 #include "cas/model.hpp"
 #include "realize/driver/methods.hpp"
+#include "tests/support.hpp"
 
 namespace {
 
@@ -33,15 +34,6 @@ std::vector<std::string> fencedBlocks(const std::string& text, const std::string
         at = end;
     }
     return blocks;
-}
-
-std::string programOutput(const std::string& args) {
-    FILE* pipe = popen((std::string(LFRC_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    std::string out;
-    char buf[4096];
-    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-    pclose(pipe);
-    return out;
 }
 
 }  // namespace
@@ -90,7 +82,7 @@ TEST_CASE("every option in --help is in the README", "[docs]") {
     const std::string text = readme();
     std::regex option(R"((--[a-z][a-z-]*))");
     for (const char* command : {"--help", "realize --help", "compare --help", "bound --help"}) {
-        const std::string help = programOutput(command);
+        const std::string help = lfrc::test::runProgram(command).output;
         for (std::sregex_iterator it(help.begin(), help.end(), option), end; it != end; ++it) {
             const std::string name = (*it)[1];
             if (name == "--help") continue;

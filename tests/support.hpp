@@ -1,6 +1,9 @@
 // Helpers shared by the tests.
 #pragma once
 #include <ginac/ginac.h>
+#include <sys/wait.h>
+
+#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -15,6 +18,20 @@ struct Vars {
     GiNaC::symbol d1{"d1"}, d2{"d2"}, d3{"d3"};
     std::vector<GiNaC::symbol> all{d1, d2, d3};
 };
+
+// The lfrc program run with `args`: its exit status and what it printed (stdout and stderr).
+struct ProgramRun {
+    int status;
+    std::string output;
+};
+inline ProgramRun runProgram(const std::string& args) {
+    FILE* pipe = popen((std::string(LFRC_BINARY) + " " + args + " 2>&1").c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
 
 inline cas::Model example(const std::string& name) {
     return cas::readModelFile(std::string(LFRC_EXAMPLES) + "/" + name + ".json");
