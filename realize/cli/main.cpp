@@ -81,6 +81,7 @@ std::string methodList() {
 
 void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     auto& o = c.options;
+    o.method = realize::methods().front().name;
     app.add_option("model", c.modelPath, "model file (JSON model format, see README)");
     app.add_option("--expression,-e", c.expression, "realize one expression instead of a model file");
     app.add_option("--parameters,-p", c.parameterList,

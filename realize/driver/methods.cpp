@@ -51,6 +51,7 @@ std::string methodNames(const std::string& separator) {
 }
 
 const Method& findMethod(const std::string& name) {
+    if (name.empty()) return methods().front();
     for (const auto& m : methods())
         if (name == m.name) return m;
     throw InputError("unknown method '" + name + "' (known: " + methodNames(", ") + ")");

@@ -38,7 +38,7 @@ struct Method {
 };
 
 const std::vector<Method>& methods();
-// The method of that name; InputError listing the known ones otherwise.
+// The method of that name (the first for an empty name); InputError listing the known ones otherwise.
 const Method& findMethod(const std::string& name);
 // "horner, parfrac, confrac": the methods that take an option, for messages.
 std::string methodsTaking(MethodOption option);

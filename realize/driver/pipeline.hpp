@@ -19,7 +19,7 @@
 namespace lfrc::realize {
 
 struct RealizeOptions {
-    std::string method = "none";  // a name of methods()
+    std::string method;           // a name of methods(); empty: the first (the direct method)
     bool normalize = false;       // [Hecker, Lemma 2.8] as the last step
     bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
     int samples = 200;
