@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "cas/error.hpp"
+#include "cas/expression.hpp"
+#include "cas/poles.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;
@@ -147,6 +149,60 @@ void Model::checkNominalPoint() const {
                                 {&system_->C, "system C"},
                                 {&system_->D, "system D"}})
             check(*m, label);
+}
+
+std::string Model::checkPolesInBox() const {
+    Box box;
+    for (const auto& p : parameters_) {
+        box.parameters.push_back(p.symbol);
+        box.min.push_back(p.min);
+        box.max.push_back(p.max);
+    }
+    std::vector<std::string> sampled;
+    auto check = [&](const GiNaC::matrix& m, const std::string& label) {
+        for (unsigned i = 0; i < m.rows(); ++i)
+            for (unsigned j = 0; j < m.cols(); ++j) {
+                const ex denominator = m(i, j).normal().numer_denom().op(1);
+                if (is_a<numeric>(denominator)) continue;
+                const ex factored = factor(denominator);
+                const exvector factors =
+                    is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
+                const std::string entry =
+                    label + " entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
+                for (const auto& f : factors) {
+                    const ex base = is_a<power>(f) ? f.op(0) : f;
+                    if (is_a<numeric>(base)) continue;
+                    const ZeroSearch z = findZero(base, box);
+                    if (z.outcome == ZeroSearch::Outcome::Undecided) sampled.push_back(entry);
+                    if (z.outcome != ZeroSearch::Outcome::Zero) continue;
+                    std::string at;
+                    for (std::size_t k = 0; k < parameters_.size(); ++k)
+                        if (base.has(parameters_[k].symbol)) {
+                            char value[32];
+                            std::snprintf(value, sizeof value, "%.6g", z.point[k].to_double());
+                            at += (at.empty() ? "" : ", ") + parameters_[k].name + " = " + value;
+                        }
+                    const ex shown = canonical(base).sign < 0 ? ex(-base) : base;
+                    throw InputError((origin.empty() ? "" : origin + ": ") + entry +
+                                     " has a pole in the parameter box: " + "its denominator factor " + toText(shown) +
+                                     " vanishes at " + at + " (found by " + z.how +
+                                     "); narrow the range, or give --allow-poles");
+                }
+            }
+    };
+    if (matrix_) check(*matrix_, "matrix");
+    if (system_)
+        for (auto [m, label] : {std::pair{&system_->E, "system E"},
+                                {&system_->A, "system A"},
+                                {&system_->B, "system B"},
+                                {&system_->C, "system C"},
+                                {&system_->D, "system D"}})
+            check(*m, label);
+    if (sampled.empty()) return "proven: no denominator vanishes in the box";
+    std::string list;
+    for (const auto& e : sampled) list += (list.empty() ? "" : ", ") + e;
+    return "sampled: no zero of the denominators of " + list + " found at " +
+           "random points after interval bounds could not decide (not proven)";
 }
 
 EntryKind Model::classify(const ex& entry) const {

@@ -70,6 +70,11 @@ public:
     // first entry with a pole there.
     void checkNominalPoint() const;
 
+    // Well-posedness over the box: InputError naming the entry, the factor of its denominator and
+    // a parameter point when a denominator vanishes in the (closed) box. Returns how it was decided:
+    // "proven" (Sturm sequences, interval bounds) or what rests on samples.
+    std::string checkPolesInBox() const;
+
 private:
     GiNaC::matrix parseMatrix(const std::vector<std::vector<std::string>>& rows, const std::string& label) const;
     void declare(const std::string& name, const GiNaC::ex& value, const char* what);

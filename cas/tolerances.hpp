@@ -9,4 +9,9 @@ constexpr double kSvdTolerance = 1e-12;
 // Rank decisions of the numerical minimization (structured controllable/observable subspaces): --rank-tol.
 constexpr double kRankTolerance = 1e-10;
 
+// The accuracy check: an LFR whose relative error at the samples is above this has failed: --tolerance.
+constexpr double kVerifyTolerance = 1e-8;
+// The accuracy check's default number of sample points: --samples.
+constexpr int kVerifySamples = 200;
+
 }  // namespace lfrc::cas

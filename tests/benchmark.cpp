@@ -27,7 +27,7 @@ std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const st
         options.method = method;
         options.tryHard = tryHard;
         options.search.progress = false;
-        options.samples = 1;
+        options.verify.samples = 1;
         auto t0 = Clock::now();
         order = lfrc::realize::realizeModel(model, options).lfr.order();
         best = std::min(best, seconds(t0));
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
                     best[0] = std::min(best[0], seconds(t0));
                     lfrc::realize::RealizeOptions options;
                     options.method = method;
-                    options.samples = r == 0 ? 200 : 1;
+                    options.verify.samples = r == 0 ? 200 : 1;
                     auto result = lfrc::realize::realizeModel(model, options);
                     best[1] = std::min(best[1], result.seconds);
                     options.normalize = true;
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     std::printf("\n%-34s %6s %8s %12s\n", "reduction", "from", "to", "seconds");
     {
         lfrc::realize::RealizeOptions options;
-        options.samples = 1;
+        options.verify.samples = 1;
         options.normalize = true;
         lfrc::realize::Lfr none = lfrc::realize::realizeModel(model, options).lfr;
         for (const char* how : {"nd", "1d"}) {

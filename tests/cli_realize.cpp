@@ -119,7 +119,7 @@ TEST_CASE("JSON output carries the documented keys", "[cli]") {
 
 TEST_CASE("option --tolerance turns a large error into exit status 3", "[cli]") {
     CHECK(program("realize --tolerance 1e-10 " + example("hecker_ex2_3")).status == 0);
-    CHECK(program("realize --tolerance 0 -e \"1/3 + d/7\" -p d").status == 3);
+    CHECK(program("realize --tolerance 1e-300 -e \"1/3 + d/7\" -p d").status == 3);
 }
 
 TEST_CASE("compare prints every method with the best row marked, and the bound", "[cli]") {

@@ -5,7 +5,7 @@
 //    coefficients are doubles);
 //  - the order predicted from the form is the order realized;
 //  - the normalized LFR, and its n-D minimization, verify to 1e-9 relative;
-//  - the program prints the same bytes on two runs;
+//  - the program prints the same bytes on three runs (GiNaC's term order changes with the address layout);
 //  - a method that promises never to be worse than `none` is not.
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
@@ -84,11 +84,12 @@ TEST_CASE("every method conforms on every example", "[conformance]") {
                 CHECK(formError(rewritten, m, model) <= 1e-9);
                 CHECK(reduce::totalWrittenOrder(*result.form, model.symbols()) == result.lfr.order());
             }
-            CHECK(result.check.samples == options.samples);
+            CHECK(result.check.samples == options.verify.samples);
+            CHECK(result.check.passed);
             CHECK(result.check.maxRelativeError <= 1e-9);
             const Lfr minimized = minimizeLfr(result.lfr, "nd", options.rankTolerance, model, true);
             CHECK(minimized.order() <= result.lfr.order());
-            CHECK(verify(minimized, model, modelReference(model), true, 200, 3).maxRelativeError <= 1e-9);
+            CHECK(verify(minimized, model, modelReference(model), true, {200, 3, 1e-9}).passed);
 
             if (std::string(method.name) == "none") noneOrder = result.lfr.order();
             if (method.neverWorseThanNone && noneOrder >= 0) CHECK(result.lfr.order() <= noneOrder);
@@ -96,7 +97,7 @@ TEST_CASE("every method conforms on every example", "[conformance]") {
             const std::string args = "realize " + file + " --normalize --json --no-timing -m " + method.name;
             const std::string first = test::runProgram(args).output;
             CHECK_THAT(first, Catch::Contains("\"max_relative_error\""));
-            CHECK(test::runProgram(args).output == first);
+            for (int run = 0; run < 2; ++run) CHECK(test::runProgram(args).output == first);  // 3 runs in all
         }
     }
 }

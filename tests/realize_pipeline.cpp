@@ -90,7 +90,10 @@ TEST_CASE("a pole at the nominal point is refused under normalization", "[realiz
     m.addParameter("d", 1, 2);
     m.setMatrix({{"1/(d - 3/2)"}});
     CHECK_THROWS_WITH(run(m, "none", true), Catch::Contains("pole at the nominal point"));
-    CHECK_NOTHROW(run(m, "none"));
+    CHECK_THROWS_WITH(run(m, "none"), Catch::Contains("has a pole in the parameter box") && Catch::Contains("d = 1.5"));
+    RealizeOptions allow;
+    allow.allowPoles = true;
+    CHECK_NOTHROW(realizeModel(m, allow));
 }
 
 TEST_CASE("off-centre nominal values normalize with beta != 0", "[realize][pipeline]") {

@@ -19,7 +19,6 @@ struct RealizeCommand {
     realize::RealizeOptions options;
     cli::ReportOptions report;
     bool json = false, noTiming = false;
-    double tolerance = -1;
     std::string ordering,
         coefficients;  // comma-separated lists; one argument each, so a model path after them stays a path
 };
@@ -79,6 +78,17 @@ std::string methodList() {
     return out;
 }
 
+// The accuracy check's options, the same in every command; values that would make it vacuous are refused.
+void addVerifyOptions(CLI::App& app, realize::VerifyOptions& v) {
+    app.add_option("--samples", v.samples, "random points of the parameter box for the accuracy check")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000000));
+    app.add_option("--seed", v.seed, "seed of the random points")->capture_default_str();
+    app.add_option("--tolerance", v.tolerance,
+                   "relative error above which the LFR has failed its check (exit status 3), in (0, 1)")
+        ->capture_default_str();
+}
+
 void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     auto& o = c.options;
     o.method = realize::methods().front().name;
@@ -93,11 +103,9 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_flag("--normalize-first", o.normalizeFirst,
                  "substitute the normalized parameters symbolically before realizing (usually a higher order)");
     app.add_flag("--json", c.json, "print one JSON object instead of the summary");
-    app.add_option("--samples", o.samples, "random points of the parameter box for the accuracy check")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
-    app.add_option("--seed", o.seed, "seed of the random points")->capture_default_str();
-    app.add_option("--tolerance", c.tolerance, "exit with status 3 when the relative error exceeds this");
+    app.add_flag("--allow-poles", o.allowPoles,
+                 "realize even when a denominator of the model vanishes in the parameter box (checked otherwise)");
+    addVerifyOptions(app, o.verify);
     app.add_option("--max-order", o.maxOrder, "refuse realizations above this order")->capture_default_str();
     app.add_flag("--show-form", c.report.showForm, "print the rewritten form that was realized");
     app.add_option("--order", c.ordering,
@@ -107,6 +115,9 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                    "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nd (exact n-D, "
                    "structured Kalman decomposition) or approx:TOL (per-block balanced truncation below TOL)")
         ->capture_default_str();
+    app.add_option("--max-error", o.approximationBudget,
+                   "with --minimize approx:TOL: the relative error the approximation may have (default 100 TOL, at "
+                   "most 0.5); above it the LFR before the approximation is kept");
     app.add_option("--rank-tol", o.rankTolerance, "relative rank tolerance of the exact minimization")
         ->capture_default_str();
     app.add_flag("--tryhard", o.tryHard,
@@ -147,9 +158,8 @@ int runRealize(RealizeCommand& c) {
     const auto result = realize::realizeModel(model, c.options);
     if (c.json) std::cout << cli::resultJson(model, result, c.report).dump(2) << "\n";
     else std::cout << cli::resultText(model, result, c.report);
-    if (c.tolerance >= 0 && !(result.check.maxRelativeError <= c.tolerance)) {
-        std::cerr << "lfrc: relative error " << cli::formatError(result.check.maxRelativeError)
-                  << " exceeds the tolerance " << cli::formatError(c.tolerance) << "\n";
+    if (!result.check.passed) {
+        std::cerr << "lfrc: verification failed: " << result.check.failure << "\n";
         return kExitVerificationFailed;
     }
     return kExitSuccess;
@@ -168,6 +178,10 @@ int runCompare(const CompareCommand& c) {
     const auto comparison = realize::compareMethods(model, c.options);
     if (c.json) std::cout << cli::comparisonJson(model, comparison, !c.noTiming).dump(2) << "\n";
     else std::cout << cli::comparisonText(model, comparison, !c.noTiming, c.options.minimize);
+    if (comparison.best < 0) {
+        std::cerr << "lfrc: no method gave a verified LFR\n";
+        return kExitVerificationFailed;
+    }
     return kExitSuccess;
 }
 
@@ -198,7 +212,8 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("lfrc ") + LFRC_VERSION);
     app.require_subcommand(1);
     app.footer(
-        "Exit status: 0 success, 1 bad input, 2 bad command line, 3 error above --tolerance, 4 numerical "
+        "Exit status: 0 success, 1 bad input, 2 bad command line, 3 verification failed (error above --tolerance), 4 "
+        "numerical "
         "failure, 5 internal error.");
 
     RealizeCommand realizeCommand;
@@ -221,8 +236,9 @@ int main(int argc, char** argv) {
         ->add_option("--minimize,--reduce", compareCommand.options.minimize,
                      "the minimized column: nd, 1d, approx:TOL or none")
         ->capture_default_str();
-    compareApp->add_option("--samples", compareCommand.options.samples, "random points of each accuracy check")
-        ->capture_default_str();
+    addVerifyOptions(*compareApp, compareCommand.options.verify);
+    compareApp->add_flag("--allow-poles", compareCommand.options.allowPoles,
+                         "compare even when a denominator of the model vanishes in the parameter box");
     compareApp
         ->add_option("--descriptor", compareCommand.options.descriptor, "descriptor models: general or invertible")
         ->capture_default_str();

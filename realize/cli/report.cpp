@@ -56,7 +56,12 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"unreduced_order", result.unminimized.order()},
              {"max_error", result.check.maxAbsoluteError},
              {"max_relative_error", result.check.maxRelativeError},
-             {"samples", result.check.samples}};
+             {"samples", result.check.samples},
+             {"tolerance", result.check.tolerance},
+             {"verified", result.check.passed}};
+    if (!result.check.passed) out["failure"] = result.check.failure;
+    if (!result.minimizationNote.empty()) out["minimization"] = result.minimizationNote;
+    out["poles"] = result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness;
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
     const auto& choices = result.choices;
     if (!choices.split.empty()) out["split"] = Json{{"split", choices.split}, {"searched", choices.splitsSearched}};
@@ -104,7 +109,13 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     os << "error     " << formatError(result.check.maxAbsoluteError) << " absolute, "
        << formatError(result.check.maxRelativeError) << " relative (max over " << result.check.samples
        << " random points"
-       << (result.check.skipped ? ", " + std::to_string(result.check.skipped) + " skipped at poles" : "") << ")\n";
+       << (result.check.replaced ? ", " + std::to_string(result.check.replaced) + " not finite, replaced" : "")
+       << ")\n";
+    if (result.check.passed)
+        os << "verified  relative error within the tolerance " << formatError(result.check.tolerance) << "\n";
+    else os << "FAILED    " << result.check.failure << "\n";
+    if (!result.minimizationNote.empty()) os << "note      " << result.minimizationNote << "\n";
+    os << "poles     " << (result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness) << "\n";
     if (options.timing) {
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.4f", result.seconds);
@@ -181,6 +192,14 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
             continue;
         }
         const auto& r = *row.result;
+        const double error = std::max(r.check.maxRelativeError, r.unminimizedCheck.maxRelativeError);
+        if (!row.verified()) {  // never minimized, ranked or starred
+            std::snprintf(line, sizeof line, "  %-19s %6ld %-22s %9s %-21s %10s   failed: %s\n", name.c_str(),
+                          static_cast<long>(r.unminimized.order()), sizesText(blockSizes(model, r.unminimized)).c_str(),
+                          "-", "", formatError(error).c_str(), r.check.failure.c_str());
+            os << line;
+            continue;
+        }
         std::string seconds = timing ? [&] {
             char b[32];
             std::snprintf(b, sizeof b, "%.3f", r.seconds);
@@ -189,8 +208,7 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
         std::snprintf(line, sizeof line, "%s %-19s %6ld %-22s %9ld %-21s %10s %9s\n",
                       static_cast<int>(k) == c.best ? "*" : " ", name.c_str(), static_cast<long>(r.unminimized.order()),
                       sizesText(blockSizes(model, r.unminimized)).c_str(), static_cast<long>(r.lfr.order()),
-                      sizesText(blockSizes(model, r.lfr)).c_str(),
-                      formatError(std::max(r.check.maxRelativeError, row.unminimizedError)).c_str(), seconds.c_str());
+                      sizesText(blockSizes(model, r.lfr)).c_str(), formatError(error).c_str(), seconds.c_str());
         os << line;
     }
     if (c.bound) {
@@ -203,6 +221,7 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
     } else if (!c.boundNote.empty()) {
         os << "lower bound: " << c.boundNote << "\n";
     }
+    if (c.best < 0) os << "no method gave a verified LFR\n";
     return os.str();
 }
 
@@ -215,17 +234,23 @@ Json comparisonJson(const cas::Model& model, const Comparison& c, bool timing) {
             j["failure"] = row.failure;
         } else {
             const auto& r = *row.result;
+            j["verified"] = row.verified();
             j["order"] = r.unminimized.order();
             j["blocks"] = perParameter(model, blockSizes(model, r.unminimized));
-            j["reduced_order"] = r.lfr.order();
-            j["reduced_blocks"] = perParameter(model, blockSizes(model, r.lfr));
-            j["max_error"] = std::max(r.check.maxRelativeError, row.unminimizedError);
+            if (row.verified()) {
+                j["reduced_order"] = r.lfr.order();
+                j["reduced_blocks"] = perParameter(model, blockSizes(model, r.lfr));
+            } else {
+                j["failure"] = r.check.failure;
+            }
+            j["max_error"] = std::max(r.check.maxRelativeError, r.unminimizedCheck.maxRelativeError);
             j["seconds"] = timing ? Json(r.seconds) : Json(nullptr);
         }
         rows.push_back(j);
     }
     Json out{{"model", model.name()}, {"rows", rows}};
     if (c.bound) out["lower_bound"] = boundJson(model, *c.bound);
+    if (c.bound && c.best >= 0) out["gap"] = c.rows[c.best].result->lfr.order() - c.bound->lowerBound;
     return out;
 }
 

@@ -9,6 +9,7 @@ namespace {
 // One method, normalized last and then minimized. Any failure of the method (bad input for it, a
 // numerical failure, GiNaC's own exceptions, a broken invariant) fails its row, not the table.
 ComparisonRow compareRow(const cas::Model& model, const Method& method, const CompareOptions& options) {
+    // The box was checked for poles once, before the rows.
     ComparisonRow row;
     row.method = method.name;
     row.tryHard = !options.quick && method.accepts(kTakesTryHard);
@@ -16,15 +17,13 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
     o.method = method.name;
     o.normalize = true;
     o.minimize = options.minimize;
-    o.samples = options.samples;
+    o.verify = options.verify;
     o.descriptor = options.descriptor;
     o.tryHard = row.tryHard;
     o.search = options.search;
+    o.allowPoles = true;
     try {
         row.result = realizeModel(model, o);
-        row.unminimizedError =
-            verify(row.result->unminimized, model, modelReference(model), true, options.samples, o.seed)
-                .maxRelativeError;
     } catch (const std::exception& e) {
         row.result.reset();
         row.failure = e.what();
@@ -41,10 +40,12 @@ bool betterRow(const RealizeResult& a, const RealizeResult& b) {
 
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
     Comparison out;
+    if (!options.allowPoles) out.wellPosedness = model.checkPolesInBox();
     for (const auto& method : methods()) out.rows.push_back(compareRow(model, method, options));
     for (std::size_t k = 0; k < out.rows.size(); ++k) {
         const auto& r = out.rows[k].result;
-        if (r && (out.best < 0 || betterRow(*r, *out.rows[out.best].result))) out.best = static_cast<int>(k);
+        if (out.rows[k].verified() && (out.best < 0 || betterRow(*r, *out.rows[out.best].result)))
+            out.best = static_cast<int>(k);
     }
     if (!model.hasMatrix()) {
         out.boundNote = "the lower bound [Hecker, §3.6] is computed for matrix models";

@@ -13,24 +13,27 @@ namespace lfrc::realize {
 struct ComparisonRow {
     std::string method;
     bool tryHard = false;
-    std::optional<RealizeResult> result;  // empty when the method failed
-    double unminimizedError = 0;          // of the LFR before minimization
-    std::string failure;
+    std::optional<RealizeResult> result;  // empty when the method threw
+    std::string failure;                  // why the method threw
+    // A row counts (ranked, starred, compared with the bound) only when its LFR passed the check.
+    bool verified() const { return result && result->check.passed; }
 };
 
 struct Comparison {
     std::vector<ComparisonRow> rows;
-    int best = -1;                    // index of the best row (lowest minimized order, then order)
+    int best = -1;                    // index of the best verified row (lowest minimized order, then order); -1: none
     std::optional<OrderBound> bound;  // matrix models
     std::string boundNote;
+    std::string wellPosedness;  // checked once for all rows
 };
 
 struct CompareOptions {
     bool quick = false;           // no try-hard searches
     std::string minimize = "nd";  // the minimized column: nd, 1d, approx:TOL or none
-    int samples = 200;
+    VerifyOptions verify;
     std::string descriptor = "invertible";
     SearchOptions search;
+    bool allowPoles = false;
 };
 
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options);

@@ -74,6 +74,23 @@ GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& option
     return options.normalizeFirst ? normalizeExpressions(m, model) : m;
 }
 
+Minimization parseMinimization(const std::string& how) {
+    if (how == "none") return {Minimization::Kind::None, 0};
+    if (how == "nd") return {Minimization::Kind::Nd, 0};
+    if (how == "1d") return {Minimization::Kind::OneD, 0};
+    if (how.rfind("approx:", 0) == 0) {
+        double tolerance = -1;
+        try {
+            tolerance = std::stod(how.substr(7));
+        } catch (const std::exception&) {
+        }
+        if (!(tolerance > 0 && tolerance < 1))
+            throw InputError("--minimize approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
+        return {Minimization::Kind::Approximate, tolerance};
+    }
+    throw InputError("--minimize takes none, 1d, nd or approx:TOL, not '" + how + "'");
+}
+
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model,
                 bool normalized) {
     // Normalized LFRs are minimized as they are; others in parameters scaled by their magnitude.
@@ -83,28 +100,32 @@ Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, co
             const auto& q = model.parameters().at(p);
             return std::max({std::abs(q.min.to_double()), std::abs(q.max.to_double()), 1e-300});
         };
-    if (how == "none") return lfr;
-    if (how == "nd") return minimizeNd(lfr, rankTolerance, scale);
-    if (how == "1d") return minimize1d(lfr, rankTolerance, scale);
-    if (how.rfind("approx:", 0) == 0) {
-        double tolerance = -1;
-        try {
-            tolerance = std::stod(how.substr(7));
-        } catch (const std::exception&) {
-        }
-        if (!(tolerance > 0 && tolerance < 1))
-            throw InputError("--minimize approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
-        return approximate(lfr, tolerance, scale);
+    const Minimization m = parseMinimization(how);
+    switch (m.kind) {
+        case Minimization::Kind::None: return lfr;
+        case Minimization::Kind::Nd: return minimizeNd(lfr, rankTolerance, scale);
+        case Minimization::Kind::OneD: return minimize1d(lfr, rankTolerance, scale);
+        case Minimization::Kind::Approximate: return approximate(lfr, m.tolerance, scale);
     }
-    throw InputError("--minimize takes none, 1d, nd or approx:TOL, not '" + how + "'");
+    LFRC_ASSERT(false, "unknown minimization");
+    return lfr;
 }
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
     const Method& method = findMethod(options.method);
     checkMethodOptions(method, options);
+    checkVerifyOptions(options.verify);
+    parseMinimization(options.minimize);
+    if (options.approximationBudget != 0 && !(options.approximationBudget > 0 && options.approximationBudget < 1))
+        throw InputError("--max-error must be a number in (0, 1), not " + std::to_string(options.approximationBudget));
+    if (!(options.rankTolerance > 0 && options.rankTolerance < 1))
+        throw InputError("--rank-tol must be a number in (0, 1), not " + std::to_string(options.rankTolerance));
+    if (!(options.svdTolerance > 0 && options.svdTolerance < 1))
+        throw InputError("--svd-tol must be a number in (0, 1), not " + std::to_string(options.svdTolerance));
     if (options.normalize || options.normalizeFirst) model.checkNominalPoint();
-    const auto start = std::chrono::steady_clock::now();
     RealizeResult result;
+    if (!options.allowPoles) result.wellPosedness = model.checkPolesInBox();
+    const auto start = std::chrono::steady_clock::now();
     result.method = method.name;
     const GiNaC::matrix m = methodMatrix(model, options);
     result.lfr = methodLfr(method, m, model, options, result);
@@ -115,9 +136,31 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
     if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
     result.unminimized = result.lfr;
-    result.lfr = minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.check = verify(result.lfr, model, modelReference(model), result.normalized, options.samples, options.seed);
+    const Reference reference = modelReference(model);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify);
+    result.check = result.unminimizedCheck;
+    // A realization that failed its check is not minimized; a minimization that loses accuracy is undone.
+    if (parseMinimization(options.minimize).kind != Minimization::Kind::None && result.unminimizedCheck.passed) {
+        const auto minimizeStart = std::chrono::steady_clock::now();
+        const Lfr minimized =
+            minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - minimizeStart).count();
+        VerifyOptions check = options.verify;
+        const Minimization how = parseMinimization(options.minimize);
+        if (how.kind == Minimization::Kind::Approximate)  // an approximation is checked against its error budget
+            check.tolerance =
+                options.approximationBudget > 0 ? options.approximationBudget : std::min(0.5, 100 * how.tolerance);
+        const Verification minimizedCheck = verify(minimized, model, reference, result.normalized, check);
+        if (minimizedCheck.passed) {
+            result.lfr = minimized;
+            result.check = minimizedCheck;
+        } else {
+            result.minimizationNote =
+                "the minimization lost accuracy (" + minimizedCheck.failure + "): the LFR before minimization is kept";
+        }
+    }
+    result.seconds = seconds;
     return result;
 }
 

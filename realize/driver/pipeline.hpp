@@ -22,8 +22,10 @@ struct RealizeOptions {
     std::string method;           // a name of methods(); empty: the first (the direct method)
     bool normalize = false;       // [Hecker, Lemma 2.8] as the last step
     bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
-    int samples = 200;
-    std::uint64_t seed = 1;
+    VerifyOptions verify;         // --samples, --seed, --tolerance of the accuracy check
+    // --max-error: the error an approximation (--minimize approx:TOL) may have; 0: 100 TOL, at most 0.5.
+    double approximationBudget = 0;
+    bool allowPoles = false;  // --allow-poles: realize a model whose denominators vanish in the box
     long maxOrder = kDefaultMaxOrder;
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
     std::string minimize = "none";      // --minimize (--reduce) none|1d|nd|approx:TOL, after --normalize when given
@@ -44,8 +46,11 @@ struct RealizeResult {
     Lfr lfr;
     Lfr unminimized;  // the realization before --minimize (the same as lfr without it)
     bool normalized = false;
-    Verification check;
-    double seconds = 0;  // rewriting, realization, normalization, minimization (not the verification)
+    Verification check;             // of lfr: a result whose check did not pass has failed
+    Verification unminimizedCheck;  // of unminimized
+    std::string minimizationNote;   // when the minimization lost accuracy and was undone
+    std::string wellPosedness;      // how the box was found free of poles (empty with --allow-poles)
+    double seconds = 0;             // rewriting, realization, normalization, minimization (not the verification)
 };
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
@@ -54,6 +59,13 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
 // matrix of a system, normalized first when asked) and the options of its pass.
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options);
 reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options);
+
+// --minimize: none, nd, 1d or approx:TOL (InputError otherwise).
+struct Minimization {
+    enum class Kind { None, Nd, OneD, Approximate } kind;
+    double tolerance;  // Approximate
+};
+Minimization parseMinimization(const std::string& how);
 
 // The numerical minimization of --minimize on an LFR of the model.
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model, bool normalized);

@@ -278,7 +278,16 @@ Lfr mergeBlocks(const Lfr& a) {
     return permuteDelta(a, order);
 }
 
+namespace {
+// Below this reciprocal condition number (of the equilibrated I - A Delta) evaluate() calls the point singular.
+constexpr double kSingularRcond = 1e-14;
+}  // namespace
+
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
+    return evaluate(a, valueOf, Conditioning::Checked);
+}
+
+MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Conditioning conditioning) {
     if (a.n() == 0) return a.D();
     const char* singular = "the LFR is singular at this point (I - A Delta is not invertible)";
     Eigen::VectorXd d = a.deltaDiagonal(valueOf);
@@ -303,7 +312,7 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
         MatrixXd R = rowScale.asDiagonal() * S;
         Eigen::VectorXd colScale = R.colwise().lpNorm<Eigen::Infinity>().cwiseInverse().transpose();
         Eigen::PartialPivLU<MatrixXd> lu(R * colScale.asDiagonal());
-        if (!(lu.rcond() > 1e-14)) throw NumericalError(singular);
+        if (conditioning == Conditioning::Checked && !(lu.rcond() > kSingularRcond)) throw NumericalError(singular);
         X = colScale.asDiagonal() * lu.solve(rowScale.asDiagonal() * MatrixXd(a.B()));
     }
     MatrixXd G = a.D() + a.C() * (d.asDiagonal() * X);

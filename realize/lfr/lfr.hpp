@@ -85,6 +85,11 @@ Lfr mergeBlocks(const Lfr& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ..
 // Fu(M, Delta) at given values (valueOf(param); the constant block is 1). Throws lfrc::Error when
 // I - A Delta is singular there.
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf);
+// Unchecked: no condition-number test, for the accuracy check, which compares the value with the
+// model anyway (a chain like x^30 with x up to 10 is ill-conditioned, yet its triangular solve is
+// exact); only a non-finite value throws.
+enum class Conditioning { Checked, Unchecked };
+MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Conditioning conditioning);
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
 Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf);
 // Nested substitution of parameter `param` by the scalar LFR `by`

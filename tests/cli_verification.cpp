@@ -1,0 +1,139 @@
+// The cases of "never a wrong answer that looks right": each gives a verified result or a clear
+// failure with a non-zero exit status.
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "tests/support.hpp"
+
+namespace {
+using lfrc::test::runProgram;
+
+std::string writeModel(const std::string& name, const std::string& json) {
+    const std::string path = "/tmp/lfrc-verification-" + name + ".json";
+    std::ofstream(path) << json;
+    return path;
+}
+
+std::string oneParameter(const std::string& range, const std::string& entry) {
+    return "{\"name\": \"t\", \"parameters\": [{\"name\": \"x\", " + range + "}], \"matrix\": [[\"" + entry + "\"]]}";
+}
+
+std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+}  // namespace
+
+TEST_CASE("a check with nothing checked fails", "[cli][verification]") {
+    for (const std::string& args : {std::string("realize -e \"1e400*x\" -p x --json"),
+                                    "realize -e \"" + std::string(1000, '7') + "*x\" -p x --json"}) {
+        INFO(args);
+        const auto r = runProgram(args);
+        CHECK(r.status == 3);
+        CHECK_THAT(r.output, Catch::Contains("\"verified\": false") && Catch::Contains("not finite"));
+    }
+    // A range at the edge of doubles: the samples stay finite.
+    const auto wide = runProgram("realize -e x -p x:-1e308:1e308 --json");
+    CHECK(wide.status == 0);
+    CHECK_THAT(wide.output, Catch::Contains("\"samples\": 200") && Catch::Contains("\"verified\": true"));
+    for (const char* args : {"compare --samples 0 --quick", "compare --samples -5 --quick", "realize --samples 0"}) {
+        INFO(args);
+        CHECK(runProgram(std::string(args) + " " + example("hecker_ex3_4")).status == 2);
+    }
+    for (const char* option :
+         {"--tolerance nan", "--tolerance -1", "--tolerance 1", "--rank-tol 2", "--svd-tol nan", "--max-error 2"}) {
+        INFO(option);
+        const auto r = runProgram(std::string("realize -e x -p x ") + option);
+        CHECK(r.status == 1);
+        CHECK_THAT(r.output, Catch::Contains("must be a number in (0, 1)"));
+    }
+}
+
+TEST_CASE("compare never ranks a failed row", "[cli][verification]") {
+    const auto x30 =
+        runProgram("compare --quick --no-timing " + writeModel("x30", oneParameter("\"min\": 1, \"max\": 10", "x^30")));
+    CHECK(x30.status == 3);
+    CHECK_THAT(x30.output,
+               Catch::Contains("failed: relative error") && Catch::Contains("no method gave a verified LFR"));
+    CHECK_THAT(x30.output, !Catch::Contains("* ") && !Catch::Contains("gap"));
+    const auto negative = runProgram("compare --quick --no-timing --json " +
+                                     writeModel("negative", oneParameter("\"min\": 0.001, \"max\": 1", "x^-40 + x")));
+    CHECK(negative.status == 3);
+    CHECK_THAT(negative.output, Catch::Contains("\"verified\": false") && !Catch::Contains("\"best\": true"));
+    // As realized (not normalized) both verify. (x^-120 + x, the reported case, behaves alike; its exact
+    // lower bound takes a minute, a matter of the bound.)
+    CHECK(runProgram("realize -e x^30 -p x:1:10 --minimize nd").status == 0);
+    CHECK(runProgram("realize " + writeModel("negative", oneParameter("\"min\": 0.001, \"max\": 1", "x^-40 + x")))
+              .status == 0);
+}
+
+TEST_CASE("the td row of the aircraft entry verifies", "[cli][verification]") {
+    const std::string model =
+        R"json({"name":"td_repro","parameters":[{"name":"m","min":100000,"max":150000,"nominal":125000},)json"
+        R"json({"name":"V","min":70,"max":90,"nominal":80},{"name":"Xcg","min":1,"max":2.05,"nominal":1.525},)json"
+        R"json({"name":"Zcg","min":0,"max":1.39,"nominal":0.695}],"constants":{"Sw":"260","g":"9.81","rho":"1.225"},)json"
+        R"json("definitions":[{"name":"Cw","value":"m*g/(1/2*rho*V^2*Sw)"},{"name":"a","value":"-Cw^2 - 6*Zcg - Xcg*Zcg"}],)json"
+        R"json("matrix":[["0.061601*a/(Cw*V)"]]})json";
+    const std::string path = writeModel("td_repro", model);
+    for (const char* flags : {"", "--normalize", "--normalize --minimize nd"}) {
+        INFO(flags);
+        const auto r = runProgram(std::string("realize -m td --tolerance 1e-10 ") + flags + " " + path);
+        CHECK(r.status == 0);
+    }
+    const auto compare = runProgram("compare --quick --no-timing " + path);
+    CHECK(compare.status == 0);
+    CHECK_THAT(compare.output,
+               !Catch::Contains("failed") && Catch::Contains("gap of the best row to the lower bound: 0"));
+}
+
+TEST_CASE("high degrees: verified or refused, never a small order with a large error", "[cli][verification]") {
+    CHECK(runProgram("realize -e x^20 -p x:1:10 --minimize nd --tolerance 1e-10").status == 0);
+    CHECK(runProgram("realize -e x^30 -p x:1:10 --tolerance 1e-10").status == 0);
+    const auto normalized = runProgram("realize -e x^30 -p x:1:10 --normalize --minimize nd --json");
+    CHECK(normalized.status == 3);
+    CHECK_THAT(normalized.output, Catch::Contains("\"verified\": false") && !Catch::Contains("\"order\": 1,"));
+    // A minimization that loses accuracy is undone, not printed as a result.
+    const auto undone = runProgram("realize -e x^30 -p x:1:10 --minimize nd --rank-tol 0.5 --json");
+    CHECK(undone.status == 0);
+    CHECK_THAT(undone.output, Catch::Contains("\"order\": 30") && Catch::Contains("the minimization lost accuracy"));
+}
+
+TEST_CASE("a pole in the box is an error with the entry and the values", "[cli][verification]") {
+    struct Case {
+        std::string range, entry, where;
+    };
+    for (const Case& c : {Case{"\"min\": 1, \"max\": 2", "1/(x - 3/2)", "x = 1.5"},
+                          Case{"\"min\": -1, \"max\": 1, \"nominal\": 0.5", "1/x", "x = 0"},
+                          Case{"\"min\": 1, \"max\": \"1 + 1/4503599627370496\"", "1/(x - 1)", "x = 1"}}) {
+        INFO(c.entry);
+        const std::string path = writeModel("pole", oneParameter(c.range, c.entry));
+        const auto r = runProgram("realize " + path);
+        CHECK(r.status == 1);
+        CHECK_THAT(r.output, Catch::Contains("matrix entry (1,1) has a pole in the parameter box") &&
+                                 Catch::Contains(c.where) && Catch::Contains("Sturm sequence"));
+        CHECK(runProgram("realize --allow-poles " + path).status != 1);
+    }
+    const auto circle = runProgram("realize -e \"1/(a^2 + b^2 - 1/4)\" -p a,b");
+    CHECK(circle.status == 1);
+    CHECK_THAT(circle.output, Catch::Contains("interval bounds"));
+    const auto clear = runProgram("realize -e \"1/(a^2 + b^2 + 1/4)\" -p a,b");
+    CHECK(clear.status == 0);
+    CHECK_THAT(clear.output, Catch::Contains("proven: no denominator vanishes in the box"));
+}
+
+TEST_CASE("compare and try-hard give the same bytes on every run and for any number of workers",
+          "[cli][verification]") {
+    for (const char* model : {"hecker_rcam_a29", "belcastro_missile"}) {
+        INFO(model);
+        const std::string base = std::string("compare --json --no-timing ") + example(model);
+        const auto first = runProgram(base + " --workers 1");
+        CHECK(first.status == 0);
+        CHECK(runProgram(base + " --workers 2").output == first.output);
+        CHECK(runProgram(base + " --workers 3").output == first.output);
+    }
+    for (const char* method : {"horner", "parfrac", "confrac"}) {
+        INFO(method);
+        const std::string base =
+            std::string("realize --json --no-timing --tryhard -m ") + method + " " + example("belcastro_generic");
+        const auto first = runProgram(base + " --workers 1");
+        CHECK(runProgram(base + " --workers 2").output == first.output);
+        CHECK(runProgram(base).output == first.output);
+    }
+}
