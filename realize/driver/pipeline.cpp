@@ -161,6 +161,9 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
         }
     }
     result.seconds = seconds;
+    if (!result.check.passed && options.normalize && result.check.samples == options.verify.samples)
+        result.check.failure += " (normalization can be ill-conditioned for wide ranges and high degrees: try "
+                                "without --normalize)";
     return result;
 }
 
