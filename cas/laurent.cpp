@@ -10,7 +10,9 @@ using namespace GiNaC;
 
 namespace {
 
-constexpr double kMaxExpandedTerms = 2e6;
+// Above this many terms an expansion is refused before it starts: its order would be far above any
+// --max-order, and GiNaC would take minutes and gigabytes to expand it ((d1+d2+d3+d4)^225: 2e6 terms).
+constexpr double kMaxExpandedTerms = 1e5;
 
 int indexOf(const ex& s, const std::vector<symbol>& parameters) {
     for (std::size_t i = 0; i < parameters.size(); ++i)
@@ -50,7 +52,8 @@ bool splitMonomial(const ex& term, const std::vector<symbol>& parameters, Lauren
 
 ex expandGuarded(const ex& e) {
     if (expandedTermBound(e) > kMaxExpandedTerms)
-        throw InputError("expanding '" + toText(e).substr(0, 80) + "' could give more than 2e6 terms");
+        throw InputError("expanding '" + toText(e).substr(0, 80) +
+                         "' could give more than 1e5 terms, far above what an LFR can have");
     return e.expand();
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -24,6 +25,24 @@ const char* toString(EntryKind kind) {
     }
     return "?";
 }
+
+namespace {
+// A long text shown around a column: at most ~60 characters, the cut marked with "...", control
+// bytes (a NUL) shown as '?', so a message is never cut or flooded by the text it quotes.
+std::string excerpt(const std::string& text, std::size_t column) {
+    constexpr std::size_t kWidth = 60;
+    std::size_t begin = 0, end = text.size();
+    if (text.size() > kWidth) {
+        const std::size_t at = std::min(column > 0 ? column - 1 : 0, text.size());
+        begin = at > kWidth / 2 ? at - kWidth / 2 : 0;
+        end = std::min(text.size(), begin + kWidth);
+    }
+    std::string out = (begin > 0 ? "..." : "") + text.substr(begin, end - begin) + (end < text.size() ? "..." : "");
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    return out;
+}
+}  // namespace
 
 Model::Model(std::string name) : name_(std::move(name)) {}
 
@@ -62,8 +81,8 @@ ex Model::parse(const std::string& text, const std::string& where) const {
     try {
         return parseExpression(text, names_);
     } catch (const ParseError& e) {
-        std::string prefix = origin.empty() ? "" : origin + ": ";
-        throw InputError(prefix + where + " \"" + text + "\": " + e.what());
+        const std::string prefix = origin.empty() ? "" : origin + ": ";
+        throw InputError(prefix + where + " \"" + excerpt(text, e.column()) + "\": " + e.what());
     }
 }
 
@@ -248,6 +267,9 @@ numeric exactNumber(const Json& value, const std::string& where, const Model& mo
 
 std::vector<std::vector<std::string>> stringMatrix(const Json& j, const std::string& label) {
     if (!j.is_array() || j.empty()) throw InputError(label + " must be a non-empty list of rows");
+    if (j[0].is_array() && j.size() * j[0].size() > kMaxMatrixEntries)
+        throw InputError(label + " has " + std::to_string(j.size()) + " x " + std::to_string(j[0].size()) +
+                         " entries, more than a model may have (" + std::to_string(kMaxMatrixEntries) + ")");
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 0; i < j.size(); ++i) {
         if (!j[i].is_array()) throw InputError(label + ": row " + std::to_string(i + 1) + " is not a list");
@@ -320,8 +342,12 @@ void readParameters(const Json& list, Model& model) {
             model.addParameter(p.get<std::string>());
             continue;
         }
-        if (!p.is_object() || !p.contains("name") || !p["name"].is_string())
-            throw InputError("each parameter must be a name or an object with a 'name'");
+        const std::string where = "parameters[" + std::to_string(&p - &list[0]) + "]";
+        if (!p.is_object())
+            throw InputError(where + " must be a name or an object with 'name', 'min', 'max', not " + p.dump());
+        if (!p.contains("name") || !p["name"].is_string())
+            throw InputError(where + ".name must be a string" +
+                             (p.contains("name") ? ", not " + p["name"].dump() : ""));
         const std::string name = p["name"].get<std::string>();
         checkKeys(p, kParameterKeys, "parameter '" + name + "'");
         for (const char* key : {"min", "max"})
@@ -348,9 +374,11 @@ void readConstants(const Json& object, Model& model) {
 void readDefinitions(const Json& list, Model& model) {
     if (!list.is_array()) throw InputError("'definitions' must be a list");
     for (const auto& d : list) {
+        const std::string where = "definitions[" + std::to_string(&d - &list[0]) + "]";
         if (!d.is_object() || !d.contains("name") || !d["name"].is_string() || !d.contains("value") ||
             !d["value"].is_string())
-            throw InputError("each definition must be an object with a string 'name' and a string 'value'");
+            throw InputError(where + " must be an object with a string 'name' and a string 'value', not " +
+                             d.dump().substr(0, 80));
         checkKeys(d, kDefinitionKeys, "definition '" + d["name"].get<std::string>() + "'");
         model.addDefinition(d["name"].get<std::string>(), d["value"].get<std::string>());
     }
@@ -377,7 +405,8 @@ void readSystem(const Json& s, Model& model) {
 Model readModelObject(const Json& j, const std::string& origin) {
     if (!j.is_object()) throw InputError("the model must be a JSON object");
     checkKeys(j, kModelKeys, "the model");
-    if (j.contains("name") && !j["name"].is_string()) throw InputError("'name' must be a string");
+    if (j.contains("name") && !j["name"].is_string())
+        throw InputError("'name' must be a string, not " + j["name"].dump().substr(0, 40));
     Model model(j.value("name", std::string("model")));
     model.origin = origin;
     if (j.contains("source") && j["source"].is_string()) model.source = j["source"].get<std::string>();
@@ -409,6 +438,12 @@ Model readModelText(const std::string& text, const std::string& origin) {
 }
 
 Model readModelFile(const std::string& path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a model file");
+    const auto size = std::filesystem::file_size(path, error);
+    if (!error && size > kMaxModelFileBytes)
+        throw InputError(path + ": the file has " + std::to_string(size) + " bytes, more than a model may have (" +
+                         std::to_string(kMaxModelFileBytes) + ")");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open the file (does it exist?)");
     std::stringstream buffer;

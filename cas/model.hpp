@@ -9,6 +9,7 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ private:
     std::optional<GiNaC::matrix> matrix_;
     std::optional<DescriptorSystem> system_;
 };
+
+// Reader limits: larger files or matrices are refused before any work.
+constexpr std::uintmax_t kMaxModelFileBytes = 64u << 20;
+constexpr std::size_t kMaxMatrixEntries = 100000;
 
 // Reads a model file (the JSON model format of the README); errors name the file and the item.
 Model readModelFile(const std::string& path);

@@ -3,6 +3,7 @@
 #include "cas/parser.hpp"
 
 #include <cctype>
+#include <cstdio>
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
@@ -13,7 +14,8 @@ using namespace GiNaC;
 namespace {
 
 constexpr int kMaxNesting = 200;
-constexpr long kMaxNumberBits = 200000;  // a literal or constant power beyond this is refused
+constexpr long kMaxNumberBits = 200000;         // a literal or constant power beyond this is refused
+constexpr std::size_t kMaxLiteralLength = 400;  // characters of one number literal
 
 struct Parsed {
     ex value;
@@ -26,11 +28,15 @@ public:
     Reader(const std::string& text, const NameTable& names) : text_(text), names_(names) {}
 
     ex run() {
+        if (text_.size() > kMaxExpressionLength)
+            fail("expression of " + std::to_string(text_.size()) + " characters is too long (at most " +
+                     std::to_string(kMaxExpressionLength) + ")",
+                 0);
         skipSpace();
         if (pos_ == text_.size()) fail("empty expression", pos_);
         Parsed result = sum();
         skipSpace();
-        if (pos_ != text_.size()) fail("unexpected '" + std::string(1, text_[pos_]) + "'", pos_);
+        if (pos_ != text_.size()) fail("unexpected " + characterAt(pos_), pos_);
         return result.value;
     }
 
@@ -99,15 +105,20 @@ private:
         }
     }
 
+    // Signs in a loop, not by recursion: 200,000 of them must not overflow the stack.
     Parsed unary() {
         skipSpace();
-        if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) {
-            std::size_t begin = pos_;
-            char op = text_[pos_++];
-            Parsed operand = unary();
-            return {op == '-' ? -operand.value : operand.value, begin, operand.end};
+        const std::size_t begin = pos_;
+        bool negative = false;
+        while (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) {
+            negative ^= text_[pos_] == '-';
+            ++pos_;
+            skipSpace();
         }
-        return powerExpr();
+        const bool anySign = pos_ != begin;
+        Parsed operand = powerExpr();
+        if (!anySign) return operand;
+        return {negative ? -operand.value : operand.value, begin, operand.end};
     }
 
     // base ^ exponent, where the exponent is a signed primary: x^-2*y = x^(-2) * y, -x^2 = -(x^2).
@@ -166,7 +177,25 @@ private:
         }
         if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return name();
-        fail("unexpected '" + std::string(1, c) + "'", pos_);
+        fail("unexpected " + characterAt(pos_), pos_);
+    }
+
+    // The character at `at` as the user sees it: a whole UTF-8 sequence, or a named control byte.
+    std::string characterAt(std::size_t at) const {
+        const auto byte = static_cast<unsigned char>(text_[at]);
+        if (byte == 0) return "NUL byte (\\0)";
+        if (byte < 0x20 || byte == 0x7f) {
+            char code[32];
+            std::snprintf(code, sizeof code, "control byte 0x%02x", byte);
+            return code;
+        }
+        std::size_t length = byte < 0x80           ? 1
+                             : (byte >> 5) == 0x6  ? 2
+                             : (byte >> 4) == 0xe  ? 3
+                             : (byte >> 3) == 0x1e ? 4
+                                                   : 1;
+        length = std::min(length, text_.size() - at);
+        return "'" + text_.substr(at, length) + "'" + (byte >= 0x80 ? " (not an ASCII letter: names are ASCII)" : "");
     }
 
     Parsed number() {
@@ -190,6 +219,10 @@ private:
         if (pos_ < text_.size() &&
             (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_' || text_[pos_] == '.'))
             fail("malformed number '" + text_.substr(begin, pos_ + 1 - begin) + "'", begin);
+        if (pos_ - begin > kMaxLiteralLength)
+            fail("number literal of " + std::to_string(pos_ - begin) + " characters is too long (at most " +
+                     std::to_string(kMaxLiteralLength) + ")",
+                 begin);
         std::string literal = text_.substr(begin, pos_ - begin);
         try {
             return {parseDecimal(literal), begin, pos_};

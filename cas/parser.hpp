@@ -14,6 +14,8 @@ using NameTable = std::map<std::string, GiNaC::ex>;
 // Largest |exponent| accepted anywhere, and largest degree an expression may reach: beyond it no
 // LFR could be built on this machine, so the reader refuses early with a clear message.
 constexpr long kMaxExponent = 1000;
+// Longest expression text (one matrix entry, constant or definition) the reader takes.
+constexpr std::size_t kMaxExpressionLength = 100000;
 constexpr long kMaxDegree = 1000;
 
 // Parses `text`. Unknown names, function calls, non-integer or non-constant exponents, `a^b^c`,

@@ -21,6 +21,7 @@ struct PassOptions {
     std::vector<GiNaC::ex> coefficients;    // --coefficients: Morton's c_i(delta)
     std::string split;                      // --split: the variable split, e.g. "m,V/Xcg,Zcg"
     double svdTolerance = cas::kSvdTolerance;
+    double timeLimit = 300;  // seconds a search the pass runs itself may take (vs_etd's splits)
 };
 
 // What a pass chose, for the report.
@@ -33,6 +34,7 @@ struct PassChoices {
     std::string split;  // variable splitting: the split used
     long splitsSearched = 0;
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
+    std::string stopped;                   // a search that stopped early: "time limit" (the best so far)
 };
 
 struct Rewritten {
@@ -50,25 +52,27 @@ struct SearchSpace {
     std::size_t groups = 1;
     std::string what;  // what a candidate is, for progress lines: "orderings", "splits"
     std::function<std::size_t(long)> groupOf;
-    std::function<long(long)> score;                                      // the written order of a candidate's form
-    std::function<Rewritten(const std::vector<long>& winners)> assemble;  // winners[g] == -1: none scored
+    std::function<long(long)> score;  // the written order of a candidate's form
+    std::function<Rewritten(const struct Winners& winners)> assemble;
 };
 using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions& options);
 
 // The one catch policy of every search: a candidate whose pass throws (bad input for that
 // candidate, a numerical failure, GiNaC's own exceptions) has failed and scores -1; an internal
 // error is a bug and propagates.
-long scoreOrFailed(const SearchSpace& space, long candidate);
+long scoreOrFailed(const SearchSpace& space, long candidate, std::string* why = nullptr);
 
 // Winners of a search, group by group (kept by the in-process and the parallel search alike).
 struct Winners {
     explicit Winners(std::size_t groups) : best(groups, -1), bestScore(groups, -1) {}
     std::vector<long> best;       // per group: the winning candidate, -1 when none was scored
     std::vector<long> bestScore;  // its score
-    void record(const SearchSpace& space, long candidate, long score);
+    long firstFailed = -1;        // the failed candidate of the lowest index, and why it failed
+    std::string firstFailure;
+    void record(const SearchSpace& space, long candidate, long score, const std::string& why = "");
 };
 
-// The whole search in this process, candidate after candidate.
-Rewritten searchInProcess(const SearchSpace& space);
+// The whole search in this process, candidate after candidate, until `timeLimit` seconds have passed.
+Rewritten searchInProcess(const SearchSpace& space, double timeLimit);
 
 }  // namespace lfrc::reduce

@@ -136,7 +136,8 @@ SearchSpace orderingSearch(const matrix& m, const EntryRewrite& rewrite, const P
         const SearchedEntry& entry = (*entries)[e];
         return totalWrittenOrder(rewrite(m(entry.row, entry.col), orderingOf(entry, rank, parameters)), parameters);
     };
-    space.assemble = [=](const std::vector<long>& winners) {
+    space.assemble = [=](const Winners& won) {
+        const std::vector<long>& winners = won.best;
         Rewritten out;
         matrix chosen(m.rows(), m.cols());
         for (std::size_t e = 0; e < entries->size(); ++e) {

@@ -108,6 +108,7 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
     auto slash = text.find('/');
     if (slash == std::string::npos) throw InputError("--split '" + text + "': write the two sides as a,b/c,d");
     std::vector<bool> seen(parameters.size(), false);
+    std::vector<int> placedOn(2 * parameters.size(), -1);  // per variable: the side a name put it on
     // Plain names place a parameter and its reciprocal; "x^-" then places the reciprocal alone.
     for (bool reciprocals : {false, true})
         for (int side = 0; side < 2; ++side) {
@@ -122,6 +123,10 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
                                        [&](const symbol& s) { return s.get_name() == base; });
                 if (it == parameters.end()) throw InputError("--split: '" + base + "' is not a parameter of the model");
                 const std::size_t p = it - parameters.begin();
+                const std::size_t variable = 2 * p + (reciprocal ? 1 : 0);
+                if (placedOn[variable] >= 0 && placedOn[variable] != side)
+                    throw InputError("--split: '" + name + "' is on both sides of '" + text + "'");
+                placedOn[variable] = side;
                 split.side[2 * p + 1] = side == 1;
                 if (!reciprocal) split.side[2 * p] = side == 1;
                 seen[p] = true;
@@ -146,24 +151,35 @@ std::string describeSplit(const Split& split, const std::vector<symbol>& paramet
     return sides[0] + "/" + sides[1];
 }
 
-std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
-    const std::size_t variables = separateReciprocals ? 2 * parameters : parameters;
-    std::vector<Split> out;
+SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals)
+    : parameters_(parameters), separate_(separateReciprocals) {
+    const std::size_t variables = separate_ ? 2 * parameters : parameters;
+    if (variables > kMaxSplitVariables)
+        throw InputError("variable splitting over " + std::to_string(variables) + " variables would search 2^" +
+                         std::to_string(variables - 1) + " splits: give the split with --split (at most " +
+                         std::to_string(kMaxSplitVariables) + " variables are searched)");
     // Mirror images give V U versus U^T V^T of the transpose: both orientations are tried anyway,
     // so the first variable stays on the v side.
-    for (unsigned long mask = 0; mask < (1UL << variables) / 2 || (variables == 0 && mask == 0); ++mask) {
-        Split s{std::vector<bool>(2 * parameters, false)};
-        for (std::size_t p = 0; p < parameters; ++p) {
-            if (separateReciprocals) {
-                s.side[2 * p] = (mask >> (2 * p)) & 1;
-                s.side[2 * p + 1] = (mask >> (2 * p + 1)) & 1;
-            } else {
-                s.side[2 * p] = s.side[2 * p + 1] = (mask >> p) & 1;
-            }
+    count_ = variables == 0 ? 1 : 1ULL << (variables - 1);
+}
+
+Split SplitSet::operator[](unsigned long long mask) const {
+    Split s{std::vector<bool>(2 * parameters_, false)};
+    for (std::size_t p = 0; p < parameters_; ++p) {
+        if (separate_) {
+            s.side[2 * p] = (mask >> (2 * p)) & 1;
+            s.side[2 * p + 1] = (mask >> (2 * p + 1)) & 1;
+        } else {
+            s.side[2 * p] = s.side[2 * p + 1] = (mask >> p) & 1;
         }
-        out.push_back(s);
-        if (variables == 0) break;
     }
+    return s;
+}
+
+std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
+    const SplitSet set(parameters, separateReciprocals);
+    std::vector<Split> out;
+    for (unsigned long long k = 0; k < set.size(); ++k) out.push_back(set[k]);
     return out;
 }
 
@@ -187,37 +203,44 @@ Form variableSplitting(const matrix& m, const Split& split, const std::vector<sy
 }
 
 namespace {
-// The candidates: every split of `splits`, scored by the written order of its form.
-SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::vector<Split> splits) {
-    auto shared = std::make_shared<std::vector<Split>>(std::move(splits));
-    auto formOf = [m, options, shared](long k) {
-        return variableSplitting(m, (*shared)[k], options.parameters, options.svdTolerance);
+// The candidates: the splits of `splits` (made one at a time, never all at once), scored by the
+// written order of their forms.
+SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::function<Split(long)> splitOf, long count) {
+    auto formOf = [m, options, splitOf](long k) {
+        return variableSplitting(m, splitOf(k), options.parameters, options.svdTolerance);
     };
     SearchSpace space;
-    space.candidates = static_cast<long>(shared->size());
+    space.candidates = count;
     space.what = "splits";
     space.groupOf = [](long) { return std::size_t{0}; };
     space.score = [formOf, options](long k) { return totalWrittenOrder(formOf(k), options.parameters); };
-    space.assemble = [formOf, options, shared](const std::vector<long>& winners) {
-        if (winners[0] < 0) throw InputError("variable splitting: no split could be evaluated");
+    space.assemble = [formOf, options, splitOf, count](const Winners& won) {
+        const std::vector<long>& winners = won.best;
+        if (winners[0] < 0) throw InputError("variable splitting: no split could be evaluated: " + won.firstFailure);
         Rewritten out{formOf(winners[0]), {}};
-        out.choices.split = describeSplit((*shared)[winners[0]], options.parameters);
-        out.choices.splitsSearched = static_cast<long>(shared->size());
+        out.choices.split = describeSplit(splitOf(winners[0]), options.parameters);
+        out.choices.splitsSearched = count;
         return out;
     };
     return space;
 }
+
+SearchSpace splitSpace(const matrix& m, const PassOptions& options, bool separateReciprocals) {
+    if (!options.split.empty()) {
+        const Split given = parseSplit(options.split, options.parameters);
+        return splitSpace(
+            m, options, [given](long) { return given; }, 1);
+    }
+    const SplitSet set(options.parameters.size(), separateReciprocals);
+    return splitSpace(
+        m, options, [set](long k) { return set[static_cast<unsigned long long>(k)]; }, static_cast<long>(set.size()));
+}
 }  // namespace
 
 Rewritten vsEtd(const matrix& m, const PassOptions& options) {
-    if (!options.split.empty())
-        return searchInProcess(splitSpace(m, options, {parseSplit(options.split, options.parameters)}));
-    return searchInProcess(splitSpace(m, options, allSplits(options.parameters.size(), false)));
+    return searchInProcess(splitSpace(m, options, false), options.timeLimit);
 }
 
-SearchSpace vsEtdSearch(const matrix& m, const PassOptions& options) {
-    if (!options.split.empty()) return splitSpace(m, options, {parseSplit(options.split, options.parameters)});
-    return splitSpace(m, options, allSplits(options.parameters.size(), true));
-}
+SearchSpace vsEtdSearch(const matrix& m, const PassOptions& options) { return splitSpace(m, options, true); }
 
 }  // namespace lfrc::reduce

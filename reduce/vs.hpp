@@ -12,8 +12,21 @@ struct Split {
 };
 Split parseSplit(const std::string& text, const std::vector<GiNaC::symbol>& parameters);  // "m,V/Xcg,Zcg"
 std::string describeSplit(const Split& split, const std::vector<GiNaC::symbol>& parameters);
-// All splits up to mirror images; each parameter with its reciprocal unless `separateReciprocals`.
-std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals);
+// All splits up to mirror images, split k made on demand; each parameter with its reciprocal
+// unless `separateReciprocals`. More than kMaxSplitVariables variables are refused (InputError).
+constexpr std::size_t kMaxSplitVariables = 62;
+class SplitSet {
+public:
+    SplitSet(std::size_t parameters, bool separateReciprocals);
+    unsigned long long size() const { return count_; }
+    Split operator[](unsigned long long k) const;
+
+private:
+    std::size_t parameters_;
+    bool separate_;
+    unsigned long long count_;
+};
+std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals);  // small sets (tests)
 
 // G = V U for one split, row- or column-wise (the smaller), each factor by the ETD.
 Form variableSplitting(const GiNaC::matrix& m, const Split& split, const std::vector<GiNaC::symbol>& parameters,

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "realize/check/bound.hpp"
+#include "tests/support.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;
@@ -30,4 +31,26 @@ TEST_CASE("the bound of a rational one-parameter matrix is its McMillan degree",
     // Poles at 3 (order 2) and at infinity (order 1), the same pole at 3 shared by two entries.
     m.setMatrix({{"1/(d-3)^2 + d", "2/(d-3)^2"}, {"0", "d/(d+5)"}});
     CHECK(orderBound(m).lowerBound == 4);
+}
+
+TEST_CASE("the modular bound equals the rational one on the examples", "[realize][bound]") {
+    for (const char* name :
+         {"hecker_rcam_a29", "hecker_bound_diag", "hecker_ex3_11", "hecker_ex3_4", "hecker_ex3_5", "hecker_ex3_6",
+          "belcastro_missile", "belcastro_generic", "marcos_lht_ex1", "marcos_lht_ex3", "hecker_single_track_std"}) {
+        INFO(name);
+        const auto model = test::example(name);
+        const OrderBound modular = orderBound(model, 1, BoundArithmetic::Modular);
+        const OrderBound rational = orderBound(model, 1, BoundArithmetic::Rational);
+        CHECK(modular.blocks == rational.blocks);
+        CHECK(modular.lowerBound == rational.lowerBound);
+    }
+}
+
+TEST_CASE("the modular bound of a high power is fast and exact", "[realize][bound]") {
+    cas::Model m("power");
+    m.addParameter("d1");
+    m.addParameter("d2");
+    m.setMatrix({{"(d1 + d2)^300"}});
+    const OrderBound b = orderBound(m);
+    CHECK(b.blocks == std::vector<long>{300, 300});
 }

@@ -3,6 +3,8 @@
 #include <random>
 
 #include "cas/error.hpp"
+#include "cas/interrupt.hpp"
+#include "cas/modular.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;
@@ -33,61 +35,150 @@ std::vector<numeric> taylor(const ex& num, const ex& den, const symbol& x, const
 
 }  // namespace
 
-OrderBound orderBound(const cas::Model& model, std::uint64_t seed) {
+namespace {
+
+// Step 1: the one-parameter matrix G_i(x): the others fixed at random rational points of the box
+// (another point when one hits a pole), each entry as numerator and denominator, expanded.
+struct OneParameter {
+    std::vector<std::pair<ex, ex>> entries;  // row-major
+    long degreeSum = 0, degreeMax = 0;
+};
+OneParameter fixOthers(const matrix& G, const std::vector<cas::Parameter>& parameters, std::size_t i,
+                       std::mt19937_64& gen) {
+    const symbol& x = parameters[i].symbol;
+    for (int attempt = 0;; ++attempt) {
+        exmap fixed;
+        for (std::size_t j = 0; j < parameters.size(); ++j)
+            if (j != i) fixed[parameters[j].symbol] = randomRational(parameters[j], gen);
+        try {
+            OneParameter out;
+            for (unsigned r = 0; r < G.rows(); ++r)
+                for (unsigned c = 0; c < G.cols(); ++c) {
+                    const ex nd = G(r, c).subs(fixed).normal().numer_denom();
+                    out.entries.emplace_back(nd.op(0).expand(), nd.op(1).expand());
+                    const long d = std::max(nd.op(0).degree(x), nd.op(1).degree(x));
+                    out.degreeSum += d;
+                    out.degreeMax = std::max(out.degreeMax, d);
+                }
+            return out;
+        } catch (const std::domain_error&) {
+            if (attempt > 20)
+                throw NumericalError("lower bound: no regular point found for parameter " + parameters[i].name);
+        }
+    }
+}
+
+// Step 2: a rational expansion point where no denominator vanishes.
+numeric expansionPoint(const OneParameter& g, const cas::Parameter& parameter, std::mt19937_64& gen) {
+    for (int attempt = 0; attempt <= 50; ++attempt) {
+        const numeric x0 = randomRational(parameter, gen);
+        bool regular = true;
+        for (const auto& [n, d] : g.entries) regular &= !d.subs(parameter.symbol == x0).is_zero();
+        if (regular) return x0;
+    }
+    throw NumericalError("lower bound: no regular expansion point for " + parameter.name);
+}
+
+// Step 3, exact over Q: the rank of the block Hankel matrix of the Taylor coefficients c_1..c_2N.
+long rationalHankelRank(const OneParameter& g, const symbol& x, const numeric& x0, unsigned p, unsigned m, int N) {
+    std::vector<std::vector<numeric>> coefficients;
+    for (const auto& [n, d] : g.entries) coefficients.push_back(taylor(n, d, x, x0, 2 * N));
+    matrix H(N * p, N * m);
+    for (int bi = 0; bi < N; ++bi)
+        for (int bj = 0; bj < N; ++bj)
+            for (unsigned r = 0; r < p; ++r)
+                for (unsigned c = 0; c < m; ++c) H(bi * p + r, bj * m + c) = coefficients[r * m + c][bi + bj];
+    return static_cast<long>(H.rank());
+}
+
+// The coefficients of q(x0 + e) in e, modulo the prime (q's coefficients and x0 reduced first);
+// empty when the prime divides a denominator.
+std::optional<std::vector<std::uint64_t>> shiftedModulo(const ex& q, const symbol& x, std::uint64_t x0,
+                                                        const cas::PrimeField& f) {
+    const int degree = q.degree(x);
+    std::vector<std::uint64_t> c(degree + 1);
+    for (int k = 0; k <= degree; ++k) {
+        const auto v = f.of(ex_to<numeric>(q.coeff(x, k)));
+        if (!v) return std::nullopt;
+        c[k] = *v;
+    }
+    // Taylor shift by repeated synthetic division: after pass k, c[k] is the k-th coefficient.
+    for (int k = 0; k < degree; ++k)
+        for (int j = degree - 1; j >= k; --j) c[j] = f.add(c[j], f.mul(x0, c[j + 1]));
+    return c;
+}
+
+// Step 3, modulo a prime: the same Hankel rank, its Taylor coefficients computed modulo the prime
+// (power-series division of the shifted numerator by the shifted denominator). Empty when the
+// prime divides a denominator or the constant term of a shifted denominator.
+std::optional<long> modularHankelRank(const OneParameter& g, const symbol& x, const numeric& x0, unsigned p, unsigned m,
+                                      int N, const cas::PrimeField& f) {
+    const auto point = f.of(x0);
+    if (!point) return std::nullopt;
+    std::vector<std::vector<std::uint64_t>> coefficients;  // per entry: c_0 .. c_2N
+    for (const auto& [n, d] : g.entries) {
+        const auto a = shiftedModulo(n, x, *point, f), b = shiftedModulo(d, x, *point, f);
+        if (!a || !b || (*b)[0] == 0) return std::nullopt;
+        const std::uint64_t inverse = f.inverse((*b)[0]);
+        std::vector<std::uint64_t> c(2 * N + 1, 0);
+        for (int k = 0; k <= 2 * N; ++k) {
+            std::uint64_t s = k < static_cast<int>(a->size()) ? (*a)[k] : 0;
+            for (int j = 1; j <= std::min<int>(k, static_cast<int>(b->size()) - 1); ++j)
+                s = f.sub(s, f.mul((*b)[j], c[k - j]));
+            c[k] = f.mul(s, inverse);
+        }
+        coefficients.push_back(c);
+    }
+    const std::size_t rows = static_cast<std::size_t>(N) * p, cols = static_cast<std::size_t>(N) * m;
+    std::vector<std::uint64_t> H(rows * cols);
+    for (int bi = 0; bi < N; ++bi)
+        for (int bj = 0; bj < N; ++bj)
+            for (unsigned r = 0; r < p; ++r)
+                for (unsigned c = 0; c < m; ++c)
+                    H[(bi * p + r) * cols + bj * m + c] = coefficients[r * m + c][bi + bj + 1];
+    return cas::rankModulo(std::move(H), rows, cols, f);
+}
+
+// Primes tried for each Hankel rank: each gives a lower bound of the rank over Q; their maximum
+// is the rank unless every one of them divides all maximal minors.
+constexpr int kBoundPrimes = 2;
+
+}  // namespace
+
+OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmetic arithmetic) {
     if (!model.hasMatrix()) throw InputError("the lower bound needs a matrix model");
     const auto& parameters = model.parameters();
     const matrix& G = model.matrix();
     std::mt19937_64 gen(seed);
     OrderBound bound;
+    const cas::InterruptGuard interrupt;  // Ctrl-C: the parameters done so far still bound the order
     for (std::size_t i = 0; i < parameters.size(); ++i) {
-        const symbol& x = parameters[i].symbol;
-        // Fix the others; retry a few points if one hits a pole.
-        std::vector<std::pair<ex, ex>> entries;
-        long degreeSum = 0, degreeMax = 0;
-        for (int attempt = 0;; ++attempt) {
-            exmap fixed;
-            for (std::size_t j = 0; j < parameters.size(); ++j)
-                if (j != i) fixed[parameters[j].symbol] = randomRational(parameters[j], gen);
-            try {
-                entries.clear();
-                degreeSum = degreeMax = 0;
-                for (unsigned r = 0; r < G.rows(); ++r)
-                    for (unsigned c = 0; c < G.cols(); ++c) {
-                        ex nd = G(r, c).subs(fixed).normal().numer_denom();
-                        entries.emplace_back(nd.op(0).expand(), nd.op(1).expand());
-                        long d = std::max(nd.op(0).degree(x), nd.op(1).degree(x));
-                        degreeSum += d;
-                        degreeMax = std::max(degreeMax, d);
-                    }
-                break;
-            } catch (const std::domain_error&) {
-                if (attempt > 20)
-                    throw NumericalError("lower bound: no regular point found for parameter " + parameters[i].name);
-            }
+        if (interrupt.requested()) {
+            bound.note = "interrupted after " + std::to_string(i) + " of " + std::to_string(parameters.size()) +
+                         " parameters: the sum of those done is still a lower bound";
+            break;
         }
-        bound.simpleBlocks.push_back(degreeMax);
-        bound.simpleBound += degreeMax;
-        // A regular expansion point for every entry.
-        numeric x0;
-        for (int attempt = 0;; ++attempt) {
-            x0 = randomRational(parameters[i], gen);
-            bool regular = true;
-            for (const auto& [n, d] : entries) regular &= !d.subs(x == x0).is_zero();
-            if (regular) break;
-            if (attempt > 50) throw NumericalError("lower bound: no regular expansion point for " + parameters[i].name);
-        }
+        const OneParameter g = fixOthers(G, parameters, i, gen);
+        bound.simpleBlocks.push_back(g.degreeMax);
+        bound.simpleBound += g.degreeMax;
+        const numeric x0 = expansionPoint(g, parameters[i], gen);
         // The McMillan degree is at most the sum of the entries' degrees: a Hankel matrix of that many
         // block rows and columns has the full rank.
-        const int N = static_cast<int>(std::max(1L, degreeSum));
-        std::vector<std::vector<numeric>> coefficients;
-        for (const auto& [n, d] : entries) coefficients.push_back(taylor(n, d, x, x0, 2 * N));
-        const unsigned p = G.rows(), m = G.cols();
-        matrix H(N * p, N * m);
-        for (int bi = 0; bi < N; ++bi)
-            for (int bj = 0; bj < N; ++bj)
-                for (unsigned r = 0; r < p; ++r)
-                    for (unsigned c = 0; c < m; ++c) H(bi * p + r, bj * m + c) = coefficients[r * m + c][bi + bj];
-        const long rank = degreeSum == 0 ? 0 : static_cast<long>(H.rank());
+        const int N = static_cast<int>(std::max(1L, g.degreeSum));
+        long rank = 0;
+        if (g.degreeSum > 0 && arithmetic == BoundArithmetic::Rational) {
+            rank = rationalHankelRank(g, parameters[i].symbol, x0, G.rows(), G.cols(), N);
+        } else if (g.degreeSum > 0) {
+            int used = 0;
+            for (int k = 0; used < kBoundPrimes && k < 20; ++k) {
+                const cas::PrimeField field(cas::largePrime(k));
+                if (auto r = modularHankelRank(g, parameters[i].symbol, x0, G.rows(), G.cols(), N, field)) {
+                    rank = std::max(rank, *r);
+                    ++used;
+                }
+            }
+            LFRC_ASSERT(used > 0, "no prime avoids the denominators of the Taylor coefficients");
+        }
         bound.blocks.push_back(rank);
         bound.lowerBound += rank;
     }

@@ -1,6 +1,7 @@
 // lfrc: symbolic parametric matrices to low-order LFRs. Stages: the command line is parsed into
 // one Command, the command runs, and one policy turns every error into its message and exit status.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <functional>
 #include <iostream>
 
@@ -83,9 +84,17 @@ void addVerifyOptions(CLI::App& app, realize::VerifyOptions& v) {
     app.add_option("--samples", v.samples, "random points of the parameter box for the accuracy check")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000000));
-    app.add_option("--seed", v.seed, "seed of the random points")->capture_default_str();
+    app.add_option("--seed", v.seed, "seed of the random points")->capture_default_str()->check(CLI::NonNegativeNumber);
     app.add_option("--tolerance", v.tolerance,
                    "relative error above which the LFR has failed its check (exit status 3), in (0, 1)")
+        ->capture_default_str();
+}
+
+void addSearchOptions(CLI::App& app, realize::SearchOptions& s) {
+    app.add_option("--workers", s.workers, "worker processes of the searches (0: one per core, at most 4 per core)")
+        ->capture_default_str();
+    app.add_option("--time-limit", s.timeLimit,
+                   "seconds a search (try-hard, splits) may take; then it stops with the best so far")
         ->capture_default_str();
 }
 
@@ -141,8 +150,7 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                        ": the variable split, v side / u side, e.g. m,V/Xcg,Zcg (x^- puts the reciprocal of x on "
                        "that side); default: the best split of the parameters, --tryhard: of parameters and "
                        "reciprocals");
-    app.add_option("--workers", o.search.workers, "worker processes of --tryhard (0: one per core)")
-        ->capture_default_str();
+    addSearchOptions(app, o.search);
     app.add_flag("--no-timing", c.noTiming, "omit the timing (seconds: null), so output is identical on every run");
     app.footer(methodList());
 }
@@ -178,6 +186,12 @@ int runCompare(const CompareCommand& c) {
     const auto comparison = realize::compareMethods(model, c.options);
     if (c.json) std::cout << cli::comparisonJson(model, comparison, !c.noTiming).dump(2) << "\n";
     else std::cout << cli::comparisonText(model, comparison, !c.noTiming, c.options.minimize);
+    if (comparison.interrupted) {
+        std::cerr << "lfrc: interrupted: the rows after the interrupted one were not run\n";
+        const bool anyRow = std::any_of(comparison.rows.begin(), comparison.rows.end(),
+                                        [](const auto& row) { return row.result.has_value(); });
+        if (!anyRow) return kExitInterrupted;
+    }
     if (comparison.best < 0) {
         std::cerr << "lfrc: no method gave a verified LFR\n";
         return kExitVerificationFailed;
@@ -224,7 +238,9 @@ int main(int argc, char** argv) {
     auto* boundApp = app.add_subcommand("bound", "lower bounds of the LFR order [Hecker, §3.6] and the simple bound");
     boundApp->add_option("model", boundCommand.modelPath, "model file")->required();
     boundApp->add_flag("--json", boundCommand.json, "print one JSON object (lower_bound, blocks, simple_bound)");
-    boundApp->add_option("--seed", boundCommand.seed, "seed of the random points")->capture_default_str();
+    boundApp->add_option("--seed", boundCommand.seed, "seed of the random points")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
 
     CompareCommand compareCommand;
     auto* compareApp =
@@ -242,9 +258,7 @@ int main(int argc, char** argv) {
     compareApp
         ->add_option("--descriptor", compareCommand.options.descriptor, "descriptor models: general or invertible")
         ->capture_default_str();
-    compareApp
-        ->add_option("--workers", compareCommand.options.search.workers, "worker processes of the try-hard searches")
-        ->capture_default_str();
+    addSearchOptions(*compareApp, compareCommand.options.search);
     compareApp->add_flag("--no-timing", compareCommand.noTiming, "omit the times, so output is identical on every run");
     compareApp->footer(methodList());
 

@@ -64,7 +64,10 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
     out["poles"] = result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness;
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
     const auto& choices = result.choices;
-    if (!choices.split.empty()) out["split"] = Json{{"split", choices.split}, {"searched", choices.splitsSearched}};
+    if (!choices.split.empty()) {
+        out["split"] = Json{{"split", choices.split}, {"searched", choices.splitsSearched}};
+        if (!choices.stopped.empty()) out["split"]["interrupted"] = choices.stopped;
+    }
     if (result.search) {
         Json orderings = Json::array();
         for (const auto& e : choices.orderings) {
@@ -72,10 +75,11 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
             for (const auto& s : e.ordering) names.push_back(s.get_name());
             orderings.push_back(Json{{"row", e.row + 1}, {"col", e.col + 1}, {"ordering", names}, {"order", e.order}});
         }
-        out["tryhard"] = Json{{"candidates", result.search->candidates},
-                              {"evaluated", result.search->evaluated},
-                              {"interrupted", result.search->interrupted},
-                              {"orderings", orderings}};
+        out["tryhard"] =
+            Json{{"candidates", result.search->candidates},
+                 {"evaluated", result.search->evaluated},
+                 {"interrupted", result.search->stopped.empty() ? Json(false) : Json(result.search->stopped)},
+                 {"orderings", orderings}};
     }
     if (options.showForm && result.form) out["form"] = reduce::describe(*result.form);
     return out;
@@ -123,11 +127,13 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     }
     const auto& choices = result.choices;
     if (!choices.split.empty())
-        os << "split     " << choices.split << " (best of " << choices.splitsSearched << " searched)\n";
+        os << "split     " << choices.split << " (best of " << choices.splitsSearched << " searched"
+           << (choices.stopped.empty() ? "" : ", stopped by the " + choices.stopped) << ")\n";
     if (result.search) {
         os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates
            << (choices.split.empty() ? " orderings" : " splits")
-           << (result.search->interrupted ? " (interrupted: best so far)" : "") << "\n";
+           << (result.search->stopped.empty() ? "" : " (stopped by " + result.search->stopped + ": the best so far)")
+           << "\n";
         for (const auto& e : choices.orderings) {
             if (e.ordering.size() < 2) continue;
             os << "  entry (" << e.row + 1 << "," << e.col + 1 << "): order " << e.order << ", ordering ";
@@ -142,23 +148,28 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
 namespace {
 Json perParameter(const cas::Model& model, const std::vector<long>& sizes) {
     Json out = Json::object();
-    for (std::size_t i = 0; i < model.parameters().size(); ++i) out[model.parameters()[i].name] = sizes[i];
+    // An interrupted bound has sizes for the parameters done so far only.
+    for (std::size_t i = 0; i < std::min(sizes.size(), model.parameters().size()); ++i)
+        out[model.parameters()[i].name] = sizes[i];
     return out;
 }
 }  // namespace
 
 Json boundJson(const cas::Model& model, const OrderBound& bound) {
-    return Json{{"model", model.name()},
-                {"lower_bound", bound.lowerBound},
-                {"blocks", perParameter(model, bound.blocks)},
-                {"simple_bound", bound.simpleBound},
-                {"simple_blocks", perParameter(model, bound.simpleBlocks)}};
+    Json out{{"model", model.name()},
+             {"lower_bound", bound.lowerBound},
+             {"blocks", perParameter(model, bound.blocks)},
+             {"simple_bound", bound.simpleBound},
+             {"simple_blocks", perParameter(model, bound.simpleBlocks)}};
+    if (!bound.note.empty()) out["interrupted"] = bound.note;
+    return out;
 }
 
 std::string boundText(const cas::Model& model, const OrderBound& bound) {
     return "model        " + model.name() + "\nlower bound  " + std::to_string(bound.lowerBound) + "  " +
            perParameter(model, bound.blocks).dump() + "\nsimple bound " + std::to_string(bound.simpleBound) + "  " +
-           perParameter(model, bound.simpleBlocks).dump() + "  (largest degree per parameter)\n";
+           perParameter(model, bound.simpleBlocks).dump() + "  (largest degree per parameter)\n" +
+           (bound.note.empty() ? "" : "note         " + bound.note + "\n");
 }
 
 namespace {
@@ -209,7 +220,9 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
                       static_cast<int>(k) == c.best ? "*" : " ", name.c_str(), static_cast<long>(r.unminimized.order()),
                       sizesText(blockSizes(model, r.unminimized)).c_str(), static_cast<long>(r.lfr.order()),
                       sizesText(blockSizes(model, r.lfr)).c_str(), formatError(error).c_str(), seconds.c_str());
-        os << line;
+        std::string text = line;
+        if (!row.failure.empty()) text.insert(text.size() - 1, "   " + row.failure + ": the best so far");
+        os << text;
     }
     if (c.bound) {
         os << "lower bound " << c.bound->lowerBound << " " << sizesText(c.bound->blocks)
@@ -221,6 +234,7 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
     } else if (!c.boundNote.empty()) {
         os << "lower bound: " << c.boundNote << "\n";
     }
+    if (c.interrupted) os << "interrupted (Ctrl-C): the rows after the interrupted one were not run\n";
     if (c.best < 0) os << "no method gave a verified LFR\n";
     return os.str();
 }
@@ -251,6 +265,7 @@ Json comparisonJson(const cas::Model& model, const Comparison& c, bool timing) {
     Json out{{"model", model.name()}, {"rows", rows}};
     if (c.bound) out["lower_bound"] = boundJson(model, *c.bound);
     if (c.bound && c.best >= 0) out["gap"] = c.rows[c.best].result->lfr.order() - c.bound->lowerBound;
+    out["interrupted"] = c.interrupted;
     return out;
 }
 

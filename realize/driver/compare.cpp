@@ -1,6 +1,7 @@
 #include "realize/driver/compare.hpp"
 
 #include "cas/error.hpp"
+#include "cas/interrupt.hpp"
 
 namespace lfrc::realize {
 
@@ -41,7 +42,19 @@ bool betterRow(const RealizeResult& a, const RealizeResult& b) {
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
     Comparison out;
     if (!options.allowPoles) out.wellPosedness = model.checkPolesInBox();
-    for (const auto& method : methods()) out.rows.push_back(compareRow(model, method, options));
+    const cas::InterruptGuard interrupt;  // Ctrl-C: the rows so far are kept, the rest not run
+    for (const auto& method : methods()) {
+        if (interrupt.requested()) {
+            ComparisonRow skipped;
+            skipped.method = method.name;
+            skipped.failure = "not run (interrupted)";
+            out.rows.push_back(skipped);
+            continue;
+        }
+        out.rows.push_back(compareRow(model, method, options));
+        if (interrupt.requested()) out.rows.back().failure = "interrupted (Ctrl-C) during this row";
+    }
+    out.interrupted = interrupt.requested();
     for (std::size_t k = 0; k < out.rows.size(); ++k) {
         const auto& r = out.rows[k].result;
         if (out.rows[k].verified() && (out.best < 0 || betterRow(*r, *out.rows[out.best].result)))

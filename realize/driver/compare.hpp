@@ -25,6 +25,7 @@ struct Comparison {
     std::optional<OrderBound> bound;  // matrix models
     std::string boundNote;
     std::string wellPosedness;  // checked once for all rows
+    bool interrupted = false;   // Ctrl-C: the rows after the interrupted one were not run
 };
 
 struct CompareOptions {

@@ -64,6 +64,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
     out.split = options.split;
     out.svdTolerance = options.svdTolerance;
+    out.timeLimit = options.search.timeLimit;
     return out;
 }
 
@@ -115,6 +116,10 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     const Method& method = findMethod(options.method);
     checkMethodOptions(method, options);
     checkVerifyOptions(options.verify);
+    checkSearchOptions(options.search);
+    if (options.maxOrder < 1 || options.maxOrder > kLargestMaxOrder)
+        throw InputError("--max-order must be 1 to " + std::to_string(kLargestMaxOrder) + ", not " +
+                         std::to_string(options.maxOrder));
     parseMinimization(options.minimize);
     if (options.approximationBudget != 0 && !(options.approximationBudget > 0 && options.approximationBudget < 1))
         throw InputError("--max-error must be a number in (0, 1), not " + std::to_string(options.approximationBudget));
@@ -162,8 +167,9 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     }
     result.seconds = seconds;
     if (!result.check.passed && options.normalize && result.check.samples == options.verify.samples)
-        result.check.failure += " (normalization can be ill-conditioned for wide ranges and high degrees: try "
-                                "without --normalize)";
+        result.check.failure +=
+            " (normalization can be ill-conditioned for wide ranges and high degrees: try "
+            "without --normalize)";
     return result;
 }
 

@@ -11,31 +11,13 @@
 #include <thread>
 
 #include "cas/error.hpp"
+#include "cas/interrupt.hpp"
 
 namespace lfrc::realize {
 
 namespace {
 
-volatile sig_atomic_t interruptRequested = 0;
-void onInterrupt(int) { interruptRequested = 1; }
-
-// SIGINT sets a flag for the lifetime of the guard; the previous handler comes back on every path.
-class InterruptGuard {
-public:
-    InterruptGuard() {
-        interruptRequested = 0;
-        struct sigaction action {};
-        action.sa_handler = onInterrupt;
-        sigaction(SIGINT, &action, &previous_);
-    }
-    ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-    bool requested() const { return interruptRequested != 0; }
-
-private:
-    struct sigaction previous_ {};
-};
+using cas::InterruptGuard;
 
 class Progress {
 public:
@@ -44,11 +26,13 @@ public:
     ~Progress() {
         if (shown_) std::fprintf(stderr, "\n");
     }
+    double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
     void update(long done) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        if (!terminal_ || elapsed < 1.0) return;
-        std::fprintf(stderr, "\rtry-hard: %ld/%ld %s (%.0f s, Ctrl-C keeps the best so far)", done, total_,
-                     what_.c_str(), elapsed);
+        const double seconds = elapsed();
+        if (!terminal_ || seconds < 1.0) return;
+        const double left = done > 0 ? seconds * (total_ - done) / done : 0;
+        std::fprintf(stderr, "\rtry-hard: %ld/%ld %s, %.0f s, about %.0f s left (Ctrl-C keeps the best so far)   ",
+                     done, total_, what_.c_str(), seconds, left);
         shown_ = true;
     }
 
@@ -63,19 +47,21 @@ private:
 constexpr long kInternalFailure = -2;  // a worker's score line for a candidate that broke an invariant
 
 // One score in this process or a worker: -1 failed, kInternalFailure with the message.
-long scoreCandidate(const reduce::SearchSpace& space, long candidate, std::string& internal) {
+long scoreCandidate(const reduce::SearchSpace& space, long candidate, std::string& why) {
     try {
-        return reduce::scoreOrFailed(space, candidate);
+        return reduce::scoreOrFailed(space, candidate, &why);
     } catch (const InternalError& e) {
-        internal = e.what();
+        why = e.what();
         return kInternalFailure;
     }
 }
 
 void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& interrupt, Progress& progress,
-                    reduce::Winners& winners, SearchSummary& summary) {
-    for (long t = 0; t < space.candidates && !interrupt.requested(); ++t) {
-        winners.record(space, t, reduce::scoreOrFailed(space, t));
+                    double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
+    for (long t = 0; t < space.candidates && !interrupt.requested() && progress.elapsed() <= timeLimit; ++t) {
+        std::string why;
+        const long score = reduce::scoreOrFailed(space, t, &why);
+        winners.record(space, t, score, why);
         progress.update(++summary.evaluated);
     }
 }
@@ -117,11 +103,11 @@ public:
     WorkerPool& operator=(const WorkerPool&) = delete;
 
     // Reads what the workers wrote until all are done or an interruption; each line is passed on.
-    template <class OnLine>
-    void collect(const InterruptGuard& interrupt, OnLine&& onLine) {
+    template <class OnLine, class Stop>
+    void collect(const InterruptGuard& interrupt, Stop&& stop, OnLine&& onLine) {
         std::vector<std::string> pending(fds_.size());
         std::size_t open = fds_.size();
-        while (open > 0 && !interrupt.requested()) {
+        while (open > 0 && !interrupt.requested() && !stop()) {
             std::vector<pollfd> polls;
             for (int fd : fds_) polls.push_back({fd, POLLIN, 0});
             if (poll(polls.data(), polls.size(), 200) < 0) continue;
@@ -148,9 +134,11 @@ private:
         signal(SIGINT, SIG_DFL);
         FILE* out = fdopen(fd, "w");
         for (long t = w; t < space.candidates; t += workers) {
-            std::string internal;
-            const long score = scoreCandidate(space, t, internal);
-            std::fprintf(out, "%ld %ld %s\n", t, score, internal.c_str());
+            std::string why;
+            const long score = scoreCandidate(space, t, why);
+            for (char& c : why)
+                if (c == '\n') c = ' ';
+            std::fprintf(out, "%ld %ld %s\n", t, score, why.c_str());
             std::fflush(out);
             if (score == kInternalFailure) break;
         }
@@ -163,39 +151,61 @@ private:
 };
 
 void scoreInWorkers(const reduce::SearchSpace& space, int workers, const InterruptGuard& interrupt, Progress& progress,
-                    reduce::Winners& winners, SearchSummary& summary) {
+                    double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
     std::string internal;
     {
         WorkerPool pool(space, workers);
-        pool.collect(interrupt, [&](const std::string& line) {
-            long t = 0, score = 0;
-            int consumed = 0;
-            if (std::sscanf(line.c_str(), "%ld %ld %n", &t, &score, &consumed) < 2) return;
-            if (score == kInternalFailure && internal.empty()) internal = line.substr(consumed);
-            winners.record(space, t, score);
-            progress.update(++summary.evaluated);
-        });
+        pool.collect(
+            interrupt, [&] { return progress.elapsed() > timeLimit; },
+            [&](const std::string& line) {
+                long t = 0, score = 0;
+                int consumed = 0;
+                if (std::sscanf(line.c_str(), "%ld %ld %n", &t, &score, &consumed) < 2) return;
+                const std::string why = line.substr(consumed);
+                if (score == kInternalFailure && internal.empty()) internal = why;
+                winners.record(space, t, score, why);
+                progress.update(++summary.evaluated);
+            });
     }
     if (!internal.empty()) throw InternalError("in a try-hard worker: " + internal);
 }
 
+int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+}  // namespace
+
+void checkSearchOptions(const SearchOptions& options) {
+    const int most = kMaxWorkersPerCore * cores();
+    if (options.workers < 0 || options.workers > most)
+        throw InputError("--workers must be 0 (one per core) to " + std::to_string(most) + " (" +
+                         std::to_string(kMaxWorkersPerCore) + " per core), not " + std::to_string(options.workers));
+    if (!(options.timeLimit > 0 && options.timeLimit <= 1e7))
+        throw InputError("--time-limit must be a number of seconds in (0, 1e7], not " +
+                         std::to_string(options.timeLimit));
+}
+
+namespace {
+std::string stopReason(bool interrupted, bool complete) {
+    if (interrupted) return "Ctrl-C";
+    return complete ? "" : "time limit";
+}
 }  // namespace
 
 SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options) {
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    checkSearchOptions(options);
     const int workers =
-        static_cast<int>(std::min<long>(options.workers > 0 ? options.workers : cores, space.candidates));
+        static_cast<int>(std::min<long>(options.workers > 0 ? options.workers : cores(), space.candidates));
     SearchSummary summary;
     summary.candidates = space.candidates;
     reduce::Winners winners(space.groups);
     {
         InterruptGuard interrupt;
         Progress progress(options, space.candidates, space.what);
-        if (workers <= 1) scoreInProcess(space, interrupt, progress, winners, summary);
-        else scoreInWorkers(space, workers, interrupt, progress, winners, summary);
-        summary.interrupted = interrupt.requested();
+        if (workers <= 1) scoreInProcess(space, interrupt, progress, options.timeLimit, winners, summary);
+        else scoreInWorkers(space, workers, interrupt, progress, options.timeLimit, winners, summary);
+        summary.stopped = stopReason(interrupt.requested(), summary.evaluated == space.candidates);
     }
-    return {space.assemble(winners.best), summary};
+    return {space.assemble(winners), summary};
 }
 
 }  // namespace lfrc::realize

@@ -8,14 +8,18 @@
 namespace lfrc::realize {
 
 struct SearchOptions {
-    int workers = 0;       // 0: one per core
-    bool progress = true;  // a progress line on a terminal when the search takes over a second
+    int workers = 0;         // 0: one per core; at most kMaxWorkersPerCore per core
+    bool progress = true;    // a progress line (with an estimate of the time left) on a terminal after a second
+    double timeLimit = 300;  // seconds; then the search stops with the best found so far
 };
+constexpr int kMaxWorkersPerCore = 4;
+// InputError naming the option when --workers or --time-limit is out of range.
+void checkSearchOptions(const SearchOptions& options);
 
 struct SearchSummary {
     long candidates = 0;
     long evaluated = 0;
-    bool interrupted = false;  // Ctrl-C: the best found so far
+    std::string stopped;  // a search that stopped early, with the best so far: "Ctrl-C" or "time limit"
 };
 
 struct SearchOutcome {

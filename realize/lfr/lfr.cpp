@@ -152,11 +152,32 @@ Lfr multiply(const Lfr& a, const Lfr& b) {
     return Lfr(std::move(M), concatBlocks({a, b}), p, m);
 }
 
+// The M that k - 1 series connections a * a * ... * a [Hecker, Lemma 2.1 (ii)] give, assembled
+// at once (repeated products copy M k times: cubic in the order, 18 s for x^1000): block i of the
+// state is factor i, A_ii = A, A_ij = B D^(j-1-i) C (i < j), B_i = B D^(k-i), C_j = D^(j-1) C, D^k.
 Lfr power(const Lfr& a, int k) {
     if (k < 1) throw InputError("power of an LFR needs k >= 1");
-    Lfr out = a;
-    for (int i = 1; i < k; ++i) out = multiply(out, a);
-    return out;
+    if (a.rows() != a.cols()) throw InputError("power of a non-square LFR");
+    if (k == 1 || a.n() == 0) {
+        Lfr out = a;
+        for (int i = 1; i < k; ++i) out = multiply(out, a);
+        return out;
+    }
+    const Index r = a.n(), p = a.rows(), n = r * k;
+    std::vector<MatrixXd> Dpower{identity(p)};  // D^0 .. D^k
+    for (int j = 1; j <= k; ++j) Dpower.push_back(Dpower.back() * a.D());
+    MatrixXd M = MatrixXd::Zero(n + p, n + p);
+    std::vector<MatrixXd> BD(k);  // B D^j
+    for (int j = 0; j < k; ++j) BD[j] = a.B() * Dpower[j];
+    for (int i = 0; i < k; ++i) {
+        M.block(i * r, i * r, r, r) = a.A();
+        for (int j = i + 1; j < k; ++j) M.block(i * r, j * r, r, r) = BD[j - 1 - i] * a.C();
+        M.block(i * r, n, r, p) = BD[k - 1 - i];
+        M.block(n, i * r, p, r) = Dpower[i] * a.C();
+    }
+    M.block(n, n, p, p) = Dpower[k];
+    std::vector<Lfr> factors(k, a);
+    return Lfr(std::move(M), concatBlocks(factors), p, p);
 }
 
 Lfr columns(const std::vector<Lfr>& parts) {

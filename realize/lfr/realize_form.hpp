@@ -10,6 +10,7 @@ namespace lfrc::realize {
 
 // Largest order the realizer builds (a dense M of that size must fit in memory).
 constexpr long kDefaultMaxOrder = 5000;
+constexpr long kLargestMaxOrder = 100000;  // --max-order may not go beyond: M would need 80 GB
 
 // A scalar expression as written: sums in parallel, products in series, positive powers as
 // repeated products, factors with negative powers joined as a left fraction [Hecker, Lemma 2.6].
