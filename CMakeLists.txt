@@ -17,6 +17,18 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 set(LFRC_WARNINGS -Wall -Wextra -Wshadow)
+
+# Sanitizer build (run.sh test runs the whole suite once under it) and the reader's fuzzer (clang).
+option(LFRC_SANITIZE "build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LFRC_FUZZ "build the libFuzzer harness of the readers (needs clang)" OFF)
+if(LFRC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LFRC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(LFRC_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/lfrc)
 
 # The layers build on each other one way: cas/ (expressions, models) knows nothing of LFRs;
@@ -56,6 +68,11 @@ add_executable(lfrc-bench tests/benchmark.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)
 target_compile_options(lfrc-bench PRIVATE ${LFRC_WARNINGS})
 target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples")
+
+if(LFRC_FUZZ)
+  add_executable(lfrc-fuzz-reader tests/fuzz/fuzz_reader.cpp)
+  target_link_libraries(lfrc-fuzz-reader PRIVATE lfrc_cas -fsanitize=fuzzer)
+endif()
 
 # --- C++ examples (examples/*.cpp), built here and run by the test suite ---
 file(GLOB EXAMPLE_SOURCES CONFIGURE_DEPENDS examples/*.cpp)

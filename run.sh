@@ -6,11 +6,13 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev clang-format)
+PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev)
+# What the tests need besides: the format check, and clang with libFuzzer for the reader's fuzzer.
+TEST_PACKAGES=(clang-format clang libclang-rt-14-dev)
 
 install_missing() {
     local missing=()
-    for p in "${PACKAGES[@]}"; do
+    for p in "$@"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
     done
     [ ${#missing[@]} -eq 0 ] && return 0
@@ -43,6 +45,32 @@ check_install() {
     echo "run.sh: the installed package builds and runs an outside project (find_package and pkg-config)"
 }
 
+# The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer.
+check_sanitizers() {
+    cmake -S . -B build/sanitize -DLFRC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    cmake --build build/sanitize -j"$(nproc)" >/dev/null
+    (cd build/sanitize && LSAN_OPTIONS="suppressions=$PWD/../../tests/fuzz/lsan.supp" \
+        UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j"$(nproc)")
+    echo "run.sh: the test suite passes under AddressSanitizer and UndefinedBehaviorSanitizer"
+}
+
+# The readers fuzzed by libFuzzer for a fixed number of inputs, seeded with examples/ (model reader)
+# and tests/fuzz/seeds (expression reader); a crash, a hang, a leak or a sanitizer report fails.
+FUZZ_RUNS=${FUZZ_RUNS:-200000}
+fuzz_readers() {
+    CXX=clang++ cmake -S . -B build/fuzz -DLFRC_FUZZ=ON -DLFRC_TESTS=OFF -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build/fuzz -j"$(nproc)" --target lfrc-fuzz-reader >/dev/null
+    local corpus=build/fuzz/corpus
+    rm -rf "$corpus" && mkdir -p "$corpus"
+    for f in examples/*.json; do { printf '\001'; cat "$f"; } >"$corpus/$(basename "$f")"; done
+    for f in tests/fuzz/seeds/*; do { printf '\000'; cat "$f"; } >"$corpus/$(basename "$f")"; done
+    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp" ./build/fuzz/lfrc-fuzz-reader -runs="$FUZZ_RUNS" \
+        -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/ "$corpus" 2>build/fuzz/log ||
+        { tail -40 build/fuzz/log; return 1; }
+    grep -E "^Done" build/fuzz/log
+    echo "run.sh: $FUZZ_RUNS fuzzed inputs to the readers, no crash, hang, leak or sanitizer report"
+}
+
 # The sources follow .clang-format.
 check_format() {
     find cas reduce realize tests examples -name '*.cpp' -o -name '*.hpp' | sort | xargs clang-format --dry-run --Werror
@@ -51,19 +79,21 @@ check_format() {
 
 case "${1:-demo}" in
     demo)
-        install_missing
+        install_missing "${PACKAGES[@]}"
         build
         ./build/lfrc realize examples/hecker_rcam_a29.json --normalize
         ;;
     test)
-        install_missing
+        install_missing "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
         build
         check_format
         (cd build && ctest --output-on-failure -j"$(nproc)")
         check_install
+        check_sanitizers
+        fuzz_readers
         ;;
     bench)
-        install_missing
+        install_missing "${PACKAGES[@]}"
         build
         ./build/lfrc-bench
         ;;

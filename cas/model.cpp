@@ -311,7 +311,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 
 void checkKeys(const Json& object, const std::vector<std::string>& known, const std::string& where) {
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+        const std::string key = item.key();  // a name, not a structured binding: lambdas capture it
         if (std::find(known.begin(), known.end(), key) != known.end()) continue;
         // A known key the unknown one abbreviates ("nom") is the closest; else the fewest edits.
         auto distance = [&](const std::string& k) { return k.rfind(key, 0) == 0 ? 0 : editDistance(key, k); };
@@ -327,7 +328,7 @@ void checkKeys(const Json& object, const std::vector<std::string>& known, const 
 Json parseJson(const std::string& text, const std::string& origin) {
     try {
         return Json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for huge numbers
         const std::string what = e.what();
         const auto cut = what.find("] ");
         throw InputError(origin + ": invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));

@@ -154,6 +154,8 @@ private:
             fail("exponent '" + snippet(exponent) + "' is too large (at most " + std::to_string(kMaxExponent) + ")",
                  exponent.begin);
         if (base.value.is_zero() && kn < 0) fail("division by zero: 0 to a negative power", caret);
+        // Refused here, not by GiNaC: its exception out of pow() leaks the half-built power.
+        if (base.value.is_zero() && kn.is_zero()) fail("0^0 is undefined", caret);
         Parsed result{guarded([&] { return pow(base.value, k); }, caret), base.begin, exponent.end};
         checkSize(result.value, result);
         return result;

@@ -1,0 +1,147 @@
+// "Never stuck, never a crash": each hostile case ends quickly with a result or a clear error.
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "tests/support.hpp"
+
+namespace {
+using lfrc::test::runProgram;
+
+std::string writeFile(const std::string& name, const std::string& text) {
+    const std::string path = "/tmp/lfrc-limits-" + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+std::string modelWithEntry(const std::string& entry) {
+    return "{\"name\": \"t\", \"parameters\": [\"x\"], \"matrix\": [[\"" + entry + "\"]]}";
+}
+
+std::string sumOf(int count, std::string* names) {
+    std::string sum;
+    for (int i = 0; i < count; ++i) {
+        *names += (i ? "," : "") + ("p" + std::to_string(i));
+        sum += (i ? "+" : "") + ("p" + std::to_string(i));
+    }
+    return sum;
+}
+
+std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+}  // namespace
+
+TEST_CASE("the reader: no recursion that input drives deep, limits with clear messages", "[cli][limits]") {
+    const auto signs = runProgram("realize " + writeFile("signs.json", modelWithEntry(std::string(200000, '-') + "x")));
+    CHECK(signs.status == 1);
+    CHECK_THAT(signs.output, Catch::Contains("too long (at most 100000)"));
+    CHECK(signs.output.size() < 400);  // an excerpt, not the entry
+    const auto constant =
+        runProgram("realize " + writeFile("constant.json",
+                                          "{\"name\": \"t\", \"parameters\": [\"x\"], "
+                                          "\"constants\": {\"c\": \"" +
+                                              std::string(200000, '+') + "2\"}, \"matrix\": [[\"c*x\"]]}"));
+    CHECK(constant.status == 1);
+    const auto many = runProgram("realize " + writeFile("many.json", modelWithEntry(std::string(90001, '-') + "x")));
+    CHECK(many.status == 0);  // 90,001 signs: read in a loop, -x
+    CHECK_THAT(many.output, Catch::Contains("order     1"));
+    const auto nested = runProgram(
+        "realize " + writeFile("nested.json", modelWithEntry(std::string(5000, '(') + "x" + std::string(5000, ')'))));
+    CHECK(nested.status == 1);
+    CHECK_THAT(nested.output, Catch::Contains("nested too deeply"));
+    CHECK(nested.output.size() < 400);
+    std::string zeros = "{\"name\": \"z\", \"parameters\": [\"x\"], \"matrix\": [";
+    for (int i = 0; i < 400; ++i) {
+        zeros += std::string(i ? "," : "") + "[";
+        for (int j = 0; j < 400; ++j) zeros += std::string(j ? "," : "") + "\"0\"";
+        zeros += "]";
+    }
+    const auto big = runProgram("realize " + writeFile("zeros.json", zeros + "]}"));
+    CHECK(big.status == 1);
+    CHECK_THAT(big.output, Catch::Contains("400 x 400 entries, more than a model may have"));
+}
+
+TEST_CASE("messages name the key, the character and the real cause", "[cli][limits]") {
+    struct Case {
+        std::string label, json, expected;
+    };
+    for (const Case& c : {Case{"nul", modelWithEntry("x +\\u0000 1"), "NUL byte"},
+                          Case{"utf8", modelWithEntry("x + \xce\xb1"), "unexpected '\xce\xb1' (not an ASCII letter"},
+                          Case{"name", "{\"name\": 5, \"parameters\": [\"x\"], \"matrix\": [[\"x\"]]}",
+                               "'name' must be a string, not 5"},
+                          Case{"pname",
+                               "{\"name\": \"t\", \"parameters\": [{\"name\": 5, \"min\": 0, \"max\": 1}], "
+                               "\"matrix\": [[\"x\"]]}",
+                               "parameters[0].name must be a string, not 5"},
+                          Case{"huge",
+                               "{\"name\": \"t\", \"parameters\": [\"x\"], \"matrix\": [[\"x\"]], "
+                               "\"published\": 2.5e5555555555}",
+                               "invalid JSON"}}) {
+        INFO(c.label);
+        const auto r = runProgram("realize " + writeFile(c.label + ".json", c.json));
+        CHECK(r.status == 1);
+        CHECK_THAT(r.output, Catch::Contains(c.expected));
+    }
+    const auto directory = runProgram("realize /tmp");
+    CHECK(directory.status == 1);
+    CHECK_THAT(directory.output, Catch::Contains("is a directory, not a model file"));
+    const auto split = runProgram("realize -e d1+d2 -p d1,d2 -m vs_etd --split d1/d1");
+    CHECK(split.status == 1);
+    CHECK_THAT(split.output, Catch::Contains("'d1' is on both sides"));
+}
+
+TEST_CASE("options are validated at the boundary", "[cli][limits]") {
+    for (const char* option : {"--workers -5", "--workers 1000", "--svd-tol -1", "--svd-tol nan", "--rank-tol 0",
+                               "--time-limit 0", "--max-order 0", "--max-order 99999999999"}) {
+        INFO(option);
+        const auto r = runProgram(std::string("realize -e x -p x ") + option);
+        CHECK(r.status == 1);
+        CHECK_THAT(r.output, Catch::Contains(std::string(option).substr(0, std::string(option).find(' '))));
+    }
+    CHECK(runProgram("realize -e x -p x --seed -1").status == 2);
+    CHECK(runProgram("realize -e x -p x --max-order 99999999999999999999").status != 0);
+}
+
+TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
+    const auto expansion = runProgram("realize -e \"(d1+d2+d3+d4)^225\" -p d1,d2,d3,d4");
+    CHECK(expansion.status == 1);
+    CHECK_THAT(expansion.output, Catch::Contains("more than 1e5 terms"));
+    CHECK(runProgram("realize -e \"(d1+d2+d3+d4)^225\" -p d1,d2,d3,d4 -m written --max-order 500").status == 1);
+    const auto chain = runProgram("realize -e x^1000 -p x --json --no-timing");
+    CHECK(chain.status == 0);
+    CHECK_THAT(chain.output, Catch::Contains("\"order\": 1000") && Catch::Contains("\"verified\": true"));
+    const auto wide = runProgram("realize -e \"x^2 + x\" -p x:-1e200:1e200 --normalize --minimize nd");
+    CHECK(wide.status == 3);  // refused with the reason, at once
+
+    std::string names16, names40;
+    const std::string sum16 = sumOf(16, &names16), sum40 = sumOf(40, &names40);
+    const auto splits =
+        runProgram("realize -e " + sum16 + " -p " + names16 + " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
+    CHECK(splits.status == 0);
+    CHECK_THAT(splits.output,
+               Catch::Contains("\"candidates\": 2147483648") && Catch::Contains("\"interrupted\": \"time limit\""));
+    const auto tooMany = runProgram("realize -e " + sum40 + " -p " + names40 + " -m vs_etd --tryhard");
+    CHECK(tooMany.status == 1);
+    CHECK_THAT(tooMany.output, Catch::Contains("variable splitting over 80 variables"));
+    const auto plain = runProgram("realize -e " + sum40 + " -p " + names40 + " -m vs_etd --time-limit 1");
+    CHECK(plain.status == 0);
+    CHECK_THAT(plain.output, Catch::Contains("stopped by the time limit"));
+    std::string names12, product12;
+    for (int i = 0; i < 12; ++i) {
+        names12 += (i ? "," : "") + ("p" + std::to_string(i));
+        product12 += (i ? "*" : "") + ("(p" + std::to_string(i) + " + 1)");
+    }
+    const auto orderings = runProgram("realize -e \"" + product12 + " + p0^2\" -p " + names12 +
+                                      " -m horner --tryhard --time-limit 1 --json --no-timing");
+    CHECK(orderings.status == 0);
+    CHECK_THAT(orderings.output, Catch::Contains("\"candidates\": 40320") && Catch::Contains("\"time limit\""));
+}
+
+TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
+    const std::string out = "/tmp/lfrc-limits-interrupt.txt";
+    const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --no-timing " +
+                                example("hecker_roll_descriptor") + " > " + out +
+                                " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
+    REQUIRE(std::system(command.c_str()) == 0);
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains("  none ") && Catch::Contains("status=0"));
+}
