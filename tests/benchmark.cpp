@@ -8,6 +8,7 @@
 
 #include "cas/error.hpp"
 #include "cas/model.hpp"
+#include "realize/check/bound.hpp"
 #include "realize/driver/compare.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
@@ -144,6 +145,28 @@ int main(int argc, char** argv) {
             best = std::min(best, seconds(t0));
         }
         std::printf("%-34s %6s %12.4f\n", "compare (all methods, try-hard)", "", best);
+    }
+
+    // Hostile sizes (the reliability issue): each must end within its limit with a result.
+    std::printf("\n%-34s %6s %12s\n", "limits", "order", "seconds");
+    {
+        lfrc::cas::Model chain("chain");
+        chain.addParameter("x", 1, 10);
+        chain.setMatrix({{"x^1000"}});
+        auto t0 = Clock::now();
+        lfrc::realize::RealizeOptions options;
+        const long order = lfrc::realize::realizeModel(chain, options).lfr.order();
+        std::printf("%-34s %6ld %12.4f\n", "realize x^1000 (verified)", order, seconds(t0));
+        lfrc::cas::Model power("power");
+        power.addParameter("d1");
+        power.addParameter("d2");
+        power.setMatrix({{"(d1 + d2)^1000"}});
+        t0 = Clock::now();
+        const long bound = lfrc::realize::orderBound(power).lowerBound;
+        std::printf("%-34s %6ld %12.4f\n", "bound (d1+d2)^1000 (modular)", bound, seconds(t0));
+        t0 = Clock::now();
+        const long a29Bound = lfrc::realize::orderBound(model).lowerBound;
+        std::printf("%-34s %6ld %12.4f\n", "bound a29 (modular)", a29Bound, seconds(t0));
     }
     return 0;
 }

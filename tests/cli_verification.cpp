@@ -22,13 +22,13 @@ std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES)
 }  // namespace
 
 TEST_CASE("a check with nothing checked fails", "[cli][verification]") {
-    for (const std::string& args : {std::string("realize -e \"1e400*x\" -p x --json"),
-                                    "realize -e \"" + std::string(1000, '7') + "*x\" -p x --json"}) {
-        INFO(args);
-        const auto r = runProgram(args);
-        CHECK(r.status == 3);
-        CHECK_THAT(r.output, Catch::Contains("\"verified\": false") && Catch::Contains("not finite"));
-    }
+    const auto r = runProgram("realize -e \"1e400*x\" -p x --json");
+    CHECK(r.status == 3);
+    CHECK_THAT(r.output, Catch::Contains("\"verified\": false") && Catch::Contains("not finite"));
+    // A 1000-digit literal is refused by the reader, with the limit.
+    const auto digits = runProgram("realize -e \"" + std::string(1000, '7') + "*x\" -p x");
+    CHECK(digits.status == 1);
+    CHECK_THAT(digits.output, Catch::Contains("too long (at most 400)"));
     // A range at the edge of doubles: the samples stay finite.
     const auto wide = runProgram("realize -e x -p x:-1e308:1e308 --json");
     CHECK(wide.status == 0);
@@ -40,9 +40,9 @@ TEST_CASE("a check with nothing checked fails", "[cli][verification]") {
     for (const char* option :
          {"--tolerance nan", "--tolerance -1", "--tolerance 1", "--rank-tol 2", "--svd-tol nan", "--max-error 2"}) {
         INFO(option);
-        const auto r = runProgram(std::string("realize -e x -p x ") + option);
-        CHECK(r.status == 1);
-        CHECK_THAT(r.output, Catch::Contains("must be a number in (0, 1)"));
+        const auto refused = runProgram(std::string("realize -e x -p x ") + option);
+        CHECK(refused.status == 1);
+        CHECK_THAT(refused.output, Catch::Contains("must be a number in (0, 1)"));
     }
 }
 

@@ -4,8 +4,8 @@
 // a bug. Seeded with examples/*.json (see run.sh).
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "cas/error.hpp"
