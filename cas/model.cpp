@@ -144,6 +144,17 @@ std::vector<symbol> Model::symbols() const {
     return out;
 }
 
+void Model::forEachMatrix(const std::function<void(const GiNaC::matrix&, const std::string&)>& visit) const {
+    if (matrix_) visit(*matrix_, "matrix");
+    if (system_)
+        for (auto [m, label] : {std::pair{&system_->E, "system E"},
+                                {&system_->A, "system A"},
+                                {&system_->B, "system B"},
+                                {&system_->C, "system C"},
+                                {&system_->D, "system D"}})
+            visit(*m, label);
+}
+
 void Model::checkNominalPoint() const {
     exmap nominal;
     for (const auto& p : parameters_) nominal[p.symbol] = p.nominal;
@@ -160,14 +171,7 @@ void Model::checkNominalPoint() const {
                 }
             }
     };
-    if (matrix_) check(*matrix_, "matrix");
-    if (system_)
-        for (auto [m, label] : {std::pair{&system_->E, "system E"},
-                                {&system_->A, "system A"},
-                                {&system_->B, "system B"},
-                                {&system_->C, "system C"},
-                                {&system_->D, "system D"}})
-            check(*m, label);
+    forEachMatrix(check);
 }
 
 std::string Model::checkPolesInBox() const {
@@ -209,14 +213,7 @@ std::string Model::checkPolesInBox() const {
                 }
             }
     };
-    if (matrix_) check(*matrix_, "matrix");
-    if (system_)
-        for (auto [m, label] : {std::pair{&system_->E, "system E"},
-                                {&system_->A, "system A"},
-                                {&system_->B, "system B"},
-                                {&system_->C, "system C"},
-                                {&system_->D, "system D"}})
-            check(*m, label);
+    forEachMatrix(check);
     if (sampled.empty()) return "proven: no denominator vanishes in the box";
     std::string list;
     for (const auto& e : sampled) list += (list.empty() ? "" : ", ") + e;

@@ -10,6 +10,7 @@
 #include <ginac/ginac.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +78,8 @@ public:
     std::string checkPolesInBox() const;
 
 private:
+    // The model's matrix, or each matrix of its descriptor system, with its label ("system E").
+    void forEachMatrix(const std::function<void(const GiNaC::matrix&, const std::string&)>& visit) const;
     GiNaC::matrix parseMatrix(const std::vector<std::vector<std::string>>& rows, const std::string& label) const;
     void declare(const std::string& name, const GiNaC::ex& value, const char* what);
 
