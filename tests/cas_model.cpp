@@ -3,12 +3,13 @@
 #include "cas/error.hpp"
 #include "cas/laurent.hpp"
 #include "cas/model.hpp"
+#include "tests/support.hpp"
 
 using namespace GiNaC;
 using namespace lfrc::cas;
 
 namespace {
-std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+std::string example(const std::string& name) { return lfrc::test::examplePath(name); }
 long total(const std::vector<long>& v) {
     long t = 0;
     for (long x : v) t += x;

@@ -8,9 +8,7 @@ namespace {
 using lfrc::test::runProgram;
 
 std::string writeFile(const std::string& name, const std::string& text) {
-    const std::string path = "/tmp/lfrc-limits-" + name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
+    return lfrc::test::writeTestFile("limits-" + name, text);
 }
 
 std::string modelWithEntry(const std::string& entry) {
@@ -26,7 +24,7 @@ std::string sumOf(int count, std::string* names) {
     return sum;
 }
 
-std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+std::string example(const std::string& name) { return lfrc::test::examplePath(name); }
 }  // namespace
 
 TEST_CASE("the reader: no recursion that input drives deep, limits with clear messages", "[cli][limits]") {

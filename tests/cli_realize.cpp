@@ -13,16 +13,14 @@ using Run = lfrc::test::ProgramRun;
 Run program(const std::string& args) { return lfrc::test::runProgram(args); }
 
 std::string writeModel(const std::string& name, const std::string& json) {
-    std::string path = "/tmp/lfrc-test-" + name + ".json";
-    std::ofstream(path) << json;
-    return path;
+    return lfrc::test::writeTestFile(name + ".json", json);
 }
 
 std::string model(const std::string& parameters, const std::string& entry) {
     return "{\"name\": \"t\", \"parameters\": [" + parameters + "], \"matrix\": [[\"" + entry + "\"]]}";
 }
 
-std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+std::string example(const std::string& name) { return lfrc::test::examplePath(name); }
 
 }  // namespace
 

@@ -9,16 +9,14 @@ namespace {
 using lfrc::test::runProgram;
 
 std::string writeModel(const std::string& name, const std::string& json) {
-    const std::string path = "/tmp/lfrc-verification-" + name + ".json";
-    std::ofstream(path) << json;
-    return path;
+    return lfrc::test::writeTestFile("verification-" + name + ".json", json);
 }
 
 std::string oneParameter(const std::string& range, const std::string& entry) {
     return "{\"name\": \"t\", \"parameters\": [{\"name\": \"x\", " + range + "}], \"matrix\": [[\"" + entry + "\"]]}";
 }
 
-std::string example(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+std::string example(const std::string& name) { return lfrc::test::examplePath(name); }
 }  // namespace
 
 TEST_CASE("a check with nothing checked fails", "[cli][verification]") {

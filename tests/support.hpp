@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
 
 #include <string>
 #include <vector>
@@ -31,6 +32,16 @@ inline ProgramRun runProgram(const std::string& args) {
     while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+
+// The path of an example model file.
+inline std::string examplePath(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
+
+// Writes a file for a test under /tmp (named lfrc-test-FILENAME) and returns its path.
+inline std::string writeTestFile(const std::string& fileName, const std::string& text) {
+    const std::string path = "/tmp/lfrc-test-" + fileName;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
 }
 
 inline cas::Model example(const std::string& name) {
