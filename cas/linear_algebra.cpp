@@ -15,6 +15,17 @@ RankFactorization rankFactorization(const Eigen::MatrixXd& X, double relativeTol
             s.svd.matrixV().leftCols(r).transpose()};
 }
 
+Eigen::MatrixXd blockHankel(const std::vector<Eigen::MatrixXd>& blocks, std::size_t first, Eigen::Index count,
+                            Eigen::Index p, Eigen::Index m) {
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(count * p, count * m);
+    forEachBlockHankelEntry(count, count, p, m,
+                            [&](Eigen::Index row, Eigen::Index col, Eigen::Index k, Eigen::Index r, Eigen::Index c) {
+                                const std::size_t at = first + static_cast<std::size_t>(k);
+                                if (at < blocks.size()) H(row, col) = blocks[at](r, c);
+                            });
+    return H;
+}
+
 Eigen::MatrixXd orthonormalBasis(const Eigen::MatrixXd& X, double absoluteThreshold) {
     if (X.cols() == 0 || X.rows() == 0) return Eigen::MatrixXd(X.rows(), 0);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU);

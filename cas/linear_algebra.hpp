@@ -2,6 +2,7 @@
 // minimization: one place that decides what counts as zero.
 #pragma once
 #include <Eigen/Dense>
+#include <vector>
 
 namespace lfrc::cas {
 
@@ -18,6 +19,24 @@ struct RankFactorization {
     Eigen::MatrixXd left, right;
 };
 RankFactorization rankFactorization(const Eigen::MatrixXd& X, double relativeTolerance);
+
+// The block Hankel matrix [H_0 H_1 ...; H_1 H_2 ...; ...] of blockRows x blockCols blocks, each
+// p x m: visit(row, column, k, r, c) for each entry, which is entry (r, c) of H_k, k = bi + bj.
+// One assembly for the exact, the modular and the floating-point Hankel matrices.
+template <class Visit>
+void forEachBlockHankelEntry(Eigen::Index blockRows, Eigen::Index blockCols, Eigen::Index p, Eigen::Index m,
+                             Visit&& visit) {
+    for (Eigen::Index bi = 0; bi < blockRows; ++bi)
+        for (Eigen::Index bj = 0; bj < blockCols; ++bj)
+            for (Eigen::Index r = 0; r < p; ++r)
+                for (Eigen::Index c = 0; c < m; ++c) visit(bi * p + r, bj * m + c, bi + bj, r, c);
+}
+
+// The block Hankel matrix of count x count blocks (each p x m) whose block (bi, bj) is
+// blocks[first + bi + bj], zero beyond the last: Hankel[H_1 ... H_n] of [Belcastro et al., Eq. (17)]
+// with first = 0, its shift (16) with first = 1.
+Eigen::MatrixXd blockHankel(const std::vector<Eigen::MatrixXd>& blocks, std::size_t first, Eigen::Index count,
+                            Eigen::Index p, Eigen::Index m);
 
 // An orthonormal basis of the column space of X; singular values at most `absoluteThreshold` are zero.
 Eigen::MatrixXd orthonormalBasis(const Eigen::MatrixXd& X, double absoluteThreshold);

@@ -4,6 +4,7 @@
 
 #include "cas/error.hpp"
 #include "cas/interrupt.hpp"
+#include "cas/linear_algebra.hpp"
 #include "cas/modular.hpp"
 
 namespace lfrc::realize {
@@ -84,10 +85,10 @@ long rationalHankelRank(const OneParameter& g, const symbol& x, const numeric& x
     std::vector<std::vector<numeric>> coefficients;
     for (const auto& [n, d] : g.entries) coefficients.push_back(taylor(n, d, x, x0, 2 * N));
     matrix H(N * p, N * m);
-    for (int bi = 0; bi < N; ++bi)
-        for (int bj = 0; bj < N; ++bj)
-            for (unsigned r = 0; r < p; ++r)
-                for (unsigned c = 0; c < m; ++c) H(bi * p + r, bj * m + c) = coefficients[r * m + c][bi + bj];
+    cas::forEachBlockHankelEntry(
+        N, N, p, m, [&](Eigen::Index row, Eigen::Index col, Eigen::Index k, Eigen::Index r, Eigen::Index c) {
+            H(row, col) = coefficients[r * m + c][k];
+        });
     return static_cast<long>(H.rank());
 }
 
@@ -131,11 +132,10 @@ std::optional<long> modularHankelRank(const OneParameter& g, const symbol& x, co
     }
     const std::size_t rows = static_cast<std::size_t>(N) * p, cols = static_cast<std::size_t>(N) * m;
     std::vector<std::uint64_t> H(rows * cols);
-    for (int bi = 0; bi < N; ++bi)
-        for (int bj = 0; bj < N; ++bj)
-            for (unsigned r = 0; r < p; ++r)
-                for (unsigned c = 0; c < m; ++c)
-                    H[(bi * p + r) * cols + bj * m + c] = coefficients[r * m + c][bi + bj + 1];
+    cas::forEachBlockHankelEntry(
+        N, N, p, m, [&](Eigen::Index row, Eigen::Index col, Eigen::Index k, Eigen::Index r, Eigen::Index c) {
+            H[row * cols + col] = coefficients[r * m + c][k + 1];
+        });
     return cas::rankModulo(std::move(H), rows, cols, f);
 }
 
