@@ -76,26 +76,34 @@ struct SearchedEntry {
     long count;  // permuted.size()!
 };
 
-long factorial(std::size_t k) { return k <= 1 ? 1 : static_cast<long>(k) * factorial(k - 1); }
-
 // The rank-th permutation (lexicographic in model order) of the entry's searched parameters.
 Ordering orderingOf(const SearchedEntry& e, long rank, const std::vector<symbol>& parameters) {
-    std::vector<int> index;
-    for (const auto& p : e.permuted)
-        index.push_back(static_cast<int>(std::find(parameters.begin(), parameters.end(), p) - parameters.begin()));
-    std::sort(index.begin(), index.end());
-    // Factorial number system: no need to step through the earlier permutations.
-    Ordering out;
-    for (std::size_t k = index.size(); k > 0; --k) {
-        const long f = factorial(k - 1);
-        const long digit = rank / f;
-        rank %= f;
-        out.push_back(parameters[index[digit]]);
-        index.erase(index.begin() + digit);
-    }
+    auto position = [&](const symbol& p) { return std::find(parameters.begin(), parameters.end(), p); };
+    Ordering sorted = e.permuted;
+    std::sort(sorted.begin(), sorted.end(),
+              [&](const symbol& a, const symbol& b) { return position(a) < position(b); });
+    Ordering out = nthPermutation(sorted, rank);
     out.insert(out.end(), e.fixed.begin(), e.fixed.end());
     return out;
 }
+
+}  // namespace
+
+long factorial(std::size_t k) { return k <= 1 ? 1 : static_cast<long>(k) * factorial(k - 1); }
+
+// Factorial number system: no need to step through the earlier permutations.
+Ordering nthPermutation(Ordering items, long rank) {
+    Ordering out;
+    for (std::size_t k = items.size(); k > 0; --k) {
+        const long f = factorial(k - 1);
+        out.push_back(items[rank / f]);
+        items.erase(items.begin() + rank / f);
+        rank %= f;
+    }
+    return out;
+}
+
+namespace {
 
 std::vector<SearchedEntry> searchedEntries(const matrix& m, const std::vector<symbol>& parameters) {
     std::vector<SearchedEntry> entries;

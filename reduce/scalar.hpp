@@ -14,6 +14,10 @@ using EntryRewrite = std::function<GiNaC::ex(const GiNaC::ex& entry, const Order
 // powers are searched; the others follow them in model order.
 constexpr std::size_t kMaxPermutedParameters = 8;
 
+// k! and the rank-th permutation of `items` in lexicographic order of their positions (rank < k!).
+long factorial(std::size_t k);
+Ordering nthPermutation(Ordering items, long rank);
+
 // The parameters that occur in an entry, in model order.
 Ordering entryParameters(const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);
 // The default ordering: highest power first (ties in model order), as [Hecker, §3.3.1] advises.
