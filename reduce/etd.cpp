@@ -451,6 +451,11 @@ Form decomposeMatrix(const matrix& m, const std::vector<symbol>& parameters, con
                                  [&](const TermMatrix& t) { return decomposeTerms(t, parameters, options); });
 }
 
+Form laurentFractions(const matrix& m, const std::vector<symbol>& parameters) {
+    return rationalDecomposition(m, parameters, false,
+                                 [&](const TermMatrix& t) { return Form::ofEntries(expressions(t, parameters)); });
+}
+
 Form enhancedTreeDecomposition(const matrix& m, const std::vector<symbol>& parameters, double tolerance) {
     return decomposeMatrix(m, parameters, {true, true, tolerance, true});
 }

@@ -14,6 +14,11 @@ Form enhancedTreeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::
 Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                        double tolerance = cas::kSvdTolerance);
 
+// The same split of a rational matrix with the Laurent matrices left whole (Entries leaves of
+// expanded Laurent polynomials), for a method that realizes them its own way: the numerical method of
+// [Belcastro et al., §2.1] works on coefficient matrices, not on forms.
+Form laurentFractions(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters);
+
 Rewritten etd(const GiNaC::matrix& m, const PassOptions& options);  // method `etd`
 Rewritten td(const GiNaC::matrix& m, const PassOptions& options);   // method `td`
 

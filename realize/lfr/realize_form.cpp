@@ -73,31 +73,32 @@ Lfr realizeSigned(const ex& e, double sign, const std::vector<symbol>& parameter
 
 Lfr realizeExpression(const ex& e, const std::vector<symbol>& parameters) { return realizeSigned(e, 1.0, parameters); }
 
+Lfr realizeAsWritten(const matrix& entries, const std::vector<symbol>& parameters) {
+    std::vector<Lfr> rowLfrs;
+    for (unsigned i = 0; i < entries.rows(); ++i) {
+        std::vector<Lfr> row;
+        for (unsigned j = 0; j < entries.cols(); ++j) row.push_back(realizeExpression(entries(i, j), parameters));
+        rowLfrs.push_back(columns(row));
+    }
+    return mergeBlocks(rows(rowLfrs));
+}
+
 namespace {
 
-Lfr realizeParts(const reduce::Form& form, const std::vector<symbol>& parameters) {
+Lfr realizeParts(const reduce::Form& form, const LeafRealizer& leaf) {
     using Kind = reduce::Form::Kind;
     switch (form.kind) {
-        case Kind::Entries: {
-            std::vector<Lfr> rowLfrs;
-            for (unsigned i = 0; i < form.entries.rows(); ++i) {
-                std::vector<Lfr> entries;
-                for (unsigned j = 0; j < form.entries.cols(); ++j)
-                    entries.push_back(realizeExpression(form.entries(i, j), parameters));
-                rowLfrs.push_back(columns(entries));
-            }
-            return mergeBlocks(rows(rowLfrs));
-        }
+        case Kind::Entries: return leaf(form.entries);
         case Kind::Constant: return constantLfr(form.constant);
-        case Kind::Inverse: return mergeBlocks(inverse(realizeParts(form.parts[0], parameters)));
+        case Kind::Inverse: return mergeBlocks(inverse(realizeParts(form.parts[0], leaf)));
         case Kind::ScalarIdentity:
-            return mergeBlocks(blockDiagonal(std::vector<Lfr>(form.size, realizeParts(form.parts[0], parameters))));
-        case Kind::LeftFraction: return mergeBlocks(leftFraction(realizeParts(form.parts[0], parameters), form.size));
-        case Kind::RightFraction: return mergeBlocks(rightFraction(realizeParts(form.parts[0], parameters), form.size));
+            return mergeBlocks(blockDiagonal(std::vector<Lfr>(form.size, realizeParts(form.parts[0], leaf))));
+        case Kind::LeftFraction: return mergeBlocks(leftFraction(realizeParts(form.parts[0], leaf), form.size));
+        case Kind::RightFraction: return mergeBlocks(rightFraction(realizeParts(form.parts[0], leaf), form.size));
         default: break;
     }
     std::vector<Lfr> parts;
-    for (const auto& p : form.parts) parts.push_back(realizeParts(p, parameters));
+    for (const auto& p : form.parts) parts.push_back(realizeParts(p, leaf));
     switch (form.kind) {
         case Kind::Sum: return mergeBlocks(sum(parts));
         case Kind::Product: return mergeBlocks(realizeProduct(parts));
@@ -114,7 +115,9 @@ Lfr realizeForm(const reduce::Form& form, const std::vector<symbol>& parameters,
     if (total > maxOrder)
         throw InputError("the realization would have order " + std::to_string(total) + ", above the limit " +
                          std::to_string(maxOrder) + " (--max-order)");
-    return realizeParts(form, parameters);
+    return realizeForm(form, [&parameters](const matrix& entries) { return realizeAsWritten(entries, parameters); });
 }
+
+Lfr realizeForm(const reduce::Form& form, const LeafRealizer& leaf) { return realizeParts(form, leaf); }
 
 }  // namespace lfrc::realize

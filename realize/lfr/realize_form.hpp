@@ -3,6 +3,8 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <functional>
+
 #include "realize/lfr/lfr.hpp"
 #include "reduce/form.hpp"
 
@@ -16,8 +18,14 @@ constexpr long kLargestMaxOrder = 100000;  // --max-order may not go beyond: M w
 // repeated products, factors with negative powers joined as a left fraction [Hecker, Lemma 2.6].
 Lfr realizeExpression(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters);
 
+// How the Entries leaves of a form are realized: as written (the default), or by a numerical method.
+using LeafRealizer = std::function<Lfr(const GiNaC::matrix& entries)>;
+Lfr realizeAsWritten(const GiNaC::matrix& entries, const std::vector<GiNaC::symbol>& parameters);
+
 // A whole form; refuses (lfrc::Error) a form whose order would exceed maxOrder.
 Lfr realizeForm(const reduce::Form& form, const std::vector<GiNaC::symbol>& parameters,
                 long maxOrder = kDefaultMaxOrder);
+// A whole form whose leaves are realized by `leaf` (no written-order limit: the leaf decides).
+Lfr realizeForm(const reduce::Form& form, const LeafRealizer& leaf);
 
 }  // namespace lfrc::realize
