@@ -449,4 +449,6 @@ Model readModelFile(const std::string& path) {
     return readModelText(buffer.str(), path);
 }
 
+double Parameter::magnitude() const { return std::max({std::abs(min.to_double()), std::abs(max.to_double()), 1e-300}); }
+
 }  // namespace lfrc::cas

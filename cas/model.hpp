@@ -23,6 +23,8 @@ struct Parameter {
     std::string name;
     GiNaC::symbol symbol;
     GiNaC::numeric min, max, nominal;
+    // The largest |value| in the box (at least 1e-300): the scale of numerical rank decisions.
+    double magnitude() const;
 };
 
 // [Hecker, §3.2]: the classes of matrices the passes distinguish.

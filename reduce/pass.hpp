@@ -21,7 +21,8 @@ struct PassOptions {
     std::vector<GiNaC::ex> coefficients;    // --coefficients: Morton's c_i(delta)
     std::string split;                      // --split: the variable split, e.g. "m,V/Xcg,Zcg"
     double svdTolerance = cas::kSvdTolerance;
-    double timeLimit = 300;  // seconds a search the pass runs itself may take (vs_etd's splits)
+    std::vector<double> magnitudes;  // per parameter: the largest |value| in its box (numerical scaling)
+    double timeLimit = 300;          // seconds a search the pass runs itself may take (vs_etd's splits)
 };
 
 // What a pass chose, for the report.
@@ -34,6 +35,7 @@ struct PassChoices {
     std::string split;  // variable splitting: the split used
     long splitsSearched = 0;
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
+    Ordering parameterOrder;               // a method that orders the parameters of the whole matrix (nasa)
     std::string stopped;                   // a search that stopped early: "time limit" (the best so far)
 };
 

@@ -63,7 +63,8 @@ TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method doe
     }
     Run order = program("realize -m etd --order m " + example("hecker_rcam_a29"));
     CHECK(order.status == 1);
-    CHECK_THAT(order.output, Catch::Contains("--order applies to the methods horner, parfrac, confrac, not to etd"));
+    CHECK_THAT(order.output,
+               Catch::Contains("--order applies to the methods horner, parfrac, confrac, nasa, not to etd"));
     Run split = program("realize -m horner --split m/V " + example("hecker_rcam_a29"));
     CHECK(split.status == 1);
     CHECK_THAT(split.output, Catch::Contains("--split applies to the methods vs_etd"));

@@ -117,11 +117,13 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     addVerifyOptions(app, o.verify);
     app.add_option("--max-order", o.maxOrder, "refuse realizations above this order")->capture_default_str();
     app.add_flag("--show-form", c.report.showForm, "print the rewritten form that was realized");
-    app.add_option("--order", c.ordering,
-                   realize::methodsTaking(realize::kTakesOrder) +
-                       ": ordering of the parameters, e.g. --order V,m,Xcg (others follow)");
+    app.add_option(
+        "--order", c.ordering,
+        realize::methodsTaking(realize::kTakesOrder) +
+            ": ordering of the parameters (nasa: the order of the blocks of P), e.g. --order V,m,Xcg (others follow)");
     app.add_option("--minimize,--reduce", o.minimize,
-                   "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nd (exact n-D, "
+                   "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nasa1d (one 1-D "
+                   "sweep, Belcastro et al. 2.2.3), nd (exact n-D, "
                    "structured Kalman decomposition) or approx:TOL (per-block balanced truncation below TOL)")
         ->capture_default_str();
     app.add_option("--max-error", o.approximationBudget,
@@ -132,7 +134,8 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_flag("--tryhard", o.tryHard,
                  realize::methodsTaking(realize::kTakesTryHard) +
                      ": search the method's choices (orderings of each entry's parameters, the 8 with the highest "
-                     "powers when there are more; splits of parameters and reciprocals) in parallel; Ctrl-C keeps "
+                     "powers when there are more; splits of parameters and reciprocals; nasa: parameter orders) in "
+                     "parallel; Ctrl-C keeps "
                      "the best so far");
     app.add_option("--descriptor", o.descriptor,
                    "descriptor (system) models: general (2.4.1, any E) or invertible (2.4.2: the passes see [N D] "

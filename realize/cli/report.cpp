@@ -61,12 +61,18 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"verified", result.check.passed}};
     if (!result.check.passed) out["failure"] = result.check.failure;
     if (!result.minimizationNote.empty()) out["minimization"] = result.minimizationNote;
+    if (!result.methodNote.empty()) out["numerics"] = result.methodNote;
     out["poles"] = result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness;
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
     const auto& choices = result.choices;
     if (!choices.split.empty()) {
         out["split"] = Json{{"split", choices.split}, {"searched", choices.splitsSearched}};
         if (!choices.stopped.empty()) out["split"]["interrupted"] = choices.stopped;
+    }
+    if (!choices.parameterOrder.empty()) {
+        Json names = Json::array();
+        for (const auto& p : choices.parameterOrder) names.push_back(p.get_name());
+        out["parameter_order"] = names;
     }
     if (result.search) {
         Json orderings = Json::array();
@@ -119,6 +125,7 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
         os << "verified  relative error within the tolerance " << formatError(result.check.tolerance) << "\n";
     else os << "FAILED    " << result.check.failure << "\n";
     if (!result.minimizationNote.empty()) os << "note      " << result.minimizationNote << "\n";
+    if (!result.methodNote.empty()) os << "numerics  " << result.methodNote << "\n";
     os << "poles     " << (result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness) << "\n";
     if (options.timing) {
         char buf[32];
@@ -131,9 +138,17 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
            << (choices.stopped.empty() ? "" : ", stopped by the " + choices.stopped) << ")\n";
     if (result.search) {
         os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates
-           << (choices.split.empty() ? " orderings" : " splits")
+           << (!choices.split.empty()           ? " splits"
+               : choices.parameterOrder.empty() ? " orderings"
+                                                : " parameter orders")
            << (result.search->stopped.empty() ? "" : " (stopped by " + result.search->stopped + ": the best so far)")
            << "\n";
+        if (!choices.parameterOrder.empty()) {
+            os << "  parameter order ";
+            for (std::size_t k = 0; k < choices.parameterOrder.size(); ++k)
+                os << (k ? "," : "") << choices.parameterOrder[k].get_name();
+            os << "\n";
+        }
         for (const auto& e : choices.orderings) {
             if (e.ordering.size() < 2) continue;
             os << "  entry (" << e.row + 1 << "," << e.col + 1 << "): order " << e.order << ", ordering ";

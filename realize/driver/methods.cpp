@@ -1,6 +1,7 @@
 #include "realize/driver/methods.hpp"
 
 #include "cas/error.hpp"
+#include "realize/lfr/nasa.hpp"
 #include "reduce/confrac.hpp"
 #include "reduce/direct.hpp"
 #include "reduce/etd.hpp"
@@ -29,6 +30,10 @@ const std::vector<Method>& methods() {
         {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", 0, false, reduce::etd},
         {"vs_etd", "variable splitting G = V U with condensation, both factors by the ETD [Hecker, §3.5]",
          kTakesTryHard | kTakesSplit, false, reduce::vsEtd, reduce::vsEtdSearch},
+        {"nasa",
+         "numerical matrix method (NASA lft_model) from the coefficient matrices, rational matrices through a "
+         "polynomial fraction [Belcastro et al., §2.1]",
+         kTakesTryHard | kTakesOrder, false, nullptr, nasaSearch, nasa},
     };
     return list;
 }

@@ -23,8 +23,9 @@ enum MethodOption : unsigned {
 const char* optionName(MethodOption option);  // "--tryhard", ...
 
 // A numerical method: the model's matrix (the descriptor matrix for systems) straight to an LFR,
-// without a symbolic form.
-using NumericalMethod = Lfr (*)(const GiNaC::matrix& m, const cas::Model& model, const RealizeOptions& options);
+// without a symbolic form; --order is its parameter order, --tryhard searches the `search` space,
+// whose winner gives PassChoices::parameterOrder.
+using NumericalMethod = NumericalRealization (*)(const GiNaC::matrix& m, const reduce::PassOptions& options);
 
 struct Method {
     const char* name;

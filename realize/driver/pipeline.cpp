@@ -27,10 +27,27 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
         throw InputError("choose one of --normalize and --normalize-first");
 }
 
+// Step 2 of a numerical method: its LFR of the matrix (with --tryhard, for the order the search chose).
+Lfr numericalLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& model, const RealizeOptions& options,
+                 RealizeResult& result) {
+    reduce::PassOptions pass = passOptions(model, options);
+    if (options.tryHard) {
+        SearchOutcome outcome = runSearch(method.search(m, pass), options.search);
+        result.search = outcome.summary;
+        result.choices = std::move(outcome.rewritten.choices);
+        pass.ordering = result.choices.parameterOrder;
+    }
+    NumericalRealization realization = method.numerical(m, pass);
+    result.methodNote = std::move(realization.note);
+    if (!model.hasMatrix() && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible)
+        return mergeBlocks(leftFraction(realization.lfr, m.rows()));  // [Hecker, Corollary 2.3], as below
+    return realization.lfr;
+}
+
 // Step 2: the method's LFR of that matrix (symbolic: its form realized; numerical: directly).
 Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& model, const RealizeOptions& options,
               RealizeResult& result) {
-    if (method.numerical) return method.numerical(m, model, options);
+    if (method.numerical) return numericalLfr(method, m, model, options, result);
     const reduce::PassOptions pass = passOptions(model, options);
     reduce::Rewritten rewritten;
     if (options.tryHard) {
@@ -64,6 +81,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
     out.split = options.split;
     out.svdTolerance = options.svdTolerance;
+    for (const auto& p : model.parameters()) out.magnitudes.push_back(p.magnitude());
     out.timeLimit = options.search.timeLimit;
     return out;
 }
@@ -79,6 +97,7 @@ Minimization parseMinimization(const std::string& how) {
     if (how == "none") return {Minimization::Kind::None, 0};
     if (how == "nd") return {Minimization::Kind::Nd, 0};
     if (how == "1d") return {Minimization::Kind::OneD, 0};
+    if (how == "nasa1d") return {Minimization::Kind::OneSweep, 0};
     if (how.rfind("approx:", 0) == 0) {
         double tolerance = -1;
         try {
@@ -89,23 +108,20 @@ Minimization parseMinimization(const std::string& how) {
             throw InputError("--minimize approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
         return {Minimization::Kind::Approximate, tolerance};
     }
-    throw InputError("--minimize takes none, 1d, nd or approx:TOL, not '" + how + "'");
+    throw InputError("--minimize takes none, 1d, nasa1d, nd or approx:TOL, not '" + how + "'");
 }
 
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model,
                 bool normalized) {
     // Normalized LFRs are minimized as they are; others in parameters scaled by their magnitude.
     ParameterScale scale = unitScale;
-    if (!normalized)
-        scale = [&model](int p) {
-            const auto& q = model.parameters().at(p);
-            return std::max({std::abs(q.min.to_double()), std::abs(q.max.to_double()), 1e-300});
-        };
+    if (!normalized) scale = [&model](int p) { return model.parameters().at(p).magnitude(); };
     const Minimization m = parseMinimization(how);
     switch (m.kind) {
         case Minimization::Kind::None: return lfr;
         case Minimization::Kind::Nd: return minimizeNd(lfr, rankTolerance, scale);
         case Minimization::Kind::OneD: return minimize1d(lfr, rankTolerance, scale);
+        case Minimization::Kind::OneSweep: return minimizeOneSweep(lfr, rankTolerance, scale);
         case Minimization::Kind::Approximate: return approximate(lfr, m.tolerance, scale);
     }
     LFRC_ASSERT(false, "unknown minimization");

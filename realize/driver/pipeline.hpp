@@ -28,7 +28,7 @@ struct RealizeOptions {
     bool allowPoles = false;  // --allow-poles: realize a model whose denominators vanish in the box
     long maxOrder = kDefaultMaxOrder;
     std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
-    std::string minimize = "none";      // --minimize (--reduce) none|1d|nd|approx:TOL, after --normalize when given
+    std::string minimize = "none";  // --minimize (--reduce) none|1d|nasa1d|nd|approx:TOL, after --normalize when given
     double rankTolerance = cas::kRankTolerance;  // rank decisions of the exact minimization
     std::string descriptor = "invertible";       // --descriptor general|invertible [Hecker, §2.4]
     std::vector<std::string> coefficients;       // --coefficients: Morton's c_i(delta), as expressions
@@ -49,6 +49,7 @@ struct RealizeResult {
     Verification check;             // of lfr: a result whose check did not pass has failed
     Verification unminimizedCheck;  // of unminimized
     std::string minimizationNote;   // when the minimization lost accuracy and was undone
+    std::string methodNote;         // a numerical method's account of its numerics
     std::string wellPosedness;      // how the box was found free of poles (empty with --allow-poles)
     double seconds = 0;             // rewriting, realization, normalization, minimization (not the verification)
 };
@@ -60,9 +61,9 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options);
 reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options);
 
-// --minimize: none, nd, 1d or approx:TOL (InputError otherwise).
+// --minimize: none, nd, 1d, nasa1d or approx:TOL (InputError otherwise).
 struct Minimization {
-    enum class Kind { None, Nd, OneD, Approximate } kind;
+    enum class Kind { None, Nd, OneD, OneSweep, Approximate } kind;
     double tolerance;  // Approximate
 };
 Minimization parseMinimization(const std::string& how);

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace lfrc::realize {
@@ -95,6 +96,12 @@ Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& v
 // Nested substitution of parameter `param` by the scalar LFR `by`
 // [Marcos et al., Lemma 2]; the interconnection is kept in a constant block, so nothing is inverted.
 Lfr substitute(const Lfr& a, int param, const Lfr& by);
+
+// What a numerical method hands on: the LFR and what its user should know about the numerics.
+struct NumericalRealization {
+    Lfr lfr;
+    std::string note;
+};
 
 // Random matrices for tests and benchmarks.
 Lfr randomLfr(const std::vector<Block>& blocks, Index rows, Index cols, unsigned seed);

@@ -143,13 +143,24 @@ Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
     return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, 0}); });
 }
 
+namespace {
+
+// Each block in turn reduced as the single dimension, all other coordinates kept whole.
+Lfr oneDimensionalSweep(Lfr x, double tolerance) {
+    std::vector<int> params;
+    for (const auto& b : x.blocks()) params.push_back(b.param);
+    for (int p : params) x = structuredPart(balance(x), tolerance, Reduced{false, p});
+    return x;
+}
+
+}  // namespace
+
 Lfr minimize1d(const Lfr& a, double tolerance, const ParameterScale& scale) {
-    return untilStable(a, scale, [&](Lfr x) {
-        std::vector<int> params;
-        for (const auto& b : x.blocks()) params.push_back(b.param);
-        for (int p : params) x = structuredPart(balance(x), tolerance, Reduced{false, p});
-        return x;
-    });
+    return untilStable(a, scale, [&](const Lfr& x) { return oneDimensionalSweep(x, tolerance); });
+}
+
+Lfr minimizeOneSweep(const Lfr& a, double tolerance, const ParameterScale& scale) {
+    return rescaled(oneDimensionalSweep(rescaled(mergeBlocks(a), scale, false), tolerance), scale, true);
 }
 
 namespace {

@@ -28,6 +28,12 @@ Lfr minimizeNd(const Lfr& a, double tolerance = cas::kRankTolerance, const Param
 // kept whole; weaker than minimizeNd: it cannot see a redundancy that spans two parameters.
 Lfr minimize1d(const Lfr& a, double tolerance = cas::kRankTolerance, const ParameterScale& scale = unitScale);
 
+// The one-dimensional reduction of [Belcastro et al., §2.2.3]: one sweep over the blocks in order,
+// each the 1-D system A_k = P_kk, B_k = [R_k P_k,k+1 ... P_kn], C_k = [L_k; P_1k; ...; P_k-1,k]
+// (for a general LFR: the block's rows and columns of the whole M) cut to its controllable and
+// observable part by rank tests, and not repeated (minimize1d repeats until nothing changes).
+Lfr minimizeOneSweep(const Lfr& a, double tolerance = cas::kRankTolerance, const ParameterScale& scale = unitScale);
+
 // Approximation [Hecker, Table 5.10]: exact n-D reduction, then per-block balanced truncation. The
 // Gramians are those of A P A^T - P + B B^T = 0 and its dual (delta in [-1, 1] treated like a
 // shift), of which each block keeps its diagonal part, so the transformation commutes with Delta.
