@@ -147,6 +147,58 @@ int main(int argc, char** argv) {
         std::printf("%-34s %6s %12.4f\n", "compare (all methods, try-hard)", "", best);
     }
 
+    // The numerical method against [Belcastro et al., Table 1] (target: generic under 0.1 s).
+    std::printf("\n%-34s %-9s %6s %-14s %12s  %s\n", "nasa", "reduction", "order", "blocks", "seconds",
+                "published (Table 1)");
+    struct NasaRow {
+        const char* model;
+        std::vector<std::string> order;
+        const char* minimize;
+        bool tryHard;
+        const char* published;
+    };
+    const NasaRow nasaRows[] = {
+        {"belcastro_generic", {}, "none", false, "94 {9,64,21}"},
+        {"belcastro_generic", {}, "nasa1d", false, "45 {9,24,12}"},
+        {"belcastro_generic", {}, "nd", false, "45 {9,24,12} (ONERA n-D)"},
+        {"belcastro_generic", {}, "nd", true, ""},
+        {"belcastro_missile", {}, "none", false, "12 {4,8}"},
+        {"belcastro_missile", {"M", "alpha"}, "none", false, ""},
+        {"belcastro_missile", {"M", "alpha"}, "nasa1d", false, "10 {4,6}"},
+        {"belcastro_missile", {"M", "alpha"}, "nd", false, "9 {4,5} (ONERA n-D)"},
+        {"belcastro_f16", {}, "none", false, "86 {31,55}"},
+        {"belcastro_f16", {}, "nasa1d", false, "67 {27,40}"},
+        {"belcastro_f16", {}, "nd", false, "55 {22,33} (ONERA n-D)"},
+        {"belcastro_f16", {"s2", "s1"}, "nd", false, "54 {22,32} (reversed, ONERA n-D)"},
+        {"hecker_rcam_a29", {}, "nd", true, ""},
+    };
+    for (const auto& row : nasaRows) {
+        const lfrc::cas::Model m = lfrc::cas::readModelFile(dir + "/" + row.model + ".json");
+        double best = 1e9;
+        lfrc::realize::RealizeResult result;
+        for (int r = 0; r < repeats; ++r) {
+            lfrc::realize::RealizeOptions options;
+            options.method = "nasa";
+            options.ordering = row.order;
+            options.minimize = row.minimize;
+            options.tryHard = row.tryHard;
+            options.search.progress = false;
+            options.verify.samples = r == 0 ? 200 : 1;
+            auto t0 = Clock::now();
+            auto next = lfrc::realize::realizeModel(m, options);
+            best = std::min(best, seconds(t0));
+            if (r == 0) result = std::move(next);
+        }
+        std::string blocks = "{";
+        for (std::size_t p = 0; p < m.parameters().size(); ++p)
+            blocks += (p ? "," : "") + std::to_string(result.lfr.blockSize(static_cast<int>(p)));
+        blocks += result.check.passed ? "}" : "} FAILED";
+        std::string name = std::string(row.model) + (row.tryHard ? " try-hard" : "");
+        if (!row.order.empty()) name += " order " + row.order[0] + ",..";
+        std::printf("%-34s %-9s %6ld %-14s %12.4f  %s\n", name.c_str(), row.minimize, (long)result.lfr.order(),
+                    blocks.c_str(), best, row.published);
+    }
+
     // Hostile sizes (the reliability issue): each must end within its limit with a result.
     std::printf("\n%-34s %6s %12s\n", "limits", "order", "seconds");
     {

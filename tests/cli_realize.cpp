@@ -7,6 +7,8 @@
 #include <string>
 #include "tests/support.hpp"
 
+#include "realize/driver/methods.hpp"
+
 namespace {
 
 using Run = lfrc::test::ProgramRun;
@@ -124,11 +126,24 @@ TEST_CASE("option --tolerance turns a large error into exit status 3", "[cli]") 
 TEST_CASE("compare prints every method with the best row marked, and the bound", "[cli]") {
     Run r = program("compare --quick --no-timing " + example("hecker_ex3_7"));
     REQUIRE(r.status == 0);
-    for (const char* method : {"none", "written", "horner", "parfrac", "confrac", "morton", "td", "etd", "vs_etd"})
-        CHECK_THAT(r.output,
-                   Catch::Contains(std::string("  ") + method) || Catch::Contains(std::string("* ") + method));
+    for (const auto& method : lfrc::realize::methods())
+        CHECK_THAT(r.output, Catch::Contains(std::string("  ") + method.name) ||
+                                 Catch::Contains(std::string("* ") + method.name));
     CHECK_THAT(r.output, Catch::Contains("lower bound 1"));
     CHECK(program("compare --quick --no-timing " + example("hecker_ex3_7")).output == r.output);
     Run json = program("compare --quick --json " + example("hecker_ex3_7"));
     CHECK_THAT(json.output, Catch::Contains("\"reduced_order\"") && Catch::Contains("\"best\": true"));
+}
+
+TEST_CASE("realize -m nasa prints the paper's maxtest beside the check; --order and --tryhard choose the order",
+          "[cli]") {
+    Run r = program("realize -m nasa --minimize nasa1d " + example("belcastro_generic"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output, Catch::Contains("order     45  {x 9, y 24, z 12}"));  // [Belcastro et al., Table 1]
+    CHECK_THAT(r.output, Catch::Contains("numerics  maxtest: coefficients to"));
+    CHECK_THAT(program("realize -m nasa --order M " + example("belcastro_missile")).output,
+               Catch::Contains("{alpha 4, M 7}"));
+    Run json = program("realize -m nasa --tryhard --workers 1 --json " + example("belcastro_missile"));
+    CHECK_THAT(json.output, Catch::Contains("\"parameter_order\": [\n    \"M\",\n    \"alpha\"\n  ]"));
+    CHECK(program("realize -m nasa --minimize nasa2d " + example("belcastro_missile")).status == 1);
 }

@@ -209,3 +209,20 @@ TEST_CASE("nasa refuses what it cannot hold: too many cross terms", "[realize][n
     NasaDiagnostics d;
     CHECK_THROWS_AS(nasaLaurent(GiNaC::matrix{{monomial}, {monomial}, {monomial}}, many, {}, d), InputError);
 }
+
+TEST_CASE("nasa says when a rank decision was close, and --svd-tol moves the cut", "[realize][nasa]") {
+    // x * (ones + diag(0, a, b)) with a = 1e-11, b = 1e-13: singular values about 3, 7e-12 and 5e-14,
+    // so the default cut 1e-12 falls between two values a factor ~100 apart (no row or column
+    // scaling separates them).
+    GiNaC::symbol x("x");
+    const GiNaC::numeric a(1, 100000000000), b(1, 10000000000000);
+    const GiNaC::matrix S{{x, x, x}, {x, x * (1 + a), x}, {x, x, x * (1 + b)}};
+    NasaDiagnostics close;
+    CHECK(nasaLaurent(S, {x}, {}, close).order() == 2);
+    REQUIRE(close.closeRanks.size() == 1);
+    CHECK_THAT(close.closeRanks[0], Catch::Contains("Hankel matrix of x: rank 2"));
+    CHECK_THAT(close.summary(), Catch::Contains("close rank decisions"));
+    NasaDiagnostics fine;
+    CHECK(nasaLaurent(S, {x}, {{}, {}, 1e-15}, fine).order() == 3);
+    CHECK(fine.closeRanks.empty());
+}
