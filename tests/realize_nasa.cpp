@@ -226,3 +226,25 @@ TEST_CASE("nasa says when a rank decision was close, and --svd-tol moves the cut
     CHECK(nasaLaurent(S, {x}, {{}, {}, 1e-15}, fine).order() == 3);
     CHECK(fine.closeRanks.empty());
 }
+
+TEST_CASE("nasa: the place of a parameter in no cross term changes nothing (what --tryhard skips)", "[realize][nasa]") {
+    GiNaC::symbol x("x"), y("y"), z("z");
+    const std::vector<GiNaC::symbol> xyz{x, y, z};
+    std::mt19937 gen(9);
+    GiNaC::matrix S = randomIntegers(2, 2, gen).mul_scalar(x * y).add(randomIntegers(2, 2, gen).mul_scalar(x * x * y));
+    S = S.add(randomIntegers(2, 2, gen).mul_scalar(pow(z, 3))).add(randomIntegers(2, 2, gen).mul_scalar(z));
+    std::vector<Index> sizes;
+    for (const std::vector<int>& order : {std::vector<int>{0, 1, 2}, {2, 0, 1}, {0, 2, 1}}) {
+        NasaDiagnostics d;
+        NasaOptions options;
+        options.order = order;
+        const Lfr lfr = nasaLaurent(S, xyz, options, d);
+        CHECK(sampledError(lfr, S, xyz) <= 1e-11);
+        const std::vector<Index> these{lfr.blockSize(0), lfr.blockSize(1), lfr.blockSize(2)};
+        if (sizes.empty()) sizes = these;
+        CHECK(these == sizes);
+    }
+    reduce::PassOptions options;
+    options.parameters = xyz;
+    CHECK(nasaSearch(S, options).candidates == 2);  // only x and y are permuted
+}

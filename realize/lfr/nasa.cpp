@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numeric>
 #include <optional>
 
@@ -394,18 +395,51 @@ Eigen::VectorXd balancingScale(const std::vector<const MatrixXd*>& terms, Index 
 
 }  // namespace
 
-Lfr nasaLaurent(const matrix& m, const std::vector<symbol>& parameters, const NasaOptions& options,
-                NasaDiagnostics& diagnostics) {
+std::vector<int> completeOrder(const std::vector<int>& given, const std::vector<std::string>& names) {
     std::vector<int> order;
-    for (int p : options.order) {
-        LFRC_ASSERT(p >= 0 && p < static_cast<int>(parameters.size()), "an order names parameters");
+    for (int p : given) {
+        LFRC_ASSERT(p >= 0 && p < static_cast<int>(names.size()), "an order names parameters");
         if (std::find(order.begin(), order.end(), p) != order.end())
-            throw InputError("--order: " + parameters[p].get_name() + " is given twice");
+            throw InputError("--order: " + names[p] + " is given twice");
         order.push_back(p);
     }
-    for (int p = 0; p < static_cast<int>(parameters.size()); ++p)
+    for (int p = 0; p < static_cast<int>(names.size()); ++p)
         if (std::find(order.begin(), order.end(), p) == order.end()) order.push_back(p);
-    CoefficientMatrices S = coefficientMatrices(m, parameters, order);
+    return order;
+}
+
+CoefficientMatrices reorder(const CoefficientMatrices& S, const std::vector<int>& order) {
+    std::vector<std::size_t> from;  // new variable -> old variable
+    for (int p : order)
+        for (bool reciprocal : {false, true})
+            for (std::size_t v = 0; v < S.parameter.size(); ++v)
+                if (S.parameter[v] == p && S.reciprocal[v] == reciprocal) from.push_back(v);
+    CoefficientMatrices out;
+    out.rows = S.rows;
+    out.cols = S.cols;
+    for (std::size_t v : from) {
+        out.parameter.push_back(S.parameter[v]);
+        out.reciprocal.push_back(S.reciprocal[v]);
+        out.degree.push_back(S.degree[v]);
+    }
+    for (const auto& [alpha, c] : S.terms) {
+        std::vector<int> beta(from.size());
+        for (std::size_t v = 0; v < from.size(); ++v) beta[v] = alpha[from[v]];
+        out.terms.emplace(std::move(beta), c);
+    }
+    return out;
+}
+
+Lfr nasaLaurent(const matrix& m, const std::vector<symbol>& parameters, const NasaOptions& options,
+                NasaDiagnostics& diagnostics) {
+    std::vector<std::string> names;
+    for (const auto& p : parameters) names.push_back(p.get_name());
+    return nasaFromCoefficients(coefficientMatrices(m, parameters, completeOrder(options.order, names)), names, options,
+                                diagnostics);
+}
+
+Lfr nasaFromCoefficients(CoefficientMatrices S, const std::vector<std::string>& parameterNames,
+                         const NasaOptions& options, NasaDiagnostics& diagnostics) {
     const std::size_t k = S.parameter.size();
     const MatrixXd S0 =
         S.terms.count(std::vector<int>(k, 0)) ? S.terms.at(std::vector<int>(k, 0)) : MatrixXd::Zero(S.rows, S.cols);
@@ -443,7 +477,7 @@ Lfr nasaLaurent(const matrix& m, const std::vector<symbol>& parameters, const Na
     NasaDiagnostics local;
     Problem problem{S, words, options.svdTolerance, 1e3 * options.svdTolerance * std::max(scale, 1e-300), local, {}};
     for (std::size_t v = 0; v < k; ++v)
-        problem.names.push_back((S.reciprocal[v] ? "1/" : "") + parameters[S.parameter[v]].get_name());
+        problem.names.push_back((S.reciprocal[v] ? "1/" : "") + parameterNames[S.parameter[v]]);
     Blocks b{S.rows, S.cols, std::vector<MatrixXd>(k), std::vector<MatrixXd>(k),
              std::vector<std::vector<std::optional<MatrixXd>>>(k, std::vector<std::optional<MatrixXd>>(k))};
     for (std::size_t v = 0; v < k; ++v) diagonalBlock(b, problem, v);
@@ -459,7 +493,7 @@ Lfr nasaLaurent(const matrix& m, const std::vector<symbol>& parameters, const Na
     const Index n = offset[k];
     MatrixXd M = MatrixXd::Zero(n + S.rows, n + S.cols);
     std::vector<Block> blocks;
-    const int reciprocalBase = static_cast<int>(parameters.size());
+    const int reciprocalBase = static_cast<int>(parameterNames.size());
     for (std::size_t v = 0; v < k; ++v) {
         const Index r = b.size(v);
         for (std::size_t w = v; w < k; ++w)
@@ -513,29 +547,56 @@ NumericalRealization nasa(const matrix& m, const reduce::PassOptions& options) {
 }
 
 reduce::SearchSpace nasaSearch(const matrix& m, const reduce::PassOptions& options) {
-    reduce::Ordering occurring;
-    for (const auto& s : options.parameters)
-        for (unsigned i = 0; i < m.nops(); ++i)
-            if (m.op(i).has(s)) {
-                occurring.push_back(s);
-                break;
+    // The symbolic part once, here: the fraction form and each leaf's coefficients in model order; a
+    // candidate only reorders the variables (the forked workers inherit all of it).
+    struct Leaves {
+        reduce::Form form;
+        std::vector<CoefficientMatrices> coefficients;
+        std::vector<std::string> names;
+    };
+    auto data = std::make_shared<Leaves>();
+    const std::size_t count = options.parameters.size();
+    for (const auto& p : options.parameters) data->names.push_back(p.get_name());
+    std::vector<int> modelOrder(count);
+    std::iota(modelOrder.begin(), modelOrder.end(), 0);
+    data->form = reduce::laurentFractions(m, options.parameters);
+    realizeForm(data->form, [&](const matrix& leaf) {
+        data->coefficients.push_back(coefficientMatrices(leaf, options.parameters, modelOrder));
+        return constantLfr(MatrixXd::Zero(leaf.rows(), leaf.cols()));
+    });
+    // Only parameters that share a monomial with another one are permuted: the blocks of P of an
+    // isolated parameter solve equations with zero right-hand sides (their solutions are zero and
+    // need no augmentation), so its place in the order changes nothing but the order of Delta.
+    std::vector<bool> occurs(count, false), coupled(count, false);
+    for (const auto& S : data->coefficients)
+        for (const auto& [alpha, c] : S.terms) {
+            std::vector<int> present;
+            for (std::size_t v = 0; v < alpha.size(); ++v)
+                if (alpha[v] != 0) present.push_back(S.parameter[v]);
+            for (int p : present) {
+                occurs[p] = true;
+                if (present.size() > 1) coupled[p] = true;
             }
-    const std::size_t permutedCount = std::min(occurring.size(), reduce::kMaxPermutedParameters);
-    const reduce::Ordering permuted(occurring.begin(), occurring.begin() + permutedCount);
-    const reduce::Ordering fixed(occurring.begin() + permutedCount, occurring.end());
+        }
+    reduce::Ordering permuted, fixed;
+    for (std::size_t p = 0; p < count; ++p)
+        if (coupled[p] && permuted.size() < reduce::kMaxPermutedParameters) permuted.push_back(options.parameters[p]);
+    for (std::size_t p = 0; p < count; ++p)
+        if (occurs[p] && std::find(permuted.begin(), permuted.end(), options.parameters[p]) == permuted.end())
+            fixed.push_back(options.parameters[p]);
     reduce::SearchSpace space;
-    space.candidates = reduce::factorial(permutedCount);
+    space.candidates = reduce::factorial(permuted.size());
     space.what = "parameter orders";
     space.groupOf = [](long) { return std::size_t{0}; };
-    space.score = [m, options, permuted, fixed](long candidate) {
-        const auto order = orderOf(permuted, fixed, candidate);
-        const Lfr lfr = nasa(m,
-                             [&] {
-                                 reduce::PassOptions o = options;
-                                 o.ordering = order;
-                                 return o;
-                             }())
-                            .lfr;
+    space.score = [data, options, permuted, fixed](long candidate) {
+        NasaOptions chosen = nasaOptions(options, orderOf(permuted, fixed, candidate));
+        chosen.order = completeOrder(chosen.order, data->names);
+        NasaDiagnostics diagnostics;
+        std::size_t leaf = 0;
+        const Lfr lfr = mergeBlocks(realizeForm(data->form, [&](const matrix&) {
+            return nasaFromCoefficients(reorder(data->coefficients[leaf++], chosen.order), data->names, chosen,
+                                        diagnostics);
+        }));
         const auto scale = [&options](int p) { return options.magnitudes.empty() ? 1.0 : options.magnitudes.at(p); };
         const Lfr reduced = minimizeOneSweep(lfr, cas::kRankTolerance, scale);
         return reduced.order() * (kLargestMaxOrder + 1) + lfr.order();

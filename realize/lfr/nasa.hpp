@@ -38,6 +38,11 @@ struct CoefficientMatrices {
 CoefficientMatrices coefficientMatrices(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                                         const std::vector<int>& order);
 
+// The same coefficients with the variables in another parameter order.
+CoefficientMatrices reorder(const CoefficientMatrices& S, const std::vector<int>& order);
+// `given` completed by the other parameters in model order (InputError on a repeated one).
+std::vector<int> completeOrder(const std::vector<int>& given, const std::vector<std::string>& parameterNames);
+
 struct NasaOptions {
     std::vector<int> order;          // parameter order (indices); parameters not in it follow in model order
     std::vector<double> magnitudes;  // per parameter: its largest |value| (scaling); empty: 1
@@ -58,6 +63,10 @@ struct NasaDiagnostics {
 // The LFR of a Laurent matrix: blocks in the model's parameters (reciprocals substituted), merged.
 Lfr nasaLaurent(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters, const NasaOptions& options,
                 NasaDiagnostics& diagnostics);
+
+// Steps 2-4 on coefficients whose variables are already in the method's order (options.order unused).
+Lfr nasaFromCoefficients(CoefficientMatrices S, const std::vector<std::string>& parameterNames,
+                         const NasaOptions& options, NasaDiagnostics& diagnostics);
 
 // Any rational matrix (through a polynomial fraction when it is not Laurent).
 NumericalRealization nasaRealization(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
