@@ -34,6 +34,7 @@ struct EntryOrdering {
 struct PassChoices {
     std::string split;  // variable splitting: the split used
     long splitsSearched = 0;
+    unsigned long long splitsSkipped = 0;  // splits that differ only in variables that do not occur
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
     Ordering parameterOrder;               // a method that orders the parameters of the whole matrix (nasa)
     std::string stopped;                   // a search that stopped early: "time limit" (the best so far)

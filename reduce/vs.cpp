@@ -151,29 +151,49 @@ std::string describeSplit(const Split& split, const std::vector<symbol>& paramet
     return sides[0] + "/" + sides[1];
 }
 
-SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals)
-    : parameters_(parameters), separate_(separateReciprocals) {
-    const std::size_t variables = separate_ ? 2 * parameters : parameters;
+SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals, const std::vector<bool>& occurring)
+    : parameters_(parameters) {
+    auto occurs = [&](std::size_t variable) { return occurring.empty() || occurring.at(variable); };
+    for (std::size_t p = 0; p < parameters; ++p) {
+        if (separateReciprocals) {
+            for (std::size_t v : {2 * p, 2 * p + 1})
+                if (occurs(v)) free_.push_back({v});
+        } else if (occurs(2 * p) || occurs(2 * p + 1)) {
+            free_.push_back({2 * p, 2 * p + 1});
+        }
+    }
+    const std::size_t variables = free_.size(), all = separateReciprocals ? 2 * parameters : parameters;
     if (variables > kMaxSplitVariables)
         throw InputError("variable splitting over " + std::to_string(variables) + " variables would search 2^" +
                          std::to_string(variables - 1) + " splits: give the split with --split (at most " +
                          std::to_string(kMaxSplitVariables) + " variables are searched)");
     // Mirror images give V U versus U^T V^T of the transpose: both orientations are tried anyway,
-    // so the first variable stays on the v side.
+    // so the last variable stays on the v side.
     count_ = variables == 0 ? 1 : 1ULL << (variables - 1);
+    unpruned_ = all == 0 ? 1 : all - 1 >= 63 ? ~0ULL : 1ULL << (all - 1);
 }
 
 Split SplitSet::operator[](unsigned long long mask) const {
     Split s{std::vector<bool>(2 * parameters_, false)};
-    for (std::size_t p = 0; p < parameters_; ++p) {
-        if (separate_) {
-            s.side[2 * p] = (mask >> (2 * p)) & 1;
-            s.side[2 * p + 1] = (mask >> (2 * p + 1)) & 1;
+    for (std::size_t b = 0; b < free_.size(); ++b)
+        for (std::size_t v : free_[b]) s.side[v] = (mask >> b) & 1;
+    return s;
+}
+
+std::vector<bool> occurringVariables(const matrix& m, const std::vector<symbol>& parameters) {
+    std::vector<bool> out(2 * parameters.size(), false);
+    for (unsigned k = 0; k < m.nops(); ++k) {
+        const cas::Fraction f = cas::laurentOrFraction(m.op(k), parameters);
+        if (f.denominator == 1) {
+            for (const auto& t : cas::laurentTerms(f.numerator, parameters))
+                for (std::size_t p = 0; p < parameters.size(); ++p)
+                    if (t.exponents[p] != 0) out[2 * p + (t.exponents[p] < 0 ? 1 : 0)] = true;
         } else {
-            s.side[2 * p] = s.side[2 * p + 1] = (mask >> p) & 1;
+            for (std::size_t p = 0; p < parameters.size(); ++p)
+                if (m.op(k).has(parameters[p])) out[2 * p] = true;
         }
     }
-    return s;
+    return out;
 }
 
 std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
@@ -205,7 +225,8 @@ Form variableSplitting(const matrix& m, const Split& split, const std::vector<sy
 namespace {
 // The candidates: the splits of `splits` (made one at a time, never all at once), scored by the
 // written order of their forms.
-SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::function<Split(long)> splitOf, long count) {
+SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::function<Split(long)> splitOf, long count,
+                       unsigned long long skipped) {
     auto formOf = [m, options, splitOf](long k) {
         return variableSplitting(m, splitOf(k), options.parameters, options.svdTolerance);
     };
@@ -214,12 +235,13 @@ SearchSpace splitSpace(const matrix& m, const PassOptions& options, std::functio
     space.what = "splits";
     space.groupOf = [](long) { return std::size_t{0}; };
     space.score = [formOf, options](long k) { return totalWrittenOrder(formOf(k), options.parameters); };
-    space.assemble = [formOf, options, splitOf, count](const Winners& won) {
+    space.assemble = [formOf, options, splitOf, count, skipped](const Winners& won) {
         const std::vector<long>& winners = won.best;
         if (winners[0] < 0) throw InputError("variable splitting: no split could be evaluated: " + won.firstFailure);
         Rewritten out{formOf(winners[0]), {}};
         out.choices.split = describeSplit(splitOf(winners[0]), options.parameters);
         out.choices.splitsSearched = count;
+        out.choices.splitsSkipped = skipped;
         return out;
     };
     return space;
@@ -229,11 +251,12 @@ SearchSpace splitSpace(const matrix& m, const PassOptions& options, bool separat
     if (!options.split.empty()) {
         const Split given = parseSplit(options.split, options.parameters);
         return splitSpace(
-            m, options, [given](long) { return given; }, 1);
+            m, options, [given](long) { return given; }, 1, 0);
     }
-    const SplitSet set(options.parameters.size(), separateReciprocals);
+    const SplitSet set(options.parameters.size(), separateReciprocals, occurringVariables(m, options.parameters));
     return splitSpace(
-        m, options, [set](long k) { return set[static_cast<unsigned long long>(k)]; }, static_cast<long>(set.size()));
+        m, options, [set](long k) { return set[static_cast<unsigned long long>(k)]; }, static_cast<long>(set.size()),
+        set.unprunedSize() - set.size());
 }
 }  // namespace
 

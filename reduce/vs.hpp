@@ -13,19 +13,27 @@ struct Split {
 Split parseSplit(const std::string& text, const std::vector<GiNaC::symbol>& parameters);  // "m,V/Xcg,Zcg"
 std::string describeSplit(const Split& split, const std::vector<GiNaC::symbol>& parameters);
 // All splits up to mirror images, split k made on demand; each parameter with its reciprocal
-// unless `separateReciprocals`. More than kMaxSplitVariables variables are refused (InputError).
+// unless `separateReciprocals`. Variables that do not occur (occurring[2p] for delta_p,
+// occurring[2p+1] for its reciprocal; empty: all occur) stay on the v side: their side changes
+// nothing. More than kMaxSplitVariables occurring variables are refused (InputError).
 constexpr std::size_t kMaxSplitVariables = 62;
 class SplitSet {
 public:
-    SplitSet(std::size_t parameters, bool separateReciprocals);
+    SplitSet(std::size_t parameters, bool separateReciprocals, const std::vector<bool>& occurring = {});
     unsigned long long size() const { return count_; }
     Split operator[](unsigned long long k) const;
+    // The splits of all variables, occurring or not (what the search would cost without the pruning).
+    unsigned long long unprunedSize() const { return unpruned_; }
 
 private:
     std::size_t parameters_;
-    bool separate_;
-    unsigned long long count_;
+    std::vector<std::vector<std::size_t>> free_;  // per mask bit: the variables it moves together
+    unsigned long long count_, unpruned_;
 };
+// Which variables occur in a matrix (the layout of SplitSet's `occurring`): delta_p in any entry,
+// delta_p^-1 in a Laurent entry with a negative power of delta_p (a rational entry goes through a
+// polynomial fraction, whose numerator and denominator hold positive powers only).
+std::vector<bool> occurringVariables(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters);
 std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals);  // small sets (tests)
 
 // G = V U for one split, row- or column-wise (the smaller), each factor by the ETD.

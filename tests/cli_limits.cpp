@@ -109,16 +109,20 @@ TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
     const auto wide = runProgram("realize -e \"x^2 + x\" -p x:-1e200:1e200 --normalize --minimize nd");
     CHECK(wide.status == 3);  // refused with the reason, at once
 
-    std::string names16, names40;
-    const std::string sum16 = sumOf(16, &names16), sum40 = sumOf(40, &names40);
+    // Reciprocals that do not occur are not searched: 32 parameters are 2^31 splits.
+    std::string names32, names40, names64;
+    const std::string sum32 = sumOf(32, &names32), sum40 = sumOf(40, &names40), sum64 = sumOf(64, &names64);
     const auto splits =
-        runProgram("realize -e " + sum16 + " -p " + names16 + " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
+        runProgram("realize -e " + sum32 + " -p " + names32 + " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
     CHECK(splits.status == 0);
     CHECK_THAT(splits.output,
                Catch::Contains("\"candidates\": 2147483648") && Catch::Contains("\"interrupted\": \"time limit\""));
-    const auto tooMany = runProgram("realize -e " + sum40 + " -p " + names40 + " -m vs_etd --tryhard");
+    const auto tooMany = runProgram("realize -e " + sum64 + " -p " + names64 + " -m vs_etd --tryhard");
     CHECK(tooMany.status == 1);
-    CHECK_THAT(tooMany.output, Catch::Contains("variable splitting over 80 variables"));
+    CHECK_THAT(tooMany.output, Catch::Contains("variable splitting over 64 variables"));
+    const auto withReciprocals = runProgram("realize -e \"" + sum32 + " + 1/p0\" -p p0:1:2" + names32.substr(2) +
+                                            " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
+    CHECK_THAT(withReciprocals.output, Catch::Contains("\"candidates\": 4294967296"));
     const auto plain = runProgram("realize -e " + sum40 + " -p " + names40 + " -m vs_etd --time-limit 1");
     CHECK(plain.status == 0);
     CHECK_THAT(plain.output, Catch::Contains("stopped by the time limit"));
@@ -135,11 +139,19 @@ TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
 
 TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
     const std::string out = "/tmp/lfrc-limits-interrupt.txt";
-    const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --no-timing " +
-                                example("hecker_roll_descriptor") + " > " + out +
+    // A sum of 24 parameters: its try-hard searches (2^23 splits) outlast the 2 s before Ctrl-C.
+    std::string names, sum = sumOf(24, &names), parameters;
+    for (std::size_t k = 0, start = 0; k <= names.size(); ++k)
+        if (k == names.size() || names[k] == ',') {
+            parameters += (parameters.empty() ? "\"" : ", \"") + names.substr(start, k - start) + "\"";
+            start = k + 1;
+        }
+    const std::string model = lfrc::test::writeTestFile(
+        "limits-interrupt.json", "{\"parameters\": [" + parameters + "], \"matrix\": [[\"" + sum + "\"]]}");
+    const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --no-timing " + model + " > " + out +
                                 " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
     REQUIRE(std::system(command.c_str()) == 0);
     std::ifstream in(out);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains("  none ") && Catch::Contains("status=0"));
+    CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains(" none ") && Catch::Contains("status=0"));
 }

@@ -1,5 +1,6 @@
 // Variable splitting (section 3.5): factorizations, condensation, splits.
 #include <catch2/catch.hpp>
+#include <set>
 
 #include "tests/support.hpp"
 
@@ -66,4 +67,28 @@ TEST_CASE("splits: parsing, reciprocals, enumeration without mirror images", "[r
     CHECK_THROWS_AS(reduce::parseSplit("d1,q/d2,d3", v.all), Error);  // unknown name
     CHECK(reduce::allSplits(3, false).size() == 4);
     CHECK(reduce::allSplits(3, true).size() == 32);
+}
+
+TEST_CASE("splits: variables that do not occur are not searched", "[reduce][vs]") {
+    Vars v;
+    // d1 and d2 occur, d3 and every reciprocal but d2's do not.
+    const GiNaC::matrix m{{v.d1 + 1 / v.d2, v.d2 * v.d1}};
+    const std::vector<bool> occurring = reduce::occurringVariables(m, v.all);
+    CHECK(occurring == std::vector<bool>{true, false, true, true, false, false});
+    const reduce::SplitSet pruned(3, true, occurring);
+    CHECK(pruned.size() == 4);  // 2^(3 - 1): the three occurring variables, up to mirror images
+    CHECK(pruned.unprunedSize() == 32);
+    std::set<std::vector<bool>> seen;
+    for (unsigned long long k = 0; k < pruned.size(); ++k) {
+        const reduce::Split s = pruned[k];
+        CHECK_FALSE(s.side[1]);  // d1^-1, d3 and d3^-1 stay on the v side
+        CHECK_FALSE(s.side[4]);
+        CHECK_FALSE(s.side[5]);
+        CHECK_FALSE(s.side[3]);  // the last occurring variable (d2^-1) too: no mirror images
+        seen.insert(s.side);
+    }
+    CHECK(seen.size() == 4);
+    // The rational entry's parameters occur through its fraction, with positive powers only.
+    CHECK(reduce::occurringVariables(GiNaC::matrix{{1 / (1 + v.d1 * v.d3)}}, v.all) ==
+          std::vector<bool>{true, false, false, false, true, false});
 }

@@ -66,7 +66,8 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
     const auto& choices = result.choices;
     if (!choices.split.empty()) {
-        out["split"] = Json{{"split", choices.split}, {"searched", choices.splitsSearched}};
+        out["split"] =
+            Json{{"split", choices.split}, {"searched", choices.splitsSearched}, {"skipped", choices.splitsSkipped}};
         if (!choices.stopped.empty()) out["split"]["interrupted"] = choices.stopped;
     }
     if (!choices.parameterOrder.empty()) {
@@ -135,6 +136,9 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     const auto& choices = result.choices;
     if (!choices.split.empty())
         os << "split     " << choices.split << " (best of " << choices.splitsSearched << " searched"
+           << (choices.splitsSkipped ? ", " + std::to_string(choices.splitsSkipped) +
+                                           " skipped: they move only variables that do not occur"
+                                     : "")
            << (choices.stopped.empty() ? "" : ", stopped by the " + choices.stopped) << ")\n";
     if (result.search) {
         os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates
