@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cas/error.hpp"
+#include "cas/expression.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;
@@ -39,7 +40,9 @@ void CompiledExpression::compile(const ex& e, const std::vector<symbol>& paramet
         return;
     }
     if (is_a<add>(e) || is_a<mul>(e)) {
-        for (const auto& operand : e) compile(operand, parameters);
+        // In canonical order: GiNaC's own order follows addresses, and the rounding of a sum
+        // follows its order, so the value would change from run to run in the last bits.
+        for (const auto& operand : sortedOperands(e)) compile(operand, parameters);
         program_.push_back({is_a<add>(e) ? Op::Add : Op::Mul, 0, static_cast<int>(e.nops())});
         return;
     }
