@@ -3,7 +3,7 @@
 namespace lfrc::cas {
 
 RankedSvd rankedSvd(const Eigen::MatrixXd& X, double relativeTolerance, unsigned options) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(X, options);
+    Eigen::BDCSVD<Eigen::MatrixXd> svd(X, options);
     svd.setThreshold(relativeTolerance);
     return {svd, X.size() == 0 ? 0 : svd.rank()};
 }
@@ -28,7 +28,7 @@ Eigen::MatrixXd blockHankel(const std::vector<Eigen::MatrixXd>& blocks, std::siz
 
 Eigen::MatrixXd orthonormalBasis(const Eigen::MatrixXd& X, double absoluteThreshold) {
     if (X.cols() == 0 || X.rows() == 0) return Eigen::MatrixXd(X.rows(), 0);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU);
+    Eigen::BDCSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU);
     const auto& sigma = svd.singularValues();
     const Eigen::Index rank = (sigma.array() > absoluteThreshold).count();
     return svd.matrixU().leftCols(rank);

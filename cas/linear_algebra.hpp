@@ -7,9 +7,10 @@
 namespace lfrc::cas {
 
 // The SVD of X with its numerical rank: singular values at most `relativeTolerance` times the
-// largest count as zero (Eigen's setThreshold / rank()).
+// largest count as zero (Eigen's setThreshold / rank()). Eigen's divide-and-conquer BDCSVD, which
+// is the one-sided Jacobi SVD below 16 columns and far faster above.
 struct RankedSvd {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+    Eigen::BDCSVD<Eigen::MatrixXd> svd;
     Eigen::Index rank;
 };
 RankedSvd rankedSvd(const Eigen::MatrixXd& X, double relativeTolerance, unsigned options);
