@@ -12,6 +12,7 @@
 #include "realize/driver/compare.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
+#include "realize/lfr/normalize.hpp"
 
 using Clock = std::chrono::steady_clock;
 
@@ -197,6 +198,30 @@ int main(int argc, char** argv) {
         if (!row.order.empty()) name += " order " + row.order[0] + ",..";
         std::printf("%-34s %-9s %6ld %-14s %12.4f  %s\n", name.c_str(), row.minimize, (long)result.lfr.order(),
                     blocks.c_str(), best, row.published);
+    }
+
+    // Large sparse realizations (target: generic `none`, order 1091, normalized in under 50 ms).
+    std::printf("\n%-34s %6s %12s\n", "sparse paths", "order", "seconds");
+    {
+        const lfrc::cas::Model generic = lfrc::cas::readModelFile(dir + "/belcastro_generic.json");
+        lfrc::realize::RealizeOptions options;
+        options.verify.samples = 1;
+        const lfrc::realize::Lfr none = lfrc::realize::realizeModel(generic, options).lfr;
+        const auto maps = lfrc::realize::normalizationMaps(generic);
+        double best = 1e9;
+        for (int r = 0; r < repeats; ++r) {
+            auto t0 = Clock::now();
+            lfrc::realize::normalize(none, maps);
+            best = std::min(best, seconds(t0));
+        }
+        std::printf("%-34s %6ld %12.4f\n", "normalize generic none", (long)none.order(), best);
+        best = 1e9;
+        for (int r = 0; r < repeats; ++r) {
+            auto t0 = Clock::now();
+            lfrc::realize::evaluate(none, [](int p) { return p < 0 ? 1.0 : 0.5; });
+            best = std::min(best, seconds(t0));
+        }
+        std::printf("%-34s %6ld %12.4f\n", "evaluate generic none at a point", (long)none.order(), best);
     }
 
     // Hostile sizes (the reliability issue): each must end within its limit with a result.

@@ -304,6 +304,16 @@ namespace {
 constexpr double kSingularRcond = 1e-14;
 }  // namespace
 
+bool worthSparse(const MatrixXd& A) { return A.rows() > 64 && (A.array() != 0).count() < A.size() / 8; }
+
+Eigen::SparseMatrix<double> identityMinus(const MatrixXd& A, const Eigen::VectorXd& d) {
+    Eigen::SparseMatrix<double> S = (MatrixXd(A * d.asDiagonal())).sparseView();
+    S = -S;
+    for (Index i = 0; i < A.rows(); ++i) S.coeffRef(i, i) += 1.0;
+    S.makeCompressed();
+    return S;
+}
+
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
     return evaluate(a, valueOf, Conditioning::Checked);
 }
@@ -315,14 +325,9 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
     MatrixXd X;
     // Realizations are mostly sparse: beyond small sizes a sparse LU is far cheaper than a dense one.
     const Index n = a.n();
-    const Index nonZeros = (a.A().array() != 0).count();
-    if (n > 64 && nonZeros < n * n / 8) {
-        Eigen::SparseMatrix<double> S = (MatrixXd(a.A() * d.asDiagonal())).sparseView();
-        S = -S;
-        for (Index i = 0; i < n; ++i) S.coeffRef(i, i) += 1.0;
-        S.makeCompressed();
+    if (worthSparse(a.A())) {
         Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-        lu.compute(S);
+        lu.compute(identityMinus(a.A(), d));
         if (lu.info() != Eigen::Success) throw NumericalError(singular);
         X = lu.solve(MatrixXd(a.B()));
     } else {

@@ -3,6 +3,7 @@
 // constant block `1` (and, for descriptor models, the integrator block `1/s`).
 #pragma once
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <functional>
 #include <optional>
 #include <string>
@@ -91,6 +92,11 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf);
 // exact); only a non-finite value throws.
 enum class Conditioning { Checked, Unchecked };
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Conditioning conditioning);
+// Shared by evaluation and normalization: whether I - A Delta deserves a sparse LU (beyond small
+// sizes, mostly zeros, as realizations are), and that matrix for the diagonal d of Delta.
+bool worthSparse(const MatrixXd& A);
+Eigen::SparseMatrix<double> identityMinus(const MatrixXd& A, const Eigen::VectorXd& d);
+
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
 Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf);
 // Nested substitution of parameter `param` by the scalar LFR `by`

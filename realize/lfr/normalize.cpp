@@ -40,24 +40,38 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
         if (!constant) keptBlocks.push_back(b);
         k += b.size;
     }
-    MatrixXd S = MatrixXd::Identity(n, n) - a.A() * dN.asDiagonal();
     // Exact poles are caught on the model (cas::Model::nominalPole); here a singular S shows as
     // non-finite numbers (an rcond threshold would depend on the scaling of the parameters).
-    Eigen::PartialPivLU<MatrixXd> lu(S);
-    MatrixXd XA = lu.solve(MatrixXd(a.A())), XB = lu.solve(MatrixXd(a.B()));
-    MatrixXd Abar = MatrixXd(aN.asDiagonal()) + bN.asDiagonal() * XA * cN.asDiagonal();
-    MatrixXd Bbar = bN.asDiagonal() * XB;
-    MatrixXd Cbar = a.C() * (dN.asDiagonal() * XA + MatrixXd::Identity(n, n)) * cN.asDiagonal();
-    MatrixXd Dbar = a.D() + a.C() * dN.asDiagonal() * XB;
-    if (!(Abar.allFinite() && Bbar.allFinite() && Cbar.allFinite() && Dbar.allFinite()))
-        throw NumericalError("pole at the nominal point: E - A Delta_nom is singular, so the LFR cannot be normalized");
-    // (2.35): rows and columns of the constant block are zero and drop out.
+    // Large realizations are sparse: a sparse LU of S and a sparse S^-1 A instead of O(n^3).
+    const char* pole = "pole at the nominal point: E - A Delta_nom is singular, so the LFR cannot be normalized";
+    Eigen::SparseMatrix<double> XA;
+    MatrixXd XB;
+    if (worthSparse(a.A())) {
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+        lu.compute(identityMinus(a.A(), dN));
+        if (lu.info() != Eigen::Success) throw NumericalError(pole);
+        XA = lu.solve(Eigen::SparseMatrix<double>(MatrixXd(a.A()).sparseView()));
+        XB = lu.solve(MatrixXd(a.B()));
+    } else {
+        Eigen::PartialPivLU<MatrixXd> lu(MatrixXd::Identity(n, n) - a.A() * dN.asDiagonal());
+        XA = MatrixXd(lu.solve(MatrixXd(a.A()))).sparseView();
+        XB = lu.solve(MatrixXd(a.B()));
+    }
+    // (2.32) assembled straight into M; (2.35): rows and columns of the constant block drop out.
     const Index r = kept.size();
-    MatrixXd M(r + a.rows(), r + a.cols());
-    M.topLeftCorner(r, r) = Abar(kept, kept);
-    M.topRightCorner(r, a.cols()) = Bbar(kept, Eigen::all);
+    std::vector<Index> position(n, -1);
+    for (Index k = 0; k < r; ++k) position[kept[k]] = k;
+    MatrixXd M = MatrixXd::Zero(r + a.rows(), r + a.cols());
+    for (Index k = 0; k < r; ++k) M(k, k) = aN(kept[k]);
+    for (Index j = 0; j < XA.outerSize(); ++j)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(XA, j); it; ++it)
+            if (position[it.row()] >= 0 && position[j] >= 0)
+                M(position[it.row()], position[j]) += bN(it.row()) * it.value() * cN(j);
+    M.topRightCorner(r, a.cols()) = (bN.asDiagonal() * XB)(kept, Eigen::all);
+    const MatrixXd Cbar = (MatrixXd(a.C() * dN.asDiagonal()) * XA + a.C()) * cN.asDiagonal();
     M.bottomLeftCorner(a.rows(), r) = Cbar(Eigen::all, kept);
-    M.bottomRightCorner(a.rows(), a.cols()) = Dbar;
+    M.bottomRightCorner(a.rows(), a.cols()) = a.D() + a.C() * dN.asDiagonal() * XB;
+    if (!M.allFinite()) throw NumericalError(pole);
     return mergeBlocks(Lfr(std::move(M), keptBlocks, a.rows(), a.cols()));
 }
 
