@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "realize/check/bound.hpp"
+#include "realize/driver/pipeline.hpp"
 #include "tests/support.hpp"
 
 using namespace lfrc;
@@ -53,4 +54,19 @@ TEST_CASE("the modular bound of a high power is fast and exact", "[realize][boun
     m.setMatrix({{"(d1 + d2)^300"}});
     const OrderBound b = orderBound(m);
     CHECK(b.blocks == std::vector<long>{300, 300});
+}
+
+TEST_CASE("the bound of a descriptor system: its transfer matrix at a rational frequency", "[realize][bound]") {
+    // The single-track model as a descriptor system and in standard form have the same bound.
+    const auto descriptor = orderBound(test::example("hecker_single_track_descriptor"));
+    const auto standard = orderBound(test::example("hecker_single_track_std"));
+    CHECK(descriptor.lowerBound == 6);
+    CHECK(descriptor.blocks == standard.blocks);
+    // Roll dynamics: 11 {1,1,2,1,2,2,2}, which vs_etd and nasa reach, so 11 is its minimal order.
+    const auto roll = orderBound(test::example("hecker_roll_descriptor"));
+    CHECK(roll.lowerBound == 11);
+    CHECK(roll.blocks == std::vector<long>{1, 1, 2, 1, 2, 2, 2});
+    RealizeOptions options;
+    options.method = "vs_etd";
+    CHECK(realizeModel(test::example("hecker_roll_descriptor"), options).lfr.order() >= roll.lowerBound);
 }

@@ -145,11 +145,39 @@ constexpr int kBoundPrimes = 2;
 
 }  // namespace
 
+namespace {
+
+// A descriptor system at a fixed frequency: G(delta, s0) = C (s0 E - A)^-1 B + D. Its LFR is the
+// system's with the integrator block 1/s closed at 1/s0, parameter blocks unchanged, so each of its
+// one-parameter minimal orders bounds the system's block of that parameter too.
+matrix transferAt(const cas::DescriptorSystem& system, const numeric& s0) {
+    const matrix pencil = system.E.mul_scalar(s0).sub(system.A);
+    const matrix G = system.C.mul(pencil.inverse()).mul(system.B).add(system.D);
+    matrix out(G.rows(), G.cols());
+    for (unsigned i = 0; i < G.rows(); ++i)
+        for (unsigned j = 0; j < G.cols(); ++j) out(i, j) = G(i, j).normal();
+    return out;
+}
+
+}  // namespace
+
 OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmetic arithmetic) {
-    if (!model.hasMatrix()) throw InputError("the lower bound needs a matrix model");
     const auto& parameters = model.parameters();
-    const matrix& G = model.matrix();
     std::mt19937_64 gen(seed);
+    matrix G;
+    if (model.hasMatrix()) {
+        G = model.matrix();
+    } else {
+        // A regular frequency among s0 = 1/2 + k/7 (a pencil singular for every s0 is not a system).
+        for (int k = 0;; ++k) {
+            try {
+                G = transferAt(*model.system(), numeric(1, 2) + numeric(k, 7));
+                break;
+            } catch (const std::runtime_error&) {
+                if (k > 20) throw InputError("lower bound: s E - A is singular at every frequency tried");
+            }
+        }
+    }
     OrderBound bound;
     const cas::InterruptGuard interrupt;  // Ctrl-C: the parameters done so far still bound the order
     for (std::size_t i = 0; i < parameters.size(); ++i) {

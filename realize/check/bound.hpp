@@ -21,8 +21,9 @@ struct OrderBound {
 // minors), or exactly over Q (slow for high degrees; kept to cross-check the modular one).
 enum class BoundArithmetic { Modular, Rational };
 
-// For each parameter, the others are fixed at random rational points of the box and the minimal
-// order of the one-parameter matrix G_i(delta_i) is computed exactly: its McMillan degree, the rank
+// For each parameter, the others are fixed at random rational points of the box (a descriptor
+// system also at a rational frequency s0) and the minimal order of the one-parameter matrix
+// G_i(delta_i) is computed exactly: its McMillan degree, the rank
 // of the block Hankel matrix of its Taylor coefficients at a regular rational point.
 OrderBound orderBound(const cas::Model& model, std::uint64_t seed = 1,
                       BoundArithmetic arithmetic = BoundArithmetic::Modular);

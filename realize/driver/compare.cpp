@@ -60,10 +60,6 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
         if (out.rows[k].verified() && (out.best < 0 || betterRow(*r, *out.rows[out.best].result)))
             out.best = static_cast<int>(k);
     }
-    if (!model.hasMatrix()) {
-        out.boundNote = "the lower bound [Hecker, §3.6] is computed for matrix models";
-        return out;
-    }
     try {
         out.bound = orderBound(model);
     } catch (const Error& e) {
