@@ -3,6 +3,9 @@
 #include "cas/error.hpp"
 #include "cas/interrupt.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace lfrc::realize {
 
 namespace {
@@ -32,6 +35,179 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
     return row;
 }
 
+// A row as plain text, to come back from its worker process: numbers in hexadecimal floating
+// point (exact), texts with their length first. Rows made in this process take the same road, so
+// the table cannot depend on the number of workers. What a row carries: the LFRs, their checks,
+// the notes, the split and parameter order chosen and the search summary (not the rewritten form).
+class RowWriter {
+public:
+    void number(double x) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%a ", x);
+        out_ += b;
+    }
+    void integer(long long x) { out_ += std::to_string(x) + " "; }
+    void text(const std::string& t) { out_ += std::to_string(t.size()) + ":" + t + " "; }
+    void lfr(const Lfr& a) {
+        integer(a.rows());
+        integer(a.cols());
+        integer(static_cast<long long>(a.blocks().size()));
+        for (const auto& b : a.blocks()) integer(b.param), integer(b.size);
+        for (Index j = 0; j < a.M().cols(); ++j)
+            for (Index i = 0; i < a.M().rows(); ++i) number(a.M()(i, j));
+    }
+    void check(const Verification& v) {
+        number(v.maxAbsoluteError), number(v.maxRelativeError), integer(v.samples), integer(v.replaced);
+        number(v.tolerance), integer(v.passed), text(v.failure);
+    }
+    std::string str() const { return out_; }
+
+private:
+    std::string out_;
+};
+
+class RowReader {
+public:
+    explicit RowReader(std::string in) : in_(std::move(in)) {}
+    double number() { return std::strtod(token().c_str(), nullptr); }
+    long long integer() { return std::stoll(token()); }
+    std::string text() {
+        const std::size_t colon = in_.find(':', at_);
+        LFRC_ASSERT(colon != std::string::npos, "a row's text has its length");
+        const std::size_t length = std::stoul(in_.substr(at_, colon - at_));
+        std::string t = in_.substr(colon + 1, length);
+        at_ = colon + 1 + length + 1;
+        return t;
+    }
+    Lfr lfr() {
+        const Index rows = integer(), cols = integer();
+        std::vector<Block> blocks(static_cast<std::size_t>(integer()));
+        Index n = 0;
+        for (auto& b : blocks) {
+            b.param = static_cast<int>(integer());
+            b.size = integer();
+            n += b.size;
+        }
+        MatrixXd M(n + rows, n + cols);
+        for (Index j = 0; j < M.cols(); ++j)
+            for (Index i = 0; i < M.rows(); ++i) M(i, j) = number();
+        return Lfr(std::move(M), std::move(blocks), rows, cols);
+    }
+    Verification check() {
+        Verification v;
+        v.maxAbsoluteError = number();
+        v.maxRelativeError = number();
+        v.samples = static_cast<int>(integer());
+        v.replaced = static_cast<int>(integer());
+        v.tolerance = number();
+        v.passed = integer() != 0;
+        v.failure = text();
+        return v;
+    }
+
+private:
+    std::string token() {
+        const std::size_t space = in_.find(' ', at_);
+        LFRC_ASSERT(space != std::string::npos, "a row's number is complete");
+        std::string t = in_.substr(at_, space - at_);
+        at_ = space + 1;
+        return t;
+    }
+    std::string in_;
+    std::size_t at_ = 0;
+};
+
+std::string rowText(const ComparisonRow& row) {
+    RowWriter w;
+    w.text(row.failure);
+    w.integer(row.result.has_value());
+    if (!row.result) return w.str();
+    const RealizeResult& r = *row.result;
+    w.lfr(r.lfr);
+    w.lfr(r.unminimized);
+    w.integer(r.normalized);
+    w.check(r.check);
+    w.check(r.unminimizedCheck);
+    w.text(r.minimizationNote);
+    w.text(r.methodNote);
+    w.text(r.wellPosedness);
+    w.number(r.seconds);
+    w.text(r.choices.split);
+    w.integer(r.choices.splitsSearched);
+    w.integer(static_cast<long long>(r.choices.splitsSkipped));
+    w.text(r.choices.stopped);
+    w.integer(static_cast<long long>(r.choices.parameterOrder.size()));
+    for (const auto& p : r.choices.parameterOrder) w.text(p.get_name());
+    w.integer(r.search.has_value());
+    if (r.search) w.integer(r.search->candidates), w.integer(r.search->evaluated), w.text(r.search->stopped);
+    return w.str();
+}
+
+void readRow(const std::string& text, const cas::Model& model, ComparisonRow& row) {
+    RowReader in(text);
+    row.failure = in.text();
+    if (in.integer() == 0) return;
+    RealizeResult r;
+    r.method = row.method;
+    r.lfr = in.lfr();
+    r.unminimized = in.lfr();
+    r.normalized = in.integer() != 0;
+    r.check = in.check();
+    r.unminimizedCheck = in.check();
+    r.minimizationNote = in.text();
+    r.methodNote = in.text();
+    r.wellPosedness = in.text();
+    r.seconds = in.number();
+    r.choices.split = in.text();
+    r.choices.splitsSearched = in.integer();
+    r.choices.splitsSkipped = static_cast<unsigned long long>(in.integer());
+    r.choices.stopped = in.text();
+    for (long long k = in.integer(); k > 0; --k)
+        r.choices.parameterOrder.push_back(model.parameters().at(model.parameterIndex(in.text())).symbol);
+    if (in.integer() != 0) {
+        SearchSummary summary;
+        summary.candidates = in.integer();
+        summary.evaluated = in.integer();
+        summary.stopped = in.text();
+        r.search = summary;
+    }
+    row.result = std::move(r);
+}
+
+std::string boundText(const cas::Model& model) {
+    RowWriter w;
+    try {
+        const OrderBound b = orderBound(model);
+        w.integer(1);
+        w.integer(b.lowerBound);
+        w.integer(b.simpleBound);
+        for (const auto* list : {&b.blocks, &b.simpleBlocks}) {
+            w.integer(static_cast<long long>(list->size()));
+            for (long x : *list) w.integer(x);
+        }
+        w.text(b.note);
+    } catch (const Error& e) {
+        w.integer(0);
+        w.text(e.what());
+    }
+    return w.str();
+}
+
+void readBound(const std::string& text, Comparison& out) {
+    RowReader in(text);
+    if (in.integer() == 0) {
+        out.boundNote = in.text();
+        return;
+    }
+    OrderBound b;
+    b.lowerBound = in.integer();
+    b.simpleBound = in.integer();
+    for (auto* list : {&b.blocks, &b.simpleBlocks})
+        for (long long k = in.integer(); k > 0; --k) list->push_back(in.integer());
+    b.note = in.text();
+    out.bound = std::move(b);
+}
+
 bool betterRow(const RealizeResult& a, const RealizeResult& b) {
     return a.lfr.order() < b.lfr.order() ||
            (a.lfr.order() == b.lfr.order() && a.unminimized.order() < b.unminimized.order());
@@ -40,30 +216,51 @@ bool betterRow(const RealizeResult& a, const RealizeResult& b) {
 }  // namespace
 
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
+    checkSearchOptions(options.search);
     Comparison out;
     if (!options.allowPoles) out.wellPosedness = model.checkPolesInBox();
-    const cas::InterruptGuard interrupt;  // Ctrl-C: the rows so far are kept, the rest not run
-    for (const auto& method : methods()) {
-        if (interrupt.requested()) {
-            ComparisonRow skipped;
-            skipped.method = method.name;
-            skipped.failure = "not run (interrupted)";
-            out.rows.push_back(skipped);
-            continue;
+    const cas::InterruptGuard interrupt;  // Ctrl-C: the rows done are kept, the rest not run
+    const auto& list = methods();
+    out.rows.resize(list.size());
+    for (std::size_t k = 0; k < list.size(); ++k) out.rows[k].method = list[k].name;
+    // The methods in worker processes, one per core; a method's own search runs in its worker.
+    CompareOptions inner = options;
+    inner.search.workers = 1;
+    inner.search.progress = false;
+    const int workers = workerCount(options.search.workers);
+    // Task k < methods: that method's row; the last task: the lower bound.
+    const long tasks = static_cast<long>(list.size()) + 1, boundTask = tasks - 1;
+    std::vector<bool> done(list.size(), false);
+    auto runRow = [&](long k) {
+        return k == boundTask ? boundText(model) : rowText(compareRow(model, list[k], inner));
+    };
+    auto collect = [&](long k, std::optional<std::string> text) {
+        if (k == boundTask) {
+            if (text) readBound(*text, out);
+            else out.boundNote = "the worker process of the lower bound died";
+            return;
         }
-        out.rows.push_back(compareRow(model, method, options));
-        if (interrupt.requested()) out.rows.back().failure = "interrupted (Ctrl-C) during this row";
+        ComparisonRow& row = out.rows[k];
+        row.tryHard = !options.quick && list[k].accepts(kTakesTryHard);
+        if (text) readRow(*text, model, row);
+        else row.failure = "its worker process died";
+        if (interrupt.requested() && row.result) row.failure = "interrupted (Ctrl-C) during this row";
+        done[k] = true;
+    };
+    if (workers <= 1) {
+        for (long k = 0; k < boundTask && !interrupt.requested(); ++k) collect(k, runRow(k));
+        collect(boundTask, runRow(boundTask));  // after Ctrl-C too: it stops early with a valid bound
+    } else {
+        const std::vector<bool> started = runForked(tasks, workers, runRow, collect);
+        if (!started[boundTask]) collect(boundTask, runRow(boundTask));
     }
+    for (std::size_t k = 0; k < list.size(); ++k)
+        if (!done[k]) out.rows[k].failure = "not run (interrupted)";
     out.interrupted = interrupt.requested();
     for (std::size_t k = 0; k < out.rows.size(); ++k) {
         const auto& r = out.rows[k].result;
         if (out.rows[k].verified() && (out.best < 0 || betterRow(*r, *out.rows[out.best].result)))
             out.best = static_cast<int>(k);
-    }
-    try {
-        out.bound = orderBound(model);
-    } catch (const Error& e) {
-        out.boundNote = e.what();
     }
     return out;
 }

@@ -191,10 +191,88 @@ std::string stopReason(bool interrupted, bool complete) {
 }
 }  // namespace
 
+int workerCount(int workers) { return workers > 0 ? workers : cores(); }
+
+std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
+                            const std::function<void(long, std::optional<std::string>)>& onDone) {
+    struct Running {
+        long task;
+        pid_t pid;
+        int fd;
+        std::string text;
+    };
+    std::vector<bool> started(count, false);
+    std::vector<Running> running;
+    bool forwarded = false;
+    long next = 0;
+    const int most = workerCount(workers);
+    std::fflush(nullptr);
+    while (next < count || !running.empty()) {
+        while (next < count && static_cast<int>(running.size()) < most && !InterruptGuard::requested()) {
+            int pipefd[2];
+            if (pipe(pipefd) != 0) throw NumericalError("cannot create a pipe for a worker");
+            const pid_t pid = fork();
+            if (pid < 0) {
+                close(pipefd[0]);
+                close(pipefd[1]);
+                throw NumericalError("cannot fork a worker");
+            }
+            if (pid == 0) {  // the worker has its own copy of every GiNaC object
+                close(pipefd[0]);
+                std::string text;
+                try {
+                    text = task(next);
+                } catch (...) {  // a task reports its own failures; anything else is a dead worker
+                    _exit(1);
+                }
+                // The length first: a result cut short (a crash) is told from a complete one.
+                const std::string framed = std::to_string(text.size()) + "\n" + text;
+                for (std::size_t at = 0; at < framed.size();) {
+                    const ssize_t n = write(pipefd[1], framed.data() + at, framed.size() - at);
+                    if (n <= 0) _exit(1);
+                    at += static_cast<std::size_t>(n);
+                }
+                _exit(0);
+            }
+            close(pipefd[1]);
+            started[next] = true;
+            running.push_back({next++, pid, pipefd[0], {}});
+        }
+        if (next < count && InterruptGuard::requested()) next = count;  // no more tasks after Ctrl-C
+        if (InterruptGuard::requested() && !forwarded) {
+            for (const auto& r : running) kill(r.pid, SIGINT);  // they stop with what they have
+            forwarded = true;
+        }
+        if (running.empty()) break;
+        std::vector<pollfd> polls;
+        for (const auto& r : running) polls.push_back({r.fd, POLLIN, 0});
+        if (poll(polls.data(), polls.size(), 200) < 0) continue;
+        for (std::size_t k = running.size(); k-- > 0;) {
+            if (!(polls[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+            char buf[65536];
+            const ssize_t n = read(running[k].fd, buf, sizeof buf);
+            if (n > 0) {
+                running[k].text.append(buf, static_cast<std::size_t>(n));
+                continue;
+            }
+            close(running[k].fd);
+            waitpid(running[k].pid, nullptr, 0);
+            std::optional<std::string> result;
+            const std::string& text = running[k].text;
+            const std::size_t newline = text.find('\n');
+            if (newline != std::string::npos && text.size() - newline - 1 == std::stoul(text.substr(0, newline)))
+                result = text.substr(newline + 1);
+            const long done = running[k].task;
+            running.erase(running.begin() + static_cast<long>(k));
+            onDone(done, std::move(result));
+        }
+    }
+    return started;
+}
+
 SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options) {
     checkSearchOptions(options);
-    const int workers =
-        static_cast<int>(std::min<long>(options.workers > 0 ? options.workers : cores(), space.candidates));
+    const int workers = static_cast<int>(std::min<long>(workerCount(options.workers), space.candidates));
     SearchSummary summary;
     summary.candidates = space.candidates;
     reduce::Winners winners(space.groups);

@@ -3,6 +3,11 @@
 // numbers; per group the lowest score wins, ties to the lower index, so the result does not depend
 // on the number of workers. Ctrl-C stops the search with the best found so far.
 #pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "reduce/pass.hpp"
 
 namespace lfrc::realize {
@@ -28,5 +33,15 @@ struct SearchOutcome {
 };
 
 SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options);
+
+// Independent tasks 0..count-1, each in a forked process of its own (at most `workers` at a time,
+// 0: one per core), its result a text handed to onDone(task, text) in this process as it arrives
+// (a task that died without a complete result: onDone(task, nullopt)). Ctrl-C (the flag of an
+// InterruptGuard the caller holds) starts no more tasks and passes SIGINT on to the running ones,
+// whose results are still collected. Returns whether each task was started.
+std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
+                            const std::function<void(long, std::optional<std::string>)>& onDone);
+// The number of workers `workers` (0: one per core) stands for.
+int workerCount(int workers);
 
 }  // namespace lfrc::realize
