@@ -28,10 +28,15 @@ Eigen::MatrixXd blockHankel(const std::vector<Eigen::MatrixXd>& blocks, std::siz
 
 Eigen::MatrixXd orthonormalBasis(const Eigen::MatrixXd& X, double absoluteThreshold) {
     if (X.cols() == 0 || X.rows() == 0) return Eigen::MatrixXd(X.rows(), 0);
-    Eigen::BDCSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU);
-    const auto& sigma = svd.singularValues();
-    const Eigen::Index rank = (sigma.array() > absoluteThreshold).count();
-    return svd.matrixU().leftCols(rank);
+    // A column-pivoted QR: |R_kk| decrease, and the first k columns of Q span the k columns of X
+    // chosen; those with |R_kk| above the threshold make the basis. (Not BDCSVD: the bases are
+    // often taken of matrices whose singular values are nearly all equal, where Eigen 3.4.0's
+    // BDCSVD returned a U that was not orthonormal.)
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+    const Eigen::VectorXd r = qr.matrixQR().diagonal().cwiseAbs();
+    Eigen::Index rank = 0;
+    while (rank < r.size() && r(rank) > absoluteThreshold) ++rank;
+    return qr.householderQ() * Eigen::MatrixXd::Identity(X.rows(), rank);
 }
 
 }  // namespace lfrc::cas

@@ -8,7 +8,8 @@ namespace lfrc::cas {
 
 // The SVD of X with its numerical rank: singular values at most `relativeTolerance` times the
 // largest count as zero (Eigen's setThreshold / rank()). Eigen's divide-and-conquer BDCSVD, which
-// is the one-sided Jacobi SVD below 16 columns and far faster above.
+// is the one-sided Jacobi SVD below 16 columns and far faster above (every LFR built on it is
+// verified against its model).
 struct RankedSvd {
     Eigen::BDCSVD<Eigen::MatrixXd> svd;
     Eigen::Index rank;

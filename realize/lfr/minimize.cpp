@@ -43,45 +43,60 @@ Lfr controllablePart(const Lfr& a, double tolerance, Reduced reduced) {
         basis[b] = !reduced(a.blocks()[b].param)
                        ? MatrixXd::Identity(spans[b].size, spans[b].size)
                        : cas::orthonormalBasis(a.B().middleRows(spans[b].offset, spans[b].size), threshold);
+    // Only the directions added in the last round are multiplied by A: the images of the older
+    // ones are inside the subspace already. So the whole iteration costs one product with A.
+    std::vector<MatrixXd> fresh = basis;
     for (bool grown = true; grown;) {
         grown = false;
-        // A applied to the current subspace, all blocks at once.
         Index columns = 0;
-        for (const auto& v : basis) columns += v.cols();
-        MatrixXd W = MatrixXd::Zero(a.n(), columns);
+        for (const auto& v : fresh) columns += v.cols();
+        MatrixXd AW(a.n(), columns);
         Index c = 0;
         for (std::size_t b = 0; b < spans.size(); ++b) {
-            W.block(spans[b].offset, c, spans[b].size, basis[b].cols()) = basis[b];
-            c += basis[b].cols();
+            AW.middleCols(c, fresh[b].cols()) = a.A().middleCols(spans[b].offset, spans[b].size) * fresh[b];
+            c += fresh[b].cols();
         }
-        MatrixXd AW = a.A() * W;
         for (std::size_t b = 0; b < spans.size(); ++b) {
+            fresh[b] = MatrixXd(spans[b].size, 0);
             if (basis[b].cols() == spans[b].size) continue;
-            MatrixXd part = AW.middleRows(spans[b].offset, spans[b].size);
-            MatrixXd outside = part - basis[b] * (basis[b].transpose() * part);
-            MatrixXd extra = cas::orthonormalBasis(outside, threshold);
+            const MatrixXd part = AW.middleRows(spans[b].offset, spans[b].size);
+            MatrixXd extra = cas::orthonormalBasis(part - basis[b] * (basis[b].transpose() * part), threshold);
             if (extra.cols() == 0) continue;
+            // Orthogonal to the basis once more (against rounding), then orthonormal again.
+            extra = cas::orthonormalBasis(extra - basis[b] * (basis[b].transpose() * extra), 0.5);
+            if (extra.cols() == 0) continue;
+            LFRC_ASSERT(basis[b].cols() + extra.cols() <= spans[b].size, "a subspace fits its block");
             MatrixXd joined(spans[b].size, basis[b].cols() + extra.cols());
             joined << basis[b], extra;
-            basis[b] = cas::orthonormalBasis(joined, 0.5);  // re-orthonormalize; all singular values near 1
+            basis[b] = std::move(joined);
+            fresh[b] = std::move(extra);
             grown = true;
         }
     }
     Index kept = 0;
     for (const auto& v : basis) kept += v.cols();
     if (kept == a.n()) return a;
-    MatrixXd T = MatrixXd::Zero(a.n(), kept);
+    // [T' A T, T' B; C T, D] with T = diag(basis_b), block by block (T is block-diagonal).
     std::vector<Block> blocks;
+    std::vector<Index> at;  // column of block b in the kept coordinates
     Index c = 0;
     for (std::size_t b = 0; b < spans.size(); ++b) {
-        T.block(spans[b].offset, c, spans[b].size, basis[b].cols()) = basis[b];
         blocks.push_back({a.blocks()[b].param, basis[b].cols()});
+        at.push_back(c);
         c += basis[b].cols();
     }
+    MatrixXd AT(a.n() + a.rows(), kept);  // [A; C] T
+    for (std::size_t b = 0; b < spans.size(); ++b)
+        AT.middleCols(at[b], basis[b].cols()) =
+            a.M().block(0, spans[b].offset, a.n() + a.rows(), spans[b].size) * basis[b];
     MatrixXd M(kept + a.rows(), kept + a.cols());
-    M.topLeftCorner(kept, kept) = T.transpose() * a.A() * T;
-    M.topRightCorner(kept, a.cols()) = T.transpose() * a.B();
-    M.bottomLeftCorner(a.rows(), kept) = a.C() * T;
+    for (std::size_t b = 0; b < spans.size(); ++b) {
+        M.middleRows(at[b], basis[b].cols()).leftCols(kept) =
+            basis[b].transpose() * AT.middleRows(spans[b].offset, spans[b].size);
+        M.middleRows(at[b], basis[b].cols()).rightCols(a.cols()) =
+            basis[b].transpose() * a.B().middleRows(spans[b].offset, spans[b].size);
+    }
+    M.bottomLeftCorner(a.rows(), kept) = AT.bottomRows(a.rows());
     M.bottomRightCorner(a.rows(), a.cols()) = a.D();
     return Lfr(std::move(M), blocks, a.rows(), a.cols());
 }
