@@ -69,7 +69,34 @@ OneParameter fixOthers(const matrix& G, const std::vector<cas::Parameter>& param
     }
 }
 
-// Step 2: a rational expansion point where no denominator vanishes.
+// Step 2: how many block rows the Hankel matrix needs: at least the McMillan degree. A polynomial
+// matrix of degree d: exactly d (its Taylor coefficients c_1..c_d at any point hold everything). A
+// rational one: at most, per row, the degree of the row's common denominator plus its excess of
+// numerator degree (a row realizes in that many states), summed over the rows; the same by
+// columns; the smaller of the two.
+long hankelSize(const OneParameter& g, unsigned rows, unsigned cols, const symbol& x) {
+    bool polynomial = true;
+    for (const auto& [n, d] : g.entries) polynomial &= d.degree(x) == 0;
+    if (polynomial) return std::max(1L, g.degreeMax);
+    auto lineBound = [&](unsigned lines, unsigned length, bool byRows) {
+        long total = 0;
+        for (unsigned a = 0; a < lines; ++a) {
+            ex common = 1;
+            long excess = 0;
+            for (unsigned b = 0; b < length; ++b) {
+                const auto& [n, d] = g.entries[byRows ? a * cols + b : b * cols + a];
+                if (n.is_zero()) continue;
+                common = lcm(common, d);
+                excess = std::max<long>(excess, n.degree(x) - d.degree(x));
+            }
+            total += common.expand().degree(x) + excess;
+        }
+        return total;
+    };
+    return std::max(1L, std::min({lineBound(rows, cols, true), lineBound(cols, rows, false), g.degreeSum}));
+}
+
+// Step 3: a rational expansion point where no denominator vanishes.
 numeric expansionPoint(const OneParameter& g, const cas::Parameter& parameter, std::mt19937_64& gen) {
     for (int attempt = 0; attempt <= 50; ++attempt) {
         const numeric x0 = randomRational(parameter, gen);
@@ -80,7 +107,7 @@ numeric expansionPoint(const OneParameter& g, const cas::Parameter& parameter, s
     throw NumericalError("lower bound: no regular expansion point for " + parameter.name);
 }
 
-// Step 3, exact over Q: the rank of the block Hankel matrix of the Taylor coefficients c_1..c_2N.
+// Step 4, exact over Q: the rank of the block Hankel matrix of the Taylor coefficients c_1..c_2N.
 long rationalHankelRank(const OneParameter& g, const symbol& x, const numeric& x0, unsigned p, unsigned m, int N) {
     std::vector<std::vector<numeric>> coefficients;
     for (const auto& [n, d] : g.entries) coefficients.push_back(taylor(n, d, x, x0, 2 * N));
@@ -109,7 +136,7 @@ std::optional<std::vector<std::uint64_t>> shiftedModulo(const ex& q, const symbo
     return c;
 }
 
-// Step 3, modulo a prime: the same Hankel rank, its Taylor coefficients computed modulo the prime
+// Step 4, modulo a prime: the same Hankel rank, its Taylor coefficients computed modulo the prime
 // (power-series division of the shifted numerator by the shifted denominator). Empty when the
 // prime divides a denominator or the constant term of a shifted denominator.
 std::optional<long> modularHankelRank(const OneParameter& g, const symbol& x, const numeric& x0, unsigned p, unsigned m,
@@ -190,9 +217,7 @@ OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmet
         bound.simpleBlocks.push_back(g.degreeMax);
         bound.simpleBound += g.degreeMax;
         const numeric x0 = expansionPoint(g, parameters[i], gen);
-        // The McMillan degree is at most the sum of the entries' degrees: a Hankel matrix of that many
-        // block rows and columns has the full rank.
-        const int N = static_cast<int>(std::max(1L, g.degreeSum));
+        const int N = static_cast<int>(hankelSize(g, G.rows(), G.cols(), parameters[i].symbol));
         long rank = 0;
         if (g.degreeSum > 0 && arithmetic == BoundArithmetic::Rational) {
             rank = rationalHankelRank(g, parameters[i].symbol, x0, G.rows(), G.cols(), N);
