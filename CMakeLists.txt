@@ -64,10 +64,11 @@ target_link_libraries(lfrc PRIVATE lfrc_realize CLI11::CLI11 nlohmann_json::nloh
 target_compile_options(lfrc PRIVATE ${LFRC_WARNINGS})
 target_compile_definitions(lfrc PRIVATE LFRC_VERSION="${PROJECT_VERSION}")
 
-add_executable(lfrc-bench tests/benchmark.cpp)
+add_executable(lfrc-bench tests/benchmark.cpp tests/benchmark_scaling.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)
 target_compile_options(lfrc-bench PRIVATE ${LFRC_WARNINGS})
 target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples")
+target_include_directories(lfrc-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(LFRC_FUZZ)
   add_executable(lfrc-fuzz-reader tests/fuzz/fuzz_reader.cpp)

@@ -1,5 +1,6 @@
 // lfrc-bench: prints the time to read and realize each example model (not a unit test; the
-// targets of the issues are met here). Usage: lfrc-bench [EXAMPLES_DIR] [REPEATS]
+// targets of the issues are met here). Usage: lfrc-bench [EXAMPLES_DIR] [REPEATS], or
+// lfrc-bench --scaling for the synthetic families of tests/benchmark_scaling.cpp.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
+#include "tests/benchmark_scaling.hpp"
 
 using Clock = std::chrono::steady_clock;
 
@@ -39,6 +41,7 @@ std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const st
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::string(argv[1]) == "--scaling") return lfrc::bench::runScaling();
     std::string dir = argc > 1 ? argv[1] : LFRC_EXAMPLES;
     int repeats = argc > 2 ? std::stoi(argv[2]) : 5;
     std::vector<std::string> files;
