@@ -57,6 +57,11 @@ struct SearchSpace {
     std::function<std::size_t(long)> groupOf;
     std::function<long(long)> score;  // the written order of a candidate's form
     std::function<Rewritten(const struct Winners& winners)> assemble;
+    // Scores that are orders of LFRs of the matrix (so none is below its lower bound), and that
+    // bound when the driver knows it: a search with one group stops once a candidate reaches it
+    // and every candidate before that one is scored (no later one could win, ties go to the lower).
+    bool scoresAreOrders = true;
+    long floor = -1;
 };
 using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions& options);
 

@@ -24,6 +24,16 @@ std::string sumOf(int count, std::string* names) {
     return sum;
 }
 
+// p0*p1 + p1*p2 + ...: written order 2(count - 1), lower bound count, so no search stops at the bound.
+std::string chainOf(int count, std::string* names) {
+    std::string sum;
+    for (int i = 0; i < count; ++i) {
+        *names += (i ? "," : "") + ("p" + std::to_string(i));
+        if (i) sum += (i > 1 ? "+" : "") + ("p" + std::to_string(i - 1) + "*p" + std::to_string(i));
+    }
+    return sum;
+}
+
 std::string example(const std::string& name) { return lfrc::test::examplePath(name); }
 }  // namespace
 
@@ -111,7 +121,7 @@ TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
 
     // Reciprocals that do not occur are not searched: 32 parameters are 2^31 splits.
     std::string names32, names40, names64;
-    const std::string sum32 = sumOf(32, &names32), sum40 = sumOf(40, &names40), sum64 = sumOf(64, &names64);
+    const std::string sum32 = chainOf(32, &names32), sum40 = sumOf(40, &names40), sum64 = sumOf(64, &names64);
     const auto splits =
         runProgram("realize -e " + sum32 + " -p " + names32 + " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
     CHECK(splits.status == 0);
@@ -139,8 +149,8 @@ TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
 
 TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
     const std::string out = "/tmp/lfrc-limits-interrupt.txt";
-    // A sum of 24 parameters: its try-hard searches (2^23 splits) outlast the 2 s before Ctrl-C.
-    std::string names, sum = sumOf(24, &names), parameters;
+    // A chain of 24 parameters: its try-hard searches (2^23 splits) outlast the 2 s before Ctrl-C.
+    std::string names, sum = chainOf(24, &names), parameters;
     for (std::size_t k = 0, start = 0; k <= names.size(); ++k)
         if (k == names.size() || names[k] == ',') {
             parameters += (parameters.empty() ? "\"" : ", \"") + names.substr(start, k - start) + "\"";

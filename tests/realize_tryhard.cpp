@@ -2,7 +2,9 @@
 
 #include "tests/support.hpp"
 
+#include "realize/check/bound.hpp"
 #include "realize/driver/pipeline.hpp"
+#include "reduce/vs.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;
@@ -49,4 +51,27 @@ TEST_CASE("the try-hard result does not depend on the number of workers", "[real
     REQUIRE(one.choices.orderings.size() == three.choices.orderings.size());
     for (std::size_t k = 0; k < one.choices.orderings.size(); ++k)
         CHECK(one.choices.orderings[k].ordering == three.choices.orderings[k].ordering);
+}
+
+TEST_CASE("a split search stops at the lower bound with the split the whole search finds", "[realize][tryhard]") {
+    const cas::Model model = test::example("hecker_roll_descriptor");
+    RealizeOptions options;
+    const GiNaC::matrix m = methodMatrix(model, options);
+    const reduce::PassOptions pass = passOptions(model, options);
+    reduce::SearchSpace whole = reduce::vsEtdSearch(m, pass), stopped = whole;
+    stopped.floor = orderBound(model).lowerBound;  // 11, reached by vs_etd
+    SearchOptions one;
+    one.workers = 1;
+    one.progress = false;
+    const SearchOutcome full = runSearch(whole, one);
+    CHECK(full.summary.evaluated == whole.candidates);
+    for (int workers : {1, 2}) {
+        SearchOptions o = one;
+        o.workers = workers;
+        const SearchOutcome early = runSearch(stopped, o);
+        CHECK(early.rewritten.choices.split == full.rewritten.choices.split);
+        CHECK(early.summary.evaluated + early.summary.skipped == whole.candidates);
+        CHECK(early.summary.skipped > 0);
+        CHECK(early.summary.stopped.empty());
+    }
 }

@@ -85,6 +85,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
         out["tryhard"] =
             Json{{"candidates", result.search->candidates},
                  {"evaluated", result.search->evaluated},
+                 {"skipped", result.search->skipped},
                  {"interrupted", result.search->stopped.empty() ? Json(false) : Json(result.search->stopped)},
                  {"orderings", orderings}};
     }
@@ -146,6 +147,9 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
                : choices.parameterOrder.empty() ? " orderings"
                                                 : " parameter orders")
            << (result.search->stopped.empty() ? "" : " (stopped by " + result.search->stopped + ": the best so far)")
+           << (result.search->skipped ? " (the other " + std::to_string(result.search->skipped) +
+                                            " not needed: the best reached the lower bound)"
+                                      : "")
            << "\n";
         if (!choices.parameterOrder.empty()) {
             os << "  parameter order ";

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "cas/error.hpp"
+#include "realize/check/bound.hpp"
 #include "realize/lfr/descriptor.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
@@ -25,6 +26,17 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
     if (options.tryHard && !options.ordering.empty()) throw InputError("choose one of --order and --tryhard");
     if (options.normalize && options.normalizeFirst)
         throw InputError("choose one of --normalize and --normalize-first");
+}
+
+// A search of orders of one group stops at the model's lower bound [Hecker, §3.6]: no LFR is
+// smaller (the bound of a descriptor system bounds its descriptor matrix's parameter blocks too).
+reduce::SearchSpace withFloor(reduce::SearchSpace space, const cas::Model& model) {
+    if (space.groups != 1 || !space.scoresAreOrders || space.candidates < 2) return space;
+    try {
+        space.floor = orderBound(model).lowerBound;
+    } catch (const Error&) {  // no bound, no floor: the search runs whole
+    }
+    return space;
 }
 
 // Step 2 of a numerical method: its LFR of the matrix (with --tryhard, for the order the search chose).
@@ -51,7 +63,7 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
     const reduce::PassOptions pass = passOptions(model, options);
     reduce::Rewritten rewritten;
     if (options.tryHard) {
-        SearchOutcome outcome = runSearch(method.search(m, pass), options.search);
+        SearchOutcome outcome = runSearch(withFloor(method.search(m, pass), model), options.search);
         rewritten = std::move(outcome.rewritten);
         if (!rewritten.choices.split.empty()) rewritten.choices.splitsSearched = outcome.summary.evaluated;
         result.search = outcome.summary;

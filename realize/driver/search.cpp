@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <set>
 #include <thread>
 
 #include "cas/error.hpp"
@@ -56,6 +57,20 @@ long scoreCandidate(const reduce::SearchSpace& space, long candidate, std::strin
     }
 }
 
+// A search stopped at the floor counts the candidates up to the best as searched, whatever else
+// workers scored meanwhile: the figures do not depend on the number of workers.
+void noteFloorStop(const reduce::SearchSpace& space, const reduce::Winners& winners, SearchSummary& summary) {
+    summary.evaluated = winners.best[0] + 1;
+    summary.skipped = space.candidates - summary.evaluated;
+}
+
+// Whether the search may stop: one group whose best reached the floor, every candidate before the
+// best scored (`scoredPrefix` of them, in index order).
+bool floorReached(const reduce::SearchSpace& space, const reduce::Winners& winners, long scoredPrefix) {
+    return space.floor >= 0 && space.groups == 1 && winners.best[0] >= 0 && winners.bestScore[0] <= space.floor &&
+           scoredPrefix >= winners.best[0];
+}
+
 void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& interrupt, Progress& progress,
                     double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
     for (long t = 0; t < space.candidates && !interrupt.requested() && progress.elapsed() <= timeLimit; ++t) {
@@ -63,6 +78,10 @@ void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& inte
         const long score = reduce::scoreOrFailed(space, t, &why);
         winners.record(space, t, score, why);
         progress.update(++summary.evaluated);
+        if (floorReached(space, winners, t + 1)) {
+            noteFloorStop(space, winners, summary);
+            break;
+        }
     }
 }
 
@@ -153,10 +172,12 @@ private:
 void scoreInWorkers(const reduce::SearchSpace& space, int workers, const InterruptGuard& interrupt, Progress& progress,
                     double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
     std::string internal;
+    std::set<long> ahead;  // scored candidates beyond the prefix (workers score in index order, so few)
+    long prefix = 0;       // candidates 0..prefix-1 are all scored
     {
         WorkerPool pool(space, workers);
         pool.collect(
-            interrupt, [&] { return progress.elapsed() > timeLimit; },
+            interrupt, [&] { return progress.elapsed() > timeLimit || floorReached(space, winners, prefix); },
             [&](const std::string& line) {
                 long t = 0, score = 0;
                 int consumed = 0;
@@ -165,8 +186,13 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
                 if (score == kInternalFailure && internal.empty()) internal = why;
                 winners.record(space, t, score, why);
                 progress.update(++summary.evaluated);
+                if (space.floor >= 0) {
+                    ahead.insert(t);
+                    while (!ahead.empty() && *ahead.begin() == prefix) ahead.erase(prefix++);
+                }
             });
     }
+    if (floorReached(space, winners, prefix)) noteFloorStop(space, winners, summary);
     if (!internal.empty()) throw InternalError("in a try-hard worker: " + internal);
 }
 
@@ -281,7 +307,7 @@ SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& o
         Progress progress(options, space.candidates, space.what);
         if (workers <= 1) scoreInProcess(space, interrupt, progress, options.timeLimit, winners, summary);
         else scoreInWorkers(space, workers, interrupt, progress, options.timeLimit, winners, summary);
-        summary.stopped = stopReason(interrupt.requested(), summary.evaluated == space.candidates);
+        summary.stopped = stopReason(interrupt.requested(), summary.evaluated + summary.skipped == space.candidates);
     }
     return {space.assemble(winners), summary};
 }

@@ -587,6 +587,7 @@ reduce::SearchSpace nasaSearch(const matrix& m, const reduce::PassOptions& optio
     reduce::SearchSpace space;
     space.candidates = reduce::factorial(permuted.size());
     space.what = "parameter orders";
+    space.scoresAreOrders = false;  // the order after the 1-D reduction, then before it
     space.groupOf = [](long) { return std::size_t{0}; };
     space.score = [data, options, permuted, fixed](long candidate) {
         NasaOptions chosen = nasaOptions(options, orderOf(permuted, fixed, candidate));
