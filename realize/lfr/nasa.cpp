@@ -255,10 +255,13 @@ MatrixXd outsideColumns(const MatrixXd& A, const MatrixXd& C, const Problem& pro
     return cas::orthonormalBasis(residual, problem.residual);
 }
 
-// The least-norm least-squares solution of A X = C (zero when A has no rows or columns).
+// The least-norm least-squares solution of A X = C (zero when A has no rows, columns or rank).
 MatrixXd leastSquares(const MatrixXd& A, const MatrixXd& C) {
     if (A.rows() == 0 || A.cols() == 0) return MatrixXd::Zero(A.cols(), C.cols());
-    return A.completeOrthogonalDecomposition().solve(C);
+    const Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
+    // Rank 0 would solve an empty triangular system, which Eigen does through a null pointer.
+    if (cod.rank() == 0) return MatrixXd::Zero(A.cols(), C.cols());
+    return cod.solve(C);
 }
 
 // (29): L_v <- [L_v L_hat], P_vv <- diag(P_vv, P_hat), R_v <- [R_v; R_hat]; every solved P_iv gains
