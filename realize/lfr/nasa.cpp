@@ -255,9 +255,10 @@ MatrixXd outsideColumns(const MatrixXd& A, const MatrixXd& C, const Problem& pro
     return cas::orthonormalBasis(residual, problem.residual);
 }
 
-// The least-norm least-squares solution of A X = C (zero when A has no rows, columns or rank).
+// The least-norm least-squares solution of A X = C (zero when A has no rows, columns or rank, or C
+// no columns).
 MatrixXd leastSquares(const MatrixXd& A, const MatrixXd& C) {
-    if (A.rows() == 0 || A.cols() == 0) return MatrixXd::Zero(A.cols(), C.cols());
+    if (A.rows() == 0 || A.cols() == 0 || C.cols() == 0) return MatrixXd::Zero(A.cols(), C.cols());
     const Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(A);
     // Rank 0 would solve an empty triangular system, which Eigen does through a null pointer.
     if (cod.rank() == 0) return MatrixXd::Zero(A.cols(), C.cols());
