@@ -85,6 +85,25 @@ void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& inte
     }
 }
 
+// A pipe and a forked process that writes into it: in the child pid is 0 and fd the write end,
+// in this process fd is the read end.
+struct Forked {
+    pid_t pid;
+    int fd;
+};
+Forked forkWithPipe(const std::string& what) {
+    int pipefd[2];
+    if (pipe(pipefd) != 0) throw NumericalError(what + ": cannot create a pipe");
+    const pid_t pid = fork();
+    if (pid < 0) {
+        close(pipefd[0]);
+        close(pipefd[1]);
+        throw NumericalError(what + ": cannot fork a worker");
+    }
+    close(pipefd[pid == 0 ? 0 : 1]);
+    return {pid, pipefd[pid == 0 ? 1 : 0]};
+}
+
 // Forked workers, each scoring every workers-th candidate and writing "candidate score [message]"
 // lines; killed (on an interruption or a throw) and reaped when the pool goes out of scope.
 class WorkerPool {
@@ -92,21 +111,10 @@ public:
     WorkerPool(const reduce::SearchSpace& space, int workers) {
         std::fflush(nullptr);
         for (int w = 0; w < workers; ++w) {
-            int pipefd[2];
-            if (pipe(pipefd) != 0) throw NumericalError("try-hard: cannot create a pipe");
-            const pid_t pid = fork();
-            if (pid < 0) {
-                close(pipefd[0]);
-                close(pipefd[1]);
-                throw NumericalError("try-hard: cannot fork a worker");
-            }
-            if (pid == 0) {
-                close(pipefd[0]);
-                runWorker(space, w, workers, pipefd[1]);
-            }
-            close(pipefd[1]);
-            pids_.push_back(pid);
-            fds_.push_back(pipefd[0]);
+            const Forked child = forkWithPipe("try-hard");
+            if (child.pid == 0) runWorker(space, w, workers, child.fd);
+            pids_.push_back(child.pid);
+            fds_.push_back(child.fd);
         }
     }
     ~WorkerPool() {
@@ -235,16 +243,8 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
     std::fflush(nullptr);
     while (next < count || !running.empty()) {
         while (next < count && static_cast<int>(running.size()) < most && !InterruptGuard::requested()) {
-            int pipefd[2];
-            if (pipe(pipefd) != 0) throw NumericalError("cannot create a pipe for a worker");
-            const pid_t pid = fork();
-            if (pid < 0) {
-                close(pipefd[0]);
-                close(pipefd[1]);
-                throw NumericalError("cannot fork a worker");
-            }
-            if (pid == 0) {  // the worker has its own copy of every GiNaC object
-                close(pipefd[0]);
+            const Forked child = forkWithPipe("a worker");
+            if (child.pid == 0) {  // the worker has its own copy of every GiNaC object
                 std::string text;
                 try {
                     text = task(next);
@@ -254,15 +254,14 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
                 // The length first: a result cut short (a crash) is told from a complete one.
                 const std::string framed = std::to_string(text.size()) + "\n" + text;
                 for (std::size_t at = 0; at < framed.size();) {
-                    const ssize_t n = write(pipefd[1], framed.data() + at, framed.size() - at);
+                    const ssize_t n = write(child.fd, framed.data() + at, framed.size() - at);
                     if (n <= 0) _exit(1);
                     at += static_cast<std::size_t>(n);
                 }
                 _exit(0);
             }
-            close(pipefd[1]);
             started[next] = true;
-            running.push_back({next++, pid, pipefd[0], {}});
+            running.push_back({next++, child.pid, child.fd, {}});
         }
         if (next < count && InterruptGuard::requested()) next = count;  // no more tasks after Ctrl-C
         if (InterruptGuard::requested() && !forwarded) {
