@@ -10,6 +10,7 @@
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
+#include "cas/nonlinear.hpp"
 #include "cas/poles.hpp"
 
 namespace lfrc::cas {
@@ -22,6 +23,17 @@ const char* toString(EntryKind kind) {
         case EntryKind::Polynomial: return "polynomial";
         case EntryKind::Laurent: return "Laurent polynomial";
         case EntryKind::Rational: return "rational";
+    }
+    return "?";
+}
+
+const char* toString(Role role) {
+    switch (role) {
+        case Role::Parameter: return "parameter";
+        case Role::State: return "state";
+        case Role::Input: return "input";
+        case Role::Substituted: return "substitution";
+        case Role::Equilibrium: return "equilibrium value";
     }
     return "?";
 }
@@ -57,12 +69,165 @@ void Model::addParameter(const std::string& name, const numeric& min, const nume
 }
 
 void Model::addParameter(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
-    if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
+    addVariable(name, min, max, nominal, Role::Parameter);
+}
+
+void Model::addState(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
+    addVariable(name, min, max, nominal, Role::State);
+}
+
+void Model::addInput(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
+    addVariable(name, min, max, nominal, Role::Input);
+}
+
+void Model::addEquilibrium(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
+    addVariable(name, min, max, nominal, Role::Equilibrium);
+}
+
+void Model::addVariable(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal,
+                        Role role) {
+    const std::string what = toString(role);
+    if (!(min < max)) throw InputError(what + " '" + name + "': min must be less than max");
     if (nominal < min || nominal > max)
-        throw InputError("parameter '" + name + "': nominal value lies outside [min, max]");
-    Parameter p{name, symbol(name), min, max, nominal};
-    declare(name, p.symbol, "parameter");
+        throw InputError(what + " '" + name + "': nominal value lies outside [min, max]");
+    Parameter p{name, symbol(name), min, max, nominal, role, 0};
+    declare(name, p.symbol, what.c_str());
     parameters_.push_back(p);
+}
+
+bool Model::hasSubstitutions() const {
+    return std::any_of(parameters_.begin(), parameters_.end(),
+                       [](const Parameter& p) { return p.role == Role::Substituted; });
+}
+
+ex Model::expandSubstitutions(const ex& e) const {
+    ex out = e;
+    // A definition uses only parameters declared before it: one pass from the last one suffices.
+    for (auto p = parameters_.rbegin(); p != parameters_.rend(); ++p)
+        if (p->role == Role::Substituted) out = out.subs(p->symbol == p->definition);
+    return out;
+}
+
+void Model::addSubstitution(const std::string& name, const std::string& value) {
+    addSubstitution(name, parse(value, "substitution '" + name + "'"));
+}
+
+void Model::addSubstitution(const std::string& name, const ex& value) {
+    const std::string prefix = (origin.empty() ? "" : origin + ": ") + "substitution '" + name + "'";
+    if (system_ || matrix_) throw InputError(prefix + ": declare substitutions before the matrix or the equations");
+    for (const auto& p : parameters_)
+        if (p.isSignal() && value.has(p.symbol))
+            throw InputError(prefix + " = " + toText(value) + " depends on the " + toString(p.role) + " '" + p.name +
+                             "': a substitution stands for a parameter [Marcos et al., Lemma 2], so its value may "
+                             "use parameters, constants and earlier substitutions only");
+    const ex expanded = expandSubstitutions(value);
+    std::vector<const Parameter*> used;
+    for (const auto& p : parameters_)
+        if (p.role != Role::Substituted && expanded.has(p.symbol)) used.push_back(&p);
+    if (used.empty()) throw InputError(prefix + " = " + toText(value) + " has no parameter: give it as a constant");
+    // The range: exact values at the corners of the parameters it uses (up to 2^8 of them) and at
+    // 64 points of a fixed grid walk; points at a pole of the definition are passed over.
+    std::vector<numeric> values;
+    auto valueAt = [&](const std::function<numeric(const Parameter&, std::size_t)>& coordinate) {
+        exmap point;
+        for (std::size_t k = 0; k < used.size(); ++k) point[used[k]->symbol] = coordinate(*used[k], k);
+        try {
+            const ex v = expanded.subs(point);
+            if (is_a<numeric>(v)) values.push_back(ex_to<numeric>(v));
+        } catch (const std::domain_error&) {
+        }
+    };
+    valueAt([](const Parameter& p, std::size_t) { return p.nominal; });
+    if (values.empty()) throw InputError(prefix + " has a pole at the nominal point of its parameters");
+    const numeric nominal = values.front();
+    if (used.size() <= 8)
+        for (unsigned corner = 0; corner < (1u << used.size()); ++corner)
+            valueAt([&](const Parameter& p, std::size_t k) { return (corner >> k) & 1 ? p.max : p.min; });
+    for (unsigned sample = 1; sample <= 64; ++sample)
+        valueAt([&](const Parameter& p, std::size_t k) {
+            const numeric t = numeric((sample * (2 * k + 3) * 37) % 101, 100);  // in [0, 1]
+            return p.min + t * (p.max - p.min);
+        });
+    numeric min = *std::min_element(values.begin(), values.end()),
+            max = *std::max_element(values.begin(), values.end());
+    if (min == max) {
+        min -= 1;
+        max += 1;
+    }
+    Parameter p{name, symbol(name), min, max, nominal, Role::Substituted, value};
+    declare(name, p.symbol, "substitution");
+    parameters_.push_back(p);
+}
+
+void Model::setDynamics(const std::vector<std::pair<std::string, std::string>>& dynamics,
+                        const std::vector<std::pair<std::string, std::string>>& outputs) {
+    const std::string prefix = origin.empty() ? "" : origin + ": ";
+    NonlinearSystem system;
+    std::vector<symbol> states, inputs;
+    for (std::size_t k = 0; k < parameters_.size(); ++k) {
+        if (parameters_[k].role == Role::State) system.states.push_back(static_cast<int>(k));
+        if (parameters_[k].role == Role::Input) system.inputs.push_back(static_cast<int>(k));
+    }
+    for (int k : system.states) states.push_back(parameters_[k].symbol);
+    for (int k : system.inputs) inputs.push_back(parameters_[k].symbol);
+    if (states.empty()) throw InputError(prefix + "'dynamics' needs at least one state ('states')");
+    system.dynamics.assign(states.size(), ex());
+    std::vector<bool> given(states.size(), false);
+    for (const auto& [state, text] : dynamics) {
+        const int index = parameterIndex(state);
+        const auto at = std::find(system.states.begin(), system.states.end(), index);
+        if (at == system.states.end())
+            throw InputError(prefix + "dynamics: '" + state + "' is not a state (states are declared in 'states')");
+        const std::size_t k = at - system.states.begin();
+        if (given[k]) throw InputError(prefix + "dynamics: the state '" + state + "' has two equations");
+        given[k] = true;
+        system.dynamics[k] = parse(text, "dynamics of '" + state + "'");
+    }
+    for (std::size_t k = 0; k < states.size(); ++k)
+        if (!given[k])
+            throw InputError(prefix + "dynamics: the state '" + parameters_[system.states[k]].name +
+                             "' has no equation");
+    for (const auto& [name, text] : outputs) {
+        if (!isIdentifier(name)) throw InputError(prefix + "output name '" + name + "' is not an identifier");
+        if (std::find(system.outputNames.begin(), system.outputNames.end(), name) != system.outputNames.end())
+            throw InputError(prefix + "output '" + name + "' is given twice");
+        system.outputNames.push_back(name);
+        system.outputs.push_back(parse(text, "output '" + name + "'"));
+    }
+    exvector equations = system.dynamics;
+    equations.insert(equations.end(), system.outputs.begin(), system.outputs.end());
+    AffineSplit split = affineSplit(equations, states, inputs);
+    system.fictitiousInput = split.fictitiousInput;
+    nonlinear_ = system;
+    setMatrix(split.matrix);
+}
+
+void Model::addTrim(const std::string& variable, const std::string& value) {
+    const std::string prefix = origin.empty() ? "" : origin + ": ";
+    if (!nonlinear_) throw InputError(prefix + "'trim' applies to a nonlinear model (one with 'dynamics')");
+    const int index = parameterIndex(variable);
+    if (index < 0 || !parameters_[index].isSignal())
+        throw InputError(prefix + "trim: '" + variable + "' is not a state or an input");
+    for (const auto& [k, v] : nonlinear_->trim)
+        if (k == index) throw InputError(prefix + "trim: '" + variable + "' is trimmed twice");
+    const ex e = parse(value, "trim of '" + variable + "'");
+    if (e.has(parameters_[index].symbol))
+        throw InputError(prefix + "trim of '" + variable + "' = " + toText(e) + " refers to " + variable + " itself");
+    nonlinear_->trim.emplace_back(index, e);
+}
+
+std::string Model::entryLabel(const std::string& label, unsigned row, unsigned col) const {
+    const std::string position = "(" + std::to_string(row + 1) + "," + std::to_string(col + 1) + ")";
+    if (!nonlinear_ || label != "matrix") return label + " entry " + position;
+    const auto& s = *nonlinear_;
+    const std::string equation = row < s.states.size() ? "dynamics of '" + parameters_[s.states[row]].name + "'"
+                                                       : "output '" + s.outputNames[row - s.states.size()] + "'";
+    const std::size_t nx = s.states.size(), nu = s.inputs.size();
+    const std::string column = col < nx ? "its coefficient of the state '" + parameters_[s.states[col]].name + "'"
+                               : col < nx + nu
+                                   ? "its coefficient of the input '" + parameters_[s.inputs[col - nx]].name + "'"
+                                   : "its part affine in no state or input (u_f)";
+    return equation + " (" + column + ", entry " + position + " of the matrix of Eq. (11))";
 }
 
 void Model::addConstant(const std::string& name, const std::string& value) {
@@ -101,7 +266,16 @@ GiNaC::matrix Model::parseMatrix(const std::vector<std::vector<std::string>>& ro
 }
 
 void Model::setMatrix(const std::vector<std::vector<std::string>>& entries) {
-    matrix_ = parseMatrix(entries, "matrix");
+    setMatrix(parseMatrix(entries, "matrix"));
+}
+
+void Model::setMatrix(const GiNaC::matrix& entries) {
+    structuredMatrix_ = entries;
+    GiNaC::matrix expanded = entries;
+    if (hasSubstitutions())
+        for (unsigned i = 0; i < expanded.rows(); ++i)
+            for (unsigned j = 0; j < expanded.cols(); ++j) expanded(i, j) = expandSubstitutions(expanded(i, j));
+    matrix_ = expanded;
 }
 
 void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std::vector<std::vector<std::string>>& A,
@@ -113,6 +287,7 @@ void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std:
     auto check = [&](bool ok, const std::string& why) {
         if (!ok) throw InputError((origin.empty() ? "" : origin + ": ") + "system: " + why);
     };
+    check(!hasSubstitutions(), "substitutions apply to matrix and nonlinear models, not to descriptor systems");
     check(s.A.cols() == n, "A must be square");
     check(s.E.rows() == n && s.E.cols() == n, "E must have the size of A");
     check(s.B.rows() == n, "B must have as many rows as A");
@@ -124,6 +299,11 @@ void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std:
 const GiNaC::matrix& Model::matrix() const {
     if (!matrix_) throw InputError("model '" + name_ + "' is a descriptor system, not a matrix");
     return *matrix_;
+}
+
+const GiNaC::matrix& Model::structuredMatrix() const {
+    if (!structuredMatrix_) throw InputError("model '" + name_ + "' is a descriptor system, not a matrix");
+    return *structuredMatrix_;
 }
 
 int Model::parameterIndex(const ex& s) const {
@@ -164,9 +344,8 @@ void Model::checkNominalPoint() const {
                 try {
                     m(i, j).subs(nominal);
                 } catch (const std::domain_error&) {
-                    throw InputError((origin.empty() ? "" : origin + ": ") + label + " entry (" +
-                                     std::to_string(i + 1) + "," + std::to_string(j + 1) +
-                                     ") has a pole at the nominal point, so the model cannot be "
+                    throw InputError((origin.empty() ? "" : origin + ": ") + entryLabel(label, i, j) +
+                                     " has a pole at the nominal point, so the model cannot be "
                                      "normalized there (choose another nominal value)");
                 }
             }
@@ -190,8 +369,7 @@ std::string Model::checkPolesInBox() const {
                 const ex factored = factor(denominator);
                 const exvector factors =
                     is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
-                const std::string entry =
-                    label + " entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
+                const std::string entry = entryLabel(label, i, j);
                 for (const auto& f : factors) {
                     const ex base = is_a<power>(f) ? f.op(0) : f;
                     if (is_a<numeric>(base)) continue;
@@ -285,9 +463,10 @@ std::vector<std::vector<std::string>> stringMatrix(const Json& j, const std::str
 }
 
 // The keys a model file may have; any other key is an error naming the closest known one.
-const std::vector<std::string> kModelKeys{"name",      "source",      "parameters",
-                                          "constants", "definitions", "matrix",
-                                          "system",    "published",   "published_standard_form"};
+const std::vector<std::string> kModelKeys{
+    "name",          "source",  "parameters", "constants", "definitions",
+    "substitutions", "matrix",  "system",     "states",    "inputs",
+    "dynamics",      "outputs", "trim",       "published", "published_standard_form"};
 const std::vector<std::string> kParameterKeys{"name", "min", "max", "nominal"};
 const std::vector<std::string> kDefinitionKeys{"name", "value"};
 const std::vector<std::string> kSystemKeys{"E", "A", "B", "C", "D"};
@@ -332,31 +511,34 @@ Json parseJson(const std::string& text, const std::string& origin) {
     }
 }
 
-// Names first, so ranges given as strings cannot refer to parameters.
-void readParameters(const Json& list, Model& model) {
-    if (!list.is_array()) throw InputError("'parameters' must be a list");
+// Names first, so ranges given as strings cannot refer to parameters. States and inputs are read
+// the same way (`key` says which list, `add` declares one).
+using AddVariable = void (Model::*)(const std::string&, const numeric&, const numeric&, const numeric&);
+void readParameters(const Json& list, Model& model, const std::string& key = "parameters",
+                    AddVariable add = &Model::addParameter) {
+    if (!list.is_array()) throw InputError("'" + key + "' must be a list");
+    const std::string what = key == "states" ? "state '" : key == "inputs" ? "input '" : "parameter '";
     for (const auto& p : list) {
         if (p.is_string()) {
-            model.addParameter(p.get<std::string>());
+            (model.*add)(p.get<std::string>(), -1, 1, 0);
             continue;
         }
-        const std::string where = "parameters[" + std::to_string(&p - &list[0]) + "]";
+        const std::string where = key + "[" + std::to_string(&p - &list[0]) + "]";
         if (!p.is_object())
             throw InputError(where + " must be a name or an object with 'name', 'min', 'max', not " + p.dump());
         if (!p.contains("name") || !p["name"].is_string())
             throw InputError(where + ".name must be a string" +
                              (p.contains("name") ? ", not " + p["name"].dump() : ""));
         const std::string name = p["name"].get<std::string>();
-        checkKeys(p, kParameterKeys, "parameter '" + name + "'");
-        for (const char* key : {"min", "max"})
-            if (!p.contains(key)) throw InputError("parameter '" + name + "': '" + key + "' is missing");
-        const numeric min = exactNumber(p["min"], "parameter '" + name + "' min", model);
-        const numeric max = exactNumber(p["max"], "parameter '" + name + "' max", model);
-        if (!(min < max)) throw InputError("parameter '" + name + "': min must be less than max");
-        const numeric nominal = p.contains("nominal")
-                                    ? exactNumber(p["nominal"], "parameter '" + name + "' nominal", model)
-                                    : (min + max) / 2;
-        model.addParameter(name, min, max, nominal);
+        checkKeys(p, kParameterKeys, what + name + "'");
+        for (const char* bound : {"min", "max"})
+            if (!p.contains(bound)) throw InputError(what + name + "': '" + bound + "' is missing");
+        const numeric min = exactNumber(p["min"], what + name + "' min", model);
+        const numeric max = exactNumber(p["max"], what + name + "' max", model);
+        if (!(min < max)) throw InputError(what + name + "': min must be less than max");
+        const numeric nominal =
+            p.contains("nominal") ? exactNumber(p["nominal"], what + name + "' nominal", model) : (min + max) / 2;
+        (model.*add)(name, min, max, nominal);
     }
 }
 
@@ -369,17 +551,58 @@ void readConstants(const Json& object, Model& model) {
     }
 }
 
-void readDefinitions(const Json& list, Model& model) {
-    if (!list.is_array()) throw InputError("'definitions' must be a list");
+bool listed(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Definitions and substitutions: a definition is expanded where it is used, a substitution is
+// realized on its own and substituted; --substitute and --expand move one to the other.
+void readDefinitions(const Json& list, Model& model, const std::string& key, const ReadOptions& options,
+                     std::vector<std::string>& seen) {
+    if (!list.is_array()) throw InputError("'" + key + "' must be a list");
+    const bool substitutions = key == "substitutions";
     for (const auto& d : list) {
-        const std::string where = "definitions[" + std::to_string(&d - &list[0]) + "]";
+        const std::string where = key + "[" + std::to_string(&d - &list[0]) + "]";
         if (!d.is_object() || !d.contains("name") || !d["name"].is_string() || !d.contains("value") ||
             !d["value"].is_string())
             throw InputError(where + " must be an object with a string 'name' and a string 'value', not " +
                              d.dump().substr(0, 80));
-        checkKeys(d, kDefinitionKeys, "definition '" + d["name"].get<std::string>() + "'");
-        model.addDefinition(d["name"].get<std::string>(), d["value"].get<std::string>());
+        const std::string name = d["name"].get<std::string>(), value = d["value"].get<std::string>();
+        checkKeys(d, kDefinitionKeys, (substitutions ? "substitution '" : "definition '") + name + "'");
+        seen.push_back(name);
+        const bool substitute = substitutions ? !(listed(options.expand, name) || listed(options.expand, "all"))
+                                              : listed(options.substitute, name);
+        if (substitute) model.addSubstitution(name, value);
+        else model.addDefinition(name, value);
     }
+}
+
+std::vector<std::pair<std::string, std::string>> equationList(const Json& object, const std::string& key) {
+    if (!object.is_object()) throw InputError("'" + key + "' must be an object of equations, e.g. {\"x\": \"-x + u\"}");
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [name, value] : object.items()) {
+        if (!value.is_string()) throw InputError(key + " '" + name + "' must be a string, not " + value.dump());
+        out.emplace_back(name, value.get<std::string>());
+    }
+    return out;
+}
+
+// Names given to --substitute and --expand that the file does not have are errors.
+void checkReadOptions(const ReadOptions& options, const std::vector<std::string>& definitions,
+                      const std::vector<std::string>& substitutions) {
+    auto names = [](const std::vector<std::string>& list) {
+        std::string out;
+        for (const auto& n : list) out += (out.empty() ? "" : ", ") + n;
+        return out.empty() ? std::string("none") : out;
+    };
+    for (const auto& n : options.substitute)
+        if (!listed(definitions, n))
+            throw InputError("--substitute: '" + n +
+                             "' is not a definition of the model (definitions: " + names(definitions) + ")");
+    for (const auto& n : options.expand)
+        if (n != "all" && !listed(substitutions, n))
+            throw InputError("--expand: '" + n +
+                             "' is not a substitution of the model (substitutions: " + names(substitutions) + ")");
 }
 
 // A descriptor system; E may be left out (the identity).
@@ -400,7 +623,7 @@ void readSystem(const Json& s, Model& model) {
                     stringMatrix(s["D"], "system D"));
 }
 
-Model readModelObject(const Json& j, const std::string& origin) {
+Model readModelObject(const Json& j, const std::string& origin, const ReadOptions& options) {
     if (!j.is_object()) throw InputError("the model must be a JSON object");
     checkKeys(j, kModelKeys, "the model");
     if (j.contains("name") && !j["name"].is_string())
@@ -408,24 +631,40 @@ Model readModelObject(const Json& j, const std::string& origin) {
     Model model(j.value("name", std::string("model")));
     model.origin = origin;
     if (j.contains("source") && j["source"].is_string()) model.source = j["source"].get<std::string>();
-    if (!j.contains("parameters")) throw InputError("'parameters' is missing (a list of parameters)");
-    readParameters(j["parameters"], model);
+    const bool nonlinear = j.contains("dynamics");
+    if (!j.contains("parameters") && !nonlinear) throw InputError("'parameters' is missing (a list of parameters)");
+    if (j.contains("parameters")) readParameters(j["parameters"], model);
+    for (const char* key : {"states", "inputs", "outputs", "trim"})
+        if (j.contains(key) && !nonlinear)
+            throw InputError(std::string("'") + key + "' belongs to a nonlinear model, which gives 'dynamics'");
+    if (j.contains("states")) readParameters(j["states"], model, "states", &Model::addState);
+    if (j.contains("inputs")) readParameters(j["inputs"], model, "inputs", &Model::addInput);
     if (j.contains("constants")) readConstants(j["constants"], model);
-    if (j.contains("definitions")) readDefinitions(j["definitions"], model);
-    if (j.contains("matrix") == j.contains("system"))
-        throw InputError("the model needs exactly one of 'matrix' and 'system'");
+    std::vector<std::string> definitions, substitutions;
+    if (j.contains("definitions")) readDefinitions(j["definitions"], model, "definitions", options, definitions);
+    if (j.contains("substitutions"))
+        readDefinitions(j["substitutions"], model, "substitutions", options, substitutions);
+    checkReadOptions(options, definitions, substitutions);
+    if (int(j.contains("matrix")) + int(j.contains("system")) + int(nonlinear) != 1)
+        throw InputError("the model needs exactly one of 'matrix', 'system' and 'dynamics'");
     if (j.contains("matrix")) model.setMatrix(stringMatrix(j["matrix"], "matrix"));
-    else readSystem(j["system"], model);
+    else if (j.contains("system")) readSystem(j["system"], model);
+    else
+        model.setDynamics(equationList(j["dynamics"], "dynamics"),
+                          j.contains("outputs") ? equationList(j["outputs"], "outputs")
+                                                : std::vector<std::pair<std::string, std::string>>{});
+    if (j.contains("trim"))
+        for (const auto& [variable, value] : equationList(j["trim"], "trim")) model.addTrim(variable, value);
     if (j.contains("published")) model.publishedJson = j["published"].dump();
     return model;
 }
 
 }  // namespace
 
-Model readModelText(const std::string& text, const std::string& origin) {
+Model readModelText(const std::string& text, const std::string& origin, const ReadOptions& options) {
     const Json j = parseJson(text, origin);
     try {
-        return readModelObject(j, origin);
+        return readModelObject(j, origin, options);
     } catch (const Error& e) {
         const std::string what = e.what();
         if (what.rfind(origin + ":", 0) == 0) throw;
@@ -435,7 +674,7 @@ Model readModelText(const std::string& text, const std::string& origin) {
     }
 }
 
-Model readModelFile(const std::string& path) {
+Model readModelFile(const std::string& path, const ReadOptions& options) {
     std::error_code error;
     if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a model file");
     const auto size = std::filesystem::file_size(path, error);
@@ -446,7 +685,7 @@ Model readModelFile(const std::string& path) {
     if (!in) throw InputError(path + ": cannot open the file (does it exist?)");
     std::stringstream buffer;
     buffer << in.rdbuf();
-    return readModelText(buffer.str(), path);
+    return readModelText(buffer.str(), path, options);
 }
 
 double Parameter::magnitude() const { return std::max({std::abs(min.to_double()), std::abs(max.to_double()), 1e-300}); }

@@ -6,6 +6,11 @@
 //   model.addParameter("beta");                       // bare name: [-1, 1], nominal 0
 //   model.addConstant("g", "9.81");
 //   model.setMatrix({{"g*m/beta", "0"}, {"1", "m^2"}});
+//
+// A nonlinear model [Marcos et al., §3] gives states, inputs and their equations instead of a
+// matrix; its matrix is then Eq. (11), [f1 f2 f3; g1 g2 g3] acting on [x; u; u_f], with the states
+// and inputs that occur in it as "signal" parameters. A substitution [Marcos et al., Lemma 2] is a
+// parameter standing for an expression: realized as an LFT of its own and substituted.
 #pragma once
 #include <ginac/ginac.h>
 
@@ -19,10 +24,19 @@
 
 namespace lfrc::cas {
 
+// What a parameter of the model stands for. States and inputs are the signals of a nonlinear model;
+// a substituted parameter stands for its definition; an equilibrium value is x_eq or u_eq of a
+// linearization.
+enum class Role { Parameter, State, Input, Substituted, Equilibrium };
+const char* toString(Role role);
+
 struct Parameter {
     std::string name;
     GiNaC::symbol symbol;
     GiNaC::numeric min, max, nominal;
+    Role role = Role::Parameter;
+    GiNaC::ex definition;  // Substituted: its value, in the parameters declared before it
+    bool isSignal() const { return role == Role::State || role == Role::Input; }
     // The largest |value| in the box (at least 1e-300): the scale of numerical rank decisions.
     double magnitude() const;
 };
@@ -33,6 +47,16 @@ const char* toString(EntryKind kind);
 
 struct DescriptorSystem {
     GiNaC::matrix E, A, B, C, D;
+};
+
+// x_dot = f(x, u, rho), y = g(x, u, rho): states and inputs are parameters of the model (their
+// roles say which); `trim` fixes some of them at the equilibrium by an expression in the others.
+struct NonlinearSystem {
+    std::vector<int> states, inputs;  // parameter indices
+    std::vector<std::string> outputNames;
+    GiNaC::exvector dynamics, outputs;            // f (one per state), g (one per output)
+    std::vector<std::pair<int, GiNaC::ex>> trim;  // (state or input, its value at the equilibrium)
+    bool fictitiousInput = false;                 // Eq. (11) has the column u_f = 1
 };
 
 class Model {
@@ -47,7 +71,28 @@ public:
     void addConstant(const std::string& name, const char* value) { addConstant(name, std::string(value)); }
     void addConstant(const std::string& name, const GiNaC::numeric& value);
     void addDefinition(const std::string& name, const std::string& value);
+    // A parameter standing for `value` (in the parameters and substitutions declared so far, no
+    // state or input), realized separately and substituted [Marcos et al., Lemma 2]. Its range is
+    // the smallest and largest value found at the corners and at sample points of the box.
+    void addSubstitution(const std::string& name, const std::string& value);
+    void addSubstitution(const std::string& name, const GiNaC::ex& value);
+    // Signals of a nonlinear model: declared like parameters (the nominal is the equilibrium's).
+    void addState(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
+                  const GiNaC::numeric& nominal);
+    void addInput(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
+                  const GiNaC::numeric& nominal);
+    // x_eq or u_eq of a linearization: a parameter whose role says where it came from.
+    void addEquilibrium(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
+                        const GiNaC::numeric& nominal);
+    // The equations, one (state, f) per state in any order and (name, g) per output; the model's
+    // matrix becomes Eq. (11) of [Marcos et al., §3].
+    void setDynamics(const std::vector<std::pair<std::string, std::string>>& dynamics,
+                     const std::vector<std::pair<std::string, std::string>>& outputs = {});
+    // A state or input at the equilibrium, as an expression in the others and the parameters.
+    void addTrim(const std::string& variable, const std::string& value);
     void setMatrix(const std::vector<std::vector<std::string>>& entries);
+    // A matrix of expressions in this model's symbols (those of parameters(), its substitutions kept).
+    void setMatrix(const GiNaC::matrix& entries);
     void setSystem(const std::vector<std::vector<std::string>>& E, const std::vector<std::vector<std::string>>& A,
                    const std::vector<std::vector<std::string>>& B, const std::vector<std::vector<std::string>>& C,
                    const std::vector<std::vector<std::string>>& D);
@@ -59,12 +104,19 @@ public:
     std::string source;
     std::string origin;  // the file the model came from, for messages
     const std::vector<Parameter>& parameters() const { return parameters_; }
+    bool hasSubstitutions() const;
+    // Every substituted parameter replaced by its definition, recursively.
+    GiNaC::ex expandSubstitutions(const GiNaC::ex& e) const;
     int parameterIndex(const GiNaC::ex& symbol) const;  // -1 when not a parameter
     int parameterIndex(const std::string& name) const;  // -1 when not a parameter
     std::vector<GiNaC::symbol> symbols() const;
 
     bool hasMatrix() const { return matrix_.has_value(); }
-    const GiNaC::matrix& matrix() const;  // throws for descriptor models
+    // The model's matrix, substitutions expanded: what the model means. Throws for descriptor models.
+    const GiNaC::matrix& matrix() const;
+    // The matrix as written, substituted parameters kept as symbols: what a method sees first.
+    const GiNaC::matrix& structuredMatrix() const;
+    const std::optional<NonlinearSystem>& nonlinear() const { return nonlinear_; }
     const std::optional<DescriptorSystem>& system() const { return system_; }
     std::string publishedJson;  // the `published` object, kept as text
 
@@ -84,20 +136,31 @@ private:
     void forEachMatrix(const std::function<void(const GiNaC::matrix&, const std::string&)>& visit) const;
     GiNaC::matrix parseMatrix(const std::vector<std::vector<std::string>>& rows, const std::string& label) const;
     void declare(const std::string& name, const GiNaC::ex& value, const char* what);
+    void addVariable(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
+                     const GiNaC::numeric& nominal, Role role);
+    // "matrix entry (1,3)", or for a nonlinear model the equation and the column it sits in.
+    std::string entryLabel(const std::string& label, unsigned row, unsigned col) const;
 
     std::string name_;
     std::vector<Parameter> parameters_;
     NameTable names_;
-    std::optional<GiNaC::matrix> matrix_;
+    std::optional<GiNaC::matrix> matrix_, structuredMatrix_;
     std::optional<DescriptorSystem> system_;
+    std::optional<NonlinearSystem> nonlinear_;
 };
 
 // Reader limits: larger files or matrices are refused before any work.
 constexpr std::uintmax_t kMaxModelFileBytes = 64u << 20;
 constexpr std::size_t kMaxMatrixEntries = 100000;
 
+// How a model file is read: `substitute` names definitions to be treated as substitutions
+// (--substitute), `expand` substitutions to be treated as definitions (--expand; "all": every one).
+struct ReadOptions {
+    std::vector<std::string> substitute, expand;
+};
+
 // Reads a model file (the JSON model format of the README); errors name the file and the item.
-Model readModelFile(const std::string& path);
-Model readModelText(const std::string& json, const std::string& origin);
+Model readModelFile(const std::string& path, const ReadOptions& options = {});
+Model readModelText(const std::string& json, const std::string& origin, const ReadOptions& options = {});
 
 }  // namespace lfrc::cas

@@ -98,7 +98,7 @@ TEST_CASE("model files with errors say where and why", "[cas][model]") {
     fails("{\"parameters\": [\"d\"], \"matrix\": [[\"d\"], [\"d\", \"1\"]]}", "row 2 has 2 entries");
     fails("{\"parameters\": [\"d\", \"d\"], \"matrix\": [[\"d\"]]}", "declared twice");
     fails("{\"parameters\": [\"d\"], \"constants\": {\"c\": \"d\"}, \"matrix\": [[\"d\"]]}", "is not a number");
-    fails("{\"parameters\": [\"d\"]}", "exactly one of 'matrix' and 'system'");
+    fails("{\"parameters\": [\"d\"]}", "exactly one of 'matrix', 'system' and 'dynamics'");
     fails("{\"parameters\": [\"1d\"], \"matrix\": [[\"1\"]]}", "not an identifier");
     CHECK_THROWS_WITH(readModelFile("/nonexistent/model.json"), Catch::Contains("cannot open"));
 }
