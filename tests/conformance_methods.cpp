@@ -16,6 +16,7 @@
 #include "tests/support.hpp"
 
 #include "cas/error.hpp"
+#include "realize/driver/linearize.hpp"
 #include "realize/driver/methods.hpp"
 #include "realize/driver/pipeline.hpp"
 
@@ -82,7 +83,31 @@ TEST_CASE("every method conforms on every example", "[conformance]") {
                 const GiNaC::matrix m = methodMatrix(model, options);
                 const reduce::Form rewritten = method.rewrite(m, passOptions(model, options)).form;
                 CHECK(formError(rewritten, m, model) <= 1e-9);
-                CHECK(reduce::totalWrittenOrder(*result.form, model.symbols()) == result.lfr.order());
+                // The form realizes as written: its order, before any substitution.
+                const Lfr& realized = result.beforeSubstitution ? *result.beforeSubstitution : result.lfr;
+                CHECK(reduce::totalWrittenOrder(*result.form, model.symbols()) == realized.order());
+            }
+            if (result.beforeSubstitution) {
+                // [Marcos et al., Lemma 2]: each occurrence of a substituted parameter becomes the
+                // definition's LFR, so the orders add up.
+                Index order = result.beforeSubstitution->order();
+                for (const auto& s : result.substitutions) order += s.occurrences * (s.by.order() - 1);
+                CHECK(result.lfr.order() == order);
+            }
+            if (model.nonlinear()) {
+                // Both routes of linearize give verified LFRs of the same Jacobian; the lft route
+                // refuses numerical methods.
+                RealizeOptions plain;
+                plain.method = method.name;
+                const auto symbolic = linearizeModel(model, LinearizationRoute::Symbolic, {}, plain);
+                CHECK(symbolic.result.check.passed);
+                if (method.numerical) {
+                    CHECK_THROWS_AS(linearizeModel(model, LinearizationRoute::Lft, {}, plain), InputError);
+                } else {
+                    const auto lft = linearizeModel(model, LinearizationRoute::Lft, {}, plain);
+                    CHECK(lft.result.check.passed);
+                    CHECK(lft.result.check.maxRelativeError <= 1e-9);
+                }
             }
             CHECK(result.check.samples == options.verify.samples);
             CHECK(result.check.passed);

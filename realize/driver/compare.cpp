@@ -29,14 +29,14 @@ namespace {
 // One method, normalized last and then minimized. Any failure of the method (bad input for it, a
 // numerical failure, GiNaC's own exceptions, a broken invariant) fails its row, not the table.
 ComparisonRow compareRow(const cas::Model& model, const Method& method, const CompareOptions& options,
-                         std::optional<long> lowerBound) {
+                         std::optional<long> lowerBound, std::optional<LinearizationRoute> route) {
     ComparisonRow row;
     row.method = method.name;
     RealizeOptions o = rowOptions(method, options);
     o.knownLowerBound = lowerBound;
     row.tryHard = o.tryHard;
     try {
-        row.result = realizeModel(model, o);
+        row.result = route ? linearizeModel(model, *route, {}, o).result : realizeModel(model, o);
     } catch (const std::exception& e) {
         row.result.reset();
         row.failure = e.what();
@@ -196,6 +196,10 @@ bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& 
 
 }  // namespace
 
+std::string ComparisonRow::label() const {
+    return method + (route ? std::string(" / ") + routeName(*route) : "") + (tryHard ? " (try-hard)" : "");
+}
+
 double Objective::score(const Lfr& lfr) const {
     double total = 0, largest = 0;
     for (std::size_t p = 0; p < std::max<std::size_t>(weights.size(), 1); ++p) {
@@ -236,24 +240,37 @@ Objective parseObjective(const std::string& text, const cas::Model& model) {
 
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
     checkSearchOptions(options.search);
-    const Objective objective = parseObjective(options.objective, model);
     Comparison out;
+    if (options.linearize) out.linearization = cas::linearization(model);
+    const cas::Model& compared = out.compared(model);
+    const Objective objective = parseObjective(options.objective, compared);
     out.objective = options.objective;
-    if (!options.allowPoles) out.wellPosedness = model.checkPolesInBox();
+    if (!options.allowPoles) {
+        if (options.linearize) model.checkPolesInBox();  // the lft rows realize the nonlinear model
+        out.wellPosedness = compared.checkPolesInBox();
+    }
     const cas::InterruptGuard interrupt;  // Ctrl-C: the rows done are kept, the rest not run
-    const auto& list = methods();
-    out.rows.resize(list.size());
-    for (std::size_t k = 0; k < list.size(); ++k) out.rows[k].method = list[k].name;
+    const auto& methodList = methods();
+    // One row per method, or per method and route: row k is method k / routes, route k % routes.
+    const std::size_t routes = options.linearize ? 2 : 1;
+    std::vector<std::string> labels;
+    out.rows.resize(methodList.size() * routes);
+    for (std::size_t k = 0; k < out.rows.size(); ++k) {
+        out.rows[k].method = methodList[k / routes].name;
+        if (options.linearize) out.rows[k].route = k % 2 ? LinearizationRoute::Lft : LinearizationRoute::Symbolic;
+        labels.push_back(out.rows[k].label());
+    }
+    auto methodOf = [&](long k) -> const Method& { return methodList[k / routes]; };
     // On a terminal: the methods running, how many are done, the time so far.
     ProgressLine progress(options.search.progress, 0);
-    std::vector<bool> done(list.size(), false);
+    std::vector<bool> done(out.rows.size(), false);
     std::vector<std::string> running;
     auto showProgress = [&] {
         std::string names;
         for (const auto& name : running) names += (names.empty() ? "" : ", ") + name;
         char text[64];
         std::snprintf(text, sizeof text, "%ld/%ld done, %.1f s",
-                      static_cast<long>(std::count(done.begin(), done.end(), true)), static_cast<long>(list.size()),
+                      static_cast<long>(std::count(done.begin(), done.end(), true)), static_cast<long>(out.rows.size()),
                       progress.elapsed());
         progress.show("compare: " + std::string(text) + (names.empty() ? "" : "; running " + names));
     };
@@ -262,7 +279,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     running = {"lower bound"};
     showProgress();
     try {
-        out.bound = orderBound(model);
+        out.bound = orderBound(compared);
     } catch (const Error& e) {
         out.boundNote = e.what();
     }
@@ -273,20 +290,20 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     inner.search.progress = false;
     const std::optional<long> floor = out.bound ? std::optional<long>(out.bound->lowerBound) : std::nullopt;
     const int workers = workerCount(options.search.workers);
-    const long tasks = static_cast<long>(list.size());
+    const long tasks = static_cast<long>(out.rows.size());
     auto started = [&](long k) {
-        running.push_back(list[k].name);
+        running.push_back(labels[k]);
         showProgress();
     };
-    auto runRow = [&](long k) { return rowText(compareRow(model, list[k], inner, floor)); };
+    auto runRow = [&](long k) { return rowText(compareRow(model, methodOf(k), inner, floor, out.rows[k].route)); };
     auto collect = [&](long k, std::optional<std::string> text) {
         ComparisonRow& row = out.rows[k];
-        row.tryHard = !options.quick && list[k].accepts(kTakesTryHard);
-        if (text) readRow(*text, model, row);
+        row.tryHard = !options.quick && methodOf(k).accepts(kTakesTryHard);
+        if (text) readRow(*text, compared, row);
         else row.failure = "its worker process died";
         if (interrupt.requested() && row.result) row.failure = "interrupted (Ctrl-C) during this row";
         done[k] = true;
-        running.erase(std::remove(running.begin(), running.end(), list[k].name), running.end());
+        running.erase(std::remove(running.begin(), running.end(), labels[k]), running.end());
         showProgress();
     };
     if (workers <= 1) {
@@ -297,7 +314,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     } else {
         runForked(tasks, workers, runRow, collect, started);
     }
-    for (std::size_t k = 0; k < list.size(); ++k)
+    for (std::size_t k = 0; k < out.rows.size(); ++k)
         if (!done[k]) out.rows[k].failure = "not run (interrupted)";
     out.interrupted = interrupt.requested();
     for (std::size_t k = 0; k < out.rows.size(); ++k) {

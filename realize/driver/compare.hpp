@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "cas/nonlinear.hpp"
 #include "realize/check/bound.hpp"
+#include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
 
 namespace lfrc::realize {
@@ -13,10 +15,12 @@ namespace lfrc::realize {
 struct ComparisonRow {
     std::string method;
     bool tryHard = false;
-    std::optional<RealizeResult> result;  // empty when the method threw
-    std::string failure;                  // why the method threw
+    std::optional<LinearizationRoute> route;  // compare --linearize: the route of this row
+    std::optional<RealizeResult> result;      // empty when the method threw
+    std::string failure;                      // why the method threw
     // A row counts (ranked, starred, compared with the bound) only when its LFR passed the check.
     bool verified() const { return result && result->check.passed; }
+    std::string label() const;  // "horner (try-hard)", "lht / lft"
 };
 
 struct Comparison {
@@ -27,6 +31,9 @@ struct Comparison {
     std::string wellPosedness;  // checked once for all rows
     bool interrupted = false;   // Ctrl-C: the rows after the interrupted one were not run
     std::string objective = "order";
+    // --linearize: the rows realize this Jacobian model (their blocks are its parameters).
+    std::optional<cas::Linearization> linearization;
+    const cas::Model& compared(const cas::Model& model) const { return linearization ? linearization->model : model; }
 };
 
 // How rows are ranked (--objective): the total order, the largest block (the balance [Marcos et
@@ -47,6 +54,7 @@ struct CompareOptions {
     SearchOptions search;
     bool allowPoles = false;
     std::string objective = "order";  // --objective: how the best row is chosen
+    bool linearize = false;           // a nonlinear model's Jacobian, every method by both routes
 };
 
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options);

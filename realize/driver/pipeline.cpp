@@ -30,8 +30,9 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
 
 // A search of orders of one group stops at the model's lower bound [Hecker, §3.6]: no LFR is
 // smaller (the bound of a descriptor system bounds its descriptor matrix's parameter blocks too).
+// With substitutions the method sees parameters the model's bound does not count: no floor then.
 reduce::SearchSpace withFloor(reduce::SearchSpace space, const cas::Model& model, std::optional<long> known) {
-    if (space.groups != 1 || !space.scoresAreOrders || space.candidates < 2) return space;
+    if (space.groups != 1 || !space.scoresAreOrders || space.candidates < 2 || model.hasSubstitutions()) return space;
     if (known) {
         space.floor = *known;
         return space;
@@ -84,6 +85,24 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
     return realizeForm(*result.form, pass.parameters, options.maxOrder);
 }
 
+// Step 2b [Marcos et al., Lemma 2]: every substituted parameter's definition realized by the same
+// method and substituted, the last declared first (its definition may use the earlier ones).
+Lfr substituteDefinitions(const Method& method, const cas::Model& model, const RealizeOptions& options, Lfr lfr,
+                          RealizeResult& result) {
+    RealizeOptions own = options;
+    own.split.clear();  // a split names the outer matrix's parameters
+    const auto& parameters = model.parameters();
+    for (int k = static_cast<int>(parameters.size()) - 1; k >= 0; --k) {
+        if (parameters[k].role != cas::Role::Substituted) continue;
+        RealizeResult scratch;
+        const Lfr by = methodLfr(method, GiNaC::matrix{{parameters[k].definition}}, model, own, scratch);
+        result.substitutions.push_back({k, lfr.blockSize(k), by});
+        lfr = substitute(lfr, k, by);
+    }
+    std::reverse(result.substitutions.begin(), result.substitutions.end());
+    return lfr;
+}
+
 }  // namespace
 
 // The user's words turned into the pass's inputs: names into symbols, texts into expressions.
@@ -105,8 +124,8 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
 
 // Step 1: the matrix the method sees (the descriptor matrix of a system, normalized first if asked).
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options) {
-    GiNaC::matrix m =
-        model.hasMatrix() ? model.matrix() : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
+    GiNaC::matrix m = model.hasMatrix() ? model.structuredMatrix()
+                                        : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
     return options.normalizeFirst ? normalizeExpressions(m, model) : m;
 }
 
@@ -145,7 +164,7 @@ Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, co
     return lfr;
 }
 
-RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
+void checkRealizeOptions(const RealizeOptions& options) {
     const Method& method = findMethod(options.method);
     checkMethodOptions(method, options);
     checkVerifyOptions(options.verify);
@@ -160,6 +179,16 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
         throw InputError("--rank-tol must be a number in (0, 1), not " + std::to_string(options.rankTolerance));
     if (!(options.svdTolerance > 0 && options.svdTolerance < 1))
         throw InputError("--svd-tol must be a number in (0, 1), not " + std::to_string(options.svdTolerance));
+}
+
+RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
+    const Method& method = findMethod(options.method);
+    checkRealizeOptions(options);
+    if (options.normalizeFirst && model.hasSubstitutions())
+        throw InputError(
+            "--normalize-first: the model has substitutions, which are realized in their own "
+            "parameters and substituted before normalizing (normalization last [Marcos et al., §3, "
+            "guideline vi]): use --normalize, or --expand all");
     if (options.normalize || options.normalizeFirst) model.checkNominalPoint();
     RealizeResult result;
     if (!options.allowPoles) result.wellPosedness = model.checkPolesInBox();
@@ -167,15 +196,27 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     result.method = method.name;
     const GiNaC::matrix m = methodMatrix(model, options);
     result.lfr = methodLfr(method, m, model, options, result);
+    if (model.hasSubstitutions()) {
+        result.beforeSubstitution = result.lfr;
+        result.lfr = substituteDefinitions(method, model, options, result.lfr, result);
+    }
     if (!model.hasMatrix())
         result.lfr =
             closeDescriptorLoops(result.lfr, model.system()->A.rows(), descriptorProcedure(options.descriptor));
+    finishRealization(model, options, result,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return result;
+}
+
+void finishRealization(const cas::Model& model, const RealizeOptions& options, RealizeResult& result,
+                       double secondsSoFar) {
+    const auto start = std::chrono::steady_clock::now();
     result.normalized = options.normalize || options.normalizeFirst;
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
     if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
     result.unminimized = result.lfr;
     const Reference reference = modelReference(model);
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double seconds = secondsSoFar + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify);
     result.check = result.unminimizedCheck;
     // A realization that failed its check is not minimized; a minimization that loses accuracy is undone.
@@ -203,7 +244,6 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
         result.check.failure +=
             " (normalization can be ill-conditioned for wide ranges and high degrees: try "
             "without --normalize)";
-    return result;
 }
 
 }  // namespace lfrc::realize

@@ -41,13 +41,23 @@ struct RealizeOptions {
     std::optional<long> knownLowerBound;
 };
 
+// One substitution of [Marcos et al., Lemma 2]: the parameter, how often it occurred (its block
+// size before), and the LFR of its definition that replaced each occurrence.
+struct Substitution {
+    int parameter;
+    Index occurrences;
+    Lfr by;
+};
+
 struct RealizeResult {
     std::string method;
     std::optional<reduce::Form> form;     // the rewritten form (symbolic methods)
     reduce::PassChoices choices;          // what the pass chose: split, orderings
     std::optional<SearchSummary> search;  // with --tryhard
     Lfr lfr;
-    Lfr unminimized;  // the realization before --minimize (the same as lfr without it)
+    Lfr unminimized;                          // the realization before --minimize (the same as lfr without it)
+    std::optional<Lfr> beforeSubstitution;    // with substitutions: the LFR in the substituted parameters
+    std::vector<Substitution> substitutions;  // in the order of the model
     bool normalized = false;
     Verification check;             // of lfr: a result whose check did not pass has failed
     Verification unminimizedCheck;  // of unminimized
@@ -58,6 +68,13 @@ struct RealizeResult {
 };
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
+
+// The options' own checks (InputError naming the option), as realizeModel makes them.
+void checkRealizeOptions(const RealizeOptions& options);
+// Step 3 on an LFR of the model built elsewhere (result.lfr): normalization as the last step,
+// the accuracy check, --minimize and its check. `secondsSoFar` is added to result.seconds.
+void finishRealization(const cas::Model& model, const RealizeOptions& options, RealizeResult& result,
+                       double secondsSoFar);
 
 // The steps of realizeModel a caller may want alone: the matrix a method sees (the descriptor
 // matrix of a system, normalized first when asked) and the options of its pass.

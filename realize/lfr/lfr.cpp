@@ -24,13 +24,6 @@ std::vector<Block> concatBlocks(const std::vector<Lfr>& parts) {
     return out;
 }
 
-// One label per coordinate of Delta.
-std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
-    std::vector<int> labels;
-    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b.param);
-    return labels;
-}
-
 std::vector<Block> blocksOfLabels(const std::vector<int>& labels) {
     std::vector<Block> out;
     for (int label : labels) {
@@ -76,6 +69,12 @@ Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) co
         k += b.size;
     }
     return d;
+}
+
+std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
+    std::vector<int> labels;
+    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b.param);
+    return labels;
 }
 
 Lfr constantLfr(const MatrixXd& D) { return Lfr(D, {}, D.rows(), D.cols()); }

@@ -55,6 +55,9 @@ private:
     Index n_ = 0, rows_ = 0, cols_ = 0;
 };
 
+// The parameter of each coordinate of Delta, in order.
+std::vector<int> coordinateLabels(const std::vector<Block>& blocks);
+
 // --- Elementary objects [Hecker, Example 2.1] ---
 Lfr constantLfr(const MatrixXd& D);
 Lfr elementary(int param);                  // delta = Fu([0 1; 1 0], delta)

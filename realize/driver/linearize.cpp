@@ -1,0 +1,100 @@
+#include "realize/driver/linearize.hpp"
+
+#include <chrono>
+
+#include "cas/error.hpp"
+#include "realize/lfr/jacobian.hpp"
+
+namespace lfrc::realize {
+
+LinearizationRoute parseRoute(const std::string& name) {
+    if (name == "symbolic") return LinearizationRoute::Symbolic;
+    if (name == "lft") return LinearizationRoute::Lft;
+    throw InputError("--route takes symbolic or lft, not '" + name + "'");
+}
+
+const char* routeName(LinearizationRoute route) { return route == LinearizationRoute::Symbolic ? "symbolic" : "lft"; }
+
+namespace {
+
+// The steps before Lemma 1 are exact LFRs, not the result: realized as written, checked, kept.
+RealizeOptions stepOptions(const RealizeOptions& options) {
+    RealizeOptions o = options;
+    o.normalize = o.normalizeFirst = false;
+    o.minimize = "none";
+    return o;
+}
+
+void requireVerified(const RealizeResult& step, const std::string& what) {
+    if (!step.check.passed) throw NumericalError(what + " failed its check: " + step.check.failure);
+}
+
+// The lft route [Marcos et al., Lemma 1, Appendix B].
+LinearizeResult lftRoute(const cas::Model& model, LinearizeResult out, const RealizeOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const cas::NonlinearSystem& system = *model.nonlinear();
+    const Method& method = findMethod(options.method);
+    if (method.numerical)
+        throw InputError("--route lft: " + std::string(method.name) +
+                         " is numerical: its nonlinear LFT has floating-point coefficients with round-off, which the "
+                         "symbolic derivative of Lemma 1 would take as exact (use a symbolic method, or --route "
+                         "symbolic)");
+    // Step 1: the nonlinear LFT of Eq. (11), its Delta holding parameters and signals.
+    out.nonlinearLft = realizeModel(model, stepOptions(options));
+    requireVerified(*out.nonlinearLft, "the nonlinear LFT");
+    const Lfr& nonlinear = out.nonlinearLft->lfr;
+    // Step 2: L = d/dv (I - Delta A)^-1 Delta B v at the equilibrium, v = [x; u; u_f].
+    std::vector<GiNaC::symbol> variables;
+    for (int k : system.states) variables.push_back(model.parameters()[k].symbol);
+    for (int k : system.inputs) variables.push_back(model.parameters()[k].symbol);
+    GiNaC::matrix v(nonlinear.cols(), 1);
+    for (std::size_t k = 0; k < variables.size(); ++k) v(k, 0) = variables[k];
+    if (system.fictitiousInput) v(variables.size(), 0) = 1;
+    const GiNaC::matrix L = deltaPartDerivative(
+        nonlinear, [&](int p) { return GiNaC::ex(model.parameters()[p].symbol); }, v, variables);
+    GiNaC::matrix atEquilibrium(L.rows(), L.cols());
+    for (unsigned i = 0; i < L.rows(); ++i)
+        for (unsigned j = 0; j < L.cols(); ++j) atEquilibrium(i, j) = out.linearization.atEquilibrium(L(i, j));
+    Lfr lLfr = constantLfr(MatrixXd::Zero(0, static_cast<Index>(variables.size())));
+    if (nonlinear.n() > 0) {
+        cas::Model lModel = out.linearization.model;
+        lModel.setMatrix(atEquilibrium);
+        out.deltaPart = realizeModel(lModel, stepOptions(options));
+        requireVerified(*out.deltaPart, "the LFR of L (the derivative of the Delta part)");
+        lLfr = out.deltaPart->lfr;
+    }
+    // Step 3: M_bar of Eq. (3); then normalization, minimization and the check against the Jacobian.
+    out.result.method = out.nonlinearLft->method;
+    out.result.lfr = mergeBlocks(linearizedLft(nonlinear, static_cast<Index>(variables.size()), lLfr));
+    out.assembled = out.result.lfr;
+    out.result.wellPosedness = out.nonlinearLft->wellPosedness;
+    // M_bar has one row of L per Delta coordinate of the nonlinear LFT, so it is often large, and a
+    // large LFR normalizes badly: an exact minimization asked for runs once before normalization
+    // too, kept when it passes the check against the Jacobian (not against L, whose scale C L hides).
+    const cas::Model& jacobian = out.linearization.model;
+    if (options.normalize && parseMinimization(options.minimize).kind != Minimization::Kind::None &&
+        parseMinimization(options.minimize).kind != Minimization::Kind::Approximate) {
+        const Lfr reduced = minimizeLfr(out.result.lfr, options.minimize, options.rankTolerance, jacobian, false);
+        if (verify(reduced, jacobian, modelReference(jacobian), false, options.verify).passed) out.result.lfr = reduced;
+    }
+    finishRealization(jacobian, options, out.result,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return out;
+}
+
+}  // namespace
+
+LinearizeResult linearizeModel(const cas::Model& model, LinearizationRoute route,
+                               const std::vector<std::pair<std::string, GiNaC::numeric>>& fixed,
+                               const RealizeOptions& options) {
+    checkRealizeOptions(options);
+    LinearizeResult out{cas::linearization(model, fixed), route, {}, std::nullopt, std::nullopt, std::nullopt};
+    if (route == LinearizationRoute::Symbolic) {
+        out.result = realizeModel(out.linearization.model, options);
+        return out;
+    }
+    if (options.normalize || options.normalizeFirst) out.linearization.model.checkNominalPoint();
+    return lftRoute(model, std::move(out), options);
+}
+
+}  // namespace lfrc::realize
