@@ -81,7 +81,8 @@ TEST_CASE("the README's exit statuses are the program's", "[docs]") {
 TEST_CASE("every option in --help is in the README", "[docs]") {
     const std::string text = readme();
     std::regex option(R"((--[a-z][a-z-]*))");
-    for (const char* command : {"--help", "realize --help", "compare --help", "bound --help", "eval --help"}) {
+    for (const char* command : {"--help", "realize --help", "compare --help", "bound --help", "eval --help",
+                                "metrics --help", "linearize --help"}) {
         const std::string help = lfrc::test::runProgram(command).output;
         for (std::sregex_iterator it(help.begin(), help.end(), option), end; it != end; ++it) {
             const std::string name = (*it)[1];

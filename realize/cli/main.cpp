@@ -14,6 +14,7 @@
 #include "realize/cli/report.hpp"
 #include "realize/draw/draw.hpp"
 #include "realize/driver/compare.hpp"
+#include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/export/blocks.hpp"
 #include "realize/export/export.hpp"
@@ -27,8 +28,15 @@ struct OutputOptions {
     std::string format;
 };
 
+// How the model file is read: --substitute and --expand, comma-separated names.
+struct ReadCommand {
+    std::string substitute, expand;
+    cas::ReadOptions options() const;
+};
+
 struct RealizeCommand {
     std::string modelPath, expression, parameterList;
+    ReadCommand read;
     realize::RealizeOptions options;
     cli::ReportOptions report;
     OutputOptions output;
@@ -46,6 +54,7 @@ struct BoundCommand {
 
 struct CompareCommand {
     std::string modelPath;
+    ReadCommand read;
     bool json = false, noTiming = false;
     realize::CompareOptions options;
     OutputOptions output;  // the best row's LFR
@@ -55,6 +64,12 @@ struct CompareCommand {
 struct MetricsCommand {
     std::string modelPath, by = "none";
     bool json = false;
+};
+
+struct LinearizeCommand {
+    RealizeCommand realize;  // the model and how each LFR is realized
+    std::string route = "symbolic", at;
+    bool showJacobian = false;
 };
 
 struct EvalCommand {
@@ -93,6 +108,17 @@ cas::Model modelOfExpression(const std::string& expression, const std::string& p
     }
     model.setMatrix({{expression}});
     return model;
+}
+
+cas::ReadOptions ReadCommand::options() const { return {splitList(substitute, ','), splitList(expand, ',')}; }
+
+void addReadOptions(CLI::App& app, ReadCommand& r) {
+    app.add_option(
+        "--substitute", r.substitute,
+        "realize these definitions (comma-separated) as LFTs of their own and substitute them [Marcos et al., "
+        "Lemma 2] instead of expanding them");
+    app.add_option("--expand", r.expand,
+                   "expand these substitutions (comma-separated, or all) where they are used instead of substituting");
 }
 
 std::string methodList() {
@@ -140,6 +166,7 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_option("--parameters,-p", c.parameterList,
                    "with --expression: parameters as name or name:min:max[:nominal], comma-separated");
     app.add_option("--method,-m", o.method, "rewriting method: " + realize::methodNames("|"))->capture_default_str();
+    addReadOptions(app, c.read);
     app.add_flag(
         "--normalize", o.normalize,
         "normalize the parameters to [-1, 1] as the last step [Hecker, Lemma 2.8]; removes the constant block");
@@ -232,7 +259,10 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
 cas::Model commandModel(const RealizeCommand& c) {
     if (c.modelPath.empty() == c.expression.empty())
         throw InputError("give either a model file or --expression (with --parameters)");
-    return c.expression.empty() ? cas::readModelFile(c.modelPath) : modelOfExpression(c.expression, c.parameterList);
+    if (!c.expression.empty() && !(c.read.substitute.empty() && c.read.expand.empty()))
+        throw InputError("--substitute and --expand apply to model files, not to --expression");
+    return c.expression.empty() ? cas::readModelFile(c.modelPath, c.read.options())
+                                : modelOfExpression(c.expression, c.parameterList);
 }
 
 void prepare(RealizeCommand& c) {
@@ -277,27 +307,28 @@ int runBound(const BoundCommand& c) {
 
 int runCompare(const CompareCommand& c) {
     for (const auto& path : c.output.files) realize::exportFormat(path, c.output.format);  // refused before the work
-    const auto model = cas::readModelFile(c.modelPath);
+    const auto model = cas::readModelFile(c.modelPath, c.read.options());
     const auto comparison = realize::compareMethods(model, c.options);
+    const cas::Model& compared = comparison.compared(model);
     std::vector<std::string> written;
     if (comparison.best >= 0) {
         const auto& best = comparison.rows[comparison.best];
         cli::ReportOptions report;
         report.timing = !c.noTiming;
-        for (const auto& w : writeOutputs(model, *best.result, best.method + (best.tryHard ? " (try-hard)" : ""),
-                                          c.output, c.options.verify, report))
+        for (const auto& w : writeOutputs(compared, *best.result, best.label(), c.output, c.options.verify, report))
             written.push_back(w + ": the best row");
         if (!c.tree.empty()) {
             // The rows carry no forms: the best method is realized once more, as its row was.
             auto options = realize::rowOptions(realize::findMethod(best.method), c.options);
             options.search.progress = false;
-            const auto again = realize::realizeModel(model, options);
+            const auto again = best.route ? realize::linearizeModel(model, *best.route, {}, options).result
+                                          : realize::realizeModel(model, options);
             if (again.form) {
-                realize::drawFormTree(*again.form, model, best.method + (best.tryHard ? " (try-hard)" : ""), c.tree);
+                realize::drawFormTree(*again.form, compared, best.label(), c.tree);
                 written.push_back(c.tree + ": the best row's rewritten form as a tree");
             } else {
-                std::cerr << "lfrc: --tree: the best method " << best.method
-                          << " is numerical and hands on no rewritten form; no tree drawn\n";
+                std::cerr << "lfrc: --tree: the best row " << best.label()
+                          << " hands on no rewritten form (numerical, or M_bar of Lemma 1); no tree drawn\n";
             }
         }
     }
@@ -410,6 +441,63 @@ int runEval(EvalCommand& c) {
     return kExitSuccess;
 }
 
+// --at cA=4,q=4/7 of linearize: exact values of states or inputs.
+std::vector<std::pair<std::string, GiNaC::numeric>> fixedValues(const cas::Model& model, const std::string& at) {
+    std::vector<std::pair<std::string, GiNaC::numeric>> out;
+    for (const auto& item : splitList(at, ',')) {
+        const auto equals = item.find('=');
+        if (equals == std::string::npos) throw InputError("--at: '" + item + "' is not name=value");
+        const std::string name = item.substr(0, equals);
+        const GiNaC::ex v = model.parse(item.substr(equals + 1), "--at value of " + name);
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            throw InputError("--at: the value of " + name + " is not a real number");
+        out.emplace_back(name, GiNaC::ex_to<GiNaC::numeric>(v));
+    }
+    return out;
+}
+
+int runLinearize(LinearizeCommand& c) {
+    prepare(c.realize);
+    const cas::Model model = commandModel(c.realize);
+    std::vector<realize::LinearizationRoute> routes;
+    if (c.route == "both") routes = {realize::LinearizationRoute::Symbolic, realize::LinearizationRoute::Lft};
+    else routes = {realize::parseRoute(c.route)};
+    if (routes.size() > 1 && (!c.realize.output.files.empty() || !c.realize.tree.empty()))
+        throw InputError("--output and --tree take one route: give --route symbolic or --route lft");
+    const auto fixed = fixedValues(model, c.at);
+    std::vector<realize::LinearizeResult> results;
+    for (auto route : routes) results.push_back(realize::linearizeModel(model, route, fixed, c.realize.options));
+    nlohmann::ordered_json json = nlohmann::ordered_json::array();
+    bool passed = true;
+    for (const auto& r : results) {
+        const cas::Model& jacobian = r.linearization.model;
+        passed &= r.result.check.passed;
+        if (!c.realize.tree.empty()) {
+            if (!r.result.form)
+                throw InputError("--tree: the lft route assembles M_bar of Lemma 1 and hands on no rewritten form");
+            realize::drawFormTree(*r.result.form, jacobian, r.result.method, c.realize.tree);
+        }
+        const auto written = writeOutputs(jacobian, r.result, r.result.method, c.realize.output,
+                                          c.realize.options.verify, c.realize.report);
+        if (c.realize.json) {
+            json.push_back(cli::linearizationJson(model, r, c.realize.report));
+            continue;
+        }
+        std::cout << cli::linearizationText(model, r, c.showJacobian)
+                  << cli::resultText(jacobian, r.result, c.realize.report);
+        for (const auto& w : written) std::cout << "written   " << w << "\n";
+        if (!c.realize.tree.empty()) std::cout << "written   " << c.realize.tree << " (the form as a tree)\n";
+        if (c.realize.printMatrix) std::cout << cli::matrixText(jacobian, r.result.lfr);
+        if (&r != &results.back()) std::cout << "\n";
+    }
+    if (c.realize.json) std::cout << (results.size() == 1 ? json[0] : json).dump(2) << "\n";
+    if (!passed) {
+        std::cerr << "lfrc: verification failed\n";
+        return kExitVerificationFailed;
+    }
+    return kExitSuccess;
+}
+
 // The one error policy: typed errors give their own exit status, anything else is internal.
 int guarded(const std::function<int()>& command) {
     try {
@@ -458,6 +546,10 @@ int main(int argc, char** argv) {
         app.add_subcommand("compare", "every method on one model side by side (order, minimized order, error, time)");
     compareApp->add_option("model", compareCommand.modelPath, "model file")->required();
     compareApp->add_flag("--quick", compareCommand.options.quick, "no try-hard searches");
+    compareApp->add_flag("--linearize", compareCommand.options.linearize,
+                         "a nonlinear model: compare the LFRs of its Jacobian, every method by both routes of "
+                         "linearize (symbolic and lft)");
+    addReadOptions(*compareApp, compareCommand.read);
     compareApp->add_flag("--json", compareCommand.json, "the same table as JSON");
     compareApp
         ->add_option("--minimize,--reduce", compareCommand.options.minimize,
@@ -495,6 +587,22 @@ int main(int argc, char** argv) {
                      "also list the metrics of every row, column, entry, or all of them (none: the summary)")
         ->check(CLI::IsMember({"none", "row", "column", "entry", "all"}));
 
+    LinearizeCommand linearizeCommand;
+    auto* linearizeApp = app.add_subcommand(
+        "linearize",
+        "an LFR of the Jacobian [A B; C D] of a nonlinear model at a general equilibrium [Marcos et al., Lemma 1]");
+    addRealizeOptions(*linearizeApp, linearizeCommand.realize);
+    linearizeApp
+        ->add_option("--route", linearizeCommand.route,
+                     "symbolic (GiNaC's exact Jacobian, then the method), lft (the nonlinear LFT of Eq. (11), the "
+                     "derivative of its Delta part, M_bar of Lemma 1) or both")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"symbolic", "lft", "both"}));
+    linearizeApp->add_option("--at", linearizeCommand.at,
+                             "fix states or inputs at the equilibrium, e.g. cA=4,q=4/7 (the others stay symbolic, "
+                             "as the parameters cA_eq, ...)");
+    linearizeApp->add_flag("--show-jacobian", linearizeCommand.showJacobian, "print the exact Jacobian, row by row");
+
     EvalCommand evalCommand;
     auto* evalApp = app.add_subcommand(
         "eval", "the model and its LFR at one point, side by side (the LFR from --lfr FILE.json or realized here)");
@@ -516,6 +624,7 @@ int main(int argc, char** argv) {
     }
     if (*compareApp) return guarded([&] { return runCompare(compareCommand); });
     if (*evalApp) return guarded([&] { return runEval(evalCommand); });
+    if (*linearizeApp) return guarded([&] { return runLinearize(linearizeCommand); });
     if (*metricsApp)
         return guarded([&] {
             const auto model = cas::readModelFile(metricsCommand.modelPath);

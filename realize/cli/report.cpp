@@ -21,6 +21,7 @@ Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
     Json blocks = Json::array();
     for (const auto& b : lfr.blocks()) {
         Json block{{"name", blockName(model, b.param)}, {"size", b.size}};
+        if (b.param >= 0) block["role"] = cas::toString(model.parameters()[b.param].role);
         if (normalized && b.param >= 0) {
             block["gamma"] = maps[b.param].gamma;
             block["alpha"] = maps[b.param].alpha;
@@ -55,6 +56,19 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"tolerance", result.check.tolerance},
              {"verified", result.check.passed}};
     if (!result.check.passed) out["failure"] = result.check.failure;
+    if (result.beforeSubstitution) {
+        Json steps = Json::array();
+        for (const auto& s : result.substitutions)
+            steps.push_back(Json{{"name", blockName(model, s.parameter)},
+                                 {"definition", cas::toText(model.parameters()[s.parameter].definition)},
+                                 {"occurrences", s.occurrences},
+                                 {"order", s.by.order()},
+                                 {"blocks", blocksJson(model, s.by, false)}});
+        out["substitution"] = Json{{"order_before", result.beforeSubstitution->order()},
+                                   {"blocks_before", blocksJson(model, *result.beforeSubstitution, false)},
+                                   {"substituted", steps},
+                                   {"order_after", result.unminimized.order()}};
+    }
     if (!result.minimizationNote.empty()) out["minimization"] = result.minimizationNote;
     if (!result.methodNote.empty()) out["numerics"] = result.methodNote;
     out["poles"] = result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness;
@@ -97,6 +111,17 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (result.unminimized.n() != lfr.n() || result.unminimized.order() != lfr.order())
         os << "minimized from order " << result.unminimized.order() << "  " << blocksText(model, result.unminimized)
            << "\n";
+    if (result.beforeSubstitution) {
+        // [Marcos et al., Lemma 2]: each occurrence replaced by the definition's LFR, orders add up.
+        os << "substituted from order " << result.beforeSubstitution->order() << "  "
+           << blocksText(model, parameterBlockSizes(model, *result.beforeSubstitution), true)
+           << " [Marcos et al., Lemma 2]:\n";
+        for (const auto& s : result.substitutions)
+            os << "  " << blockName(model, s.parameter) << " = "
+               << cas::toText(model.parameters()[s.parameter].definition) << ": order " << s.by.order() << " "
+               << blocksText(model, parameterBlockSizes(model, s.by), true) << " x " << s.occurrences
+               << (s.occurrences == 1 ? " occurrence\n" : " occurrences\n");
+    }
     os << "size      M is " << lfr.M().rows() << " x " << lfr.M().cols() << ", G is " << lfr.rows() << " x "
        << lfr.cols() << "\n";
     os << "error     " << cas::scientific(result.check.maxAbsoluteError) << " absolute, "
@@ -149,6 +174,73 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     return os.str();
 }
 
+namespace {
+// "x: cA, cB; u: q; equilibrium values cA_eq, cB_eq, q_eq; trimmed: q = ..."
+std::string variablesText(const cas::Model& nonlinear, const realize::LinearizeResult& r) {
+    const auto& system = *nonlinear.nonlinear();
+    auto names = [&](const std::vector<int>& list) {
+        std::string out;
+        for (int k : list) out += (out.empty() ? "" : ", ") + nonlinear.parameters()[k].name;
+        return out.empty() ? std::string("none") : out;
+    };
+    std::string out = "states " + names(system.states) + "; inputs " + names(system.inputs);
+    std::string equilibria;
+    for (const auto& p : r.linearization.model.parameters())
+        if (p.role == cas::Role::Equilibrium) equilibria += (equilibria.empty() ? "" : ", ") + p.name;
+    out += "; equilibrium parameters " + (equilibria.empty() ? std::string("none") : equilibria);
+    for (const auto& [k, value] : system.trim)
+        out += "; trim " + nonlinear.parameters()[k].name + " = " + cas::toText(value);
+    for (const auto& [symbol, value] : r.linearization.fixed)
+        out += "; " + GiNaC::ex_to<GiNaC::symbol>(symbol).get_name() + " = " + cas::toText(value);
+    return out;
+}
+}  // namespace
+
+std::string linearizationText(const cas::Model& nonlinear, const realize::LinearizeResult& r, bool showJacobian) {
+    std::ostringstream os;
+    os << "linearize " << nonlinear.name() << ": " << variablesText(nonlinear, r) << "\n";
+    if (r.route == realize::LinearizationRoute::Symbolic) {
+        os << "route     symbolic: the exact Jacobian, realized by " << r.result.method << "\n";
+    } else {
+        os << "route     lft [Marcos et al., Lemma 1]: the nonlinear LFT of Eq. (11), order "
+           << r.nonlinearLft->lfr.order() << " " << blocksText(nonlinear, r.nonlinearLft->lfr)
+           << "; L = dw/dv of its Delta part, order " << (r.deltaPart ? r.deltaPart->lfr.order() : 0) << " "
+           << (r.deltaPart ? blocksText(r.linearization.model, r.deltaPart->lfr) : std::string("{}"))
+           << "; M_bar of Eq. (3), order " << r.assembled->order() << "\n";
+    }
+    if (showJacobian) {
+        const auto& J = r.linearization.model.matrix();
+        for (unsigned i = 0; i < J.rows(); ++i) {
+            os << "jacobian  row " << i + 1 << ":";
+            for (unsigned j = 0; j < J.cols(); ++j) os << (j ? ",  " : "  ") << cas::toText(J(i, j));
+            os << "\n";
+        }
+    }
+    return os.str();
+}
+
+Json linearizationJson(const cas::Model& nonlinear, const realize::LinearizeResult& r, const ReportOptions& options) {
+    Json out = resultJson(r.linearization.model, r.result, options);
+    out["route"] = realize::routeName(r.route);
+    out["linearized"] = variablesText(nonlinear, r);
+    Json jacobian = Json::array();
+    const auto& J = r.linearization.model.matrix();
+    for (unsigned i = 0; i < J.rows(); ++i) {
+        Json row = Json::array();
+        for (unsigned j = 0; j < J.cols(); ++j) row.push_back(cas::toText(J(i, j)));
+        jacobian.push_back(row);
+    }
+    out["jacobian"] = jacobian;
+    if (r.nonlinearLft)
+        out["nonlinear_lft"] =
+            Json{{"order", r.nonlinearLft->lfr.order()}, {"blocks", blocksJson(nonlinear, r.nonlinearLft->lfr, false)}};
+    if (r.assembled) out["lemma1_order"] = r.assembled->order();
+    if (r.deltaPart)
+        out["delta_part"] = Json{{"order", r.deltaPart->lfr.order()},
+                                 {"blocks", blocksJson(r.linearization.model, r.deltaPart->lfr, false)}};
+    return out;
+}
+
 Json blockListJson(const cas::Model& model, const std::vector<long>& sizes) {
     Json out = Json::array();
     // An interrupted bound has sizes for the parameters done so far only.
@@ -174,7 +266,8 @@ std::string boundText(const cas::Model& model, const OrderBound& bound) {
            (bound.note.empty() ? "" : "note         " + bound.note + "\n");
 }
 
-std::string comparisonText(const cas::Model& model, const Comparison& c, bool timing, const std::string& reduction) {
+std::string comparisonText(const cas::Model& given, const Comparison& c, bool timing, const std::string& reduction) {
+    const cas::Model& model = c.compared(given);
     std::ostringstream os;
     os << "model " << model.name() << ", normalized, minimized: --minimize " << reduction
        << (c.objective == "order" ? "" : ", best by --objective " + c.objective) << "\n";
@@ -185,13 +278,16 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
             for (const Lfr* l : {&row.result->unminimized, &row.result->lfr})
                 blocksWidth = std::max(blocksWidth, blocksText(model, parameterBlockSizes(model, *l)).size());
     const int w = static_cast<int>(blocksWidth);
+    int nameWidth = 19;
+    for (const auto& row : c.rows) nameWidth = std::max(nameWidth, static_cast<int>(row.label().size()));
     char line[2048];
-    std::snprintf(line, sizeof line, "  %-19s %6s %-*s %9s %-*s %10s %9s\n", "method", "order", w, "blocks",
-                  "minimized", w, "minimized blocks", "max error", "seconds");
+    std::snprintf(line, sizeof line, "  %-*s %6s %-*s %9s %-*s %10s %9s\n", nameWidth,
+                  c.linearization ? "method / route" : "method", "order", w, "blocks", "minimized", w,
+                  "minimized blocks", "max error", "seconds");
     os << line;
     for (std::size_t k = 0; k < c.rows.size(); ++k) {
         const auto& row = c.rows[k];
-        std::string name = row.method + (row.tryHard ? " (try-hard)" : "");
+        const std::string name = row.label();
         if (!row.result) {
             os << "  " << name << ": failed: " << row.failure << "\n";
             continue;
@@ -200,7 +296,7 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
         const double error = std::max(r.check.maxRelativeError, r.unminimizedCheck.maxRelativeError);
         const std::string blocks = blocksText(model, parameterBlockSizes(model, r.unminimized));
         if (!row.verified()) {  // never minimized, ranked or starred
-            std::snprintf(line, sizeof line, "  %-19s %6ld %-*s %9s %-*s %10s   failed: %s\n", name.c_str(),
+            std::snprintf(line, sizeof line, "  %-*s %6ld %-*s %9s %-*s %10s   failed: %s\n", nameWidth, name.c_str(),
                           static_cast<long>(r.unminimized.order()), w, blocks.c_str(), "-", w, "",
                           cas::scientific(error).c_str(), r.check.failure.c_str());
             os << line;
@@ -211,9 +307,9 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
             std::snprintf(b, sizeof b, "%.3f", r.seconds);
             return std::string(b);
         }() : "-";
-        std::snprintf(line, sizeof line, "%s %-19s %6ld %-*s %9ld %-*s %10s %9s\n",
-                      static_cast<int>(k) == c.best ? "*" : " ", name.c_str(), static_cast<long>(r.unminimized.order()),
-                      w, blocks.c_str(), static_cast<long>(r.lfr.order()), w,
+        std::snprintf(line, sizeof line, "%s %-*s %6ld %-*s %9ld %-*s %10s %9s\n",
+                      static_cast<int>(k) == c.best ? "*" : " ", nameWidth, name.c_str(),
+                      static_cast<long>(r.unminimized.order()), w, blocks.c_str(), static_cast<long>(r.lfr.order()), w,
                       blocksText(model, parameterBlockSizes(model, r.lfr)).c_str(), cas::scientific(error).c_str(),
                       seconds.c_str());
         std::string text = line;
@@ -235,11 +331,13 @@ std::string comparisonText(const cas::Model& model, const Comparison& c, bool ti
     return os.str();
 }
 
-Json comparisonJson(const cas::Model& model, const Comparison& c, bool timing) {
+Json comparisonJson(const cas::Model& given, const Comparison& c, bool timing) {
+    const cas::Model& model = c.compared(given);
     Json rows = Json::array();
     for (std::size_t k = 0; k < c.rows.size(); ++k) {
         const auto& row = c.rows[k];
         Json j{{"method", row.method}, {"tryhard", row.tryHard}, {"best", static_cast<int>(k) == c.best}};
+        if (row.route) j["route"] = routeName(*row.route);
         if (!row.result) {
             j["failure"] = row.failure;
         } else {

@@ -7,6 +7,7 @@
 #include "cas/model.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/driver/compare.hpp"
+#include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
 
 namespace lfrc::cli {
@@ -23,6 +24,12 @@ nlohmann::ordered_json blockListJson(const cas::Model& model, const std::vector<
 nlohmann::ordered_json resultJson(const cas::Model& model, const realize::RealizeResult& result,
                                   const ReportOptions& options);
 std::string resultText(const cas::Model& model, const realize::RealizeResult& result, const ReportOptions& options);
+
+// `linearize`: the route and its steps (the nonlinear LFT, the LFR of L), then the result as above;
+// with showJacobian the exact Jacobian row by row.
+std::string linearizationText(const cas::Model& nonlinear, const realize::LinearizeResult& r, bool showJacobian);
+nlohmann::ordered_json linearizationJson(const cas::Model& nonlinear, const realize::LinearizeResult& r,
+                                         const ReportOptions& options);
 
 // `lfrc bound`: lower_bound, blocks, simple_bound, simple_blocks.
 nlohmann::ordered_json boundJson(const cas::Model& model, const realize::OrderBound& bound);

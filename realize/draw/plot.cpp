@@ -135,13 +135,15 @@ void drawChart(cairo_t* cr, double width, double height, const std::vector<Bars>
 
 }  // namespace
 
-void plotComparison(const Comparison& comparison, const cas::Model& model, const std::string& path) {
+void plotComparison(const Comparison& comparison, const cas::Model& given, const std::string& path) {
+    const cas::Model& model = comparison.compared(given);
     std::vector<Bars> bars;
     for (std::size_t k = 0; k < comparison.rows.size(); ++k) {
         const auto& row = comparison.rows[k];
         if (!row.verified()) continue;
         bars.push_back(
-            {(static_cast<int>(k) == comparison.best ? "* " : "") + row.method + (row.tryHard ? " (th)" : ""),
+            {(static_cast<int>(k) == comparison.best ? "* " : "") + row.method +
+                 (row.route ? std::string(" / ") + routeName(*row.route) : "") + (row.tryHard ? " (th)" : ""),
              parameterBlockSizes(model, row.result->unminimized), parameterBlockSizes(model, row.result->lfr)});
     }
     std::vector<std::string> names;

@@ -16,9 +16,14 @@ std::vector<long> parameterBlockSizes(const cas::Model& model, const Lfr& lfr) {
 
 std::string blocksText(const cas::Model& model, const std::vector<long>& sizes, bool nonZeroOnly) {
     std::string out;
-    for (std::size_t i = 0; i < std::min(sizes.size(), model.parameters().size()); ++i)
-        if (!nonZeroOnly || sizes[i] != 0)
-            out += (out.empty() ? "" : ", ") + model.parameters()[i].name + " " + std::to_string(sizes[i]);
+    for (std::size_t i = 0; i < std::min(sizes.size(), model.parameters().size()); ++i) {
+        const auto& p = model.parameters()[i];
+        // Signals and substituted parameters are named only where they occur.
+        const bool always = p.role == cas::Role::Parameter || p.role == cas::Role::Equilibrium;
+        if ((nonZeroOnly || !always) && sizes[i] == 0) continue;
+        out += (out.empty() ? "" : ", ") + p.name + " " + std::to_string(sizes[i]) +
+               (p.isSignal() ? std::string(" (") + cas::toString(p.role) + ")" : "");
+    }
     return "{" + out + "}";
 }
 

@@ -14,7 +14,8 @@ std::string blockName(const cas::Model& model, int param);
 // The total block size of each parameter of the model, in its order.
 std::vector<long> parameterBlockSizes(const cas::Model& model, const Lfr& lfr);
 // "{m 2, V 3}" from the sizes per parameter (fewer sizes than parameters: those only); with
-// nonZeroOnly the parameters of size 0 are left out ("{}" when all are).
+// nonZeroOnly the parameters of size 0 are left out ("{}" when all are). Signals (states, inputs)
+// are marked "(state)", "(input)"; they and substituted parameters are left out where of size 0.
 std::string blocksText(const cas::Model& model, const std::vector<long>& sizes, bool nonZeroOnly = false);
 // The same with the integrator and constant blocks after it:
 // "{m 2, V 3} + integrator block 1/s of size 4 + constant block 1 of size 18".

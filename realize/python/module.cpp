@@ -15,6 +15,7 @@
 #include "realize/check/bound.hpp"
 #include "realize/cli/report.hpp"
 #include "realize/driver/compare.hpp"
+#include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/export/export.hpp"
 
@@ -127,13 +128,25 @@ PYBIND11_MODULE(lfrc, m) {
             },
             py::arg("name"), py::arg("value"))
         .def("add_definition", &cas::Model::addDefinition, py::arg("name"), py::arg("value"))
-        .def("set_matrix", &cas::Model::setMatrix, py::arg("entries"), "the matrix as rows of expression strings")
+        .def(
+            "set_matrix",
+            [](cas::Model& self, const std::vector<std::vector<std::string>>& entries) { self.setMatrix(entries); },
+            py::arg("entries"), "the matrix as rows of expression strings")
         .def_property_readonly("parameters", [](const cas::Model& self) {
             std::vector<std::string> names;
             for (const auto& p : self.parameters()) names.push_back(p.name);
             return names;
         });
-    m.def("read_model", &cas::readModelFile, py::arg("path"), "a model file (the JSON model format)");
+    m.def(
+        "read_model",
+        [](const std::string& path, const std::vector<std::string>& substitute,
+           const std::vector<std::string>& expand) {
+            return cas::readModelFile(path, {substitute, expand});
+        },
+        py::arg("path"), py::arg("substitute") = std::vector<std::string>{},
+        py::arg("expand") = std::vector<std::string>{},
+        "a model file (the JSON model format); substitute: definitions to realize separately and substitute "
+        "[Marcos et al., Lemma 2], expand: substitutions to expand (or [\"all\"])");
 
     py::class_<Realization>(m, "Realization", "a verified LFR of a model")
         .def_property_readonly("M", [](const Realization& r) { return r.result.lfr.M(); })
@@ -173,6 +186,25 @@ PYBIND11_MODULE(lfrc, m) {
         py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1, py::arg("workers") = 0,
         "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
         "nasa1d, approx:TOL), verified at `samples` random points; try-hard searches in worker processes");
+    m.def(
+        "linearize",
+        [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,
+           const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed) {
+            std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
+            for (const auto& [name, text] : at) {
+                const GiNaC::ex v = model.parse(text, "at value of " + name);
+                if (!GiNaC::is_a<GiNaC::numeric>(v)) throw InputError("at: the value of " + name + " is not a number");
+                fixed.emplace_back(name, GiNaC::ex_to<GiNaC::numeric>(v));
+            }
+            auto r = realize::linearizeModel(model, realize::parseRoute(route), fixed,
+                                             realizeOptions(method, normalize, reduce, false, samples, seed, 1));
+            return Realization{r.linearization.model, r.result};
+        },
+        py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, std::string>{},
+        py::arg("method") = "lht", py::arg("normalize") = false, py::arg("reduce") = "none", py::arg("samples") = 200,
+        py::arg("seed") = 1,
+        "an LFR of the Jacobian of a nonlinear model at a general equilibrium (route symbolic or lft [Marcos et al., "
+        "Lemma 1]); at: states or inputs fixed, as exact strings; the result's parameters include x_eq, u_eq");
     m.def(
         "compare",
         [](const cas::Model& model, bool quick, const std::string& reduce, int workers) {

@@ -43,6 +43,22 @@ class RealizeTest(unittest.TestCase):
         self.assertEqual(n, sum(b["size"] for b in r.blocks))
         self.assertEqual(r.json()["max_error"], cli["max_error"])
 
+    def test_linearize_as_the_command_line(self):
+        model = lfrc.read_model(example("marcos_cstr"))
+        for route in ("symbolic", "lft"):
+            r = lfrc.linearize(model, route=route, method="lht", normalize=True)
+            cli = command_line("linearize", example("marcos_cstr"), "--route", route, "-m", "lht", "--normalize")
+            self.assertEqual(r.order, 4)
+            self.assertEqual(r.blocks, cli["blocks"])
+            np.testing.assert_array_equal(r.M, np.array(cli["M"]))
+            # The Jacobian of the CSTR at cA_eq = 4, cB_eq = 1.5, q_eq = 0.5 (k1 = 5/6, k2 = 5/3, cAf = 10, V = 1).
+            J = r.evaluate({"cA_eq": 4, "cB_eq": 1.5, "q_eq": 0.5}).real
+            np.testing.assert_allclose(J, [[-(5 / 6 + 0.5), 0, 10 - 4], [5 / 6, -(5 / 3 + 0.5), -1.5]], rtol=1e-12)
+        with self.assertRaises(lfrc.InputError):
+            lfrc.linearize(lfrc.read_model(example("hecker_rcam_a29")))
+        substituted = lfrc.read_model(example("hecker_rcam_a29"), substitute=["Cw"])
+        self.assertIn("Cw", substituted.parameters)
+
     def test_model_from_strings_and_evaluation(self):
         model = lfrc.Model("demo")
         model.add_parameter("m", 100000, 150000)
