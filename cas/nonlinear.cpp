@@ -10,8 +10,8 @@ using namespace GiNaC;
 
 namespace {
 
-// The column of one term's numerator (see AffineSplit), and that numerator divided by the variable
-// of the column; `inputFreeDenominator` says whether f2(x) u is possible at all.
+// The column of one monomial of a term's numerator (see AffineSplit), and the monomial divided by
+// the variable of the column; `inputFreeDenominator` says whether f2(x) u is possible at all.
 std::pair<std::size_t, ex> columnOfTerm(const ex& term, const std::vector<symbol>& states,
                                         const std::vector<symbol>& inputs, bool inputFreeDenominator) {
     int inputDegree = 0;
@@ -41,11 +41,16 @@ AffineSplit affineSplit(const exvector& equations, const std::vector<symbol>& st
         const exvector terms = is_a<add>(expanded) ? exvector(expanded.begin(), expanded.end()) : exvector{expanded};
         for (const auto& term : terms) {
             if (term.is_zero()) continue;
-            const ex nd = term.numer_denom();
+            const ex nd = term.numer_denom(), numerator = nd.op(0).expand();
             const bool inputFree =
                 std::none_of(inputs.begin(), inputs.end(), [&](const symbol& u) { return nd.op(1).has(u); });
-            const auto [column, numerator] = columnOfTerm(nd.op(0).expand(), states, inputs, inputFree);
-            coefficients[i][column] += numerator / nd.op(1);
+            // A monomial at a time, so that dividing by the column's variable leaves a polynomial.
+            const exvector monomials =
+                is_a<add>(numerator) ? exvector(numerator.begin(), numerator.end()) : exvector{numerator};
+            for (const auto& monomial : monomials) {
+                const auto [column, rest] = columnOfTerm(monomial, states, inputs, inputFree);
+                coefficients[i][column] += rest / nd.op(1);
+            }
         }
         for (auto& c : coefficients[i]) c = c.normal();
         out.fictitiousInput |= !coefficients[i].back().is_zero();

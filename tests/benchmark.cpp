@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "cas/model.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/driver/compare.hpp"
+#include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
@@ -214,6 +216,41 @@ int main(int argc, char** argv) {
         std::printf("%-34s %-9s %6ld %-14s %12.4f  %s\n", name.c_str(), row.minimize, (long)result.lfr.order(),
                     blocks.c_str(), best, row.published);
     }
+
+    // Linearization [Marcos et al., Lemma 1]: both routes on the nonlinear examples, normalized and
+    // n-D reduced; the lft route's steps (nonlinear LFT, L, M_bar) beside the result.
+    std::printf("\n%-34s %-9s %6s %-18s %12s  %s\n", "linearize", "route", "order", "blocks", "seconds",
+                "lft steps: nonlinear LFT, L, M_bar");
+    for (const char* name : {"marcos_cstr", "short_period_missile"})
+        for (const char* method : {"lht", "etd", "vs_etd"})
+            for (auto route : {lfrc::realize::LinearizationRoute::Symbolic, lfrc::realize::LinearizationRoute::Lft}) {
+                const auto m = lfrc::cas::readModelFile(dir + "/" + name + ".json");
+                lfrc::realize::RealizeOptions options;
+                options.method = method;
+                options.normalize = true;
+                options.minimize = "nd";
+                double best = 1e9;
+                std::optional<lfrc::realize::LinearizeResult> result;
+                for (int r = 0; r < repeats; ++r) {
+                    options.verify.samples = r == 0 ? 200 : 1;
+                    auto t0 = Clock::now();
+                    auto next = lfrc::realize::linearizeModel(m, route, {}, options);
+                    best = std::min(best, seconds(t0));
+                    if (r == 0) result = std::move(next);
+                }
+                const auto& lfr = result->result.lfr;
+                std::string blocks = "{";
+                for (std::size_t p = 0; p < result->linearization.model.parameters().size(); ++p)
+                    blocks += (p ? "," : "") + std::to_string(lfr.blockSize(static_cast<int>(p)));
+                blocks += result->result.check.passed ? "}" : "} FAILED";
+                std::string steps;
+                if (result->assembled)
+                    steps = std::to_string(result->nonlinearLft->lfr.order()) + ", " +
+                            std::to_string(result->deltaPart ? result->deltaPart->lfr.order() : 0) + ", " +
+                            std::to_string(result->assembled->order());
+                std::printf("%-34s %-9s %6ld %-18s %12.4f  %s\n", (std::string(method) + " " + name).c_str(),
+                            lfrc::realize::routeName(route), (long)lfr.order(), blocks.c_str(), best, steps.c_str());
+            }
 
     // Large sparse realizations (target: generic `none`, order 1091, normalized in under 50 ms).
     std::printf("\n%-34s %6s %12s\n", "sparse paths", "order", "seconds");
