@@ -60,7 +60,9 @@ check_sanitizers() {
     # The suites that run the program hundreds of times (conformance, determinism across workers)
     # or the LHT on the large benchmark models take 10 minutes under the sanitizers and add no code
     # path: the plain run covers them.
-    (cd build/sanitize && LSAN_OPTIONS="suppressions=$PWD/../../tests/fuzz/lsan.supp" \
+    # print_suppressions=0: LeakSanitizer's summary of the suppressions used would land in the middle
+    # of a program's captured output (it writes at exit, between the flushes of stdout).
+    (cd build/sanitize && LSAN_OPTIONS="suppressions=$PWD/../../tests/fuzz/lsan.supp:print_suppressions=0" \
         UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j"$(nproc)" \
         -E "every method conforms on every example|give the same bytes on every run and for any number of workers|LHT on the benchmark models")
     echo "run.sh: the test suite passes under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -76,7 +78,7 @@ fuzz_readers() {
     rm -rf "$corpus" && mkdir -p "$corpus"
     for f in examples/*.json; do { printf '\001'; cat "$f"; } >"$corpus/$(basename "$f")"; done
     for f in tests/fuzz/seeds/*; do { printf '\000'; cat "$f"; } >"$corpus/$(basename "$f")"; done
-    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp" ./build/fuzz/lfrc-fuzz-reader -runs="$FUZZ_RUNS" \
+    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" ./build/fuzz/lfrc-fuzz-reader -runs="$FUZZ_RUNS" \
         -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/ "$corpus" 2>build/fuzz/log ||
         { tail -40 build/fuzz/log; return 1; }
     grep -E "^Done" build/fuzz/log

@@ -207,16 +207,19 @@ PYBIND11_MODULE(lfrc, m) {
         "Lemma 1]); at: states or inputs fixed, as exact strings; the result's parameters include x_eq, u_eq");
     m.def(
         "compare",
-        [](const cas::Model& model, bool quick, const std::string& reduce, int workers) {
+        [](const cas::Model& model, bool quick, const std::string& reduce, int workers, bool linearize) {
             realize::CompareOptions o;
             o.quick = quick;
+            o.linearize = linearize;
             o.minimize = reduce;
             o.search.workers = workers;
             o.search.progress = false;
             return toPython(cli::comparisonJson(model, realize::compareMethods(model, o), true));
         },
         py::arg("model"), py::arg("quick") = false, py::arg("reduce") = "nd", py::arg("workers") = 0,
-        "every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap)");
+        py::arg("linearize") = false,
+        "every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); linearize: a "
+        "nonlinear model's Jacobian, every method by both routes (rows carry `route`)");
     m.def(
         "bound", [](const cas::Model& model) { return toPython(cli::boundJson(model, realize::orderBound(model))); },
         py::arg("model"), "the lower bound of the LFR order, as `lfrc bound --json` prints it");

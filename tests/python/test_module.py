@@ -56,6 +56,10 @@ class RealizeTest(unittest.TestCase):
             np.testing.assert_allclose(J, [[-(5 / 6 + 0.5), 0, 10 - 4], [5 / 6, -(5 / 3 + 0.5), -1.5]], rtol=1e-12)
         with self.assertRaises(lfrc.InputError):
             lfrc.linearize(lfrc.read_model(example("hecker_rcam_a29")))
+        table = lfrc.compare(model, quick=True, linearize=True, workers=1)
+        self.assertEqual(table["model"], "marcos_cstr_linearized")
+        self.assertEqual({row.get("route") for row in table["rows"]}, {"symbolic", "lft"})
+        self.assertEqual(table["gap"], 0)
         substituted = lfrc.read_model(example("hecker_rcam_a29"), substitute=["Cw"])
         self.assertIn("Cw", substituted.parameters)
 
