@@ -218,7 +218,7 @@ void Model::addTrim(const std::string& variable, const std::string& value) {
 
 std::string Model::entryLabel(const std::string& label, unsigned row, unsigned col) const {
     const std::string position = "(" + std::to_string(row + 1) + "," + std::to_string(col + 1) + ")";
-    if (!nonlinear_ || label != "matrix") return label + " entry " + position;
+    if (!nonlinear_ || label != "matrix") return (label == "matrix" ? matrixName : label) + " entry " + position;
     const auto& s = *nonlinear_;
     const std::string equation = row < s.states.size() ? "dynamics of '" + parameters_[s.states[row]].name + "'"
                                                        : "output '" + s.outputNames[row - s.states.size()] + "'";

@@ -102,7 +102,8 @@ public:
 
     const std::string& name() const { return name_; }
     std::string source;
-    std::string origin;  // the file the model came from, for messages
+    std::string origin;                 // the file the model came from, for messages
+    std::string matrixName = "matrix";  // what messages call the matrix ("the Jacobian")
     const std::vector<Parameter>& parameters() const { return parameters_; }
     bool hasSubstitutions() const;
     // Every substituted parameter replaced by its definition, recursively.

@@ -95,6 +95,7 @@ Linearization linearization(const Model& nonlinear, const std::vector<std::pair<
     Model& model = out.model;
     model.origin = nonlinear.origin;
     model.source = "the Jacobian of " + nonlinear.name() + " at a general equilibrium";
+    model.matrixName = "the Jacobian [df/dx df/du; dg/dx dg/du]";
     for (const auto& [name, value] : fixed) {
         const bool isEquilibrium = name.size() > 3 && name.substr(name.size() - 3) == "_eq";
         int k = nonlinear.parameterIndex(name);

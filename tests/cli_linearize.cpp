@@ -52,6 +52,11 @@ TEST_CASE("linearize refuses what it cannot do, saying why", "[cli][linearize]")
     const auto both = runProgram("linearize " + example("marcos_cstr") + " --route both -o /tmp/lfrc-test-lin.m");
     CHECK(both.status == 1);
     CHECK_THAT(both.output, Catch::Contains("take one route"));
+    const auto pole =
+        runProgram("linearize " + lfrc::test::writeTestFile(
+                                      "pole.json", R"({"states": ["x"], "inputs": ["u"], "dynamics": {"x": "u/x"}})"));
+    CHECK(pole.status == 1);
+    CHECK_THAT(pole.output, Catch::Contains("the Jacobian [df/dx df/du; dg/dx dg/du] entry (1,1) has a pole"));
     const auto route = runProgram("linearize " + example("marcos_cstr") + " --route numeric");
     CHECK(route.status == 2);
 }
