@@ -231,9 +231,14 @@ std::string Model::entryLabel(const std::string& label, unsigned row, unsigned c
 }
 
 void Model::addConstant(const std::string& name, const std::string& value) {
-    ex v = parse(value, "constant '" + name + "'");
-    if (!is_a<numeric>(v)) throw InputError("constant '" + name + "' = \"" + value + "\" is not a number");
-    declare(name, v, "constant");
+    declare(name, parseNumber(value, "constant '" + name + "' ="), "constant");
+}
+
+numeric Model::parseNumber(const std::string& text, const std::string& where) const {
+    const ex v = parse(text, where);
+    if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+        throw InputError(where + " \"" + text + "\" is not a number");
+    return ex_to<numeric>(v);
 }
 
 void Model::addConstant(const std::string& name, const numeric& value) { declare(name, value, "constant"); }
@@ -432,11 +437,7 @@ numeric exactNumber(const Json& value, const std::string& where, const Model& mo
         ex v = model.parse(text, where);
         return ex_to<numeric>(v);
     }
-    if (value.is_string()) {
-        ex v = model.parse(value.get<std::string>(), where);
-        if (!is_a<numeric>(v)) throw InputError(where + " \"" + value.get<std::string>() + "\" is not a number");
-        return ex_to<numeric>(v);
-    }
+    if (value.is_string()) return model.parseNumber(value.get<std::string>(), where);
     throw InputError(where + " must be a number, not " + std::string(value.type_name()) + " " + value.dump());
 }
 

@@ -99,6 +99,8 @@ public:
 
     // Parses one expression with all names declared so far; `where` prefixes error messages.
     GiNaC::ex parse(const std::string& text, const std::string& where = "expression") const;
+    // The same for a text that must be a real number (InputError "WHERE \"TEXT\" is not a number").
+    GiNaC::numeric parseNumber(const std::string& text, const std::string& where) const;
 
     const std::string& name() const { return name_; }
     std::string source;

@@ -90,11 +90,7 @@ cas::Model modelOfExpression(const std::string& expression, const std::string& p
     model.origin = "--expression";
     for (const auto& item : splitList(parameters, ',')) {
         const auto fields = splitList(item, ':');
-        auto number = [&](const std::string& text) {
-            GiNaC::ex v = model.parse(text, "--parameters value");
-            if (!GiNaC::is_a<GiNaC::numeric>(v)) throw InputError("--parameters: '" + text + "' is not a number");
-            return GiNaC::ex_to<GiNaC::numeric>(v);
-        };
+        auto number = [&](const std::string& text) { return model.parseNumber(text, "--parameters value"); };
         if (fields.size() == 1) {
             model.addParameter(fields[0]);
         } else if (fields.size() == 3 || fields.size() == 4) {
@@ -355,22 +351,27 @@ int runCompare(const CompareCommand& c) {
     return kExitSuccess;
 }
 
+// --at m=120000,V=80 or cA=4,q=4/7: the names and their exact values, as given.
+std::vector<std::pair<std::string, GiNaC::numeric>> assignments(const cas::Model& model, const std::string& at) {
+    std::vector<std::pair<std::string, GiNaC::numeric>> out;
+    for (const auto& item : splitList(at, ',')) {
+        const auto equals = item.find('=');
+        if (equals == std::string::npos) throw InputError("--at: '" + item + "' is not name=value");
+        const std::string name = item.substr(0, equals);
+        out.emplace_back(name, model.parseNumber(item.substr(equals + 1), "--at value of " + name));
+    }
+    return out;
+}
+
 // --at m=120000,V=80: one value per parameter, the nominal value for those not given.
 std::vector<long double> pointOf(const cas::Model& model, const std::string& at, std::vector<std::string>& notes) {
     std::vector<long double> values;
     std::vector<bool> given(model.parameters().size(), false);
     for (const auto& p : model.parameters()) values.push_back(p.nominal.to_double());
-    for (const auto& item : splitList(at, ',')) {
-        const auto equals = item.find('=');
-        if (equals == std::string::npos) throw InputError("--at: '" + item + "' is not name=value");
-        const std::string name = item.substr(0, equals);
+    for (const auto& [name, value] : assignments(model, at)) {
         const int index = model.parameterIndex(name);
         if (index < 0) throw InputError("--at: '" + name + "' is not a parameter of the model " + model.name());
-        const GiNaC::ex v = model.parse(item.substr(equals + 1), "--at value of " + name);
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-            throw InputError("--at: the value of " + name + " is not a real number");
         const auto& p = model.parameters()[index];
-        const auto value = GiNaC::ex_to<GiNaC::numeric>(v);
         if (value < p.min || value > p.max) notes.push_back(name + " is outside its range");
         values[index] = value.to_double();
         given[index] = true;
@@ -441,21 +442,6 @@ int runEval(EvalCommand& c) {
     return kExitSuccess;
 }
 
-// --at cA=4,q=4/7 of linearize: exact values of states or inputs.
-std::vector<std::pair<std::string, GiNaC::numeric>> fixedValues(const cas::Model& model, const std::string& at) {
-    std::vector<std::pair<std::string, GiNaC::numeric>> out;
-    for (const auto& item : splitList(at, ',')) {
-        const auto equals = item.find('=');
-        if (equals == std::string::npos) throw InputError("--at: '" + item + "' is not name=value");
-        const std::string name = item.substr(0, equals);
-        const GiNaC::ex v = model.parse(item.substr(equals + 1), "--at value of " + name);
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-            throw InputError("--at: the value of " + name + " is not a real number");
-        out.emplace_back(name, GiNaC::ex_to<GiNaC::numeric>(v));
-    }
-    return out;
-}
-
 int runLinearize(LinearizeCommand& c) {
     prepare(c.realize);
     const cas::Model model = commandModel(c.realize);
@@ -464,7 +450,7 @@ int runLinearize(LinearizeCommand& c) {
     else routes = {realize::parseRoute(c.route)};
     if (routes.size() > 1 && (!c.realize.output.files.empty() || !c.realize.tree.empty()))
         throw InputError("--output and --tree take one route: give --route symbolic or --route lft");
-    const auto fixed = fixedValues(model, c.at);
+    const auto fixed = assignments(model, c.at);
     std::vector<realize::LinearizeResult> results;
     for (auto route : routes) results.push_back(realize::linearizeModel(model, route, fixed, c.realize.options));
     nlohmann::ordered_json json = nlohmann::ordered_json::array();

@@ -108,12 +108,7 @@ PYBIND11_MODULE(lfrc, m) {
             [](cas::Model& self, const std::string& name, const py::object& minValue, const py::object& maxValue,
                const py::object& nominalValue) {
                 const std::string min = numberText(minValue), max = numberText(maxValue);
-                auto number = [&](const std::string& text) {
-                    const GiNaC::ex v = self.parse(text, "parameter " + name);
-                    if (!GiNaC::is_a<GiNaC::numeric>(v))
-                        throw InputError("parameter " + name + ": '" + text + "' is not a number");
-                    return GiNaC::ex_to<GiNaC::numeric>(v);
-                };
+                auto number = [&](const std::string& text) { return self.parseNumber(text, "parameter " + name); };
                 const auto lo = number(min), hi = number(max);
                 self.addParameter(name, lo, hi,
                                   nominalValue.is_none() ? (lo + hi) / 2 : number(numberText(nominalValue)));
@@ -191,11 +186,8 @@ PYBIND11_MODULE(lfrc, m) {
         [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,
            const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed) {
             std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
-            for (const auto& [name, text] : at) {
-                const GiNaC::ex v = model.parse(text, "at value of " + name);
-                if (!GiNaC::is_a<GiNaC::numeric>(v)) throw InputError("at: the value of " + name + " is not a number");
-                fixed.emplace_back(name, GiNaC::ex_to<GiNaC::numeric>(v));
-            }
+            for (const auto& [name, text] : at)
+                fixed.emplace_back(name, model.parseNumber(text, "at value of " + name));
             auto r = realize::linearizeModel(model, realize::parseRoute(route), fixed,
                                              realizeOptions(method, normalize, reduce, false, samples, seed, 1));
             return Realization{r.linearization.model, r.result};
