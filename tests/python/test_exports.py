@@ -17,13 +17,15 @@ EXAMPLES = os.environ.get("LFRC_EXAMPLES", "examples")
 SOURCE = os.environ.get("LFRC_SOURCE_DIR", ".")
 REQUIRED = os.environ.get("LFRC_REQUIRE_INTEROP") == "1"
 
-# (model, method, extra options): static and descriptor, normalized or not, with a constant block.
+# (model, method, extra options): static and descriptor, normalized or not, with a constant block;
+# the last a Jacobian's LFR by the lft route of linearize (its parameters include alpha_eq).
 CASES = [
     ("hecker_rcam_a29", "vs_etd", ["--normalize", "--minimize", "nd"]),
     ("hecker_rcam_a29", "none", []),
     ("hecker_roll_descriptor", "etd", ["--normalize", "--minimize", "nd"]),
     ("belcastro_missile", "nasa", ["--minimize", "nasa1d"]),
     ("hecker_ex3_6", "confrac", []),
+    ("short_period_missile", "lht", ["--normalize", "--minimize", "nd", "--route", "lft"]),
 ]
 
 
@@ -31,7 +33,8 @@ def write(directory, extension):
     paths = []
     for model, method, options in CASES:
         path = os.path.join(directory, f"{model}_{method}.{extension}")
-        subprocess.run([BINARY, "realize", os.path.join(EXAMPLES, model + ".json"), "-m", method, *options, "-o",
+        command = "linearize" if "--route" in options else "realize"
+        subprocess.run([BINARY, command, os.path.join(EXAMPLES, model + ".json"), "-m", method, *options, "-o",
                         path], check=True, capture_output=True)
         paths.append(path)
     return paths
