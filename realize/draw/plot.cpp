@@ -141,10 +141,9 @@ void plotComparison(const Comparison& comparison, const cas::Model& given, const
     for (std::size_t k = 0; k < comparison.rows.size(); ++k) {
         const auto& row = comparison.rows[k];
         if (!row.verified()) continue;
-        bars.push_back(
-            {(static_cast<int>(k) == comparison.best ? "* " : "") + row.method +
-                 (row.route ? std::string(" / ") + routeName(*row.route) : "") + (row.tryHard ? " (th)" : ""),
-             parameterBlockSizes(model, row.result->unminimized), parameterBlockSizes(model, row.result->lfr)});
+        bars.push_back({(static_cast<int>(k) == comparison.best ? "* " : "") + row.label(" (th)"),
+                        parameterBlockSizes(model, row.result->unminimized),
+                        parameterBlockSizes(model, row.result->lfr)});
     }
     std::vector<std::string> names;
     for (const auto& p : model.parameters()) names.push_back(p.name);

@@ -196,8 +196,8 @@ bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& 
 
 }  // namespace
 
-std::string ComparisonRow::label() const {
-    return method + (route ? std::string(" / ") + routeName(*route) : "") + (tryHard ? " (try-hard)" : "");
+std::string ComparisonRow::label(const std::string& tryHardMark) const {
+    return method + (route ? std::string(" / ") + routeName(*route) : "") + (tryHard ? tryHardMark : "");
 }
 
 double Objective::score(const Lfr& lfr) const {

@@ -20,7 +20,8 @@ struct ComparisonRow {
     std::string failure;                      // why the method threw
     // A row counts (ranked, starred, compared with the bound) only when its LFR passed the check.
     bool verified() const { return result && result->check.passed; }
-    std::string label() const;  // "horner (try-hard)", "lht / lft"
+    // "horner (try-hard)", "lht / lft": the method, the route, and tryHardMark when it searched.
+    std::string label(const std::string& tryHardMark = " (try-hard)") const;
 };
 
 struct Comparison {
