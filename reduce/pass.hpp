@@ -38,6 +38,8 @@ struct PassChoices {
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
     Ordering parameterOrder;               // a method that orders the parameters of the whole matrix (nasa)
     std::string stopped;                   // a search that stopped early: "time limit" (the best so far)
+    std::string start;                     // method best: the starting point that won, "vs_etd, split m,V/Xcg,Zcg"
+    long startsSearched = 0;               // of how many
 };
 
 struct Rewritten {
@@ -62,6 +64,8 @@ struct SearchSpace {
     // and every candidate before that one is scored (no later one could win, ties go to the lower).
     bool scoresAreOrders = true;
     long floor = -1;
+    // Scores may carry a tie-break below the order: order = score / orderUnit.
+    long orderUnit = 1;
 };
 using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions& options);
 

@@ -1,7 +1,9 @@
 // [Hecker, §3.5]: variable-splitting factorization G = V U (scalar 3.14, vector 3.18, matrix 3.20)
 // with the condensation algorithms 3 and 4, both factors processed by the ETD (vs_etd) or the
 // Logic-Horner-Tree (vs_lht).
+#include <algorithm>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "cas/error.hpp"
@@ -14,8 +16,9 @@ using namespace GiNaC;
 
 namespace {
 
-bool onRightSide(const Split& split, int param, int exponent) {
-    return exponent != 0 && split.side[2 * param + (exponent < 0)];
+// At `step` of a chain the variables of factor `step` go to V, those of later factors to U.
+bool onRightSide(const Split& split, int param, int exponent, unsigned step) {
+    return exponent != 0 && split.factor[2 * param + (exponent < 0)] > step;
 }
 
 TermMatrix transposed(const TermMatrix& m) {
@@ -41,7 +44,7 @@ numeric proportion(const std::vector<Terms>& a, const std::vector<Terms>& b) {
 }
 
 // Row-wise (3.20): V (p x L) of monomials in the v-variables, U (L x m) in the u-variables.
-std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& split) {
+std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& split, unsigned step) {
     std::vector<std::vector<int>> monomials;  // per line of U: its v-monomial
     std::vector<unsigned> rowOf;              // per line of U: the row of G
     std::vector<std::vector<Terms>> lines;    // U, line by line
@@ -57,7 +60,7 @@ std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& sp
             for (const auto& t : g.at(i, j)) {
                 Piece piece{j, std::vector<int>(t.exponents.size(), 0), t};
                 for (std::size_t p = 0; p < t.exponents.size(); ++p)
-                    if (t.exponents[p] != 0 && !onRightSide(split, static_cast<int>(p), t.exponents[p])) {
+                    if (t.exponents[p] != 0 && !onRightSide(split, static_cast<int>(p), t.exponents[p], step)) {
                         piece.v[p] = t.exponents[p];
                         piece.u.exponents[p] = 0;
                     }
@@ -106,15 +109,18 @@ std::pair<TermMatrix, TermMatrix> splitRows(const TermMatrix& g, const Split& sp
 }  // namespace
 
 Split parseSplit(const std::string& text, const std::vector<symbol>& parameters) {
-    Split split{std::vector<bool>(2 * parameters.size(), false)};
-    auto slash = text.find('/');
-    if (slash == std::string::npos) throw InputError("--split '" + text + "': write the two sides as a,b/c,d");
+    std::vector<std::string> groups;
+    std::stringstream parts(text);
+    for (std::string group; std::getline(parts, group, '/');) groups.push_back(group);
+    if (text.find('/') == std::string::npos || text.back() == '/')
+        throw InputError("--split '" + text + "': write the factors' variables as a,b/c,d (or a chain a/b/c,d)");
+    Split split{std::vector<unsigned>(2 * parameters.size(), 0)};
     std::vector<bool> seen(parameters.size(), false);
-    std::vector<int> placedOn(2 * parameters.size(), -1);  // per variable: the side a name put it on
+    std::vector<int> placedOn(2 * parameters.size(), -1);  // per variable: the factor a name put it in
     // Plain names place a parameter and its reciprocal; "x^-" then places the reciprocal alone.
     for (bool reciprocals : {false, true})
-        for (int side = 0; side < 2; ++side) {
-            std::stringstream list(side == 0 ? text.substr(0, slash) : text.substr(slash + 1));
+        for (unsigned factor = 0; factor < groups.size(); ++factor) {
+            std::stringstream list(groups[factor]);
             std::string name;
             while (std::getline(list, name, ',')) {
                 if (name.empty()) continue;
@@ -126,35 +132,38 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
                 if (it == parameters.end()) throw InputError("--split: '" + base + "' is not a parameter of the model");
                 const std::size_t p = it - parameters.begin();
                 const std::size_t variable = 2 * p + (reciprocal ? 1 : 0);
-                if (placedOn[variable] >= 0 && placedOn[variable] != side)
-                    throw InputError("--split: '" + name + "' is on both sides of '" + text + "'");
-                placedOn[variable] = side;
-                split.side[2 * p + 1] = side == 1;
-                if (!reciprocal) split.side[2 * p] = side == 1;
+                if (placedOn[variable] >= 0 && placedOn[variable] != static_cast<int>(factor))
+                    throw InputError("--split: '" + name + "' is in two factors of '" + text + "'");
+                placedOn[variable] = static_cast<int>(factor);
+                split.factor[2 * p + 1] = factor;
+                if (!reciprocal) split.factor[2 * p] = factor;
                 seen[p] = true;
             }
         }
     for (std::size_t p = 0; p < parameters.size(); ++p)
-        if (!seen[p]) throw InputError("--split: parameter '" + parameters[p].get_name() + "' is on neither side");
+        if (!seen[p]) throw InputError("--split: parameter '" + parameters[p].get_name() + "' is in no factor");
     return split;
 }
 
+unsigned Split::factors() const { return factor.empty() ? 1 : *std::max_element(factor.begin(), factor.end()) + 1; }
+
 std::string describeSplit(const Split& split, const std::vector<symbol>& parameters) {
-    std::string sides[2];
+    std::vector<std::string> groups(std::max(2u, split.factors()));
+    auto add = [&](unsigned factor, const std::string& name) {
+        groups[factor] += (groups[factor].empty() ? "" : ",") + name;
+    };
     for (std::size_t p = 0; p < parameters.size(); ++p) {
-        const bool positive = split.side[2 * p], negative = split.side[2 * p + 1];
-        const std::string& name = parameters[p].get_name();
-        if (positive == negative) sides[positive] += (sides[positive].empty() ? "" : ",") + name;
-        else {
-            sides[positive] += (sides[positive].empty() ? "" : ",") + name;
-            sides[negative] += (sides[negative].empty() ? "" : ",") + name + "^-";
-        }
+        const unsigned positive = split.factor[2 * p], negative = split.factor[2 * p + 1];
+        add(positive, parameters[p].get_name());
+        if (negative != positive) add(negative, parameters[p].get_name() + "^-");
     }
-    return sides[0] + "/" + sides[1];
+    std::string out;
+    for (std::size_t k = 0; k < groups.size(); ++k) out += (k ? "/" : "") + groups[k];
+    return out;
 }
 
 SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals, const std::vector<bool>& occurring,
-                   bool withMirrors)
+                   bool withMirrors, bool chains)
     : parameters_(parameters) {
     auto occurs = [&](std::size_t variable) { return occurring.empty() || occurring.at(variable); };
     for (std::size_t p = 0; p < parameters; ++p) {
@@ -175,12 +184,39 @@ SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals, const std::
     const std::size_t fixed = withMirrors ? 0 : 1;
     count_ = variables == 0 ? 1 : 1ULL << (variables - fixed);
     unpruned_ = all == 0 ? 1 : all - fixed >= 63 ? ~0ULL : 1ULL << (all - fixed);
+    if (chains) addChains(occurs);
 }
 
-Split SplitSet::operator[](unsigned long long mask) const {
-    Split s{std::vector<bool>(2 * parameters_, false)};
+// Chains of three or more factors: every ordered partition of the occurring parameters (each with its
+// reciprocal) into that many groups, as factor numbers per parameter, in lexicographic order.
+void SplitSet::addChains(const std::function<bool(std::size_t)>& occurs) {
+    std::vector<std::size_t> used;
+    for (std::size_t p = 0; p < parameters_; ++p)
+        if (occurs(2 * p) || occurs(2 * p + 1)) used.push_back(p);
+    if (used.size() < 3 || used.size() > kMaxChainParameters) return;
+    const std::size_t n = used.size();
+    for (unsigned k = 3; k <= n; ++k) {
+        std::vector<unsigned> f(n, 0);
+        for (bool more = true; more;) {
+            std::vector<bool> hit(k, false);
+            for (unsigned x : f) hit[x] = true;
+            if (std::find(hit.begin(), hit.end(), false) == hit.end()) {
+                std::vector<unsigned> factor(2 * parameters_, 0);
+                for (std::size_t i = 0; i < n; ++i) factor[2 * used[i]] = factor[2 * used[i] + 1] = f[i];
+                chains_.push_back(std::move(factor));
+            }
+            std::size_t i = 0;
+            while (i < n && ++f[i] == k) f[i++] = 0;
+            more = i < n;
+        }
+    }
+}
+
+Split SplitSet::operator[](unsigned long long k) const {
+    if (k >= count_) return Split{chains_.at(k - count_)};
+    Split s{std::vector<unsigned>(2 * parameters_, 0)};
     for (std::size_t b = 0; b < free_.size(); ++b)
-        for (std::size_t v : free_[b]) s.side[v] = (mask >> b) & 1;
+        for (std::size_t v : free_[b]) s.factor[v] = (k >> b) & 1;
     return s;
 }
 
@@ -207,14 +243,24 @@ std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals) {
     return out;
 }
 
+namespace {
+// Factor `step` of the chain split off row- or column-wise (the smaller), the rest split further.
+Form chainTerms(const TermMatrix& m, const Split& split, unsigned step, const std::vector<symbol>& parameters,
+                const FactorDecomposition& decompose) {
+    if (step + 1 >= split.factors()) return decompose(m);
+    auto rest = [&](const TermMatrix& u) { return chainTerms(u, split, step + 1, parameters, decompose); };
+    auto [V, U] = splitRows(m, split, step);
+    Form rowWise = Form::combine(Form::Kind::Product, {decompose(V), rest(U)});
+    // Column-wise: the row-wise factorization of G^T, transposed: G = U'^T V'^T.
+    auto [Vt, Ut] = splitRows(transposed(m), split, step);
+    Form columnWise = Form::combine(Form::Kind::Product, {rest(transposed(Ut)), decompose(transposed(Vt))});
+    return totalWrittenOrder(columnWise, parameters) < totalWrittenOrder(rowWise, parameters) ? columnWise : rowWise;
+}
+}  // namespace
+
 Form splitTerms(const TermMatrix& m, const Split& split, const std::vector<symbol>& parameters,
                 const FactorDecomposition& decompose) {
-    auto [V, U] = splitRows(m, split);
-    Form rowWise = Form::combine(Form::Kind::Product, {decompose(V), decompose(U)});
-    // Column-wise: the row-wise factorization of G^T, transposed: G = U'^T V'^T.
-    auto [Vt, Ut] = splitRows(transposed(m), split);
-    Form columnWise = Form::combine(Form::Kind::Product, {decompose(transposed(Ut)), decompose(transposed(Vt))});
-    return totalWrittenOrder(columnWise, parameters) < totalWrittenOrder(rowWise, parameters) ? columnWise : rowWise;
+    return chainTerms(m, split, 0, parameters, decompose);
 }
 
 Form splitTerms(const TermMatrix& m, const Split& split, const std::vector<symbol>& parameters,
@@ -270,12 +316,82 @@ SearchSpace splitSpace(const matrix& m, const PassOptions& options, bool separat
             m, options, factors, [given](long) { return given; }, 1, 0);
     }
     const SplitSet set(options.parameters.size(), separateReciprocals, occurringVariables(m, options.parameters),
-                       factors == FactorMethod::Lht);
+                       factors == FactorMethod::Lht, separateReciprocals);
     return splitSpace(
         m, options, factors, [set](long k) { return set[static_cast<unsigned long long>(k)]; },
-        static_cast<long>(set.size()), set.unprunedSize() - set.size());
+        static_cast<long>(set.size()), set.unprunedSize() - (set.size() - set.chainCount()));
 }
 }  // namespace
+
+namespace {
+// Element-wise splitting [Hecker, §4.2: "a separate factorization of each matrix element"]: each
+// entry its own split (a group of its own), the entries' forms concatenated.
+SearchSpace elementwiseSpace(const matrix& m, const PassOptions& options, bool separateReciprocals) {
+    struct Entry {
+        unsigned row, col;
+        SplitSet splits;
+    };
+    auto entries = std::make_shared<std::vector<Entry>>();
+    auto offset = std::make_shared<std::vector<long>>(1, 0);
+    for (unsigned i = 0; i < m.rows(); ++i)
+        for (unsigned j = 0; j < m.cols(); ++j) {
+            const matrix entry{{m(i, j)}};
+            entries->push_back({i, j,
+                                SplitSet(options.parameters.size(), separateReciprocals,
+                                         occurringVariables(entry, options.parameters), false, separateReciprocals)});
+            offset->push_back(offset->back() + static_cast<long>(entries->back().splits.size()));
+        }
+    auto locate = [offset](long t) {
+        const std::size_t e = std::upper_bound(offset->begin(), offset->end(), t) - offset->begin() - 1;
+        return std::pair<std::size_t, long>{e, t - (*offset)[e]};
+    };
+    // The entry's split form, or the entry as written when that is no larger.
+    auto formOf = [m, options, entries](std::size_t e, long k) {
+        const Entry& entry = (*entries)[e];
+        const matrix one{{m(entry.row, entry.col)}};
+        const Form written = Form::ofEntries(one);
+        if (k < 0 || totalWrittenOrder(written, options.parameters) == 0) return written;
+        Form split = variableSplitting(one, entry.splits[static_cast<unsigned long long>(k)], options.parameters,
+                                       options.svdTolerance);
+        return totalWrittenOrder(split, options.parameters) < totalWrittenOrder(written, options.parameters) ? split
+                                                                                                             : written;
+    };
+    SearchSpace space;
+    space.candidates = offset->back();
+    space.groups = entries->size();
+    space.what = "entry splits";
+    space.groupOf = [locate](long t) { return locate(t).first; };
+    space.score = [locate, formOf, options](long t) {
+        const auto [e, k] = locate(t);
+        return totalWrittenOrder(formOf(e, k), options.parameters);
+    };
+    space.assemble = [m, locate, formOf, entries, offset](const Winners& won) {
+        std::vector<Form> rows;
+        for (unsigned i = 0; i < m.rows(); ++i) {
+            std::vector<Form> row;
+            for (unsigned j = 0; j < m.cols(); ++j) {
+                const std::size_t e = i * m.cols() + j;
+                row.push_back(formOf(e, won.best[e] < 0 ? -1 : locate(won.best[e]).second));
+            }
+            rows.push_back(Form::combine(Form::Kind::Columns, std::move(row)));
+        }
+        Rewritten out{Form::combine(Form::Kind::Rows, std::move(rows)), {}};
+        out.choices.split = "each entry its own";
+        out.choices.splitsSearched = offset->back();
+        return out;
+    };
+    space.scoresAreOrders = false;  // an entry's order, not the matrix's
+    return space;
+}
+}  // namespace
+
+Rewritten vsElementwise(const matrix& m, const PassOptions& options) {
+    return searchInProcess(elementwiseSpace(m, options, false), options.timeLimit);
+}
+
+SearchSpace vsElementwiseSearch(const matrix& m, const PassOptions& options) {
+    return elementwiseSpace(m, options, true);
+}
 
 Rewritten vsEtd(const matrix& m, const PassOptions& options) {
     return searchInProcess(splitSpace(m, options, false, FactorMethod::Etd), options.timeLimit);

@@ -1,36 +1,48 @@
 // Variable-splitting factorization [Hecker, §3.5]: G = V U (scalar 3.14, vector 3.18, matrix
 // 3.20) with the condensation of [Hecker, Algorithms 3] and 4, both factors then decomposed by the ETD.
 #pragma once
+#include <functional>
+
 #include "reduce/pass.hpp"
 
 namespace lfrc::reduce {
 
-// A split assigns every variable (a parameter, and separately its reciprocal) to the left factor v
-// or the right factor u: side[2p] for delta_p, side[2p+1] for delta_p^-1, false = v.
+// A split assigns every variable (a parameter, and separately its reciprocal) to a factor:
+// factor[2p] for delta_p, factor[2p+1] for delta_p^-1; 0 = v, 1 = u. A chain of more factors
+// (G = F_0 F_1 ... F_k, each split off the rest in turn) splits factor 0 off, then factor 1 off
+// what is left, ... (its F_0 row- or column-wise, whichever is smaller, at every step).
 struct Split {
-    std::vector<bool> side;
+    std::vector<unsigned> factor;
+    unsigned factors() const;  // 1 + the highest factor
 };
-Split parseSplit(const std::string& text, const std::vector<GiNaC::symbol>& parameters);  // "m,V/Xcg,Zcg"
+// "m,V/Xcg,Zcg"; a chain: "Zcg/Xcg/m,V".
+Split parseSplit(const std::string& text, const std::vector<GiNaC::symbol>& parameters);
 std::string describeSplit(const Split& split, const std::vector<GiNaC::symbol>& parameters);
 // All splits up to mirror images, split k made on demand; each parameter with its reciprocal
 // unless `separateReciprocals`. Variables that do not occur (occurring[2p] for delta_p,
 // occurring[2p+1] for its reciprocal; empty: all occur) stay on the v side: their side changes
 // nothing. More than kMaxSplitVariables occurring variables are refused (InputError).
 constexpr std::size_t kMaxSplitVariables = 62;
+constexpr std::size_t kMaxChainParameters = 5;  // 510 chains of 5 parameters (150 of them in 3 factors)
 class SplitSet {
 public:
     // withMirrors: the mirror images too (for factor decompositions that a transpose changes, as the LHT's).
+    // chains: after the two-factor splits, the chains of 3 or more factors of the occurring parameters
+    // (each with its reciprocal) when at most kMaxChainParameters occur.
     SplitSet(std::size_t parameters, bool separateReciprocals, const std::vector<bool>& occurring = {},
-             bool withMirrors = false);
-    unsigned long long size() const { return count_; }
+             bool withMirrors = false, bool chains = false);
+    unsigned long long size() const { return count_ + chains_.size(); }
+    unsigned long long chainCount() const { return chains_.size(); }
     Split operator[](unsigned long long k) const;
     // The splits of all variables, occurring or not (what the search would cost without the pruning).
     unsigned long long unprunedSize() const { return unpruned_; }
 
 private:
     std::size_t parameters_;
+    void addChains(const std::function<bool(std::size_t)>& occurs);
     std::vector<std::vector<std::size_t>> free_;  // per mask bit: the variables it moves together
-    unsigned long long count_, unpruned_;
+    unsigned long long count_, unpruned_;         // two-factor splits
+    std::vector<std::vector<unsigned>> chains_;   // Split::factor of each chain
 };
 // Which variables occur in a matrix (the layout of SplitSet's `occurring`): delta_p in any entry,
 // delta_p^-1 in a Laurent entry with a negative power of delta_p (a rational entry goes through a
@@ -55,5 +67,10 @@ SearchSpace vsEtdSearch(const GiNaC::matrix& m, const PassOptions& options);
 // Method `vs_lht`: the same splits, both factors by the Logic-Horner-Tree.
 Rewritten vsLht(const GiNaC::matrix& m, const PassOptions& options);
 SearchSpace vsLhtSearch(const GiNaC::matrix& m, const PassOptions& options);
+
+// Method `vs_elementwise`: each entry split on its own (its best split of the parameters), the
+// entries concatenated [Hecker, §4.2]; --tryhard: every split and chain of each entry's variables.
+Rewritten vsElementwise(const GiNaC::matrix& m, const PassOptions& options);
+SearchSpace vsElementwiseSearch(const GiNaC::matrix& m, const PassOptions& options);
 
 }  // namespace lfrc::reduce

@@ -61,7 +61,7 @@ TEST_CASE("matrix case: rows whose U parts are proportional are condensed (Algor
 TEST_CASE("splits: parsing, reciprocals, enumeration without mirror images", "[reduce][vs]") {
     Vars v;
     auto s = reduce::parseSplit("d1,d2^-/d2,d3", v.all);
-    CHECK(s.side == std::vector<bool>{false, false, true, false, true, true});
+    CHECK(s.factor == std::vector<unsigned>{0, 0, 1, 0, 1, 1});
     CHECK(reduce::describeSplit(s, v.all) == "d1,d2^-/d2,d3");
     CHECK_THROWS_AS(reduce::parseSplit("d1/d2", v.all), Error);       // d3 on neither side
     CHECK_THROWS_AS(reduce::parseSplit("d1,q/d2,d3", v.all), Error);  // unknown name
@@ -78,17 +78,58 @@ TEST_CASE("splits: variables that do not occur are not searched", "[reduce][vs]"
     const reduce::SplitSet pruned(3, true, occurring);
     CHECK(pruned.size() == 4);  // 2^(3 - 1): the three occurring variables, up to mirror images
     CHECK(pruned.unprunedSize() == 32);
-    std::set<std::vector<bool>> seen;
+    std::set<std::vector<unsigned>> seen;
     for (unsigned long long k = 0; k < pruned.size(); ++k) {
         const reduce::Split s = pruned[k];
-        CHECK_FALSE(s.side[1]);  // d1^-1, d3 and d3^-1 stay on the v side
-        CHECK_FALSE(s.side[4]);
-        CHECK_FALSE(s.side[5]);
-        CHECK_FALSE(s.side[3]);  // the last occurring variable (d2^-1) too: no mirror images
-        seen.insert(s.side);
+        CHECK(s.factor[1] == 0);  // d1^-1, d3 and d3^-1 stay on the v side
+        CHECK(s.factor[4] == 0);
+        CHECK(s.factor[5] == 0);
+        CHECK(s.factor[3] == 0);  // the last occurring variable (d2^-1) too: no mirror images
+        seen.insert(s.factor);
     }
     CHECK(seen.size() == 4);
     // The rational entry's parameters occur through its fraction, with positive powers only.
     CHECK(reduce::occurringVariables(GiNaC::matrix{{1 / (1 + v.d1 * v.d3)}}, v.all) ==
           std::vector<bool>{true, false, false, false, true, false});
+}
+
+TEST_CASE("chains: G = F0(d1) F1(d2) F2(d3), parsed, described, multiplied back", "[reduce][vs]") {
+    Vars v;
+    auto s = reduce::parseSplit("d3/d1,d2^-/d2", v.all);
+    CHECK(s.factor == std::vector<unsigned>{1, 1, 2, 1, 0, 0});
+    CHECK(s.factors() == 3);
+    CHECK(reduce::describeSplit(s, v.all) == "d3/d1,d2^-/d2");
+    CHECK_THROWS_AS(reduce::parseSplit("d1/d2/", v.all), Error);
+    // d1 (d2 + d3) + d2 d3 + 1: every chain multiplies back to the entry, and one of them reaches the
+    // 3 occurrences a product of affine factors needs.
+    const matrix g{{v.d1 * v.d2 + v.d1 * v.d3 + v.d2 * v.d3 + 1}};
+    const reduce::SplitSet set(3, false, {}, false, true);
+    CHECK(set.chainCount() == 6);  // the ordered partitions of three parameters into three factors
+    long lowest = 100;
+    for (unsigned long long k = set.size() - set.chainCount(); k < set.size(); ++k) {
+        const reduce::Split chain = set[k];
+        CHECK(chain.factors() == 3);
+        const reduce::Form f = reduce::variableSplitting(g, chain, v.all);
+        CHECK(at(f, v.all, 0, 0) == Approx(at(g, v.all, 0, 0)));
+        lowest = std::min(lowest, reduce::totalWrittenOrder(f, v.all));
+    }
+    CHECK(lowest <= 4);
+    // More than kMaxChainParameters parameters: no chains (their number grows like n! / 2 ln(2)^(n+1)).
+    const reduce::SplitSet wide(reduce::kMaxChainParameters + 1, false, {}, false, true);
+    CHECK(wide.chainCount() == 0);
+}
+
+TEST_CASE("element-wise splitting: each entry its own split, the matrix multiplied back", "[reduce][vs]") {
+    Vars v;
+    // Entry (1,1) splits d1 / d2, entry (1,2) d3 / d1: no one split suits both.
+    const matrix g{{v.d1 * v.d2 + v.d1 + v.d2, v.d3 * v.d1 + 2 * v.d3 + v.d1}};
+    reduce::PassOptions options;
+    options.parameters = v.all;
+    const reduce::Rewritten r = reduce::vsElementwise(g, options);
+    CHECK(r.choices.split == "each entry its own");
+    CHECK(reduce::totalWrittenOrder(r.form, v.all) == 4);  // Example 3.9 twice: order 2 each
+    for (unsigned j = 0; j < 2; ++j) CHECK(at(r.form, v.all, 0, j) == Approx(at(g, v.all, 0, j)));
+    const reduce::SearchSpace space = reduce::vsElementwiseSearch(g, options);
+    CHECK(space.groups == 2);
+    CHECK_FALSE(space.scoresAreOrders);
 }

@@ -84,6 +84,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
         for (const auto& p : choices.parameterOrder) names.push_back(p.get_name());
         out["parameter_order"] = names;
     }
+    if (!choices.start.empty()) out["start"] = Json{{"start", choices.start}, {"searched", choices.startsSearched}};
     if (result.search) {
         Json orderings = Json::array();
         for (const auto& e : choices.orderings) {
@@ -95,6 +96,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
             Json{{"candidates", result.search->candidates},
                  {"evaluated", result.search->evaluated},
                  {"skipped", result.search->skipped},
+                 {"what", result.search->what},
                  {"interrupted", result.search->stopped.empty() ? Json(false) : Json(result.search->stopped)},
                  {"orderings", orderings}};
     }
@@ -148,10 +150,8 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
                                      : "")
            << (choices.stopped.empty() ? "" : ", stopped by the " + choices.stopped) << ")\n";
     if (result.search) {
-        os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates
-           << (!choices.split.empty()           ? " splits"
-               : choices.parameterOrder.empty() ? " orderings"
-                                                : " parameter orders")
+        os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates << " "
+           << result.search->what
            << (result.search->stopped.empty() ? "" : " (stopped by " + result.search->stopped + ": the best so far)")
            << (result.search->skipped ? " (the other " + std::to_string(result.search->skipped) +
                                             " not needed: the best reached the lower bound)"
@@ -170,6 +170,9 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
             os << "\n";
         }
     }
+    if (!choices.start.empty())
+        os << "start     " << choices.start << " (the lowest order after n-D reduction of " << choices.startsSearched
+           << " starting points)\n";
     if (options.showForm && result.form) os << "form      " << reduce::describe(*result.form) << "\n";
     return os.str();
 }

@@ -145,6 +145,8 @@ std::string rowText(const ComparisonRow& row) {
     w.integer(r.choices.splitsSearched);
     w.integer(static_cast<long long>(r.choices.splitsSkipped));
     w.text(r.choices.stopped);
+    w.text(r.choices.start);
+    w.integer(r.choices.startsSearched);
     w.integer(static_cast<long long>(r.choices.parameterOrder.size()));
     for (const auto& p : r.choices.parameterOrder) w.text(p.get_name());
     w.integer(r.search.has_value());
@@ -153,6 +155,7 @@ std::string rowText(const ComparisonRow& row) {
         w.integer(r.search->evaluated);
         w.text(r.search->stopped);
         w.integer(r.search->skipped);
+        w.text(r.search->what);
     }
     return w.str();
 }
@@ -176,6 +179,8 @@ void readRow(const std::string& text, const cas::Model& model, ComparisonRow& ro
     r.choices.splitsSearched = in.integer();
     r.choices.splitsSkipped = static_cast<unsigned long long>(in.integer());
     r.choices.stopped = in.text();
+    r.choices.start = in.text();
+    r.choices.startsSearched = in.integer();
     for (long long k = in.integer(); k > 0; --k)
         r.choices.parameterOrder.push_back(model.parameters().at(model.parameterIndex(in.text())).symbol);
     if (in.integer() != 0) {
@@ -184,6 +189,7 @@ void readRow(const std::string& text, const cas::Model& model, ComparisonRow& ro
         summary.evaluated = in.integer();
         summary.stopped = in.text();
         summary.skipped = in.integer();
+        summary.what = in.text();
         r.search = summary;
     }
     row.result = std::move(r);

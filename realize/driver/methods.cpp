@@ -1,6 +1,7 @@
 #include "realize/driver/methods.hpp"
 
 #include "cas/error.hpp"
+#include "realize/driver/best.hpp"
 #include "realize/lfr/nasa.hpp"
 #include "reduce/confrac.hpp"
 #include "reduce/direct.hpp"
@@ -31,6 +32,10 @@ const std::vector<Method>& methods() {
         {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", 0, false, reduce::etd},
         {"vs_etd", "variable splitting G = V U with condensation, both factors by the ETD [Hecker, §3.5]",
          kTakesTryHard | kTakesSplit, false, reduce::vsEtd, reduce::vsEtdSearch},
+        {"vs_elementwise",
+         "variable splitting of each entry on its own (its best split), the entries concatenated, each factor "
+         "by the ETD [Hecker, §3.5, §4.2]",
+         kTakesTryHard, false, reduce::vsElementwise, reduce::vsElementwiseSearch},
         {"lht",
          "Logic-Horner-Tree: metrics-driven affine factorizations and sum decompositions, no search "
          "[Marcos et al., §2.1]",
@@ -43,6 +48,10 @@ const std::vector<Method>& methods() {
          "numerical matrix method (NASA lft_model) from the coefficient matrices, rational matrices through a "
          "polynomial fraction [Belcastro et al., §2.1]",
          kTakesTryHard | kTakesOrder, false, nullptr, nasaSearch, nasa},
+        {"best",
+         "multi-start: every symbolic method's form, judged by its order after n-D reduction; --tryhard: the deep "
+         "search, also every split, chain and tie-break of their searches [Hecker, §5.1, Table 5.8]",
+         kTakesTryHard, false, best, bestSearch},
     };
     return list;
 }

@@ -81,8 +81,8 @@ void noteFloorStop(const reduce::SearchSpace& space, const reduce::Winners& winn
 // Whether the search may stop: one group whose best reached the floor, every candidate before the
 // best scored (`scoredPrefix` of them, in index order).
 bool floorReached(const reduce::SearchSpace& space, const reduce::Winners& winners, long scoredPrefix) {
-    return space.floor >= 0 && space.groups == 1 && winners.best[0] >= 0 && winners.bestScore[0] <= space.floor &&
-           scoredPrefix >= winners.best[0];
+    return space.floor >= 0 && space.groups == 1 && winners.best[0] >= 0 &&
+           winners.bestScore[0] / space.orderUnit <= space.floor && scoredPrefix >= winners.best[0];
 }
 
 void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& interrupt, Progress& progress,
@@ -171,8 +171,10 @@ public:
 
 private:
     [[noreturn]] static void runWorker(const reduce::SearchSpace& space, int w, int workers, int fd) {
-        // The worker has its own copy of every GiNaC object.
+        // The worker has its own copy of every GiNaC object. SIGTERM (a worker no longer needed) ends
+        // it, whatever handler the program installed.
         signal(SIGINT, SIG_DFL);
+        signal(SIGTERM, SIG_DFL);
         FILE* out = fdopen(fd, "w");
         for (long t = w; t < space.candidates; t += workers) {
             std::string why;
@@ -316,6 +318,7 @@ SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& o
     const int workers = static_cast<int>(std::min<long>(workerCount(options.workers), space.candidates));
     SearchSummary summary;
     summary.candidates = space.candidates;
+    summary.what = space.what;
     reduce::Winners winners(space.groups);
     {
         InterruptGuard interrupt;

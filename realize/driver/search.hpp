@@ -27,6 +27,7 @@ struct SearchSummary {
     long evaluated = 0;
     std::string stopped;  // a search that stopped early, with the best so far: "Ctrl-C" or "time limit"
     long skipped = 0;     // candidates left out because the best reached the lower bound (SearchSpace::floor)
+    std::string what;     // what a candidate is: "orderings", "splits", "starting points", ...
 };
 
 struct SearchOutcome {

@@ -1,0 +1,107 @@
+#include "realize/driver/best.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "cas/error.hpp"
+#include "realize/driver/methods.hpp"
+#include "realize/lfr/minimize.hpp"
+#include "realize/lfr/realize_form.hpp"
+
+namespace lfrc::realize {
+
+namespace {
+bool isBest(const Method& method) { return std::strcmp(method.name, "best") == 0; }
+
+// What a starting point chose, for the report: "vs_etd, split Xcg,Zcg/m,V".
+std::string describeStart(const StartingPoint& start, const reduce::PassChoices& choices) {
+    std::string out = start.method + (start.tryHard ? " (try-hard)" : "");
+    if (!choices.split.empty()) out += ", split " + choices.split;
+    else if (start.choice >= 0 && !choices.parameterOrder.empty()) {
+        out += ", tie-break " + std::to_string(start.choice) + " (parameter order ";
+        for (std::size_t k = 0; k < choices.parameterOrder.size(); ++k)
+            out += (k ? "," : "") + choices.parameterOrder[k].get_name();
+        out += ")";
+    }
+    return out;
+}
+}  // namespace
+
+std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep) {
+    std::vector<StartingPoint> points;
+    for (const auto& method : methods())
+        if (method.rewrite && !isBest(method)) points.push_back({method.name});
+    if (!deep) return points;
+    for (const auto& method : methods()) {
+        if (!method.rewrite || !method.search || isBest(method)) continue;
+        const reduce::SearchSpace space = method.search(m, options);
+        if (space.groups != 1) {
+            points.push_back({method.name, -1, true});
+            continue;
+        }
+        for (long k = 0; k < space.candidates; ++k) points.push_back({method.name, k});
+    }
+    return points;
+}
+
+reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions& options, const StartingPoint& start) {
+    const Method& method = findMethod(start.method);
+    reduce::Rewritten out;
+    if (start.choice >= 0) {
+        reduce::Winners chosen(1);
+        chosen.best[0] = start.choice;
+        out = method.search(m, options).assemble(chosen);
+    } else if (start.tryHard) {
+        out = reduce::searchInProcess(method.search(m, options), options.timeLimit);
+    } else {
+        out = method.rewrite(m, options);
+    }
+    out.choices.start = describeStart(start, out.choices);
+    // The split searches' own counts describe their search, not this one.
+    out.choices.split.clear();
+    out.choices.splitsSearched = 0;
+    out.choices.splitsSkipped = 0;
+    out.choices.parameterOrder.clear();
+    return out;
+}
+
+long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options) {
+    const Lfr lfr = realizeForm(form, options.parameters);
+    return minimizeNd(lfr, cas::kRankTolerance, [&](int p) { return options.magnitudes.at(p); }).order();
+}
+
+namespace {
+constexpr long kWrittenOrderTieBreak = 1L << 24;
+
+reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep) {
+    auto points = std::make_shared<std::vector<StartingPoint>>(startingPoints(m, options, deep));
+    reduce::SearchSpace space;
+    space.candidates = static_cast<long>(points->size());
+    space.what = "starting points";
+    space.groupOf = [](long) { return std::size_t{0}; };
+    // Equal orders after the reduction go to the smaller realization before it.
+    space.orderUnit = kWrittenOrderTieBreak;
+    space.score = [m, options, points](long k) {
+        const reduce::Form form = startingForm(m, options, (*points)[k]).form;
+        const long written = std::min(reduce::totalWrittenOrder(form, options.parameters), kWrittenOrderTieBreak - 1);
+        return reducedOrder(form, options) * kWrittenOrderTieBreak + written;
+    };
+    space.assemble = [m, options, points](const reduce::Winners& won) {
+        if (won.best[0] < 0) throw InputError("best: no starting point could be realized: " + won.firstFailure);
+        reduce::Rewritten out = startingForm(m, options, (*points)[won.best[0]]);
+        out.choices.startsSearched = static_cast<long>(points->size());
+        return out;
+    };
+    return space;
+}
+}  // namespace
+
+reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options) {
+    return reduce::searchInProcess(startSpace(m, options, false), options.timeLimit);
+}
+
+reduce::SearchSpace bestSearch(const GiNaC::matrix& m, const reduce::PassOptions& options) {
+    return startSpace(m, options, true);
+}
+
+}  // namespace lfrc::realize

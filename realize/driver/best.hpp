@@ -1,0 +1,35 @@
+// Method `best`: multi-start n-D reduction. The order after n-D reduction depends on the realization
+// it starts from (belcastro_generic: 87 from `none`, 71 from the ETD, 42 from VS+ETD), and a form
+// that is written larger can end smaller [Hecker, §5.1, Table 5.8], so candidates are judged by
+// the order their realization has after n-D reduction, not by their written order.
+// Without --tryhard the candidates are every other symbolic method's form; with --tryhard (the deep
+// search) also every candidate of their one-group search spaces (variable splits and chains of
+// vs_etd and vs_lht, the Logic-Horner-Tree's tie-breaks) and the try-hard winner of the per-entry
+// ordering searches (horner, parfrac, confrac). The search stops at the lower bound.
+#pragma once
+#include "reduce/pass.hpp"
+
+namespace lfrc::realize {
+
+// One candidate of the multi-start search: which method, and which of its choices.
+struct StartingPoint {
+    std::string method;
+    long choice = -1;      // the candidate of the method's one-group search space; -1: its own form
+    bool tryHard = false;  // choice -1 of a method with a per-entry search: the search's winner
+};
+
+// The starting points, in the order they are scored (ties go to the earlier).
+std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep);
+
+// The form of a starting point (as its method or its search space gives it), with what was chosen.
+reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions& options, const StartingPoint& start);
+
+// The score of a form: the order of its realization after exact n-D reduction (parameters scaled by
+// their magnitudes, as the pipeline's minimization of an unnormalized LFR).
+long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options);
+
+// The method's pass (every other method's form, in this process) and its --tryhard search space.
+reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options);
+reduce::SearchSpace bestSearch(const GiNaC::matrix& m, const reduce::PassOptions& options);
+
+}  // namespace lfrc::realize

@@ -1,0 +1,70 @@
+// Method best (realize/driver/best.cpp): multi-start n-D reduction and the deep search.
+#include <catch2/catch.hpp>
+
+#include "tests/support.hpp"
+
+#include "realize/driver/best.hpp"
+#include "realize/driver/pipeline.hpp"
+
+using namespace lfrc;
+using namespace lfrc::realize;
+
+namespace {
+RealizeResult realized(const cas::Model& model, const std::string& method, bool tryHard) {
+    RealizeOptions o;
+    o.method = method;
+    o.tryHard = tryHard;
+    o.normalize = true;
+    o.minimize = "nd";
+    o.search.progress = false;
+    return realizeModel(model, o);
+}
+}  // namespace
+
+TEST_CASE("best: the lowest order after n-D reduction over every method's form", "[realize][best]") {
+    // Per model: no method's n-D reduced order is below best's.
+    for (const char* name : {"hecker_rcam_a29", "marcos_lht_ex3", "belcastro_missile", "hecker_ex3_4"}) {
+        INFO(name);
+        const cas::Model model = test::example(name);
+        const RealizeResult b = realized(model, "best", false);
+        REQUIRE(b.check.passed);
+        CHECK_FALSE(b.choices.start.empty());
+        for (const auto& method : methods())
+            if (method.rewrite && std::string(method.name) != "best")
+                CHECK(b.lfr.order() <= realized(model, method.name, false).lfr.order());
+    }
+    const RealizeResult a29 = realized(test::example("hecker_rcam_a29"), "best", false);
+    CHECK(a29.lfr.order() == 11);  // Table 5.8's VS+ETD 11, from vs_etd's split
+    CHECK(a29.choices.start == "vs_etd, split Xcg,Zcg/m,V");
+    CHECK(a29.choices.startsSearched == 12);
+}
+
+TEST_CASE("best --tryhard: the deep search stops at the lower bound, ties to the smaller realization",
+          "[realize][best]") {
+    const RealizeResult ex3_4 = realized(test::example("hecker_ex3_4"), "best", true);
+    REQUIRE(ex3_4.search);
+    CHECK(ex3_4.lfr.order() == 4);  // the lower bound {d1 3, d2 1}
+    CHECK(ex3_4.search->skipped > 0);
+    CHECK(ex3_4.search->evaluated + ex3_4.search->skipped == ex3_4.search->candidates);
+    CHECK(ex3_4.search->what == "starting points");
+    // generic: the deep search's best is vs_etd's 42 {x 18, y 9, z 15}, no lower.
+    const RealizeResult generic = realized(test::example("belcastro_generic"), "best", true);
+    CHECK(generic.lfr.order() == 42);
+    CHECK(generic.search->evaluated == generic.search->candidates);
+}
+
+TEST_CASE("best: starting points and their forms", "[realize][best]") {
+    const cas::Model model = test::example("marcos_lht_ex3");
+    const RealizeOptions options;
+    const reduce::PassOptions pass = passOptions(model, options);
+    const GiNaC::matrix m = model.matrix();
+    const auto plain = startingPoints(m, pass, false), deep = startingPoints(m, pass, true);
+    CHECK(plain.size() == 12);  // the symbolic methods but best
+    CHECK(deep.size() > plain.size());
+    for (const auto& start : deep) {
+        INFO(start.method << " " << start.choice);
+        const reduce::Rewritten r = startingForm(m, pass, start);
+        CHECK(reducedOrder(r.form, pass) >= 7);  // the lower bound
+        CHECK(reducedOrder(r.form, pass) <= reduce::totalWrittenOrder(r.form, pass.parameters));
+    }
+}
