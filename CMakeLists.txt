@@ -68,10 +68,21 @@ add_library(lfrc_report STATIC realize/cli/report.cpp)
 target_link_libraries(lfrc_report PUBLIC lfrc_output nlohmann_json::nlohmann_json)
 target_compile_options(lfrc_report PRIVATE ${LFRC_WARNINGS})
 
-add_executable(lfrc realize/cli/main.cpp)
+add_executable(lfrc realize/cli/main.cpp realize/cli/distributed.cpp)
 target_link_libraries(lfrc PRIVATE lfrc_report CLI11::CLI11)
 target_compile_options(lfrc PRIVATE ${LFRC_WARNINGS})
 target_compile_definitions(lfrc PRIVATE LFRC_VERSION="${PROJECT_VERSION}")
+# Under mpirun the ranks share realize's searches (Open MPI, Debian's libopenmpi-dev); only the
+# program links MPI, the library stays free of it (realize::Distribution is its interface).
+option(LFRC_MPI "share the searches of the program over MPI ranks when MPI is found" ON)
+if(LFRC_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API of MPI, not its removed C++ bindings
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(lfrc PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(lfrc PRIVATE LFRC_WITH_MPI)
+endif()
 
 add_executable(lfrc-bench tests/benchmark.cpp tests/benchmark_scaling.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)

@@ -25,14 +25,16 @@ struct ProgramRun {
     int status;
     std::string output;
 };
-inline ProgramRun runProgram(const std::string& args) {
-    FILE* pipe = popen((std::string(LFRC_BINARY) + " " + args + " 2>&1").c_str(), "r");
+// A shell command line run with stderr joined to stdout.
+inline ProgramRun runCommand(const std::string& commandLine) {
+    FILE* pipe = popen((commandLine + " 2>&1").c_str(), "r");
     std::string out;
     char buf[4096];
     while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
 }
+inline ProgramRun runProgram(const std::string& args) { return runCommand(std::string(LFRC_BINARY) + " " + args); }
 
 // The path of an example model file.
 inline std::string examplePath(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }

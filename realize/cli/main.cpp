@@ -11,6 +11,7 @@
 #include "cas/error.hpp"
 #include "cas/model.hpp"
 #include "realize/check/bound.hpp"
+#include "realize/cli/distributed.hpp"
 #include "realize/cli/report.hpp"
 #include "realize/draw/draw.hpp"
 #include "realize/driver/compare.hpp"
@@ -43,7 +44,8 @@ struct RealizeCommand {
     std::string tree;
     bool json = false, noTiming = false, printMatrix = false;
     std::string ordering,
-        coefficients;  // comma-separated lists; one argument each, so a model path after them stays a path
+        coefficients;     // comma-separated lists; one argument each, so a model path after them stays a path
+    bool primary = true;  // under mpirun: the rank that prints and writes files
 };
 
 struct BoundCommand {
@@ -272,6 +274,7 @@ int runRealize(RealizeCommand& c) {
     prepare(c);
     const cas::Model model = commandModel(c);
     const auto result = realize::realizeModel(model, c.options);
+    if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;
     if (!c.tree.empty()) {
         if (!result.form)
             throw InputError("--tree: the method " + result.method + " hands on no rewritten form (it is numerical)");
@@ -508,7 +511,7 @@ int main(int argc, char** argv) {
         "Convention: G(delta) = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"
         "Delta = diag(1/s, 1, delta_1 I, ..., delta_k I) (constant block `1` and integrator `1/s` only when "
         "present)."};
-    app.set_version_flag("--version", std::string("lfrc ") + LFRC_VERSION);
+    app.set_version_flag("--version", std::string("lfrc ") + LFRC_VERSION + cli::buildFeatures());
     app.require_subcommand(1);
     app.footer(
         "Exit status: 0 success, 1 bad input, 2 bad command line, 3 verification failed (error above --tolerance), 4 "
@@ -600,6 +603,13 @@ int main(int argc, char** argv) {
     evalApp->add_option("--s", evalCommand.s, "descriptor models: the Laplace variable, e.g. 0.5j, 2 or 1+2j");
     evalApp->add_option("--lfr", evalCommand.lfrPath, "an LFR written by realize --json or -o FILE.json");
 
+    // Under mpirun the ranks share realize's searches; the other commands run on rank 0 alone.
+    std::unique_ptr<cli::MpiSession> mpi;
+    if (const int status = guarded([&] {
+            mpi = std::make_unique<cli::MpiSession>(argc, argv);
+            return kExitSuccess;
+        }))
+        return status;
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help, --version
@@ -608,6 +618,9 @@ int main(int argc, char** argv) {
         app.exit(e);
         return kExitCommandLine;
     }
+    if (!mpi->primary() && !*realizeApp) return kExitSuccess;
+    realizeCommand.options.search.distribution = mpi->distribution();
+    realizeCommand.primary = mpi->primary();
     if (*compareApp) return guarded([&] { return runCompare(compareCommand); });
     if (*evalApp) return guarded([&] { return runEval(evalCommand); });
     if (*linearizeApp) return guarded([&] { return runLinearize(linearizeCommand); });

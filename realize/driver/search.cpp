@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <thread>
 
@@ -196,19 +197,26 @@ private:
 void scoreInWorkers(const reduce::SearchSpace& space, int workers, const InterruptGuard& interrupt, Progress& progress,
                     double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
     std::string internal;
-    std::set<long> ahead;  // scored candidates beyond the prefix (workers score in index order, so few)
-    long prefix = 0;       // candidates 0..prefix-1 are all scored
+    std::set<long> ahead;                // scored candidates beyond the prefix (workers score in index order, so few)
+    long prefix = 0;                     // candidates 0..prefix-1 are all scored
+    reduce::Winners live(space.groups);  // for the floor test as results arrive
+    struct Scored {
+        long candidate, score;
+        std::string why;
+    };
+    std::vector<Scored> scored;
     {
         WorkerPool pool(space, workers);
         pool.collect(
-            interrupt, [&] { return progress.elapsed() > timeLimit || floorReached(space, winners, prefix); },
+            interrupt, [&] { return progress.elapsed() > timeLimit || floorReached(space, live, prefix); },
             [&](const std::string& line) {
                 long t = 0, score = 0;
                 int consumed = 0;
                 if (std::sscanf(line.c_str(), "%ld %ld %n", &t, &score, &consumed) < 2) return;
                 const std::string why = line.substr(consumed);
                 if (score == kInternalFailure && internal.empty()) internal = why;
-                winners.record(space, t, score, why);
+                live.record(space, t, score, why);
+                scored.push_back({t, score, why});
                 progress.update(++summary.evaluated);
                 if (space.floor >= 0) {
                     ahead.insert(t);
@@ -216,12 +224,92 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
                 }
             });
     }
+    // What workers scored beyond the first candidate at the floor is not counted: one process would
+    // not have scored it (with a tie-break below the order it could otherwise win).
+    long cut = std::numeric_limits<long>::max();
+    if (floorReached(space, live, prefix))
+        for (const auto& s : scored)
+            if (s.score >= 0 && s.score / space.orderUnit <= space.floor) cut = std::min(cut, s.candidate);
+    for (const auto& s : scored)
+        if (s.candidate <= cut) winners.record(space, s.candidate, s.score, s.why);
     if (floorReached(space, winners, prefix)) noteFloorStop(space, winners, summary);
     if (!internal.empty()) throw InternalError("in a try-hard worker: " + internal);
 }
 
 int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
+}  // namespace
+
+namespace {
+// This process's share of a distributed search, then the winners of all shares: the same winners and
+// counts as one process scoring every candidate in index order (stopping at the floor as it would).
+void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, const InterruptGuard& interrupt,
+                      Progress& progress, double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
+    using Op = Distribution::Operation;
+    constexpr long kNone = std::numeric_limits<long>::max();
+    std::vector<std::pair<long, long>> scored;  // (candidate, score) of this share
+    std::vector<std::string> why;
+    std::string internal;
+    bool stopped = false;
+    for (long t = d.rank; t < space.candidates; t += d.size) {
+        if (interrupt.requested() || progress.elapsed() > timeLimit) {
+            stopped = true;
+            break;
+        }
+        std::string message;
+        const long score = scoreCandidate(space, t, message);
+        if (score == kInternalFailure) {
+            internal = message;
+            break;
+        }
+        scored.push_back({t, score});
+        why.push_back(score < 0 ? message : "");
+        progress.update(static_cast<long>(scored.size()));
+    }
+    std::vector<long> flags{stopped, !internal.empty()};
+    d.allReduce(flags, Op::Maximum);
+    if (flags[1]) throw InternalError("in a distributed search: " + (internal.empty() ? "another process" : internal));
+    // A single-group order search stops at the first candidate that reaches the floor.
+    std::vector<long> cut{kNone};
+    if (space.floor >= 0 && space.groups == 1)
+        for (const auto& [t, score] : scored)
+            if (score >= 0 && score / space.orderUnit <= space.floor) {
+                cut[0] = t;
+                break;
+            }
+    d.allReduce(cut, Op::Minimum);
+    std::vector<long> bestScore(space.groups, kNone), failed{kNone}, count{0};
+    for (const auto& [t, score] : scored) {
+        if (t > cut[0]) continue;
+        ++count[0];
+        if (score < 0) failed[0] = std::min(failed[0], t);
+        else bestScore[space.groupOf(t)] = std::min(bestScore[space.groupOf(t)], score);
+    }
+    d.allReduce(bestScore, Op::Minimum);
+    std::vector<long> best(space.groups, kNone);
+    for (const auto& [t, score] : scored)
+        if (t <= cut[0] && score >= 0 && score == bestScore[space.groupOf(t)])
+            best[space.groupOf(t)] = std::min(best[space.groupOf(t)], t);
+    d.allReduce(best, Op::Minimum);
+    d.allReduce(failed, Op::Minimum);
+    d.allReduce(count, Op::Sum);
+    for (std::size_t g = 0; g < space.groups; ++g)
+        if (best[g] != kNone) winners.record(space, best[g], bestScore[g]);
+    if (failed[0] != kNone) {
+        std::string message;
+        for (std::size_t k = 0; k < scored.size(); ++k)
+            if (scored[k].first == failed[0]) message = why[k];
+        d.broadcast(message, static_cast<int>(failed[0] % d.size));
+        winners.record(space, failed[0], -1, message);
+    }
+    summary.evaluated = count[0];
+    if (cut[0] != kNone) {
+        summary.evaluated = cut[0] + 1;
+        summary.skipped = space.candidates - summary.evaluated;
+    } else if (flags[0]) {
+        summary.stopped = "time limit";  // or Ctrl-C somewhere: the best so far
+    }
+}
 }  // namespace
 
 void checkSearchOptions(const SearchOptions& options) {
@@ -323,9 +411,15 @@ SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& o
     {
         InterruptGuard interrupt;
         Progress progress(options, space.candidates, space.what);
-        if (workers <= 1) scoreInProcess(space, interrupt, progress, options.timeLimit, winners, summary);
-        else scoreInWorkers(space, workers, interrupt, progress, options.timeLimit, winners, summary);
-        summary.stopped = stopReason(interrupt.requested(), summary.evaluated + summary.skipped == space.candidates);
+        if (options.distribution && options.distribution->size > 1) {
+            scoreDistributed(space, *options.distribution, interrupt, progress, options.timeLimit, winners, summary);
+            if (interrupt.requested()) summary.stopped = "Ctrl-C";
+        } else {
+            if (workers <= 1) scoreInProcess(space, interrupt, progress, options.timeLimit, winners, summary);
+            else scoreInWorkers(space, workers, interrupt, progress, options.timeLimit, winners, summary);
+            summary.stopped =
+                stopReason(interrupt.requested(), summary.evaluated + summary.skipped == space.candidates);
+        }
     }
     return {space.assemble(winners), summary};
 }

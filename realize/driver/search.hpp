@@ -5,6 +5,7 @@
 #pragma once
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,10 +14,24 @@
 
 namespace lfrc::realize {
 
+// Cooperating processes that share a search (the ranks of an MPI run; the program provides them,
+// realize/cli/distributed.cpp): process `rank` of `size` scores the candidates t with
+// t % size == rank in itself, then all combine what they found, so each has the winners of one
+// process searching alone, bit for bit (the same candidate wins, the same counts are reported).
+struct Distribution {
+    int rank = 0, size = 1;
+    enum class Operation { Minimum, Maximum, Sum };
+    // Element-wise over all processes, in place; every process calls it with a vector of the same length.
+    std::function<void(std::vector<long>&, Operation)> allReduce;
+    std::function<void(std::string&, int root)> broadcast;  // root's text to every process
+};
+
 struct SearchOptions {
     int workers = 0;         // 0: one per core; at most kMaxWorkersPerCore per core
     bool progress = true;    // a progress line (with an estimate of the time left) on a terminal after a second
     double timeLimit = 300;  // seconds; then the search stops with the best found so far
+    // Shared with other processes (no forked workers then); nullptr: this process alone.
+    std::shared_ptr<const Distribution> distribution;
 };
 constexpr int kMaxWorkersPerCore = 4;
 // InputError naming the option when --workers or --time-limit is out of range.
