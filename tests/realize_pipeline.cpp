@@ -5,6 +5,7 @@
 
 #include "cas/error.hpp"
 #include "realize/driver/pipeline.hpp"
+#include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
 
 using namespace lfrc;
@@ -140,4 +141,48 @@ TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline]
     auto approx = with("horner", "approx:1e-4", true);
     CHECK(approx.lfr.order() < 11);
     CHECK(approx.check.maxRelativeError < 1e-3);
+}
+
+TEST_CASE("--minimize approx --max-error: the lowest order whose estimated worst error is within the budget",
+          "[realize][pipeline][minimize]") {
+    const auto m = example("hecker_rcam_a29");
+    auto within = [&](double budget) {
+        RealizeOptions o;
+        o.method = "vs_etd";
+        o.normalize = true;
+        o.minimize = "approx";
+        o.approximationBudget = budget;
+        return realizeModel(m, o);
+    };
+    // Table 5.10: VS+ETD and approximate 1-D reduction give 7 at 1e-4.
+    const auto loose = within(1e-3), tight = within(1e-4), exact = within(1e-7);
+    CHECK(loose.lfr.order() == 4);
+    CHECK(loose.check.maxRelativeError <= 1e-3);
+    CHECK(tight.lfr.order() <= 9);
+    CHECK(tight.check.maxRelativeError <= 1e-4);
+    CHECK(tight.check.localStarts == kLocalMaximizationStarts);
+    CHECK_THAT(tight.approximationNote, Catch::Contains("the lowest order within --max-error"));
+    CHECK(exact.lfr.order() == 11);  // nothing within 1e-7: the exact minimization
+    CHECK_THAT(exact.approximationNote, Catch::Contains("the exact n-D minimization is kept"));
+    RealizeOptions noBudget;
+    noBudget.minimize = "approx";
+    CHECK_THROWS_WITH(realizeModel(m, noBudget), Catch::Contains("--max-error"));
+}
+
+TEST_CASE("the worst-error estimate: local maximization from the worst samples finds more than sampling",
+          "[realize][check]") {
+    const auto m = example("hecker_rcam_a29");
+    RealizeOptions o;
+    o.method = "vs_etd";
+    o.normalize = true;
+    const Lfr exact = realizeModel(m, o).lfr;
+    const Lfr rough = approximate(minimizeNd(exact), 0.1);
+    const Reference reference = modelReference(m);
+    const VerifyOptions few{20, 1, 0.5};  // few samples: sampling alone underrates the error
+    const Verification sampled = verify(rough, m, reference, true, few);
+    const Verification estimated = worstError(rough, m, reference, true, few);
+    CHECK(estimated.samples == sampled.samples);
+    CHECK(estimated.localEvaluations > 0);
+    CHECK(estimated.maxRelativeError > 1.2 * sampled.maxRelativeError);
+    CHECK(estimated.maxRelativeError <= worstError(rough, m, reference, true, {2000, 2, 0.5}).maxRelativeError * 1.5);
 }

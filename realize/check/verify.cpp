@@ -1,5 +1,6 @@
 #include "realize/check/verify.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -24,6 +25,22 @@ constexpr int kAttemptsPerSample = 20;
 
 }  // namespace
 
+namespace {
+// The point of the box that normalized coordinates t stand for (the model's values and the LFR's).
+void placePoint(const cas::Model& model, const std::vector<NormalizationMap>& maps, bool normalized,
+                const std::vector<double>& t, SamplePoint& point) {
+    const auto& parameters = model.parameters();
+    point.values.clear();
+    point.lfrValues.clear();
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        const double lo = parameters[i].min.to_double(), hi = parameters[i].max.to_double();
+        const double s = (t[i] + 1) / 2;  // lo (1 - s) + hi s: no overflow for ranges near the double limit
+        point.values.push_back(normalized ? maps[i](t[i]) : lo * (1 - s) + hi * s);
+        point.lfrValues.push_back(normalized ? t[i] : static_cast<double>(point.values.back()));
+    }
+}
+}  // namespace
+
 SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool normalized, bool dynamic, int count,
                        std::uint64_t seed) {
     const auto& parameters = model.parameters();
@@ -34,13 +51,9 @@ SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool
     const long attempts = static_cast<long>(kAttemptsPerSample) * count;
     for (long attempt = 0; attempt < attempts && static_cast<int>(set.points.size()) < count; ++attempt) {
         SamplePoint point;
-        for (std::size_t i = 0; i < parameters.size(); ++i) {
-            const double t = uniform(gen);
-            const double lo = parameters[i].min.to_double(), hi = parameters[i].max.to_double();
-            const double s = (t + 1) / 2;  // lo (1 - s) + hi s: no overflow for ranges near the double limit
-            point.values.push_back(normalized ? maps[i](t) : lo * (1 - s) + hi * s);
-            point.lfrValues.push_back(normalized ? t : static_cast<double>(point.values.back()));
-        }
+        std::vector<double> t(parameters.size());
+        for (auto& x : t) x = uniform(gen);
+        placePoint(model, maps, normalized, t, point);
         if (dynamic) {
             const double magnitude = laplace(gen);
             const bool imaginary = attempt % 2 == 1;
@@ -70,6 +83,35 @@ Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const cas::Model& model, bool 
     return evaluate(lfr, coordinate).cast<std::complex<double>>();
 }
 
+namespace {
+// The 2-norm of model - LFR at a point (infinite where the LFR cannot be evaluated), and relative to
+// max(1, |model|).
+std::pair<double, double> errorAt(const Lfr& lfr, const SamplePoint& point) {
+    double absolute = INFINITY;
+    try {
+        absolute = Eigen::JacobiSVD<Eigen::MatrixXcd>(point.model - evaluateAtSample(lfr, point)).singularValues()(0);
+    } catch (const NumericalError&) {
+    }
+    if (!std::isfinite(absolute)) absolute = INFINITY;
+    const double scale = std::max(1.0, Eigen::JacobiSVD<Eigen::MatrixXcd>(point.model).singularValues()(0));
+    return {absolute, absolute / scale};
+}
+
+// The normalized coordinates of a sample point.
+std::vector<double> coordinatesOf(const cas::Model& model, bool normalized, const SamplePoint& point) {
+    std::vector<double> t;
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) {
+        if (normalized) {
+            t.push_back(point.lfrValues[i]);
+            continue;
+        }
+        const double lo = model.parameters()[i].min.to_double(), hi = model.parameters()[i].max.to_double();
+        t.push_back(hi > lo ? 2 * (point.lfrValues[i] - lo) / (hi - lo) - 1 : 0);
+    }
+    return t;
+}
+}  // namespace
+
 Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
                     const VerifyOptions& options) {
     checkVerifyOptions(options);
@@ -85,17 +127,15 @@ Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& re
     result.replaced = set.replaced;
     for (const auto& point : set.points) {
         ++result.samples;
-        double absolute = INFINITY;
-        try {
-            absolute =
-                Eigen::JacobiSVD<Eigen::MatrixXcd>(point.model - evaluateAtSample(lfr, point)).singularValues()(0);
-        } catch (const NumericalError&) {
-        }
-        if (!std::isfinite(absolute)) absolute = INFINITY;
-        const double scale = std::max(1.0, Eigen::JacobiSVD<Eigen::MatrixXcd>(point.model).singularValues()(0));
+        const auto [absolute, relative] = errorAt(lfr, point);
         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
-        result.maxRelativeError = std::max(result.maxRelativeError, absolute / scale);
+        result.maxRelativeError = std::max(result.maxRelativeError, relative);
     }
+    judge(result, options);
+    return result;
+}
+
+void judge(Verification& result, const VerifyOptions& options) {
     if (result.samples < options.samples)
         result.failure = "only " + std::to_string(result.samples) + " of " + std::to_string(options.samples) +
                          " sample points have a finite model value (" + std::to_string(result.replaced) +
@@ -104,6 +144,53 @@ Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& re
         result.failure = "relative error " + scientific(result.maxRelativeError) + " above the tolerance " +
                          scientific(options.tolerance);
     result.passed = result.failure.empty();
+}
+
+Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
+                        const VerifyOptions& options, int starts) {
+    Verification result = verify(lfr, model, reference, normalized, options);
+    if (!lfr.M().allFinite() || result.samples == 0) return result;
+    const SampleSet set =
+        samplePoints(model, reference, normalized, lfr.blockSize(kIntegratorBlock) > 0, options.samples, options.seed);
+    // The worst sample points first.
+    std::vector<std::pair<double, std::size_t>> ranked;
+    for (std::size_t k = 0; k < set.points.size(); ++k) ranked.push_back({errorAt(lfr, set.points[k]).second, k});
+    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    const auto maps = normalizationMaps(model);
+    for (int start = 0; start < std::min<int>(starts, static_cast<int>(ranked.size())); ++start) {
+        SamplePoint point = set.points[ranked[start].second];
+        std::vector<double> t = coordinatesOf(model, normalized, point);
+        double best = ranked[start].first;
+        // Pattern search: a step along each coordinate both ways, halved when nothing improves.
+        for (double step = 0.25; step >= 1.0 / 1024; step /= 2) {
+            for (bool improved = true; improved;) {
+                improved = false;
+                for (std::size_t i = 0; i < t.size(); ++i)
+                    for (double direction : {1.0, -1.0}) {
+                        std::vector<double> trial = t;
+                        trial[i] = std::clamp(trial[i] + direction * step, -1.0, 1.0);
+                        if (trial[i] == t[i]) continue;
+                        SamplePoint candidate = point;
+                        placePoint(model, maps, normalized, trial, candidate);
+                        candidate.model = reference(candidate.values, candidate.inverseS);
+                        ++result.localEvaluations;
+                        if (!candidate.model.allFinite()) continue;
+                        const auto [absolute, relative] = errorAt(lfr, candidate);
+                        result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
+                        if (relative > best) {
+                            best = relative;
+                            t = std::move(trial);
+                            point = std::move(candidate);
+                            improved = true;
+                        }
+                    }
+            }
+        }
+        result.maxRelativeError = std::max(result.maxRelativeError, best);
+        ++result.localStarts;
+    }
+    result.failure.clear();
+    judge(result, options);
     return result;
 }
 

@@ -29,6 +29,10 @@ struct Verification {
     double tolerance = cas::kVerifyTolerance;
     bool passed = false;
     std::string failure;  // why it did not pass
+    // With worstError: local maximizations started from the worst sample points, and how many
+    // evaluations they took; the maxima above are then the estimate of the worst error in the box.
+    int localStarts = 0;
+    int localEvaluations = 0;
 };
 
 // One point of the check: the LFR's coordinates (t for a normalized LFR, else delta), the model's
@@ -61,5 +65,16 @@ Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const cas::Model& model, bool 
 // The LFR against the model at samplePoints(options.samples, options.seed).
 Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
                     const VerifyOptions& options);
+
+// Sets passed and failure from the errors found (fewer samples than asked, above the tolerance).
+void judge(Verification& result, const VerifyOptions& options);
+
+// An estimate of the worst error over the box, for approximations (which have no error bound): the
+// check of `verify`, then a local maximization of the relative error (a pattern search in the
+// normalized coordinates t in [-1, 1]^k, s kept fixed) from each of the `starts` worst sample
+// points. The result is a lower estimate of the true maximum that sampling alone underrates.
+constexpr int kLocalMaximizationStarts = 8;
+Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
+                        const VerifyOptions& options, int starts = kLocalMaximizationStarts);
 
 }  // namespace lfrc::realize

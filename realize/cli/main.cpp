@@ -180,14 +180,17 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
         "--order", c.ordering,
         realize::methodsTaking(realize::kTakesOrder) +
             ": ordering of the parameters (nasa: the order of the blocks of P), e.g. --order V,m,Xcg (others follow)");
-    app.add_option("--minimize,--reduce", o.minimize,
-                   "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nasa1d (one 1-D "
-                   "sweep, Belcastro et al. 2.2.3), nd (exact n-D, "
-                   "structured Kalman decomposition) or approx:TOL (per-block balanced truncation below TOL)")
+    app.add_option(
+           "--minimize,--reduce", o.minimize,
+           "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nasa1d (one 1-D "
+           "sweep, Belcastro et al. 2.2.3), nd (exact n-D, "
+           "structured Kalman decomposition), approx:TOL (per-block balanced truncation below TOL) or approx (the "
+           "lowest order whose estimated worst error is within --max-error)")
         ->capture_default_str();
     app.add_option("--max-error", o.approximationBudget,
                    "with --minimize approx:TOL: the relative error the approximation may have (default 100 TOL, at "
-                   "most 0.5); above it the LFR before the approximation is kept");
+                   "most 0.5), judged by sampling and local maximization; above it the LFR before the approximation "
+                   "is kept; with --minimize approx: the budget of the lowest order searched");
     app.add_option("--rank-tol", o.rankTolerance, "relative rank tolerance of the exact minimization")
         ->capture_default_str();
     app.add_flag("--tryhard", o.tryHard,
@@ -542,8 +545,11 @@ int main(int argc, char** argv) {
     compareApp->add_flag("--json", compareCommand.json, "the same table as JSON");
     compareApp
         ->add_option("--minimize,--reduce", compareCommand.options.minimize,
-                     "the minimized column: nd, 1d, approx:TOL or none")
+                     "the minimized column: nd, 1d, approx:TOL, approx (with --max-error) or none")
         ->capture_default_str();
+    compareApp->add_option("--max-error", compareCommand.options.approximationBudget,
+                           "the relative error the approximations may have (approx: the lowest order within it), "
+                           "judged by sampling and local maximization");
     addVerifyOptions(*compareApp, compareCommand.options.verify);
     compareApp->add_flag("--allow-poles", compareCommand.options.allowPoles,
                          "compare even when a denominator of the model vanishes in the parameter box");

@@ -70,6 +70,10 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
                                    {"order_after", result.unminimized.order()}};
     }
     if (!result.minimizationNote.empty()) out["minimization"] = result.minimizationNote;
+    if (!result.approximationNote.empty()) out["approximation"] = result.approximationNote;
+    if (result.check.localStarts)
+        out["worst_error_estimate"] =
+            Json{{"local_starts", result.check.localStarts}, {"local_evaluations", result.check.localEvaluations}};
     if (!result.methodNote.empty()) out["numerics"] = result.methodNote;
     out["poles"] = result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness;
     out["seconds"] = options.timing ? Json(result.seconds) : Json(nullptr);
@@ -130,11 +134,16 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
        << cas::scientific(result.check.maxRelativeError) << " relative (max over " << result.check.samples
        << " random points"
        << (result.check.replaced ? ", " + std::to_string(result.check.replaced) + " not finite, replaced" : "")
+       << (result.check.localStarts
+               ? ", then local maximization from the " + std::to_string(result.check.localStarts) + " worst, " +
+                     std::to_string(result.check.localEvaluations) + " more points: an estimate of the worst"
+               : "")
        << ")\n";
     if (result.check.passed)
         os << "verified  relative error within the tolerance " << cas::scientific(result.check.tolerance) << "\n";
     else os << "FAILED    " << result.check.failure << "\n";
     if (!result.minimizationNote.empty()) os << "note      " << result.minimizationNote << "\n";
+    if (!result.approximationNote.empty()) os << "approx    " << result.approximationNote << "\n";
     if (!result.methodNote.empty()) os << "numerics  " << result.methodNote << "\n";
     os << "poles     " << (result.wellPosedness.empty() ? "not checked (--allow-poles)" : result.wellPosedness) << "\n";
     if (options.timing) {
@@ -323,9 +332,11 @@ std::string comparisonText(const cas::Model& given, const Comparison& c, bool ti
         os << "lower bound " << c.bound->lowerBound << " " << blocksText(model, c.bound->blocks)
            << " [Hecker, §3.6]; simple bound " << c.bound->simpleBound << " "
            << blocksText(model, c.bound->simpleBlocks) << "\n";
-        if (c.best >= 0)
-            os << "gap of the best row to the lower bound: " << c.rows[c.best].result->lfr.order() - c.bound->lowerBound
-               << "\n";
+        if (c.best >= 0) {
+            const long gap = c.rows[c.best].result->lfr.order() - c.bound->lowerBound;
+            os << "gap of the best row to the lower bound: " << gap
+               << (gap < 0 ? " (an approximation: the bound is of exact LFRs)" : "") << "\n";
+        }
     } else if (!c.boundNote.empty()) {
         os << "lower bound: " << c.boundNote << "\n";
     }

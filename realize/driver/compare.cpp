@@ -16,6 +16,7 @@ RealizeOptions rowOptions(const Method& method, const CompareOptions& options) {
     o.method = method.name;
     o.normalize = true;
     o.minimize = options.minimize;
+    o.approximationBudget = options.approximationBudget;
     o.verify = options.verify;
     o.descriptor = options.descriptor;
     o.tryHard = !options.quick && method.accepts(kTakesTryHard);

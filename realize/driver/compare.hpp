@@ -48,8 +48,9 @@ struct Objective {
 Objective parseObjective(const std::string& text, const cas::Model& model);
 
 struct CompareOptions {
-    bool quick = false;           // no try-hard searches
-    std::string minimize = "nd";  // the minimized column: nd, 1d, approx:TOL or none
+    bool quick = false;              // no try-hard searches
+    std::string minimize = "nd";     // the minimized column: nd, 1d, approx:TOL, approx or none
+    double approximationBudget = 0;  // --max-error of the approximations
     VerifyOptions verify;
     std::string descriptor = "invertible";
     SearchOptions search;

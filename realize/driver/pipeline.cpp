@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 
 #include "cas/error.hpp"
 #include "realize/check/bound.hpp"
@@ -134,6 +136,7 @@ Minimization parseMinimization(const std::string& how) {
     if (how == "nd") return {Minimization::Kind::Nd, 0};
     if (how == "1d") return {Minimization::Kind::OneD, 0};
     if (how == "nasa1d") return {Minimization::Kind::OneSweep, 0};
+    if (how == "approx") return {Minimization::Kind::Approximate, 0};  // the lowest order within --max-error
     if (how.rfind("approx:", 0) == 0) {
         double tolerance = -1;
         try {
@@ -144,7 +147,8 @@ Minimization parseMinimization(const std::string& how) {
             throw InputError("--minimize approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
         return {Minimization::Kind::Approximate, tolerance};
     }
-    throw InputError("--minimize takes none, 1d, nasa1d, nd or approx:TOL, not '" + how + "'");
+    throw InputError("--minimize takes none, 1d, nasa1d, nd, approx:TOL or approx (with --max-error), not '" + how +
+                     "'");
 }
 
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model,
@@ -158,7 +162,9 @@ Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, co
         case Minimization::Kind::Nd: return minimizeNd(lfr, rankTolerance, scale);
         case Minimization::Kind::OneD: return minimize1d(lfr, rankTolerance, scale);
         case Minimization::Kind::OneSweep: return minimizeOneSweep(lfr, rankTolerance, scale);
-        case Minimization::Kind::Approximate: return approximate(lfr, m.tolerance, scale);
+        case Minimization::Kind::Approximate:
+            // Without a tolerance (the search of finishRealization) the exact n-D minimization.
+            return m.tolerance > 0 ? approximate(lfr, m.tolerance, scale) : minimizeNd(lfr, rankTolerance, scale);
     }
     LFRC_ASSERT(false, "unknown minimization");
     return lfr;
@@ -172,7 +178,9 @@ void checkRealizeOptions(const RealizeOptions& options) {
     if (options.maxOrder < 1 || options.maxOrder > kLargestMaxOrder)
         throw InputError("--max-order must be 1 to " + std::to_string(kLargestMaxOrder) + ", not " +
                          std::to_string(options.maxOrder));
-    parseMinimization(options.minimize);
+    const Minimization how = parseMinimization(options.minimize);
+    if (how.kind == Minimization::Kind::Approximate && how.tolerance == 0 && options.approximationBudget == 0)
+        throw InputError("--minimize approx: give the error budget with --max-error (e.g. --max-error 1e-3)");
     if (options.approximationBudget != 0 && !(options.approximationBudget > 0 && options.approximationBudget < 1))
         throw InputError("--max-error must be a number in (0, 1), not " + std::to_string(options.approximationBudget));
     if (!(options.rankTolerance > 0 && options.rankTolerance < 1))
@@ -208,6 +216,57 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& option
     return result;
 }
 
+namespace {
+struct ApproximationChoice {
+    Lfr lfr;
+    Verification check;
+    std::string note;
+};
+
+// --minimize approx --max-error E: truncation levels from 1e-1 down to 1e-12 (half decades), each
+// approximation's worst error estimated; the lowest order within E wins (ties: the smaller error).
+// `exact` is the exact n-D minimization, kept when no approximation is within E.
+ApproximationChoice lowestOrderWithin(const Lfr& exact, const cas::Model& model, const Reference& reference,
+                                      bool normalized, const VerifyOptions& check) {
+    ParameterScale scale = unitScale;
+    if (!normalized) scale = [&model](int p) { return model.parameters().at(p).magnitude(); };
+    ApproximationChoice best{exact, worstError(exact, model, reference, normalized, check), ""};
+    double bestLevel = 0;
+    int tried = 0;
+    Index previousOrder = -1;
+    for (int k = 2; k <= 24; ++k) {
+        const double level = std::pow(10.0, -k / 2.0);
+        Lfr candidate = exact;
+        try {
+            candidate = approximate(exact, level, scale);
+        } catch (const NumericalError&) {
+            continue;
+        }
+        if (candidate.order() == previousOrder || candidate.order() >= best.lfr.order()) continue;
+        previousOrder = candidate.order();
+        ++tried;
+        Verification estimate = worstError(candidate, model, reference, normalized, check);
+        if (estimate.passed &&
+            (candidate.order() < best.lfr.order() || estimate.maxRelativeError < best.check.maxRelativeError)) {
+            best = {std::move(candidate), estimate, ""};
+            bestLevel = level;
+        }
+    }
+    char text[256];
+    if (bestLevel > 0)
+        std::snprintf(text, sizeof text,
+                      "the lowest order within --max-error %.3g of %d approximations: truncation level %.3g, "
+                      "estimated worst error %.3g",
+                      check.tolerance, tried, bestLevel, best.check.maxRelativeError);
+    else
+        std::snprintf(text, sizeof text,
+                      "no approximation of %d within --max-error %.3g: the exact n-D minimization is kept", tried,
+                      check.tolerance);
+    best.note = text;
+    return best;
+}
+}  // namespace
+
 void finishRealization(const cas::Model& model, const RealizeOptions& options, RealizeResult& result,
                        double secondsSoFar) {
     const auto start = std::chrono::steady_clock::now();
@@ -220,17 +279,29 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify);
     result.check = result.unminimizedCheck;
     // A realization that failed its check is not minimized; a minimization that loses accuracy is undone.
-    if (parseMinimization(options.minimize).kind != Minimization::Kind::None && result.unminimizedCheck.passed) {
+    const Minimization how = parseMinimization(options.minimize);
+    if (how.kind != Minimization::Kind::None && result.unminimizedCheck.passed) {
         const auto minimizeStart = std::chrono::steady_clock::now();
-        const Lfr minimized =
-            minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - minimizeStart).count();
-        VerifyOptions check = options.verify;
-        const Minimization how = parseMinimization(options.minimize);
-        if (how.kind == Minimization::Kind::Approximate)  // an approximation is checked against its error budget
+        Lfr minimized = minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
+        Verification minimizedCheck;
+        if (how.kind == Minimization::Kind::Approximate) {
+            // An approximation has no error bound: it is judged by an estimate of its worst error
+            // (sampling and local maximization) against the budget.
+            VerifyOptions check = options.verify;
             check.tolerance =
                 options.approximationBudget > 0 ? options.approximationBudget : std::min(0.5, 100 * how.tolerance);
-        const Verification minimizedCheck = verify(minimized, model, reference, result.normalized, check);
+            if (how.tolerance > 0) {
+                minimizedCheck = worstError(minimized, model, reference, result.normalized, check);
+            } else {
+                ApproximationChoice choice = lowestOrderWithin(minimized, model, reference, result.normalized, check);
+                minimized = std::move(choice.lfr);
+                minimizedCheck = choice.check;
+                result.approximationNote = choice.note;
+            }
+        } else {
+            minimizedCheck = verify(minimized, model, reference, result.normalized, options.verify);
+        }
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - minimizeStart).count();
         if (minimizedCheck.passed) {
             result.lfr = minimized;
             result.check = minimizedCheck;

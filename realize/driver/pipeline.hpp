@@ -24,6 +24,7 @@ struct RealizeOptions {
     bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
     VerifyOptions verify;         // --samples, --seed, --tolerance of the accuracy check
     // --max-error: the error an approximation (--minimize approx:TOL) may have; 0: 100 TOL, at most 0.5.
+    // With --minimize approx (no TOL) the budget of the search for the lowest order within it.
     double approximationBudget = 0;
     bool allowPoles = false;  // --allow-poles: realize a model whose denominators vanish in the box
     long maxOrder = kDefaultMaxOrder;
@@ -62,6 +63,7 @@ struct RealizeResult {
     Verification check;             // of lfr: a result whose check did not pass has failed
     Verification unminimizedCheck;  // of unminimized
     std::string minimizationNote;   // when the minimization lost accuracy and was undone
+    std::string approximationNote;  // --minimize approx: which approximation was chosen, and why
     std::string methodNote;         // a numerical method's account of its numerics
     std::string wellPosedness;      // how the box was found free of poles (empty with --allow-poles)
     double seconds = 0;             // rewriting, realization, normalization, minimization (not the verification)
@@ -81,7 +83,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options);
 reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options);
 
-// --minimize: none, nd, 1d, nasa1d or approx:TOL (InputError otherwise).
+// --minimize: none, nd, 1d, nasa1d, approx:TOL or approx (tolerance 0: searched within --max-error).
 struct Minimization {
     enum class Kind { None, Nd, OneD, OneSweep, Approximate } kind;
     double tolerance;  // Approximate
