@@ -217,6 +217,31 @@ int main(int argc, char** argv) {
                     blocks.c_str(), best, row.published);
     }
 
+    // The deep search (method best --tryhard, issue 13): starting points, how many were scored, the order
+    // after n-D reduction against the lower bound, and the time (target: compare on a29 under 5 s on
+    // 2 cores). The models differ in parameters k and entries: the time follows the number of starting
+    // points (splits and chains grow like 2^k and k!) times the cost of one realization and reduction.
+    std::printf("\n%-26s %3s %7s %10s %10s %6s %6s %10s\n", "deep search (best)", "k", "entries", "starts", "scored",
+                "order", "bound", "seconds");
+    for (const char* name : {"hecker_rcam_a29", "belcastro_generic", "belcastro_missile", "belcastro_f16",
+                             "marcos_lht_ex3", "hecker_ex3_11", "hecker_roll_descriptor", "hecker_single_track_std"}) {
+        const lfrc::cas::Model m = lfrc::cas::readModelFile(dir + "/" + name + ".json");
+        lfrc::realize::RealizeOptions options;
+        options.method = "best";
+        options.tryHard = true;
+        options.normalize = true;
+        options.minimize = "nd";
+        options.search.progress = false;
+        auto t0 = Clock::now();
+        const auto r = lfrc::realize::realizeModel(m, options);
+        const double time = seconds(t0);
+        const long bound = lfrc::realize::orderBound(m).lowerBound;
+        const auto matrix = lfrc::realize::methodMatrix(m, options);
+        std::printf("%-26s %3zu %7u %10ld %10ld %6ld %6ld %10.3f%s\n", name, m.parameters().size(), matrix.nops(),
+                    r.search->candidates, r.search->evaluated, (long)r.lfr.order(), bound, time,
+                    r.check.passed ? "" : " FAILED");
+    }
+
     // Linearization [Marcos et al., Lemma 1]: both routes on the nonlinear examples, normalized and
     // n-D reduced; the lft route's steps (nonlinear LFT, L, M_bar) beside the result.
     std::printf("\n%-34s %-9s %6s %-18s %12s  %s\n", "linearize", "route", "order", "blocks", "seconds",
