@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
         const double time = seconds(t0);
         const long bound = lfrc::realize::orderBound(m).lowerBound;
         const auto matrix = lfrc::realize::methodMatrix(m, options);
-        std::printf("%-26s %3zu %7u %10ld %10ld %6ld %6ld %10.3f%s\n", name, m.parameters().size(), matrix.nops(),
+        std::printf("%-26s %3zu %7zu %10ld %10ld %6ld %6ld %10.3f%s\n", name, m.parameters().size(), matrix.nops(),
                     r.search->candidates, r.search->evaluated, (long)r.lfr.order(), bound, time,
                     r.check.passed ? "" : " FAILED");
     }

@@ -91,7 +91,7 @@ TEST_CASE("messages name the key, the character and the real cause", "[cli][limi
     CHECK_THAT(directory.output, Catch::Contains("is a directory, not a model file"));
     const auto split = runProgram("realize -e d1+d2 -p d1,d2 -m vs_etd --split d1/d1");
     CHECK(split.status == 1);
-    CHECK_THAT(split.output, Catch::Contains("'d1' is on both sides"));
+    CHECK_THAT(split.output, Catch::Contains("'d1' is in two factors"));
 }
 
 TEST_CASE("options are validated at the boundary", "[cli][limits]") {

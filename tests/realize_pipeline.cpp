@@ -143,7 +143,7 @@ TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline]
     CHECK(approx.check.maxRelativeError < 1e-3);
 }
 
-TEST_CASE("--minimize approx --max-error: the lowest order whose estimated worst error is within the budget",
+TEST_CASE("approx with a budget (--max-error): the lowest order whose estimated worst error is within the budget",
           "[realize][pipeline][minimize]") {
     const auto m = example("hecker_rcam_a29");
     auto within = [&](double budget) {
