@@ -67,8 +67,10 @@ struct Realization {
 };
 
 realize::RealizeOptions realizeOptions(const std::string& method, bool normalize, const std::string& reduce,
-                                       bool tryhard, int samples, std::uint64_t seed, int workers) {
+                                       bool tryhard, int samples, std::uint64_t seed, int workers,
+                                       double maxError = 0) {
     realize::RealizeOptions o;
+    o.approximationBudget = maxError;
     o.method = method;
     o.normalize = normalize;
     o.minimize = reduce;
@@ -172,15 +174,17 @@ PYBIND11_MODULE(lfrc, m) {
     m.def(
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
-           int samples, std::uint64_t seed, int workers) {
+           int samples, std::uint64_t seed, int workers, double maxError) {
             Realization r{model, realize::realizeModel(model, realizeOptions(method, normalize, reduce, tryhard,
-                                                                             samples, seed, workers))};
+                                                                             samples, seed, workers, maxError))};
             return r;
         },
         py::arg("model"), py::arg("method") = "none", py::arg("normalize") = false, py::arg("reduce") = "none",
         py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1, py::arg("workers") = 0,
+        py::arg("max_error") = 0.0,
         "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
-        "nasa1d, approx:TOL), verified at `samples` random points; try-hard searches in worker processes");
+        "nasa1d, approx:TOL, approx with max_error: the lowest order within it), verified at `samples` random "
+        "points; try-hard searches in worker processes");
     m.def(
         "linearize",
         [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,

@@ -97,6 +97,19 @@ class RealizeTest(unittest.TestCase):
         self.assertEqual(r.order, cli["order"])
         self.assertEqual(r.json()["tryhard"]["evaluated"], cli["tryhard"]["evaluated"])
 
+    def test_best_and_the_approximation_within_a_budget(self):
+        model = lfrc.read_model(example("hecker_rcam_a29"))
+        best = lfrc.realize(model, method="best", normalize=True, reduce="nd")
+        cli = command_line("realize", example("hecker_rcam_a29"), "-m", "best", "--normalize", "--minimize", "nd")
+        self.assertEqual(best.order, cli["order"])
+        self.assertEqual(best.json()["start"], cli["start"])
+        approx = lfrc.realize(model, method="vs_etd", normalize=True, reduce="approx", max_error=1e-3)
+        self.assertEqual(approx.order, 4)
+        self.assertLessEqual(approx.max_error, 1e-3)
+        self.assertIn("worst_error_estimate", approx.json())
+        with self.assertRaises(lfrc.InputError):
+            lfrc.realize(model, reduce="approx")  # no budget
+
     def test_errors_are_typed(self):
         model = lfrc.Model("bad")
         model.add_parameter("d", 1, 2)
