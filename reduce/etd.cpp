@@ -94,16 +94,46 @@ private:
         std::optional<Form> best;
         if (options_.morton) best = morton(g);
         if (!best) {
-            // The affine factorization or the weighted sum, whichever saves more (a factor of one
-            // column can hide a larger saving across the whole matrix: [Hecker, Example 3.10]).
-            Choice factor = bestAffineFactor(g);
-            auto [sumSaving, sumVariable] = bestWeightedSum(g);
-            if (factor.saving > 0 && factor.saving >= sumSaving)
-                best = factorLines(g, factor.v, factor.rows, factor.lines);
-            else if (sumSaving > 0) best = weightedSum(g, sumVariable);
+            std::vector<Step> steps = candidateSteps(g);
+            if (options_.beam > 1 && depth_ < kBeamDepth) {
+                // The beam: each of the best steps decomposed to the end, the smallest kept.
+                ++depth_;
+                for (std::size_t k = 0; k < steps.size() && k < static_cast<std::size_t>(options_.beam); ++k) {
+                    Form f = apply(g, steps[k]);
+                    if (!best || order(f) < order(*best)) best = std::move(f);
+                }
+                --depth_;
+            } else if (!steps.empty()) {
+                best = apply(g, steps.front());
+            }
         }
         if (!best || order(*best) >= order(plain)) return plain;
         return *best;
+    }
+
+    // A step of Algorithm 2: an affine factorization of lines, or a weighted sum over a variable.
+    struct Step {
+        long saving;
+        bool factor;
+        Variable v;
+        bool rows;
+        std::vector<unsigned> lines;
+    };
+
+    // The steps that save something, largest saving first; the greedy order of Algorithm 2: the
+    // affine factorization when it saves at least as much as the weighted sum (a factor of one
+    // column can hide a larger saving across the whole matrix: [Hecker, Example 3.10]).
+    std::vector<Step> candidateSteps(const TermMatrix& g) const {
+        std::vector<Step> out;
+        for (const Choice& c : affineFactors(g)) out.push_back({c.saving, true, c.v, c.rows, c.lines});
+        for (const auto& [saving, v] : weightedSums(g)) out.push_back({saving, false, v, true, {}});
+        // Stable: equal savings keep the factorizations (listed first) before the sums, each in its order.
+        std::stable_sort(out.begin(), out.end(), [](const Step& a, const Step& b) { return a.saving > b.saving; });
+        return out;
+    }
+
+    Form apply(const TermMatrix& g, const Step& step) {
+        return step.factor ? factorLines(g, step.v, step.rows, step.lines) : weightedSum(g, step.v);
     }
 
     // c(delta) * S with S constant: L (c I_r) R ([Hecker, Algorithm 2], lines 6-8).
@@ -157,10 +187,10 @@ private:
         std::vector<unsigned> lines;
     };
 
-    // Affine factorization ([Hecker, Algorithm 2], lines 10-12): the variable and the set of rows (or
-    // columns) all of whose terms contain it, with the largest saving.
-    Choice bestAffineFactor(const TermMatrix& g) const {
-        Choice best;
+    // Affine factorizations ([Hecker, Algorithm 2], lines 10-12): per variable and direction, the rows
+    // (or columns) all of whose terms contain it, with their saving; those that save something.
+    std::vector<Choice> affineFactors(const TermMatrix& g) const {
+        std::vector<Choice> out;
         for (const auto& v : variablesIn(g))
             for (bool byRows : {true, false}) {
                 Choice c{0, v, byRows, {}};
@@ -178,9 +208,9 @@ private:
                         c.saving += terms - 1;
                     }
                 }
-                if (c.saving > best.saving) best = c;
+                if (c.saving > 0) out.push_back(c);
             }
-        return best;
+        return out;
     }
 
     // G = Q(v) H with Q the identity whose diagonal holds v on the factored lines (Q_i(delta_m) of
@@ -211,12 +241,13 @@ private:
                       : Form::combine(Form::Kind::Product, {decompose(h), Q});
     }
 
-    // Weighted-sum decomposition ([Hecker, Algorithm 2], lines 14-16): G = G1 + G2, G1 the terms with the
-    // variable whose affine factorization of G1 saves most (G2 must not be empty: then the affine
-    // factorization is the step).
-    std::pair<long, Variable> bestWeightedSum(const TermMatrix& g) const {
-        long bestSaving = 0;
-        Variable best{0, 1};
+    // Weighted-sum decompositions ([Hecker, Algorithm 2], lines 14-16): G = G1 + G2, G1 the terms with
+    // the variable, saving what an affine factorization of G1 saves (G2 must not be empty: then the
+    // affine factorization is the step); those that save something.
+    std::vector<std::pair<long, Variable>> weightedSums(const TermMatrix& g) const {
+        std::vector<std::pair<long, Variable>> out;
+        long total = 0;
+        for (const auto& e : g.entries) total += e.size();
         for (const auto& v : variablesIn(g)) {
             long terms = 0;
             std::set<unsigned> rows, cols;
@@ -228,15 +259,10 @@ private:
                             rows.insert(i);
                             cols.insert(j);
                         }
-            long saving = terms - static_cast<long>(std::min(rows.size(), cols.size()));
-            long total = 0;
-            for (const auto& e : g.entries) total += e.size();
-            if (saving > bestSaving && terms < total) {
-                bestSaving = saving;
-                best = v;
-            }
+            const long saving = terms - static_cast<long>(std::min(rows.size(), cols.size()));
+            if (saving > 0 && terms < total) out.push_back({saving, v});
         }
-        return {bestSaving, best};
+        return out;
     }
 
     Form weightedSum(const TermMatrix& g, const Variable& v) {
@@ -248,6 +274,7 @@ private:
 
     const std::vector<symbol>& parameters_;
     const DecompositionOptions& options_;
+    int depth_ = 0;  // beam decisions above this node
 };
 
 bool isLaurent(const cas::Fraction& f) { return f.denominator == 1; }
@@ -456,8 +483,8 @@ Form laurentFractions(const matrix& m, const std::vector<symbol>& parameters) {
                                  [&](const TermMatrix& t) { return Form::ofEntries(expressions(t, parameters)); });
 }
 
-Form enhancedTreeDecomposition(const matrix& m, const std::vector<symbol>& parameters, double tolerance) {
-    return decomposeMatrix(m, parameters, {true, true, tolerance, true});
+Form enhancedTreeDecomposition(const matrix& m, const std::vector<symbol>& parameters, double tolerance, int beam) {
+    return decomposeMatrix(m, parameters, {true, true, tolerance, true, beam});
 }
 
 Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, double tolerance) {
@@ -465,7 +492,7 @@ Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, d
 }
 
 Rewritten etd(const matrix& m, const PassOptions& options) {
-    return {enhancedTreeDecomposition(m, options.parameters, options.svdTolerance), {}};
+    return {enhancedTreeDecomposition(m, options.parameters, options.svdTolerance, options.beam), {}};
 }
 
 Rewritten td(const matrix& m, const PassOptions& options) {

@@ -8,8 +8,9 @@ namespace lfrc::reduce {
 // Rational matrices: the Laurent entries are decomposed directly, the others through the smaller of
 // a left and a right polynomial fraction [Hecker, Lemmas 2.6, 2.7] whose numerator and denominator
 // are decomposed.
+// `beam`: DecompositionOptions::beam (reduce/internal/terms.hpp), --beam.
 Form enhancedTreeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
-                               double tolerance = cas::kSvdTolerance);
+                               double tolerance = cas::kSvdTolerance, int beam = 1);
 // [Hecker, Algorithm 1]: no Morton steps, reciprocals through polynomial fractions, products expanded first.
 Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters,
                        double tolerance = cas::kSvdTolerance);

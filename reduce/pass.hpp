@@ -15,6 +15,10 @@ namespace lfrc::reduce {
 
 using Ordering = std::vector<GiNaC::symbol>;
 
+// --beam: how many decisions along a path of the ETD try several steps (the beam's cost grows like
+// beam^kBeamDepth).
+constexpr int kBeamDepth = 4;
+
 struct PassOptions {
     std::vector<GiNaC::symbol> parameters;  // the model's, in model order
     Ordering ordering;                      // --order: preferred ordering of the scalar passes
@@ -23,6 +27,7 @@ struct PassOptions {
     double svdTolerance = cas::kSvdTolerance;
     std::vector<double> magnitudes;  // per parameter: the largest |value| in its box (numerical scaling)
     double timeLimit = 300;          // seconds a search the pass runs itself may take (vs_etd's splits)
+    int beam = 1;                    // --beam: the ETD's steps tried at each of its first decisions
 };
 
 // What a pass chose, for the report.

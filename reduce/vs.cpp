@@ -270,7 +270,7 @@ Form splitTerms(const TermMatrix& m, const Split& split, const std::vector<symbo
 }
 
 Form variableSplitting(const matrix& m, const Split& split, const std::vector<symbol>& parameters, double tolerance,
-                       FactorMethod factors) {
+                       FactorMethod factors, int beam) {
     // Rational matrices through a polynomial fraction whose [N D] or [N; D] is split.
     return rationalDecomposition(m, parameters, false, [&](const TermMatrix& t) {
         if (factors == FactorMethod::Lht)
@@ -280,7 +280,7 @@ Form variableSplitting(const matrix& m, const Split& split, const std::vector<sy
                 ties.fullPreviews = kLhtFullPreviews;
                 return lhtTerms(f, parameters, ties);
             });
-        return splitTerms(t, split, parameters, DecompositionOptions{true, true, tolerance, true});
+        return splitTerms(t, split, parameters, DecompositionOptions{true, true, tolerance, true, beam});
     });
 }
 
@@ -290,7 +290,7 @@ namespace {
 SearchSpace splitSpace(const matrix& m, const PassOptions& options, FactorMethod factors,
                        std::function<Split(long)> splitOf, long count, unsigned long long skipped) {
     auto formOf = [m, options, splitOf, factors](long k) {
-        return variableSplitting(m, splitOf(k), options.parameters, options.svdTolerance, factors);
+        return variableSplitting(m, splitOf(k), options.parameters, options.svdTolerance, factors, options.beam);
     };
     SearchSpace space;
     space.candidates = count;
@@ -352,7 +352,7 @@ SearchSpace elementwiseSpace(const matrix& m, const PassOptions& options, bool s
         const Form written = Form::ofEntries(one);
         if (k < 0 || totalWrittenOrder(written, options.parameters) == 0) return written;
         Form split = variableSplitting(one, entry.splits[static_cast<unsigned long long>(k)], options.parameters,
-                                       options.svdTolerance);
+                                       options.svdTolerance, FactorMethod::Etd, options.beam);
         return totalWrittenOrder(split, options.parameters) < totalWrittenOrder(written, options.parameters) ? split
                                                                                                              : written;
     };

@@ -56,7 +56,7 @@ enum class FactorMethod { Etd, Lht };
 
 // G = V U for one split, row- or column-wise (the smaller), each factor by `factors`.
 Form variableSplitting(const GiNaC::matrix& m, const Split& split, const std::vector<GiNaC::symbol>& parameters,
-                       double tolerance = cas::kSvdTolerance, FactorMethod factors = FactorMethod::Etd);
+                       double tolerance = cas::kSvdTolerance, FactorMethod factors = FactorMethod::Etd, int beam = 1);
 
 // Method `vs_etd`: the split of options.split, or the best split of the parameters (each with its
 // reciprocal), searched in this process.

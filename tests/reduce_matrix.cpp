@@ -107,3 +107,23 @@ TEST_CASE("ETD factorizes whole expressions first: (d1+d2)^5 (d3+d4)^5 stays 20,
     CHECK(order(r, p) == 6 + 2);
     represents(r, row, p);
 }
+
+TEST_CASE("ETD with a beam: several steps tried at the first decisions, never larger than the greedy one",
+          "[reduce][etd]") {
+    const cas::Model a29 = test::example("hecker_rcam_a29");
+    const GiNaC::matrix m = a29.matrix();
+    const auto& p = a29.symbols();
+    const reduce::Form greedy = reduce::enhancedTreeDecomposition(m, p);
+    CHECK(reduce::totalWrittenOrder(greedy, p) == 23);  // Table 5.8: ETD 23
+    CHECK(reduce::totalWrittenOrder(reduce::enhancedTreeDecomposition(m, p, cas::kSvdTolerance, 1), p) == 23);
+    const reduce::Form beam = reduce::enhancedTreeDecomposition(m, p, cas::kSvdTolerance, 2);
+    CHECK(reduce::totalWrittenOrder(beam, p) == 21);
+    // The same matrix: the form multiplies back (to the doubles of its SVD factors).
+    exmap point;
+    for (const auto& q : a29.parameters()) point[q.symbol] = q.nominal;
+    const double expected = ex_to<numeric>(m(0, 0).subs(point).evalf()).to_double();
+    CHECK(ex_to<numeric>(reduce::formMatrix(beam)(0, 0).subs(point).evalf()).to_double() ==
+          Approx(expected).epsilon(1e-12));
+    for (int width = 2; width <= 4; ++width)
+        CHECK(reduce::totalWrittenOrder(reduce::enhancedTreeDecomposition(m, p, cas::kSvdTolerance, width), p) <= 23);
+}

@@ -214,8 +214,14 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_option("--split", o.split,
                    realize::methodsTaking(realize::kTakesSplit) +
                        ": the variable split, v side / u side, e.g. m,V/Xcg,Zcg (x^- puts the reciprocal of x on "
-                       "that side); default: the best split of the parameters, --tryhard: of parameters and "
-                       "reciprocals");
+                       "that side), or a chain of factors a/b/c,d; default: the best split of the parameters, "
+                       "--tryhard: of parameters and reciprocals, and the chains");
+    app.add_option("--beam", o.beam,
+                   realize::methodsTaking(realize::kTakesBeam) +
+                       ": the ETD's steps (affine factorizations, weighted sums) tried at each of its first " +
+                       std::to_string(reduce::kBeamDepth) +
+                       " decisions, each decomposed to the end, the smallest kept (1: the greedy step)")
+        ->capture_default_str();
     addSearchOptions(app, o.search);
     app.add_flag("--no-timing", c.noTiming, "omit the timing (seconds: null), so output is identical on every run");
     addOutputOptions(app, c.output, "the LFR");

@@ -15,7 +15,8 @@ bool isBest(const Method& method) { return std::strcmp(method.name, "best") == 0
 
 // What a starting point chose, for the report: "vs_etd, split Xcg,Zcg/m,V".
 std::string describeStart(const StartingPoint& start, const reduce::PassChoices& choices) {
-    std::string out = start.method + (start.tryHard ? " (try-hard)" : "");
+    std::string out = start.method + (start.tryHard ? " (try-hard)" : "") +
+                      (start.beam > 0 ? ", beam " + std::to_string(start.beam) : "");
     if (!choices.split.empty()) out += ", split " + choices.split;
     else if (start.choice >= 0 && !choices.parameterOrder.empty()) {
         out += ", tie-break " + std::to_string(start.choice) + " (parameter order ";
@@ -41,20 +42,26 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
         }
         for (long k = 0; k < space.candidates; ++k) points.push_back({method.name, k});
     }
+    // The ETD's choices: its beams, on the methods whose search is not already over their splits.
+    for (const auto& method : methods())
+        if (method.rewrite && method.accepts(kTakesBeam) && !method.search)
+            for (int beam = 2; beam <= kDeepBeam; ++beam) points.push_back({method.name, -1, false, beam});
     return points;
 }
 
 reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions& options, const StartingPoint& start) {
     const Method& method = findMethod(start.method);
+    reduce::PassOptions own = options;
+    if (start.beam > 0) own.beam = start.beam;
     reduce::Rewritten out;
     if (start.choice >= 0) {
         reduce::Winners chosen(1);
         chosen.best[0] = start.choice;
-        out = method.search(m, options).assemble(chosen);
+        out = method.search(m, own).assemble(chosen);
     } else if (start.tryHard) {
-        out = reduce::searchInProcess(method.search(m, options), options.timeLimit);
+        out = reduce::searchInProcess(method.search(m, own), own.timeLimit);
     } else {
-        out = method.rewrite(m, options);
+        out = method.rewrite(m, own);
     }
     out.choices.start = describeStart(start, out.choices);
     // The split searches' own counts describe their search, not this one.

@@ -5,17 +5,21 @@
 // Without --tryhard the candidates are every other symbolic method's form; with --tryhard (the deep
 // search) also every candidate of their one-group search spaces (variable splits and chains of
 // vs_etd and vs_lht, the Logic-Horner-Tree's tie-breaks) and the try-hard winner of the per-entry
-// ordering searches (horner, parfrac, confrac). The search stops at the lower bound.
+// ordering searches (horner, parfrac, confrac), and the methods that take --beam with the beams
+// 2..kDeepBeam (the ETD's own choices). The search stops at the lower bound.
 #pragma once
 #include "reduce/pass.hpp"
 
 namespace lfrc::realize {
 
 // One candidate of the multi-start search: which method, and which of its choices.
+constexpr int kDeepBeam = 4;
+
 struct StartingPoint {
     std::string method;
     long choice = -1;      // the candidate of the method's one-group search space; -1: its own form
     bool tryHard = false;  // choice -1 of a method with a per-entry search: the search's winner
+    int beam = 0;          // a method that takes --beam: this beam (0: the options')
 };
 
 // The starting points, in the order they are scored (ties go to the earlier).

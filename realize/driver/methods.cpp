@@ -29,13 +29,13 @@ const std::vector<Method>& methods() {
         {"morton", "Morton's method: G0 + sum c_i(delta) L_i R_i from the SVD [Hecker, §3.4.1]", kTakesCoefficients,
          false, reduce::morton},
         {"td", "tree decomposition [Hecker, §3.4.2, Algorithm 1]", 0, false, reduce::td},
-        {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", 0, false, reduce::etd},
+        {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", kTakesBeam, false, reduce::etd},
         {"vs_etd", "variable splitting G = V U with condensation, both factors by the ETD [Hecker, §3.5]",
-         kTakesTryHard | kTakesSplit, false, reduce::vsEtd, reduce::vsEtdSearch},
+         kTakesTryHard | kTakesSplit | kTakesBeam, false, reduce::vsEtd, reduce::vsEtdSearch},
         {"vs_elementwise",
          "variable splitting of each entry on its own (its best split), the entries concatenated, each factor "
          "by the ETD [Hecker, §3.5, §4.2]",
-         kTakesTryHard, false, reduce::vsElementwise, reduce::vsElementwiseSearch},
+         kTakesTryHard | kTakesBeam, false, reduce::vsElementwise, reduce::vsElementwiseSearch},
         {"lht",
          "Logic-Horner-Tree: metrics-driven affine factorizations and sum decompositions, no search "
          "[Marcos et al., §2.1]",
@@ -51,7 +51,7 @@ const std::vector<Method>& methods() {
         {"best",
          "multi-start: every symbolic method's form, judged by its order after n-D reduction; --tryhard: the deep "
          "search, also every split, chain and tie-break of their searches [Hecker, §5.1, Table 5.8]",
-         kTakesTryHard, false, best, bestSearch},
+         kTakesTryHard | kTakesBeam, false, best, bestSearch},
     };
     return list;
 }
@@ -62,6 +62,7 @@ const char* optionName(MethodOption option) {
         case kTakesSplit: return "--split";
         case kTakesOrder: return "--order";
         case kTakesCoefficients: return "--coefficients";
+        case kTakesBeam: return "--beam";
     }
     LFRC_ASSERT(false, "unknown method option");
     return "";

@@ -19,6 +19,7 @@ enum MethodOption : unsigned {
     kTakesSplit = 1u << 1,         // --split
     kTakesOrder = 1u << 2,         // --order
     kTakesCoefficients = 1u << 3,  // --coefficients
+    kTakesBeam = 1u << 4,          // --beam
 };
 const char* optionName(MethodOption option);  // "--tryhard", ...
 

@@ -20,7 +20,8 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
     const std::pair<MethodOption, bool> given[] = {{kTakesTryHard, options.tryHard},
                                                    {kTakesSplit, !options.split.empty()},
                                                    {kTakesOrder, !options.ordering.empty()},
-                                                   {kTakesCoefficients, !options.coefficients.empty()}};
+                                                   {kTakesCoefficients, !options.coefficients.empty()},
+                                                   {kTakesBeam, options.beam != 1}};
     for (const auto& [option, present] : given)
         if (present && !method.accepts(option))
             throw InputError(std::string(optionName(option)) + " applies to the methods " + methodsTaking(option) +
@@ -121,6 +122,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     out.svdTolerance = options.svdTolerance;
     for (const auto& p : model.parameters()) out.magnitudes.push_back(p.magnitude());
     out.timeLimit = options.search.timeLimit;
+    out.beam = options.beam;
     return out;
 }
 
@@ -185,6 +187,9 @@ void checkRealizeOptions(const RealizeOptions& options) {
         throw InputError("--max-error must be a number in (0, 1), not " + std::to_string(options.approximationBudget));
     if (!(options.rankTolerance > 0 && options.rankTolerance < 1))
         throw InputError("--rank-tol must be a number in (0, 1), not " + std::to_string(options.rankTolerance));
+    if (options.beam < 1 || options.beam > kMaxBeam)
+        throw InputError("--beam must be 1 (the greedy ETD) to " + std::to_string(kMaxBeam) + ", not " +
+                         std::to_string(options.beam));
     if (!(options.svdTolerance > 0 && options.svdTolerance < 1))
         throw InputError("--svd-tol must be a number in (0, 1), not " + std::to_string(options.svdTolerance));
 }

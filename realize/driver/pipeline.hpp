@@ -18,6 +18,8 @@
 
 namespace lfrc::realize {
 
+constexpr int kMaxBeam = 8;  // the beam's cost grows like beam^kBeamDepth
+
 struct RealizeOptions {
     std::string method;           // a name of methods(); empty: the first (the direct method)
     bool normalize = false;       // [Hecker, Lemma 2.8] as the last step
@@ -35,6 +37,7 @@ struct RealizeOptions {
     std::vector<std::string> coefficients;       // --coefficients: Morton's c_i(delta), as expressions
     double svdTolerance = cas::kSvdTolerance;    // --svd-tol: rank of the SVD factorizations
     std::string split;                           // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
+    int beam = 1;                                // --beam: the ETD's steps tried per decision (1..kMaxBeam)
     bool tryHard = false;                        // --tryhard: the method's search space, in workers
     SearchOptions search;
     // The model's lower bound when the caller has it (compare): a one-group order search stops there;

@@ -34,6 +34,10 @@ struct DecompositionOptions {
     bool reciprocals = true;  // ETD: delta^-1 as a variable of its own (Laurent matrices directly)
     double tolerance = cas::kSvdTolerance;
     bool wholeExpressions = true;  // ETD: factorizations on whole expressions first (TD expands first)
+    // --beam K: at each of the first kBeamDepth decisions along a path, the K steps (affine
+    // factorizations and weighted sums) of the largest savings are each decomposed to the end and the
+    // smallest result kept; 1: the greedy step of Algorithm 2.
+    int beam = 1;
 };
 
 // TD (morton = reciprocals = wholeExpressions = false) or ETD of a rational matrix.
