@@ -47,10 +47,11 @@ TEST_CASE("best --tryhard: the deep search stops at the lower bound, ties to the
     CHECK(ex3_4.search->skipped > 0);
     CHECK(ex3_4.search->evaluated + ex3_4.search->skipped == ex3_4.search->candidates);
     CHECK(ex3_4.search->what == "starting points");
-    // generic: the deep search's best is vs_etd's 42 {x 18, y 9, z 15}, no lower.
-    const RealizeResult generic = realized(test::example("belcastro_generic"), "best", true);
-    CHECK(generic.lfr.order() == 42);
-    CHECK(generic.search->evaluated == generic.search->candidates);
+    // LHT example 3: every starting point scored (none reaches the bound 7), the paper's 8 {3,4,1}.
+    const RealizeResult ex3 = realized(test::example("marcos_lht_ex3"), "best", true);
+    CHECK(ex3.lfr.order() == 8);
+    CHECK(ex3.search->evaluated == ex3.search->candidates);
+    CHECK(ex3.search->candidates == 81);
 }
 
 TEST_CASE("best: starting points and their forms", "[realize][best]") {
@@ -61,6 +62,13 @@ TEST_CASE("best: starting points and their forms", "[realize][best]") {
     const auto plain = startingPoints(m, pass, false), deep = startingPoints(m, pass, true);
     CHECK(plain.size() == 12);  // the symbolic methods but best
     CHECK(deep.size() > plain.size());
+    long blocks = 0, beams = 0;
+    for (const auto& start : deep) {
+        blocks += start.blocks != StartingPoint::Blocks::Whole;
+        beams += start.beam > 0;
+    }
+    CHECK(blocks == 2 * 7);         // rows and columns (2 x 3 matrix) of the 7 methods that are not entry by entry
+    CHECK(beams == kDeepBeam - 1);  // etd
     for (const auto& start : deep) {
         INFO(start.method << " " << start.choice);
         const reduce::Rewritten r = startingForm(m, pass, start);

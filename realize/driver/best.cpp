@@ -16,7 +16,10 @@ bool isBest(const Method& method) { return std::strcmp(method.name, "best") == 0
 // What a starting point chose, for the report: "vs_etd, split Xcg,Zcg/m,V".
 std::string describeStart(const StartingPoint& start, const reduce::PassChoices& choices) {
     std::string out = start.method + (start.tryHard ? " (try-hard)" : "") +
-                      (start.beam > 0 ? ", beam " + std::to_string(start.beam) : "");
+                      (start.beam > 0 ? ", beam " + std::to_string(start.beam) : "") +
+                      (start.blocks == StartingPoint::Blocks::Rows      ? ", row by row"
+                       : start.blocks == StartingPoint::Blocks::Columns ? ", column by column"
+                                                                        : "");
     if (!choices.split.empty()) out += ", split " + choices.split;
     else if (start.choice >= 0 && !choices.parameterOrder.empty()) {
         out += ", tie-break " + std::to_string(start.choice) + " (parameter order ";
@@ -46,6 +49,13 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
     for (const auto& method : methods())
         if (method.rewrite && method.accepts(kTakesBeam) && !method.search)
             for (int beam = 2; beam <= kDeepBeam; ++beam) points.push_back({method.name, -1, false, beam});
+    // Row and column blocks, each by the method's own pass.
+    for (auto blocks : {StartingPoint::Blocks::Rows, StartingPoint::Blocks::Columns}) {
+        if ((blocks == StartingPoint::Blocks::Rows ? m.rows() : m.cols()) < 2) continue;
+        for (const auto& method : methods())
+            if (method.rewrite && !method.entrywise && !isBest(method))
+                points.push_back({method.name, -1, false, 0, blocks});
+    }
     return points;
 }
 
@@ -60,6 +70,16 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
         out = method.search(m, own).assemble(chosen);
     } else if (start.tryHard) {
         out = reduce::searchInProcess(method.search(m, own), own.timeLimit);
+    } else if (start.blocks != StartingPoint::Blocks::Whole) {
+        const bool rows = start.blocks == StartingPoint::Blocks::Rows;
+        std::vector<reduce::Form> parts;
+        for (unsigned k = 0; k < (rows ? m.rows() : m.cols()); ++k) {
+            GiNaC::matrix block(rows ? 1 : m.rows(), rows ? m.cols() : 1);
+            for (unsigned l = 0; l < (rows ? m.cols() : m.rows()); ++l)
+                (rows ? block(0, l) : block(l, 0)) = rows ? m(k, l) : m(l, k);
+            parts.push_back(method.rewrite(block, own).form);
+        }
+        out.form = reduce::Form::combine(rows ? reduce::Form::Kind::Rows : reduce::Form::Kind::Columns, parts);
     } else {
         out = method.rewrite(m, own);
     }

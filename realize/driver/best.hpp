@@ -6,7 +6,8 @@
 // search) also every candidate of their one-group search spaces (variable splits and chains of
 // vs_etd and vs_lht, the Logic-Horner-Tree's tie-breaks) and the try-hard winner of the per-entry
 // ordering searches (horner, parfrac, confrac), and the methods that take --beam with the beams
-// 2..kDeepBeam (the ETD's own choices). The search stops at the lower bound.
+// 2..kDeepBeam (the ETD's own choices), and every method's forms of the rows and of the columns
+// stacked. The search stops at the lower bound.
 #pragma once
 #include "reduce/pass.hpp"
 
@@ -20,6 +21,9 @@ struct StartingPoint {
     long choice = -1;      // the candidate of the method's one-group search space; -1: its own form
     bool tryHard = false;  // choice -1 of a method with a per-entry search: the search's winner
     int beam = 0;          // a method that takes --beam: this beam (0: the options')
+    // The method's form of each row (or column) block on its own, stacked: what the n-D reduction of
+    // the whole removes then is what the blocks share.
+    enum class Blocks { Whole, Rows, Columns } blocks = Blocks::Whole;
 };
 
 // The starting points, in the order they are scored (ties go to the earlier).

@@ -36,6 +36,7 @@ struct Method {
     reduce::MatrixPass rewrite = nullptr;    // symbolic: matrix -> form
     reduce::SearchSpaceOf search = nullptr;  // its --tryhard search space
     NumericalMethod numerical = nullptr;     // numerical: matrix -> LFR
+    bool entrywise = false;                  // its form is entry by entry (row blocks would give the same)
     bool accepts(MethodOption option) const { return (takes & option) != 0; }
 };
 
