@@ -48,7 +48,11 @@ TEST_CASE("mpirun -np 2: the deep search and the try-hard searches give the byte
             CHECK(shared.output == single.output);
         }
     }
-    // The other commands run on rank 0 alone: printed once.
+    // The other commands run on rank 0 alone, and only rank 0 prints: help and errors once.
+    CHECK(underMpirun(2, "--version").output == runProgram("--version").output);
+    const auto missing = underMpirun(2, "realize /nonexistent.json");
+    CHECK(missing.status != 0);
+    CHECK(missing.output.find("lfrc: error") == missing.output.rfind("lfrc: error"));
     const auto bound = underMpirun(2, "bound " + examplePath("hecker_ex3_4"));
     CHECK(bound.status == 0);
     CHECK(bound.output == runProgram("bound " + examplePath("hecker_ex3_4")).output);

@@ -1,5 +1,6 @@
 #include "realize/cli/distributed.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "cas/error.hpp"
@@ -39,6 +40,11 @@ MpiSession::MpiSession(int& argc, char**& argv) {
     distribution_ = std::make_shared<realize::Distribution>();
     MPI_Comm_rank(MPI_COMM_WORLD, &distribution_->rank);
     MPI_Comm_size(MPI_COMM_WORLD, &distribution_->size);
+    // Rank 0 speaks for all (help, results, errors: the ranks compute the same).
+    if (distribution_->rank != 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+    }
     distribution_->allReduce = [](std::vector<long>& values, realize::Distribution::Operation op) {
         MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_LONG, operationOf(op),
                       MPI_COMM_WORLD);
