@@ -25,9 +25,10 @@ struct PassOptions {
     std::vector<GiNaC::ex> coefficients;    // --coefficients: Morton's c_i(delta)
     std::string split;                      // --split: the variable split, e.g. "m,V/Xcg,Zcg"
     double svdTolerance = cas::kSvdTolerance;
-    std::vector<double> magnitudes;  // per parameter: the largest |value| in its box (numerical scaling)
-    double timeLimit = 300;          // seconds a search the pass runs itself may take (vs_etd's splits)
-    int beam = 1;                    // --beam: the ETD's steps tried at each of its first decisions
+    std::vector<double> magnitudes;                 // per parameter: the largest |value| in its box (numerical scaling)
+    std::vector<std::pair<double, double>> ranges;  // per parameter: its box [min, max]
+    double timeLimit = 300;                         // seconds a search the pass runs itself may take (vs_etd's splits)
+    int beam = 1;                                   // --beam: the ETD's steps tried at each of its first decisions
 };
 
 // What a pass chose, for the report.

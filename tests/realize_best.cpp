@@ -47,6 +47,9 @@ TEST_CASE("best --tryhard: the deep search stops at the lower bound, ties to the
     CHECK(ex3_4.search->skipped > 0);
     CHECK(ex3_4.search->evaluated + ex3_4.search->skipped == ex3_4.search->candidates);
     CHECK(ex3_4.search->what == "starting points");
+    // A reduction that lost accuracy does not count (the missile's Eq. (11): td's unnormalized reduction
+    // once scored below the bound, and best gave 17 where lht gives 12).
+    CHECK(realized(test::example("short_period_missile"), "best", true).lfr.order() == 12);
     // LHT example 3: every starting point scored (none reaches the bound 7), the paper's 8 {3,4,1}.
     const RealizeResult ex3 = realized(test::example("marcos_lht_ex3"), "best", true);
     CHECK(ex3.lfr.order() == 8);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <random>
 
 #include "cas/error.hpp"
 #include "realize/driver/methods.hpp"
@@ -92,9 +93,32 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
     return out;
 }
 
+namespace {
+// Whether two LFRs of one matrix agree at random points of the box (to 1e-8 relative): a reduction
+// that lost accuracy does not.
+bool agree(const Lfr& a, const Lfr& b, const reduce::PassOptions& options) {
+    if (options.ranges.size() != options.parameters.size()) return true;  // no box known: not checked
+    std::mt19937_64 gen(1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int sample = 0; sample < kAgreementSamples; ++sample) {
+        std::vector<double> point;
+        for (const auto& [lo, hi] : options.ranges) point.push_back(lo + (hi - lo) * unit(gen));
+        auto value = [&](int p) { return point.at(p); };
+        try {
+            const Eigen::MatrixXd x = evaluate(a, value), y = evaluate(b, value);
+            if (!((x - y).norm() <= 1e-8 * std::max(1.0, x.norm()))) return false;
+        } catch (const Error&) {
+            return false;
+        }
+    }
+    return true;
+}
+}  // namespace
+
 long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options) {
     const Lfr lfr = realizeForm(form, options.parameters);
-    return minimizeNd(lfr, cas::kRankTolerance, [&](int p) { return options.magnitudes.at(p); }).order();
+    const Lfr reduced = minimizeNd(lfr, cas::kRankTolerance, [&](int p) { return options.magnitudes.at(p); });
+    return agree(lfr, reduced, options) ? reduced.order() : lfr.order();
 }
 
 namespace {

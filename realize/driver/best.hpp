@@ -33,7 +33,9 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
 reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions& options, const StartingPoint& start);
 
 // The score of a form: the order of its realization after exact n-D reduction (parameters scaled by
-// their magnitudes, as the pipeline's minimization of an unnormalized LFR).
+// their magnitudes, as the pipeline's minimization of an unnormalized LFR), when the reduced LFR
+// agrees with the realization at kAgreementSamples points of the box; else the order before it.
+constexpr int kAgreementSamples = 8;
 long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options);
 
 // The method's pass (every other method's form, in this process) and its --tryhard search space.

@@ -120,7 +120,10 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
     out.split = options.split;
     out.svdTolerance = options.svdTolerance;
-    for (const auto& p : model.parameters()) out.magnitudes.push_back(p.magnitude());
+    for (const auto& p : model.parameters()) {
+        out.magnitudes.push_back(p.magnitude());
+        out.ranges.push_back({p.min.to_double(), p.max.to_double()});
+    }
     out.timeLimit = options.search.timeLimit;
     out.beam = options.beam;
     return out;
