@@ -112,26 +112,43 @@ std::vector<double> coordinatesOf(const cas::Model& model, bool normalized, cons
 }
 }  // namespace
 
-Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
-                    const VerifyOptions& options) {
-    checkVerifyOptions(options);
+namespace {
+// The check at the sample points: the set, the relative error at each of its points, and the result
+// (maxima, counts) before it is judged; only a failure when M is not finite.
+struct SampleCheck {
     Verification result;
+    SampleSet set;
+    std::vector<double> relativeErrors;
+};
+SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
+                           const VerifyOptions& options) {
+    checkVerifyOptions(options);
+    SampleCheck check;
+    Verification& result = check.result;
     result.tolerance = options.tolerance;
     if (!lfr.M().allFinite()) {
         result.maxAbsoluteError = result.maxRelativeError = INFINITY;
         result.failure = "M has entries that are not finite (the model's numbers exceed double precision)";
-        return result;
+        return check;
     }
-    const SampleSet set =
+    check.set =
         samplePoints(model, reference, normalized, lfr.blockSize(kIntegratorBlock) > 0, options.samples, options.seed);
-    result.replaced = set.replaced;
-    for (const auto& point : set.points) {
+    result.replaced = check.set.replaced;
+    for (const auto& point : check.set.points) {
         ++result.samples;
         const auto [absolute, relative] = errorAt(lfr, point);
+        check.relativeErrors.push_back(relative);
         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
         result.maxRelativeError = std::max(result.maxRelativeError, relative);
     }
-    judge(result, options);
+    return check;
+}
+}  // namespace
+
+Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
+                    const VerifyOptions& options) {
+    Verification result = checkAtSamples(lfr, model, reference, normalized, options).result;
+    if (result.failure.empty()) judge(result, options);
     return result;
 }
 
@@ -148,13 +165,13 @@ void judge(Verification& result, const VerifyOptions& options) {
 
 Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
                         const VerifyOptions& options, int starts) {
-    Verification result = verify(lfr, model, reference, normalized, options);
-    if (!lfr.M().allFinite() || result.samples == 0) return result;
-    const SampleSet set =
-        samplePoints(model, reference, normalized, lfr.blockSize(kIntegratorBlock) > 0, options.samples, options.seed);
+    SampleCheck check = checkAtSamples(lfr, model, reference, normalized, options);
+    Verification& result = check.result;
+    if (!result.failure.empty()) return result;  // M not finite
+    const SampleSet& set = check.set;
     // The worst sample points first.
     std::vector<std::pair<double, std::size_t>> ranked;
-    for (std::size_t k = 0; k < set.points.size(); ++k) ranked.push_back({errorAt(lfr, set.points[k]).second, k});
+    for (std::size_t k = 0; k < set.points.size(); ++k) ranked.push_back({check.relativeErrors[k], k});
     std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     const auto maps = normalizationMaps(model);
     for (int start = 0; start < std::min<int>(starts, static_cast<int>(ranked.size())); ++start) {
@@ -189,7 +206,6 @@ Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference
         result.maxRelativeError = std::max(result.maxRelativeError, best);
         ++result.localStarts;
     }
-    result.failure.clear();
     judge(result, options);
     return result;
 }
