@@ -7,7 +7,9 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <random>
 #include <set>
+#include <sstream>
 
 #include <limits>
 
@@ -43,17 +45,30 @@ public:
         : parameters_(parameters), options_(options) {}
 
     Form decompose(const TermMatrix& g) {
-        TermMatrix constant(g.rows, g.cols), varying(g.rows, g.cols);
-        for (unsigned k = 0; k < g.entries.size(); ++k)
-            for (const auto& t : g.entries[k]) (isConstantTerm(t) ? constant : varying).entries[k].push_back(t);
-        std::vector<Form> parts;
-        if (!constant.isZero() || varying.isZero()) parts.push_back(leafForm(constant, parameters_));
-        if (!varying.isZero())
-            for (const auto& component : directSum(varying)) parts.push_back(decomposeConnected(component));
-        return sumOf(parts);
+        if (options_.exhaustive) return *within(g, std::numeric_limits<long>::max());
+        const Parts parts = partsOf(g);
+        std::vector<Form> out;
+        if (parts.constant) out.push_back(leafForm(*parts.constant, parameters_));
+        for (const auto& component : parts.components) out.push_back(decomposeConnected(component));
+        return sumOf(out);
     }
 
 private:
+    // Lines 2-4 of Algorithm 2: the constant terms (also a zero matrix) and the direct sum of the rest.
+    struct Parts {
+        std::optional<TermMatrix> constant;
+        std::vector<TermMatrix> components;
+    };
+    Parts partsOf(const TermMatrix& g) const {
+        TermMatrix constant(g.rows, g.cols), varying(g.rows, g.cols);
+        for (unsigned k = 0; k < g.entries.size(); ++k)
+            for (const auto& t : g.entries[k]) (isConstantTerm(t) ? constant : varying).entries[k].push_back(t);
+        Parts parts;
+        if (!constant.isZero() || varying.isZero()) parts.constant = std::move(constant);
+        if (!varying.isZero()) parts.components = directSum(varying);
+        return parts;
+    }
+
     long order(const Form& f) const { return totalWrittenOrder(f, parameters_); }
     static Form sumOf(std::vector<Form> parts) {
         return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, std::move(parts));
@@ -217,28 +232,38 @@ private:
     // the affine factorization; G = H Q for columns). H keeps all lines, so later factorizations can
     // still span factored and unfactored ones.
     Form factorLines(const TermMatrix& g, const Variable& v, bool byRows, const std::vector<unsigned>& lines) {
-        const unsigned count = byRows ? g.rows : g.cols, k = lines.size();
+        return factored(g, v, byRows, lines, decompose(dividedLines(g, v, byRows, lines)));
+    }
+
+    // H: the factored lines of g divided by v.
+    static TermMatrix dividedLines(const TermMatrix& g, const Variable& v, bool byRows,
+                                   const std::vector<unsigned>& lines) {
         TermMatrix h = g;
-        Eigen::MatrixXd select = Eigen::MatrixXd::Zero(count, k);
-        for (unsigned a = 0; a < k; ++a) {
-            const unsigned l = lines[a];
-            select(l, a) = 1;
-            const unsigned length = byRows ? g.cols : g.rows;
+        const unsigned length = byRows ? g.cols : g.rows;
+        for (unsigned l : lines)
             for (unsigned x = 0; x < length; ++x) {
                 Terms& e = byRows ? h.at(l, x) : h.at(x, l);
                 for (auto& t : e) t = divided(t, v);
                 // One power of v less in every term: the order by exponents may have changed.
                 std::sort(e.begin(), e.end(), [](const auto& s, const auto& t) { return s.exponents < t.exponents; });
             }
-        }
+        return h;
+    }
+
+    // Q(v) H (H Q(v) for columns) from the form of H.
+    Form factored(const TermMatrix& g, const Variable& v, bool byRows, const std::vector<unsigned>& lines,
+                  Form h) const {
+        const unsigned count = byRows ? g.rows : g.cols, k = lines.size();
+        Eigen::MatrixXd select = Eigen::MatrixXd::Zero(count, k);
+        for (unsigned a = 0; a < k; ++a) select(lines[a], a) = 1;
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
         std::vector<Form> q{
             Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
                                                 Form::ofConstant(select.transpose())})};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
         Form Q = sumOf(q);
-        return byRows ? Form::combine(Form::Kind::Product, {Q, decompose(h)})
-                      : Form::combine(Form::Kind::Product, {decompose(h), Q});
+        return byRows ? Form::combine(Form::Kind::Product, {Q, std::move(h)})
+                      : Form::combine(Form::Kind::Product, {std::move(h), Q});
     }
 
     // Weighted-sum decompositions ([Hecker, Algorithm 2], lines 14-16): G = G1 + G2, G1 the terms with
@@ -266,15 +291,164 @@ private:
     }
 
     Form weightedSum(const TermMatrix& g, const Variable& v) {
+        const auto [with, without] = splitBy(g, v);
+        return Form::combine(Form::Kind::Sum, {decompose(with), decompose(without)});
+    }
+
+    // G1, G2 of the weighted sum: the terms with v and the others.
+    static std::pair<TermMatrix, TermMatrix> splitBy(const TermMatrix& g, const Variable& v) {
         TermMatrix with(g.rows, g.cols), without(g.rows, g.cols);
         for (unsigned k = 0; k < g.entries.size(); ++k)
             for (const auto& t : g.entries[k]) (contains(t, v) ? with : without).entries[k].push_back(t);
-        return Form::combine(Form::Kind::Sum, {decompose(with), decompose(without)});
+        return {with, without};
     }
+
+    // --exhaustive: the form of least written order below `budget` over every sequence of steps, or
+    // nothing when none is below it. The components are independent: each gets the budget less what
+    // the others must cost at least.
+    std::optional<Form> within(const TermMatrix& g, long budget) {
+        const Parts parts = partsOf(g);
+        std::vector<long> bounds;
+        long rest = 0;
+        for (const auto& c : parts.components) rest += bounds.emplace_back(lowerBound(c));
+        if (rest >= budget) return cut();
+        std::vector<Form> out;
+        if (parts.constant) out.push_back(leafForm(*parts.constant, parameters_));
+        long used = 0;
+        for (std::size_t k = 0; k < parts.components.size(); ++k) {
+            rest -= bounds[k];
+            std::optional<Form> f = connectedWithin(parts.components[k], budget - used - rest);
+            if (!f) return std::nullopt;
+            used += order(*f);
+            out.push_back(std::move(*f));
+        }
+        return sumOf(std::move(out));
+    }
+
+    // One component: the plain realization, Morton's, and every step of candidateSteps, each
+    // decomposed below the best so far; solved sub-matrices are remembered (the same one is reached
+    // by many sequences of steps), and so is a budget under which one has nothing.
+    std::optional<Form> connectedWithin(const TermMatrix& g, long budget) {
+        Known& known = known_[keyOf(g)];  // std::map: the reference survives the insertions below
+        if (known.form) return known.order < budget ? known.form : cut();
+        if (known.bound < 0) known.bound = lowerBound(g);
+        if (known.bound >= budget) return cut();
+        ExhaustiveSummary& summary = statistics();
+        if (summary.nodes >= options_.nodeLimit) {
+            summary.complete = false;
+            Form greedy = decomposeConnected(g);
+            if (order(greedy) < budget) return greedy;
+            return std::nullopt;
+        }
+        ++summary.nodes;
+        Form best = leafForm(g, parameters_);
+        long bestOrder = order(best);
+        if (options_.morton)
+            if (std::optional<Form> m = morton(g); m && order(*m) < bestOrder) {
+                bestOrder = order(*m);
+                best = std::move(*m);
+            }
+        for (const Step& step : candidateSteps(g)) {
+            const long limit = std::min(budget, bestOrder);
+            if (limit <= known.bound) break;  // nothing can be smaller
+            std::optional<Form> f;
+            if (step.factor) {
+                const long lines = static_cast<long>(step.lines.size());
+                if (std::optional<Form> h = within(dividedLines(g, step.v, step.rows, step.lines), limit - lines))
+                    f = factored(g, step.v, step.rows, step.lines, std::move(*h));
+            } else {
+                const auto [with, without] = splitBy(g, step.v);
+                if (std::optional<Form> a = within(with, limit - lowerBound(without)))
+                    if (std::optional<Form> b = within(without, limit - order(*a)))
+                        f = Form::combine(Form::Kind::Sum, {std::move(*a), std::move(*b)});
+            }
+            if (f && order(*f) < bestOrder) {
+                bestOrder = order(*f);
+                best = std::move(*f);
+            }
+        }
+        if (bestOrder >= budget) {
+            known.bound = std::max(known.bound, budget);
+            return std::nullopt;
+        }
+        known.form = best;
+        known.order = bestOrder;
+        return best;
+    }
+
+    std::nullopt_t cut() {
+        ++statistics().cut;
+        return std::nullopt;
+    }
+
+    ExhaustiveSummary& statistics() { return options_.statistics ? *options_.statistics : ownStatistics_; }
+
+    // The exact sub-matrix as text: rows, columns, each entry's terms by exponents.
+    static std::string keyOf(const TermMatrix& g) {
+        std::ostringstream key;
+        key << g.rows << 'x' << g.cols;
+        for (const auto& e : g.entries) {
+            Terms sorted = e;
+            std::sort(sorted.begin(), sorted.end(),
+                      [](const auto& s, const auto& t) { return s.exponents < t.exponents; });
+            key << '|';
+            for (const auto& t : sorted) {
+                for (int k : t.exponents) key << k << ',';
+                key << t.coefficient << ';';
+            }
+        }
+        return key.str();
+    }
+
+    // A lower bound of the order of any LFR of g [Hecker, §3.6]: per parameter, the McMillan degree
+    // of an entry in it (its highest power plus its highest reciprocal power) and the rank of the
+    // derivative by it at a point (dG/d delta_i has rank at most r_i).
+    long lowerBound(const TermMatrix& g) const {
+        const std::size_t k = parameters_.size();
+        std::vector<double> point(k);
+        std::mt19937_64 random(1);
+        std::uniform_real_distribution<double> uniform(0.5, 1.5);
+        for (auto& x : point) x = uniform(random);
+        long total = 0;
+        for (std::size_t p = 0; p < k; ++p) {
+            long degree = 0;
+            Eigen::MatrixXd derivative = Eigen::MatrixXd::Zero(g.rows, g.cols);
+            for (unsigned i = 0; i < g.rows; ++i)
+                for (unsigned j = 0; j < g.cols; ++j) {
+                    int highest = 0, lowest = 0;
+                    for (const auto& t : g.at(i, j)) {
+                        const int e = t.exponents[p];
+                        highest = std::max(highest, e);
+                        lowest = std::min(lowest, e);
+                        if (e == 0) continue;
+                        double value = e * ex_to<numeric>(t.coefficient).to_double() / point[p];
+                        for (std::size_t q = 0; q < k; ++q) value *= std::pow(point[q], t.exponents[q]);
+                        derivative(i, j) += value;
+                    }
+                    degree = std::max<long>(degree, highest - lowest);
+                }
+            long rank = 0;
+            if (!derivative.isZero()) {
+                Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(derivative);
+                qr.setThreshold(1e-9);
+                rank = qr.rank();
+            }
+            total += std::max(degree, rank);
+        }
+        return total;
+    }
+
+    struct Known {
+        std::optional<Form> form;  // the least form (when found)
+        long order = 0;
+        long bound = -1;  // no form below this order (-1: not computed)
+    };
 
     const std::vector<symbol>& parameters_;
     const DecompositionOptions& options_;
     int depth_ = 0;  // beam decisions above this node
+    std::map<std::string, Known> known_;
+    ExhaustiveSummary ownStatistics_;
 };
 
 bool isLaurent(const cas::Fraction& f) { return f.denominator == 1; }
@@ -492,7 +666,15 @@ Form treeDecomposition(const matrix& m, const std::vector<symbol>& parameters, d
 }
 
 Rewritten etd(const matrix& m, const PassOptions& options) {
-    return {enhancedTreeDecomposition(m, options.parameters, options.svdTolerance, options.beam), {}};
+    if (!options.exhaustive)
+        return {enhancedTreeDecomposition(m, options.parameters, options.svdTolerance, options.beam), {}};
+    Rewritten out;
+    DecompositionOptions exhaustive{true, true, options.svdTolerance, true, 1};
+    exhaustive.exhaustive = true;
+    exhaustive.statistics = &out.choices.exhaustive;
+    out.form = decomposeMatrix(m, options.parameters, exhaustive);
+    out.choices.exhaustive.ran = true;
+    return out;
 }
 
 Rewritten td(const matrix& m, const PassOptions& options) {

@@ -18,6 +18,9 @@ using Ordering = std::vector<GiNaC::symbol>;
 // --beam: how many decisions along a path of the ETD try several steps (the beam's cost grows like
 // beam^kBeamDepth).
 constexpr int kBeamDepth = 4;
+// --exhaustive: the ETD's search stops trying every step after this many sub-matrices (a29 needs
+// about N, the generic model M: see the README).
+constexpr long kExhaustiveNodeLimit = 20000;
 
 struct PassOptions {
     std::vector<GiNaC::symbol> parameters;  // the model's, in model order
@@ -29,6 +32,15 @@ struct PassOptions {
     std::vector<std::pair<double, double>> ranges;  // per parameter: its box [min, max]
     double timeLimit = 300;                         // seconds a search the pass runs itself may take (vs_etd's splits)
     int beam = 1;                                   // --beam: the ETD's steps tried at each of its first decisions
+    bool exhaustive = false;                        // --exhaustive: the ETD tries every step, cut by a lower bound
+};
+
+// What the ETD's exhaustive search tried (--exhaustive).
+struct ExhaustiveSummary {
+    bool ran = false;
+    long nodes = 0;        // sub-matrices whose steps were all tried
+    long cut = 0;          // branches cut by the lower bound
+    bool complete = true;  // false: the node limit was reached (the greedy step beyond it)
 };
 
 // What a pass chose, for the report.
@@ -46,6 +58,7 @@ struct PassChoices {
     std::string stopped;                   // a search that stopped early: "time limit" (the best so far)
     std::string start;                     // method best: the starting point that won, "vs_etd, split m,V/Xcg,Zcg"
     long startsSearched = 0;               // of how many
+    ExhaustiveSummary exhaustive;          // --exhaustive: what the ETD's search tried
 };
 
 struct Rewritten {

@@ -70,11 +70,29 @@ TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method doe
     Run split = program("realize -m horner --split m/V " + example("hecker_rcam_a29"));
     CHECK(split.status == 1);
     CHECK_THAT(split.output, Catch::Contains("--split applies to the methods vs_etd"));
+    Run exhaustive = program("realize -m horner --exhaustive " + example("hecker_rcam_a29"));
+    CHECK(exhaustive.status == 1);
+    CHECK_THAT(exhaustive.output, Catch::Contains("--exhaustive applies to the methods etd, not to horner"));
+    Run both = program("realize -m etd --exhaustive --beam 2 " + example("hecker_rcam_a29"));
+    CHECK(both.status == 1);
+    CHECK_THAT(both.output, Catch::Contains("choose one of --beam and --exhaustive"));
     CHECK(program("--help").status == 0);
     CHECK(program("realize --help").status == 0);
     Run version = program("--version");
     CHECK(version.status == 0);
     CHECK_THAT(version.output, Catch::StartsWith("lfrc "));
+}
+
+TEST_CASE("realize -m etd --exhaustive reports what its search tried, in text and JSON", "[cli]") {
+    Run text = program("realize -m etd --exhaustive --minimize nd " + example("hecker_rcam_a29"));
+    CHECK(text.status == 0);
+    CHECK_THAT(text.output, Catch::Contains("order     11 "));  // written 21, after n-D 11 (greedy ETD: 14)
+    CHECK_THAT(text.output, Catch::Contains("search    every step of the ETD at "));
+    CHECK_THAT(text.output, Catch::Contains("(complete: the least written order of the ETD's steps)"));
+    Run json = program("realize -m etd --exhaustive --json --no-timing " + example("hecker_rcam_a29"));
+    CHECK(json.status == 0);
+    CHECK_THAT(json.output, Catch::Contains("\"exhaustive\""));
+    CHECK_THAT(json.output, Catch::Contains("\"complete\": true"));
 }
 
 TEST_CASE("model files are read strictly", "[cli]") {

@@ -54,7 +54,7 @@ TEST_CASE("best --tryhard: the deep search stops at the lower bound, ties to the
     const RealizeResult ex3 = realized(test::example("marcos_lht_ex3"), "best", true);
     CHECK(ex3.lfr.order() == 8);
     CHECK(ex3.search->evaluated == ex3.search->candidates);
-    CHECK(ex3.search->candidates == 81);
+    CHECK(ex3.search->candidates == 82);
 }
 
 TEST_CASE("best: starting points and their forms", "[realize][best]") {
@@ -65,11 +65,13 @@ TEST_CASE("best: starting points and their forms", "[realize][best]") {
     const auto plain = startingPoints(m, pass, false), deep = startingPoints(m, pass, true);
     CHECK(plain.size() == 12);  // the symbolic methods but best
     CHECK(deep.size() > plain.size());
-    long blocks = 0, beams = 0;
+    long blocks = 0, beams = 0, exhaustive = 0;
     for (const auto& start : deep) {
         blocks += start.blocks != StartingPoint::Blocks::Whole;
         beams += start.beam > 0;
+        exhaustive += start.exhaustive;
     }
+    CHECK(exhaustive == 1);         // etd
     CHECK(blocks == 2 * 7);         // rows and columns (2 x 3 matrix) of the 7 methods that are not entry by entry
     CHECK(beams == kDeepBeam - 1);  // etd
     for (const auto& start : deep) {

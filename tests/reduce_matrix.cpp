@@ -127,3 +127,62 @@ TEST_CASE("ETD with a beam: several steps tried at the first decisions, never la
     for (int width = 2; width <= 4; ++width)
         CHECK(reduce::totalWrittenOrder(reduce::enhancedTreeDecomposition(m, p, cas::kSvdTolerance, width), p) <= 23);
 }
+
+namespace {
+reduce::Rewritten exhaustiveEtd(const cas::Model& model) {
+    reduce::PassOptions options;
+    options.parameters = model.symbols();
+    options.exhaustive = true;
+    return reduce::etd(model.matrix(), options);
+}
+}  // namespace
+
+TEST_CASE("ETD --exhaustive: every step at every node, cut by the lower bound, never above greedy or beam",
+          "[reduce][etd]") {
+    struct Case {
+        const char* example;
+        long greedy, exhaustive;
+    };
+    // Written orders: a29 23 -> 21 (the beam's 21 too), the missile 10 -> 9, the generic model 96 -> 94.
+    for (const Case& c : {Case{"hecker_rcam_a29", 23, 21}, Case{"belcastro_missile", 10, 9},
+                          Case{"belcastro_generic", 96, 94}, Case{"marcos_lht_ex3", 8, 8}}) {
+        INFO(c.example);
+        const cas::Model model = test::example(c.example);
+        const auto& p = model.symbols();
+        const reduce::Rewritten r = exhaustiveEtd(model);
+        CHECK(reduce::totalWrittenOrder(reduce::enhancedTreeDecomposition(model.matrix(), p), p) == c.greedy);
+        CHECK(reduce::totalWrittenOrder(r.form, p) == c.exhaustive);
+        CHECK(r.choices.exhaustive.ran);
+        CHECK(r.choices.exhaustive.complete);  // within the node limit
+        CHECK(r.choices.exhaustive.nodes > 0);
+        CHECK(r.choices.exhaustive.cut > 0);
+        for (int width = 2; width <= 3; ++width)
+            CHECK(reduce::totalWrittenOrder(r.form, p) <=
+                  reduce::totalWrittenOrder(
+                      reduce::enhancedTreeDecomposition(model.matrix(), p, cas::kSvdTolerance, width), p));
+        represents(r.form, model.matrix(), p);
+    }
+}
+
+TEST_CASE("ETD --exhaustive: a small matrix, and the node limit", "[reduce][etd]") {
+    // The exhaustive order is at most the greedy one, and the node limit makes the search say it is
+    // incomplete (the greedy step beyond it still gives the matrix).
+    Vars v;
+    const matrix g{{v.d1 * v.d2 + v.d1 * v.d3, v.d1 * v.d2}, {v.d2 * v.d3, v.d1 * v.d2 * v.d3}};
+    reduce::DecompositionOptions options;
+    options.exhaustive = true;
+    reduce::ExhaustiveSummary summary;
+    options.statistics = &summary;
+    const reduce::Form f = reduce::decomposeMatrix(g, v.all, options);
+    represents(f, g, v.all);
+    CHECK(summary.complete);
+    CHECK(reduce::totalWrittenOrder(f, v.all) <=
+          reduce::totalWrittenOrder(reduce::enhancedTreeDecomposition(g, v.all), v.all));
+    reduce::ExhaustiveSummary limited;
+    options.statistics = &limited;
+    options.nodeLimit = 1;
+    const reduce::Form g1 = reduce::decomposeMatrix(g, v.all, options);
+    represents(g1, g, v.all);
+    CHECK_FALSE(limited.complete);
+    CHECK(limited.nodes == 1);
+}

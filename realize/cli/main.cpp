@@ -222,6 +222,11 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                        std::to_string(reduce::kBeamDepth) +
                        " decisions, each decomposed to the end, the smallest kept (1: the greedy step)")
         ->capture_default_str();
+    app.add_flag("--exhaustive", o.exhaustive,
+                 realize::methodsTaking(realize::kTakesExhaustive) +
+                     ": every step at every node of the ETD, the least written order kept; a branch is cut when "
+                     "its order so far plus a lower bound of the rest cannot beat the best (after " +
+                     std::to_string(reduce::kExhaustiveNodeLimit) + " sub-matrices, the greedy step)");
     addSearchOptions(app, o.search);
     app.add_flag("--no-timing", c.noTiming, "omit the timing (seconds: null), so output is identical on every run");
     addOutputOptions(app, c.output, "the LFR");

@@ -89,6 +89,10 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
         out["parameter_order"] = names;
     }
     if (!choices.start.empty()) out["start"] = Json{{"start", choices.start}, {"searched", choices.startsSearched}};
+    if (choices.exhaustive.ran)
+        out["exhaustive"] = Json{{"sub_matrices", choices.exhaustive.nodes},
+                                 {"cut_by_bound", choices.exhaustive.cut},
+                                 {"complete", choices.exhaustive.complete}};
     if (result.search) {
         Json orderings = Json::array();
         for (const auto& e : choices.orderings) {
@@ -182,6 +186,12 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (!choices.start.empty())
         os << "start     " << choices.start << " (the lowest order after n-D reduction of " << choices.startsSearched
            << " starting points)\n";
+    if (choices.exhaustive.ran)
+        os << "search    every step of the ETD at " << choices.exhaustive.nodes << " sub-matrices, "
+           << choices.exhaustive.cut << " branches cut by the lower bound"
+           << (choices.exhaustive.complete ? " (complete: the least written order of the ETD's steps)"
+                                           : " (stopped at the node limit: the greedy step beyond it)")
+           << "\n";
     if (options.showForm && result.form) os << "form      " << reduce::describe(*result.form) << "\n";
     return os.str();
 }

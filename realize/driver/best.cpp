@@ -18,6 +18,7 @@ bool isBest(const Method& method) { return std::strcmp(method.name, "best") == 0
 std::string describeStart(const StartingPoint& start, const reduce::PassChoices& choices) {
     std::string out = start.method + (start.tryHard ? " (try-hard)" : "") +
                       (start.beam > 0 ? ", beam " + std::to_string(start.beam) : "") +
+                      (start.exhaustive ? ", exhaustive" : "") +
                       (start.blocks == StartingPoint::Blocks::Rows      ? ", row by row"
                        : start.blocks == StartingPoint::Blocks::Columns ? ", column by column"
                                                                         : "");
@@ -50,6 +51,9 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
     for (const auto& method : methods())
         if (method.rewrite && method.accepts(kTakesBeam) && !method.search)
             for (int beam = 2; beam <= kDeepBeam; ++beam) points.push_back({method.name, -1, false, beam});
+    for (const auto& method : methods())
+        if (method.rewrite && method.accepts(kTakesExhaustive))
+            points.push_back({method.name, -1, false, 0, StartingPoint::Blocks::Whole, true});
     // Row and column blocks, each by the method's own pass.
     for (auto blocks : {StartingPoint::Blocks::Rows, StartingPoint::Blocks::Columns}) {
         if ((blocks == StartingPoint::Blocks::Rows ? m.rows() : m.cols()) < 2) continue;
@@ -64,6 +68,10 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
     const Method& method = findMethod(start.method);
     reduce::PassOptions own = options;
     if (start.beam > 0) own.beam = start.beam;
+    if (start.exhaustive) {
+        own.beam = 1;
+        own.exhaustive = true;
+    }
     reduce::Rewritten out;
     if (start.choice >= 0) {
         reduce::Winners chosen(1);

@@ -6,8 +6,8 @@
 // search) also every candidate of their one-group search spaces (variable splits and chains of
 // vs_etd and vs_lht, the Logic-Horner-Tree's tie-breaks) and the try-hard winner of the per-entry
 // ordering searches (horner, parfrac, confrac), and the methods that take --beam with the beams
-// 2..kDeepBeam (the ETD's own choices), and every method's forms of the rows and of the columns
-// stacked. The search stops at the lower bound.
+// 2..kDeepBeam and those that take --exhaustive with it (the ETD's own choices), and every method's forms of the rows
+// and of the columns stacked. The search stops at the lower bound.
 #pragma once
 #include "reduce/pass.hpp"
 
@@ -24,6 +24,7 @@ struct StartingPoint {
     // The method's form of each row (or column) block on its own, stacked: what the n-D reduction of
     // the whole removes then is what the blocks share.
     enum class Blocks { Whole, Rows, Columns } blocks = Blocks::Whole;
+    bool exhaustive = false;  // a method that takes --exhaustive: with it
 };
 
 // The starting points, in the order they are scored (ties go to the earlier).

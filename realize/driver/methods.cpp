@@ -29,7 +29,8 @@ const std::vector<Method>& methods() {
         {"morton", "Morton's method: G0 + sum c_i(delta) L_i R_i from the SVD [Hecker, §3.4.1]", kTakesCoefficients,
          false, reduce::morton},
         {"td", "tree decomposition [Hecker, §3.4.2, Algorithm 1]", 0, false, reduce::td},
-        {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", kTakesBeam, false, reduce::etd},
+        {"etd", "enhanced tree decomposition [Hecker, §3.4.2, Algorithm 2]", kTakesBeam | kTakesExhaustive, false,
+         reduce::etd},
         {"vs_etd", "variable splitting G = V U with condensation, both factors by the ETD [Hecker, §3.5]",
          kTakesTryHard | kTakesSplit | kTakesBeam, false, reduce::vsEtd, reduce::vsEtdSearch},
         {"vs_elementwise",
@@ -63,6 +64,7 @@ const char* optionName(MethodOption option) {
         case kTakesOrder: return "--order";
         case kTakesCoefficients: return "--coefficients";
         case kTakesBeam: return "--beam";
+        case kTakesExhaustive: return "--exhaustive";
     }
     LFRC_ASSERT(false, "unknown method option");
     return "";

@@ -20,6 +20,7 @@ enum MethodOption : unsigned {
     kTakesOrder = 1u << 2,         // --order
     kTakesCoefficients = 1u << 3,  // --coefficients
     kTakesBeam = 1u << 4,          // --beam
+    kTakesExhaustive = 1u << 5,    // --exhaustive
 };
 const char* optionName(MethodOption option);  // "--tryhard", ...
 

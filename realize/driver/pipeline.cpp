@@ -17,11 +17,10 @@ namespace {
 
 // Options given to a method that does not take them are errors that say which methods do.
 void checkMethodOptions(const Method& method, const RealizeOptions& options) {
-    const std::pair<MethodOption, bool> given[] = {{kTakesTryHard, options.tryHard},
-                                                   {kTakesSplit, !options.split.empty()},
-                                                   {kTakesOrder, !options.ordering.empty()},
-                                                   {kTakesCoefficients, !options.coefficients.empty()},
-                                                   {kTakesBeam, options.beam != 1}};
+    const std::pair<MethodOption, bool> given[] = {
+        {kTakesTryHard, options.tryHard},         {kTakesSplit, !options.split.empty()},
+        {kTakesOrder, !options.ordering.empty()}, {kTakesCoefficients, !options.coefficients.empty()},
+        {kTakesBeam, options.beam != 1},          {kTakesExhaustive, options.exhaustive}};
     for (const auto& [option, present] : given)
         if (present && !method.accepts(option))
             throw InputError(std::string(optionName(option)) + " applies to the methods " + methodsTaking(option) +
@@ -126,6 +125,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     }
     out.timeLimit = options.search.timeLimit;
     out.beam = options.beam;
+    out.exhaustive = options.exhaustive;
     return out;
 }
 
@@ -190,6 +190,7 @@ void checkRealizeOptions(const RealizeOptions& options) {
         throw InputError("--max-error must be a number in (0, 1), not " + std::to_string(options.approximationBudget));
     if (!(options.rankTolerance > 0 && options.rankTolerance < 1))
         throw InputError("--rank-tol must be a number in (0, 1), not " + std::to_string(options.rankTolerance));
+    if (options.exhaustive && options.beam != 1) throw InputError("choose one of --beam and --exhaustive");
     if (options.beam < 1 || options.beam > kMaxBeam)
         throw InputError("--beam must be 1 (the greedy ETD) to " + std::to_string(kMaxBeam) + ", not " +
                          std::to_string(options.beam));

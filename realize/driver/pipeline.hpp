@@ -38,6 +38,7 @@ struct RealizeOptions {
     double svdTolerance = cas::kSvdTolerance;    // --svd-tol: rank of the SVD factorizations
     std::string split;                           // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
     int beam = 1;                                // --beam: the ETD's steps tried per decision (1..kMaxBeam)
+    bool exhaustive = false;                     // --exhaustive: the ETD tries every step, cut by a lower bound
     bool tryHard = false;                        // --tryhard: the method's search space, in workers
     SearchOptions search;
     // The model's lower bound when the caller has it (compare): a one-group order search stops there;

@@ -7,6 +7,7 @@
 #include "cas/laurent.hpp"
 #include "cas/tolerances.hpp"
 #include "reduce/form.hpp"
+#include "reduce/pass.hpp"
 #include "reduce/vs.hpp"
 
 namespace lfrc::reduce {
@@ -38,6 +39,12 @@ struct DecompositionOptions {
     // factorizations and weighted sums) of the largest savings are each decomposed to the end and the
     // smallest result kept; 1: the greedy step of Algorithm 2.
     int beam = 1;
+    // --exhaustive: every step at every node, the best written order kept (a branch is cut when its
+    // order so far plus a lower bound of what is left cannot beat the best found); after `nodeLimit`
+    // sub-matrices searched, the greedy step. What it searched goes to `statistics` when given.
+    bool exhaustive = false;
+    long nodeLimit = kExhaustiveNodeLimit;
+    ExhaustiveSummary* statistics = nullptr;
 };
 
 // TD (morton = reciprocals = wholeExpressions = false) or ETD of a rational matrix.
