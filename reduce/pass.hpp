@@ -59,6 +59,7 @@ struct PassChoices {
     std::string start;                     // method best: the starting point that won, "vs_etd, split m,V/Xcg,Zcg"
     long startsSearched = 0;               // of how many
     ExhaustiveSummary exhaustive;          // --exhaustive: what the ETD's search tried
+    bool reduceNodes = false;              // the form is to be realized with n-D reduction at every node (best)
 };
 
 struct Rewritten {

@@ -95,6 +95,18 @@ TEST_CASE("realize -m etd --exhaustive reports what its search tried, in text an
     CHECK_THAT(json.output, Catch::Contains("\"complete\": true"));
 }
 
+TEST_CASE("realize --reduce-nodes says what the reduction at the nodes removed", "[cli]") {
+    Run text = program("realize -m horner --normalize --reduce-nodes " + example("hecker_rcam_a29"));
+    CHECK(text.status == 0);
+    CHECK_THAT(text.output, Catch::Contains("order     15 "));
+    CHECK_THAT(text.output, Catch::Contains("nodes     n-D reduction at "));
+    Run json = program("realize -m horner --reduce-nodes --json --no-timing " + example("hecker_rcam_a29"));
+    CHECK_THAT(json.output, Catch::Contains("\"reduce_nodes\""));
+    Run numerical = program("realize -m nasa --reduce-nodes " + example("hecker_rcam_a29"));
+    CHECK(numerical.status == 1);
+    CHECK_THAT(numerical.output, Catch::Contains("--reduce-nodes applies to the symbolic methods"));
+}
+
 TEST_CASE("model files are read strictly", "[cli]") {
     Run typo =
         program("realize " + writeModel("typo", "{\"name\": \"t\", \"paramters\": [\"d\"], \"matrix\": [[\"d\"]]}"));

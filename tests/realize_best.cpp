@@ -54,7 +54,7 @@ TEST_CASE("best --tryhard: the deep search stops at the lower bound, ties to the
     const RealizeResult ex3 = realized(test::example("marcos_lht_ex3"), "best", true);
     CHECK(ex3.lfr.order() == 8);
     CHECK(ex3.search->evaluated == ex3.search->candidates);
-    CHECK(ex3.search->candidates == 82);
+    CHECK(ex3.search->candidates == 96);
 }
 
 TEST_CASE("best: starting points and their forms", "[realize][best]") {
@@ -71,13 +71,15 @@ TEST_CASE("best: starting points and their forms", "[realize][best]") {
         beams += start.beam > 0;
         exhaustive += start.exhaustive;
     }
-    CHECK(exhaustive == 1);         // etd
-    CHECK(blocks == 2 * 7);         // rows and columns (2 x 3 matrix) of the 7 methods that are not entry by entry
+    CHECK(exhaustive == 1);  // etd
+    // Rows and columns (2 x 3 matrix) of the 7 methods that are not entry by entry, without and with
+    // n-D reduction of every node (the blocks reduced, then stacked and reduced again).
+    CHECK(blocks == 2 * 7 * 2);
     CHECK(beams == kDeepBeam - 1);  // etd
     for (const auto& start : deep) {
         INFO(start.method << " " << start.choice);
         const reduce::Rewritten r = startingForm(m, pass, start);
-        CHECK(reducedOrder(r.form, pass) >= 7);  // the lower bound
-        CHECK(reducedOrder(r.form, pass) <= reduce::totalWrittenOrder(r.form, pass.parameters));
+        CHECK(reducedOrder(r.form, pass, start.reduceNodes) >= 7);  // the lower bound
+        CHECK(reducedOrder(r.form, pass, start.reduceNodes) <= reduce::totalWrittenOrder(r.form, pass.parameters));
     }
 }

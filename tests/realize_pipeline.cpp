@@ -143,6 +143,43 @@ TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline]
     CHECK(approx.check.maxRelativeError < 1e-3);
 }
 
+TEST_CASE("--reduce-nodes: n-D reduction at every node gives the n-D order without --minimize, never a higher one",
+          "[realize][pipeline][minimize]") {
+    struct Case {
+        const char* example;
+        const char* method;
+        long written, reduced;  // the realization as written, and with every node reduced
+    };
+    // generic `none` 1091 -> 87 and F-16 horner 352 -> 60 (the orders of --minimize nd); a29 horner 25 -> 15.
+    for (const Case& c : {Case{"belcastro_generic", "none", 1091, 87}, Case{"belcastro_f16", "horner", 352, 60},
+                          Case{"hecker_rcam_a29", "horner", 25, 15}}) {
+        INFO(c.example << " " << c.method);
+        const cas::Model m = example(c.example);
+        RealizeOptions o;
+        o.method = c.method;
+        o.normalize = true;
+        const RealizeResult plain = realizeModel(m, o);
+        o.reduceNodes = true;
+        const RealizeResult nodes = realizeModel(m, o);
+        CHECK(plain.lfr.order() == c.written);
+        CHECK(nodes.lfr.order() == c.reduced);
+        CHECK(nodes.check.passed);
+        CHECK(nodes.nodeReduction.ran);
+        CHECK(nodes.nodeReduction.reduced > 0);
+        CHECK(nodes.nodeReduction.nodes >= nodes.nodeReduction.reduced);
+        CHECK_FALSE(plain.nodeReduction.ran);
+        // The final n-D reduction ends at the same order either way.
+        o.minimize = "nd";
+        const long withNodes = realizeModel(m, o).lfr.order();
+        o.reduceNodes = false;
+        CHECK(withNodes == realizeModel(m, o).lfr.order());
+    }
+    RealizeOptions numerical;
+    numerical.method = "nasa";
+    numerical.reduceNodes = true;
+    CHECK_THROWS_AS(realizeModel(example("hecker_ex3_4"), numerical), InputError);
+}
+
 TEST_CASE("approx with a budget (--max-error): the lowest order whose estimated worst error is within the budget",
           "[realize][pipeline][minimize]") {
     const auto m = example("hecker_rcam_a29");

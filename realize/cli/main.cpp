@@ -222,6 +222,9 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                        std::to_string(reduce::kBeamDepth) +
                        " decisions, each decomposed to the end, the smallest kept (1: the greedy step)")
         ->capture_default_str();
+    app.add_flag("--reduce-nodes", o.reduceNodes,
+                 "symbolic methods: exact n-D reduction of the realization of every node of the form as it is built "
+                 "(kept where it agrees with the node in the box), before --minimize");
     app.add_flag("--exhaustive", o.exhaustive,
                  realize::methodsTaking(realize::kTakesExhaustive) +
                      ": every step at every node of the ETD, the least written order kept; a branch is cut when "

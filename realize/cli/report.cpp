@@ -89,6 +89,10 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
         out["parameter_order"] = names;
     }
     if (!choices.start.empty()) out["start"] = Json{{"start", choices.start}, {"searched", choices.startsSearched}};
+    if (result.nodeReduction.ran)
+        out["reduce_nodes"] = Json{{"nodes", result.nodeReduction.nodes},
+                                   {"reduced", result.nodeReduction.reduced},
+                                   {"removed", result.nodeReduction.removed}};
     if (choices.exhaustive.ran)
         out["exhaustive"] = Json{{"sub_matrices", choices.exhaustive.nodes},
                                  {"cut_by_bound", choices.exhaustive.cut},
@@ -186,6 +190,10 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (!choices.start.empty())
         os << "start     " << choices.start << " (the lowest order after n-D reduction of " << choices.startsSearched
            << " starting points)\n";
+    if (result.nodeReduction.ran)
+        os << "nodes     n-D reduction at " << result.nodeReduction.nodes
+           << " nodes of the form as it was realized: " << result.nodeReduction.reduced << " reduced, order "
+           << result.nodeReduction.removed << " removed\n";
     if (choices.exhaustive.ran)
         os << "search    every step of the ETD at " << choices.exhaustive.nodes << " sub-matrices, "
            << choices.exhaustive.cut << " branches cut by the lower bound"

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <random>
 
 #include "cas/error.hpp"
 #include "realize/driver/methods.hpp"
+#include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/realize_form.hpp"
 
@@ -21,7 +21,8 @@ std::string describeStart(const StartingPoint& start, const reduce::PassChoices&
                       (start.exhaustive ? ", exhaustive" : "") +
                       (start.blocks == StartingPoint::Blocks::Rows      ? ", row by row"
                        : start.blocks == StartingPoint::Blocks::Columns ? ", column by column"
-                                                                        : "");
+                                                                        : "") +
+                      (start.reduceNodes ? ", n-D at every node" : "");
     if (!choices.split.empty()) out += ", split " + choices.split;
     else if (start.choice >= 0 && !choices.parameterOrder.empty()) {
         out += ", tie-break " + std::to_string(start.choice) + " (parameter order ";
@@ -59,7 +60,8 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
         if ((blocks == StartingPoint::Blocks::Rows ? m.rows() : m.cols()) < 2) continue;
         for (const auto& method : methods())
             if (method.rewrite && !method.entrywise && !isBest(method))
-                points.push_back({method.name, -1, false, 0, blocks});
+                for (bool reduceNodes : {false, true})
+                    points.push_back({method.name, -1, false, 0, blocks, false, reduceNodes});
     }
     return points;
 }
@@ -93,6 +95,7 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
         out = method.rewrite(m, own);
     }
     out.choices.start = describeStart(start, out.choices);
+    out.choices.reduceNodes = start.reduceNodes;
     // The split searches' own counts describe their search, not this one.
     out.choices.split.clear();
     out.choices.splitsSearched = 0;
@@ -101,32 +104,11 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
     return out;
 }
 
-namespace {
-// Whether two LFRs of one matrix agree at random points of the box (to 1e-8 relative): a reduction
-// that lost accuracy does not.
-bool agree(const Lfr& a, const Lfr& b, const reduce::PassOptions& options) {
-    if (options.ranges.size() != options.parameters.size()) return true;  // no box known: not checked
-    std::mt19937_64 gen(1);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int sample = 0; sample < kAgreementSamples; ++sample) {
-        std::vector<double> point;
-        for (const auto& [lo, hi] : options.ranges) point.push_back(lo + (hi - lo) * unit(gen));
-        auto value = [&](int p) { return point.at(p); };
-        try {
-            const Eigen::MatrixXd x = evaluate(a, value), y = evaluate(b, value);
-            if (!((x - y).norm() <= 1e-8 * std::max(1.0, x.norm()))) return false;
-        } catch (const Error&) {
-            return false;
-        }
-    }
-    return true;
-}
-}  // namespace
-
-long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options) {
-    const Lfr lfr = realizeForm(form, options.parameters);
-    const Lfr reduced = minimizeNd(lfr, cas::kRankTolerance, [&](int p) { return options.magnitudes.at(p); });
-    return agree(lfr, reduced, options) ? reduced.order() : lfr.order();
+long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes) {
+    NodeReductionSummary unused;
+    const Lfr lfr = reduceNodes ? realizeReducingNodes(form, options, kDefaultMaxOrder, unused)
+                                : realizeForm(form, options.parameters);
+    return minimizeNdChecked(lfr, options.ranges, [&](int p) { return options.magnitudes.at(p); }).order();
 }
 
 namespace {
@@ -143,7 +125,7 @@ reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions
     space.score = [m, options, points](long k) {
         const reduce::Form form = startingForm(m, options, (*points)[k]).form;
         const long written = std::min(reduce::totalWrittenOrder(form, options.parameters), kWrittenOrderTieBreak - 1);
-        return reducedOrder(form, options) * kWrittenOrderTieBreak + written;
+        return reducedOrder(form, options, (*points)[k].reduceNodes) * kWrittenOrderTieBreak + written;
     };
     space.assemble = [m, options, points](const reduce::Winners& won) {
         if (won.best[0] < 0) throw InputError("best: no starting point could be realized: " + won.firstFailure);

@@ -25,6 +25,8 @@ struct StartingPoint {
     // the whole removes then is what the blocks share.
     enum class Blocks { Whole, Rows, Columns } blocks = Blocks::Whole;
     bool exhaustive = false;  // a method that takes --exhaustive: with it
+    bool reduceNodes =
+        false;  // realized with n-D reduction at every node (--reduce-nodes): blocks reduced, then stacked
 };
 
 // The starting points, in the order they are scored (ties go to the earlier).
@@ -35,9 +37,10 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
 
 // The score of a form: the order of its realization after exact n-D reduction (parameters scaled by
 // their magnitudes, as the pipeline's minimization of an unnormalized LFR), when the reduced LFR
-// agrees with the realization at kAgreementSamples points of the box; else the order before it.
-constexpr int kAgreementSamples = 8;
-long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options);
+// agrees with the realization at kAgreementSamples points of the box (minimizeNdChecked); else the
+// order before it.
+// With reduceNodes the realization reduces every node as it is built (realizeReducingNodes).
+long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes = false);
 
 // The method's pass (every other method's form, in this process) and its --tryhard search space.
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options);

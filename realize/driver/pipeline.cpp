@@ -26,6 +26,10 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
             throw InputError(std::string(optionName(option)) + " applies to the methods " + methodsTaking(option) +
                              ", not to " + method.name);
     if (options.tryHard && !options.ordering.empty()) throw InputError("choose one of --order and --tryhard");
+    if (options.reduceNodes && !method.rewrite)
+        throw InputError(
+            std::string("--reduce-nodes applies to the symbolic methods (their forms have nodes), not to ") +
+            method.name);
     if (options.normalize && options.normalizeFirst)
         throw InputError("choose one of --normalize and --normalize-first");
 }
@@ -84,7 +88,9 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
         // [Hecker, Corollary 2.3]: diag(E, I)^-1 [A B; C D] from the rewritten [N D].
         rewritten.form = reduce::Form::fraction(reduce::Form::Kind::LeftFraction, rewritten.form, m.rows());
     result.form = rewritten.form;
-    return realizeForm(*result.form, pass.parameters, options.maxOrder);
+    if (!options.reduceNodes && !result.choices.reduceNodes)
+        return realizeForm(*result.form, pass.parameters, options.maxOrder);
+    return realizeReducingNodes(*result.form, pass, options.maxOrder, result.nodeReduction);
 }
 
 // Step 2b [Marcos et al., Lemma 2]: every substituted parameter's definition realized by the same
@@ -106,6 +112,20 @@ Lfr substituteDefinitions(const Method& method, const cas::Model& model, const R
 }
 
 }  // namespace
+
+Lfr realizeReducingNodes(const reduce::Form& form, const reduce::PassOptions& pass, long maxOrder,
+                         NodeReductionSummary& summary) {
+    summary.ran = true;
+    return realizeForm(form, pass.parameters, maxOrder, [&](const Lfr& node) {
+        Lfr reduced = minimizeNdChecked(node, pass.ranges, [&](int p) { return pass.magnitudes.at(p); });
+        ++summary.nodes;
+        if (reduced.order() < node.order()) {
+            ++summary.reduced;
+            summary.removed += node.order() - reduced.order();
+        }
+        return reduced;
+    });
+}
 
 // The user's words turned into the pass's inputs: names into symbols, texts into expressions.
 reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options) {

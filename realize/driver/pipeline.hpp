@@ -39,6 +39,7 @@ struct RealizeOptions {
     std::string split;                           // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
     int beam = 1;                                // --beam: the ETD's steps tried per decision (1..kMaxBeam)
     bool exhaustive = false;                     // --exhaustive: the ETD tries every step, cut by a lower bound
+    bool reduceNodes = false;                    // --reduce-nodes: n-D reduction at every node of the form
     bool tryHard = false;                        // --tryhard: the method's search space, in workers
     SearchOptions search;
     // The model's lower bound when the caller has it (compare): a one-group order search stops there;
@@ -54,6 +55,14 @@ struct Substitution {
     Lfr by;
 };
 
+// --reduce-nodes: what the reduction at the nodes of the form did.
+struct NodeReductionSummary {
+    bool ran = false;
+    long nodes = 0;    // nodes with parameters, each reduced
+    long reduced = 0;  // of them, those whose order went down
+    long removed = 0;  // the order removed in all
+};
+
 struct RealizeResult {
     std::string method;
     std::optional<reduce::Form> form;     // the rewritten form (symbolic methods)
@@ -63,6 +72,7 @@ struct RealizeResult {
     Lfr unminimized;                          // the realization before --minimize (the same as lfr without it)
     std::optional<Lfr> beforeSubstitution;    // with substitutions: the LFR in the substituted parameters
     std::vector<Substitution> substitutions;  // in the order of the model
+    NodeReductionSummary nodeReduction;       // --reduce-nodes
     bool normalized = false;
     Verification check;             // of lfr: a result whose check did not pass has failed
     Verification unminimizedCheck;  // of unminimized
@@ -74,6 +84,11 @@ struct RealizeResult {
 };
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options);
+
+// --reduce-nodes: the form realized with the exact n-D reduction (the pass's magnitude scale, kept
+// where it agrees with the node in the pass's box) at every node.
+Lfr realizeReducingNodes(const reduce::Form& form, const reduce::PassOptions& pass, long maxOrder,
+                         NodeReductionSummary& summary);
 
 // The options' own checks (InputError naming the option), as realizeModel makes them.
 void checkRealizeOptions(const RealizeOptions& options);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 
 #include "cas/error.hpp"
 #include "cas/linear_algebra.hpp"
@@ -156,6 +157,29 @@ double unitScale(int) { return 1.0; }
 
 Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
     return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, 0}); });
+}
+
+Lfr minimizeNdChecked(const Lfr& a, const std::vector<std::pair<double, double>>& box, const ParameterScale& scale,
+                      int samples) {
+    Lfr reduced = minimizeNd(a, cas::kRankTolerance, scale);
+    if (reduced.order() == a.order()) return reduced;
+    for (const auto& b : a.blocks())
+        if (b.param >= static_cast<int>(box.size())) return reduced;  // a parameter outside the box: not checked
+    const std::complex<double> inverseS(0.5, 0.5);                    // an integrator block: one s off both axes
+    std::mt19937_64 gen(1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int sample = 0; sample < samples; ++sample) {
+        std::vector<double> point;
+        for (const auto& [lo, hi] : box) point.push_back(lo + (hi - lo) * unit(gen));
+        auto value = [&](int p) { return point[p]; };
+        try {
+            const Eigen::MatrixXcd x = evaluate(a, value, inverseS), y = evaluate(reduced, value, inverseS);
+            if (!((x - y).norm() <= 1e-8 * std::max(1.0, x.norm()))) return a;
+        } catch (const Error&) {
+            return a;
+        }
+    }
+    return reduced;
 }
 
 namespace {

@@ -24,6 +24,13 @@ double unitScale(int);
 
 Lfr minimizeNd(const Lfr& a, double tolerance = cas::kRankTolerance, const ParameterScale& scale = unitScale);
 
+// minimizeNd kept only where the reduced LFR agrees with `a` at `samples` random points of the box
+// (per parameter [min, max]; a parameter beyond the box: not checked) to 1e-8 relative, else `a`: a reduction of an
+// unnormalized LFR can lose accuracy (the short-period missile's TD form) and must not count.
+constexpr int kAgreementSamples = 8;
+Lfr minimizeNdChecked(const Lfr& a, const std::vector<std::pair<double, double>>& box, const ParameterScale& scale,
+                      int samples = kAgreementSamples);
+
 // Repeated 1-D reduction: each block in turn is the single dimension, all other coordinates are
 // kept whole; weaker than minimizeNd: it cannot see a redundancy that spans two parameters.
 Lfr minimize1d(const Lfr& a, double tolerance = cas::kRankTolerance, const ParameterScale& scale = unitScale);

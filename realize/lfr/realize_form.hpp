@@ -28,4 +28,11 @@ Lfr realizeForm(const reduce::Form& form, const std::vector<GiNaC::symbol>& para
 // A whole form whose leaves are realized by `leaf` (no written-order limit: the leaf decides).
 Lfr realizeForm(const reduce::Form& form, const LeafRealizer& leaf);
 
+// --reduce-nodes: an order reduction applied to the realization of every node of the form as it is
+// built (leaves with parameters, and every node above them), as the Robust Control Toolbox's "full"
+// AutoSimplify and the LFR toolbox's minlfr on objects do: redundancy removed where it is created.
+using NodeReduction = std::function<Lfr(const Lfr& node)>;
+Lfr realizeForm(const reduce::Form& form, const std::vector<GiNaC::symbol>& parameters, long maxOrder,
+                const NodeReduction& reduceNode);
+
 }  // namespace lfrc::realize
