@@ -143,7 +143,7 @@ TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline]
     CHECK(approx.check.maxRelativeError < 1e-3);
 }
 
-TEST_CASE("--reduce-nodes: n-D reduction at every node gives the n-D order without --minimize, never a higher one",
+TEST_CASE("n-D reduction at every node (--reduce-nodes) gives the n-D order without --minimize, never a higher one",
           "[realize][pipeline][minimize]") {
     struct Case {
         const char* example;

@@ -67,9 +67,12 @@ struct Realization {
 };
 
 realize::RealizeOptions realizeOptions(const std::string& method, bool normalize, const std::string& reduce,
-                                       bool tryhard, int samples, std::uint64_t seed, int workers,
-                                       double maxError = 0) {
+                                       bool tryhard, int samples, std::uint64_t seed, int workers, double maxError = 0,
+                                       int beam = 1, bool exhaustive = false, bool reduceNodes = false) {
     realize::RealizeOptions o;
+    o.beam = beam;
+    o.exhaustive = exhaustive;
+    o.reduceNodes = reduceNodes;
     o.approximationBudget = maxError;
     o.method = method;
     o.normalize = normalize;
@@ -174,17 +177,19 @@ PYBIND11_MODULE(lfrc, m) {
     m.def(
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
-           int samples, std::uint64_t seed, int workers, double maxError) {
-            Realization r{model, realize::realizeModel(model, realizeOptions(method, normalize, reduce, tryhard,
-                                                                             samples, seed, workers, maxError))};
+           int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes) {
+            Realization r{
+                model, realize::realizeModel(model, realizeOptions(method, normalize, reduce, tryhard, samples, seed,
+                                                                   workers, maxError, beam, exhaustive, reduceNodes))};
             return r;
         },
         py::arg("model"), py::arg("method") = "none", py::arg("normalize") = false, py::arg("reduce") = "none",
         py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1, py::arg("workers") = 0,
-        py::arg("max_error") = 0.0,
+        py::arg("max_error") = 0.0, py::arg("beam") = 1, py::arg("exhaustive") = false, py::arg("reduce_nodes") = false,
         "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
         "nasa1d, approx:TOL, approx with max_error: the lowest order within it), verified at `samples` random "
-        "points; try-hard searches in worker processes");
+        "points; try-hard searches in worker processes; beam, exhaustive: the ETD's search (--beam, --exhaustive); "
+        "reduce_nodes: n-D reduction at every node of the form (--reduce-nodes)");
     m.def(
         "linearize",
         [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,

@@ -110,6 +110,19 @@ class RealizeTest(unittest.TestCase):
         with self.assertRaises(lfrc.InputError):
             lfrc.realize(model, reduce="approx")  # no budget
 
+    def test_the_etd_search_and_the_reduction_at_every_node(self):
+        model = lfrc.read_model(example("hecker_rcam_a29"))
+        exhaustive = lfrc.realize(model, method="etd", exhaustive=True, reduce="nd")
+        cli = command_line("realize", example("hecker_rcam_a29"), "-m", "etd", "--exhaustive", "--minimize", "nd")
+        self.assertEqual(exhaustive.order, 11)
+        self.assertEqual(exhaustive.json()["exhaustive"], cli["exhaustive"])
+        self.assertEqual(lfrc.realize(model, method="etd", beam=2).order, 21)
+        nodes = lfrc.realize(model, method="horner", normalize=True, reduce_nodes=True)
+        self.assertEqual(nodes.order, 15)
+        self.assertGreater(nodes.json()["reduce_nodes"]["reduced"], 0)
+        with self.assertRaises(lfrc.InputError):
+            lfrc.realize(model, method="horner", exhaustive=True)
+
     def test_errors_are_typed(self):
         model = lfrc.Model("bad")
         model.add_parameter("d", 1, 2)
