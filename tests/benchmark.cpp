@@ -242,6 +242,59 @@ int main(int argc, char** argv) {
                     r.check.passed ? "" : " FAILED");
     }
 
+    // The ETD's exhaustive search (--exhaustive, issue 13): written order greedy -> exhaustive, the
+    // orders after n-D reduction, the sub-matrices searched and the branches cut by the lower bound.
+    std::printf("\n%-26s %8s %8s %8s %8s %9s %7s %9s %10s\n", "etd --exhaustive", "greedy", "exh.", "greedy nd",
+                "exh. nd", "searched", "cut", "complete", "seconds");
+    for (const char* name : {"hecker_rcam_a29", "belcastro_generic", "belcastro_missile", "belcastro_f16",
+                             "marcos_lht_ex3", "short_period_missile", "hecker_roll_descriptor"}) {
+        const lfrc::cas::Model m = lfrc::cas::readModelFile(dir + "/" + name + ".json");
+        lfrc::realize::RealizeOptions options;
+        options.method = "etd";
+        options.normalize = true;
+        auto orders = [&](bool exhaustive) {
+            options.exhaustive = exhaustive;
+            options.minimize = "none";
+            const auto written = lfrc::realize::realizeModel(m, options);
+            options.minimize = "nd";
+            return std::pair{written, lfrc::realize::realizeModel(m, options)};
+        };
+        const auto [greedy, greedyNd] = orders(false);
+        auto t0 = Clock::now();
+        const auto [exhaustive, exhaustiveNd] = orders(true);
+        const double time = seconds(t0) / 2;
+        const auto& searched = exhaustive.choices.exhaustive;
+        std::printf("%-26s %8ld %8ld %8ld %8ld %9ld %7ld %9s %10.3f%s\n", name, (long)greedy.lfr.order(),
+                    (long)exhaustive.lfr.order(), (long)greedyNd.lfr.order(), (long)exhaustiveNd.lfr.order(),
+                    searched.nodes, searched.cut, searched.complete ? "yes" : "no", time,
+                    exhaustive.check.passed && exhaustiveNd.check.passed ? "" : " FAILED");
+    }
+
+    // Reduction during realization (--reduce-nodes): the realization as written against the one with
+    // every node n-D reduced (no --minimize), and both after a final n-D reduction.
+    std::printf("\n%-34s %8s %8s %8s %8s %8s %10s\n", "--reduce-nodes", "written", "nodes", "nd", "nodes+nd", "reduced",
+                "seconds");
+    for (const char* name : {"hecker_rcam_a29", "belcastro_generic", "belcastro_f16", "belcastro_missile"})
+        for (const char* method : {"none", "horner", "etd", "lht"}) {
+            const lfrc::cas::Model m = lfrc::cas::readModelFile(dir + "/" + name + ".json");
+            lfrc::realize::RealizeOptions options;
+            options.method = method;
+            options.normalize = true;
+            auto run = [&](bool nodes, const char* minimize) {
+                options.reduceNodes = nodes;
+                options.minimize = minimize;
+                return lfrc::realize::realizeModel(m, options);
+            };
+            const auto written = run(false, "none"), nd = run(false, "nd"), nodesNd = run(true, "nd");
+            auto t0 = Clock::now();
+            const auto nodes = run(true, "none");
+            const double time = seconds(t0);
+            const std::string label = std::string(name) + " " + method;
+            std::printf("%-34s %8ld %8ld %8ld %8ld %8ld %10.3f%s\n", label.c_str(), (long)written.lfr.order(),
+                        (long)nodes.lfr.order(), (long)nd.lfr.order(), (long)nodesNd.lfr.order(),
+                        nodes.nodeReduction.reduced, time, nodes.check.passed && nodesNd.check.passed ? "" : " FAILED");
+        }
+
     // Linearization [Marcos et al., Lemma 1]: both routes on the nonlinear examples, normalized and
     // n-D reduced; the lft route's steps (nonlinear LFT, L, M_bar) beside the result.
     std::printf("\n%-34s %-9s %6s %-18s %12s  %s\n", "linearize", "route", "order", "blocks", "seconds",
