@@ -150,9 +150,10 @@ TEST_CASE("n-D reduction at every node (--reduce-nodes) gives the n-D order with
         const char* method;
         long written, reduced;  // the realization as written, and with every node reduced
     };
-    // generic `none` 1091 -> 87 and F-16 horner 352 -> 60 (the orders of --minimize nd); a29 horner 25 -> 15.
-    for (const Case& c : {Case{"belcastro_generic", "none", 1091, 87}, Case{"belcastro_f16", "horner", 352, 60},
-                          Case{"hecker_rcam_a29", "horner", 25, 15}}) {
+    // a29 horner 25 -> 15, the missile's `none` 39 -> 11, generic etd 96 -> 71: the orders of --minimize nd.
+    // (generic `none` 1091 -> 87 is in lfrc-bench: under the sanitizers it took 96 s.)
+    for (const Case& c : {Case{"hecker_rcam_a29", "horner", 25, 15}, Case{"belcastro_missile", "none", 39, 11},
+                          Case{"belcastro_generic", "etd", 96, 71}}) {
         INFO(c.example << " " << c.method);
         const cas::Model m = example(c.example);
         RealizeOptions o;
