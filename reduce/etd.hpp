@@ -20,7 +20,9 @@ Form treeDecomposition(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>&
 // [Belcastro et al., §2.1] works on coefficient matrices, not on forms.
 Form laurentFractions(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters);
 
-Rewritten etd(const GiNaC::matrix& m, const PassOptions& options);  // method `etd`
-Rewritten td(const GiNaC::matrix& m, const PassOptions& options);   // method `td`
+// Method `etd`: greedy, with PassOptions::beam, or with PassOptions::exhaustive every step at every node
+// (DecompositionOptions::exhaustive; PassChoices::exhaustive says what was searched).
+Rewritten etd(const GiNaC::matrix& m, const PassOptions& options);
+Rewritten td(const GiNaC::matrix& m, const PassOptions& options);  // method `td`
 
 }  // namespace lfrc::reduce

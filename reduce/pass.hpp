@@ -19,7 +19,7 @@ using Ordering = std::vector<GiNaC::symbol>;
 // beam^kBeamDepth).
 constexpr int kBeamDepth = 4;
 // --exhaustive: the ETD's search stops trying every step after this many sub-matrices (a29 needs
-// about N, the generic model M: see the README).
+// 284, the generic model 2137; an 8 x 8 matrix of random polynomials in 4 parameters 7763).
 constexpr long kExhaustiveNodeLimit = 20000;
 
 struct PassOptions {
