@@ -59,15 +59,16 @@ check_sanitizers() {
     cmake -S . -B build/sanitize -DLFRC_SANITIZE=ON -DCMAKE_BUILD_TYPE=None >/dev/null
     cmake --build build/sanitize -j"$(nproc)" >/dev/null
     # The suites that run the program hundreds of times (conformance, determinism across workers)
-    # or the LHT on the large benchmark models take 10 minutes under the sanitizers and add no code
-    # path: the plain run covers them. The mpirun test runs in the plain run only: under the
+    # or the LHT on the large benchmark models, and every example through the pipeline raw and
+    # normalized (142 s), take 10 minutes under the sanitizers and add no code path: the plain run
+    # covers them. The mpirun test runs in the plain run only: under the
     # sanitizers it would check Open MPI's runtime, not lfrc's code (whose paths it shares with the
     # single-process searches).
     # print_suppressions=0: LeakSanitizer's summary of the suppressions used would land in the middle
     # of a program's captured output (it writes at exit, between the flushes of stdout).
     (cd build/sanitize && LSAN_OPTIONS="suppressions=$PWD/../../tests/fuzz/lsan.supp:print_suppressions=0" \
         UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j"$(nproc)" \
-        -E "every method conforms on every example|give the same bytes on every run and for any number of workers|LHT on the benchmark models|mpirun -np 2")
+        -E "every method conforms on every example|give the same bytes on every run and for any number of workers|LHT on the benchmark models|every matrix example realizes and verifies|mpirun -np 2")
     echo "run.sh: the test suite passes under AddressSanitizer and UndefinedBehaviorSanitizer"
 }
 
