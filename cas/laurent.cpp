@@ -97,13 +97,25 @@ ex laurentExpression(const std::vector<LaurentTerm>& terms, const std::vector<sy
     return add(sum);
 }
 
+numeric largestCoefficient(const ex& polynomial, const std::vector<symbol>& parameters) {
+    numeric largest = 0;
+    for (const auto& t : laurentTerms(polynomial, parameters)) {
+        if (!is_a<numeric>(t.coefficient)) return 1;
+        const numeric c = ex_to<numeric>(t.coefficient);
+        if (abs(c) > abs(largest)) largest = c;
+    }
+    return largest.is_zero() ? numeric(1) : abs(largest);
+}
+
 Fraction laurentOrFraction(const ex& e, const std::vector<symbol>& parameters) {
     ex nd = e.normal().numer_denom();
     ex den = nd.op(1);
     LaurentTerm probe;
     if (splitMonomial(den, parameters, probe))
         return {laurentExpression(laurentTerms(nd.op(0) / den, parameters), parameters), 1};
-    return {expandGuarded(nd.op(0)), expandGuarded(den)};
+    den = expandGuarded(den);
+    const numeric scale = largestCoefficient(den, parameters);
+    return {expandGuarded(nd.op(0) / scale), expandGuarded(den / scale)};
 }
 
 std::vector<long> orderMetric(const ex& e, const std::vector<symbol>& parameters) {

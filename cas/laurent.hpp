@@ -19,7 +19,14 @@ std::vector<LaurentTerm> laurentTerms(const GiNaC::ex& e, const std::vector<GiNa
 // The Laurent polynomial rebuilt from sorted terms, each term c * prod p_i^e_i.
 GiNaC::ex laurentExpression(const std::vector<LaurentTerm>& terms, const std::vector<GiNaC::symbol>& parameters);
 
-// numerator / denominator of the normal form, or {e, 1} (expanded) when e is Laurent.
+// The coefficient of largest magnitude of a polynomial in `parameters` (1 when a coefficient is not
+// a number, or the polynomial is zero).
+GiNaC::numeric largestCoefficient(const GiNaC::ex& polynomial, const std::vector<GiNaC::symbol>& parameters);
+
+// numerator / denominator of the normal form, or {e, 1} (expanded) when e is Laurent. Both are
+// divided by the denominator's largest coefficient: GiNaC's normal form has integer coefficients
+// (10^30 x + 10^30 for 1/(x + 1) beside a 10^-30), which would carry numbers beyond double precision
+// into an LFR whose model has none.
 struct Fraction {
     GiNaC::ex numerator, denominator;  // denominator == 1 for Laurent polynomials
 };

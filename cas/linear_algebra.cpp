@@ -1,17 +1,27 @@
 #include "cas/linear_algebra.hpp"
 
+#include <string>
+
+#include "cas/error.hpp"
+
 namespace lfrc::cas {
 
 RankedSvd rankedSvd(const Eigen::MatrixXd& X, double relativeTolerance, unsigned options) {
-    Eigen::BDCSVD<Eigen::MatrixXd> svd(X, options);
+    if (!X.allFinite())
+        throw NumericalError("a rank decision met numbers beyond double precision (an entry of " +
+                             std::to_string(X.rows()) + " x " + std::to_string(X.cols()) +
+                             " matrix is not finite); scale the model's numbers");
+    const double largest = X.size() == 0 ? 0.0 : X.cwiseAbs().maxCoeff();
+    const double scale = largest > 0 ? largest : 1.0;
+    Eigen::BDCSVD<Eigen::MatrixXd> svd(X / scale, options);
     svd.setThreshold(relativeTolerance);
-    return {svd, X.size() == 0 ? 0 : svd.rank()};
+    return {svd, X.size() == 0 ? 0 : svd.rank(), scale};
 }
 
 RankFactorization rankFactorization(const Eigen::MatrixXd& X, double relativeTolerance) {
     const RankedSvd s = rankedSvd(X, relativeTolerance, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const Eigen::Index r = s.rank;
-    return {s.svd.matrixU().leftCols(r) * s.svd.singularValues().head(r).asDiagonal(),
+    return {s.svd.matrixU().leftCols(r) * s.singularValues().head(r).asDiagonal(),
             s.svd.matrixV().leftCols(r).transpose()};
 }
 

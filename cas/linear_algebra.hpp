@@ -9,10 +9,14 @@ namespace lfrc::cas {
 // The SVD of X with its numerical rank: singular values at most `relativeTolerance` times the
 // largest count as zero (Eigen's setThreshold / rank()). Eigen's divide-and-conquer BDCSVD, which
 // is the one-sided Jacobi SVD below 16 columns and far faster above (every LFR built on it is
-// verified against its model).
+// verified against its model). The SVD is of X / scale (scale: the largest |entry|), so that a matrix
+// of entries near the ends of the double range neither overflows nor underflows inside the SVD
+// (Eigen's BDCSVD reads out of bounds on infinities); X must be finite.
 struct RankedSvd {
-    Eigen::BDCSVD<Eigen::MatrixXd> svd;
+    Eigen::BDCSVD<Eigen::MatrixXd> svd;  // of X / scale
     Eigen::Index rank;
+    double scale;
+    Eigen::VectorXd singularValues() const { return scale * svd.singularValues(); }
 };
 RankedSvd rankedSvd(const Eigen::MatrixXd& X, double relativeTolerance, unsigned options);
 

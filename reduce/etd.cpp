@@ -736,7 +736,8 @@ Form fractionForm(const SplitEntries& split, bool right, const std::vector<symbo
         }
         if (any) {
             used.push_back(l);
-            denominators.push_back(d.expand());
+            d = d.expand();
+            denominators.push_back((d / cas::largestCoefficient(d, parameters)).expand());  // lcm scales as normal does
         }
     }
     const unsigned k = used.size();

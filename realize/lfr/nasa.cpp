@@ -177,7 +177,7 @@ Chain realizeSequence(const std::vector<MatrixXd>& H, const std::string& what, P
     const cas::RankedSvd s = cas::rankedSvd(H0, problem.tolerance, Eigen::ComputeThinU | Eigen::ComputeThinV);
     noteCloseRank(s.svd.singularValues(), s.rank, what, problem);
     const Index r = s.rank;
-    const Eigen::VectorXd root = s.svd.singularValues().head(r).cwiseSqrt();
+    const Eigen::VectorXd root = s.singularValues().head(r).cwiseSqrt();
     const MatrixXd U = s.svd.matrixU().leftCols(r), V = s.svd.matrixV().leftCols(r);
     Chain c;
     // L_bar = U root, R_bar = root V^T (18); their pseudo-inverses are root^-1 U^T and V root^-1 (20).
