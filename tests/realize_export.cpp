@@ -11,6 +11,7 @@
 #include "realize/draw/draw.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/export/blocks.hpp"
+#include "realize/export/escape.hpp"
 #include "realize/export/export.hpp"
 #include "tests/support.hpp"
 
@@ -184,4 +185,28 @@ TEST_CASE("the form tree and the compare plot are drawn as non-trivial pictures"
     CHECK(plot.colours >= 9);  // four parameters in two shades, the bound's red, black
     CHECK(plot.inked > 0.05);
     CHECK_THROWS_AS(plotComparison(c, model, "/tmp/lfrc-test-plot"), InputError);
+}
+
+TEST_CASE("a user's string never becomes code or markup: one escape per format", "[export][escape]") {
+    const std::string hostile = "demo'\"\ndisp(\"INJECTED\")\n% ; < & > \\N \x01 end";
+    // MATLAB: quotes doubled, control characters as char(N) outside the quotes.
+    CHECK(matlabString("it's") == "'it''s'");
+    CHECK(matlabString("a\nb") == "['a' char(10) 'b']");
+    CHECK(matlabString(hostile).find('\n') == std::string::npos);
+    // Comments and the terminal: no control character left, the text still readable.
+    CHECK(printable(hostile) == "demo'\"\\ndisp(\"INJECTED\")\\n% ; < & > \\N \\x01 end");
+    // Graphviz: its escapes (\N, \G, \l) are not read in the user's text, and no control characters.
+    CHECK(graphvizLabel("a\\Nb\nc") == "a\\\\Nb\\\\nc");
+    // cairo: UTF-8 kept, invalid bytes shown as '?'.
+    CHECK(drawableText("\xce\xb1 \xff") == "\xce\xb1 ?");
+    // The script of a model with that name: the name only in the first comment line, escaped.
+    const cas::Model model = cas::readModelText(
+        R"({"name": "demo'\"\ndisp(\"INJECTED\")\n%", "parameters": [{"name": "x", "min": 1, "max": 2}],
+            "matrix": [["x + 1"]]})",
+        "hostile");
+    const RealizeResult r = realizeExample(model, "horner", false);
+    const std::string script = matlabScript(exportedLfr(model, r.lfr, false, "horner", 0, {}));
+    CHECK(script.substr(0, script.find('\n')) ==
+          "% LFR of the model 'demo'\"\\ndisp(\"INJECTED\")\\n%' written by lfrc (method horner).");
+    CHECK(script.find("\ndisp(") == std::string::npos);
 }

@@ -253,7 +253,7 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
         };
         switch (format) {
             case realize::ExportFormat::Json:
-                realize::writeTextFile(path, cli::resultJson(model, result, report).dump(2) + "\n");
+                realize::writeTextFile(path, cli::jsonText(cli::resultJson(model, result, report)) + "\n");
                 written.push_back(path + " (JSON)");
                 break;
             case realize::ExportFormat::Matlab:
@@ -299,7 +299,7 @@ int runRealize(RealizeCommand& c) {
     }
     const auto written = writeOutputs(model, result, result.method, c.output, c.options.verify, c.report);
     if (c.json) {
-        std::cout << cli::resultJson(model, result, c.report).dump(2) << "\n";
+        std::cout << cli::jsonText(cli::resultJson(model, result, c.report)) << "\n";
     } else {
         std::cout << cli::resultText(model, result, c.report);
         for (const auto& w : written) std::cout << "written   " << w << "\n";
@@ -316,7 +316,7 @@ int runRealize(RealizeCommand& c) {
 int runBound(const BoundCommand& c) {
     const auto model = cas::readModelFile(c.modelPath);
     const auto bound = realize::orderBound(model, c.seed);
-    if (c.json) std::cout << cli::boundJson(model, bound).dump(2) << "\n";
+    if (c.json) std::cout << cli::jsonText(cli::boundJson(model, bound)) << "\n";
     else std::cout << cli::boundText(model, bound);
     return kExitSuccess;
 }
@@ -353,7 +353,7 @@ int runCompare(const CompareCommand& c) {
         written.push_back(c.plot + ": the orders as bars");
     }
     if (c.json) {
-        std::cout << cli::comparisonJson(model, comparison, !c.noTiming).dump(2) << "\n";
+        std::cout << cli::jsonText(cli::comparisonJson(model, comparison, !c.noTiming)) << "\n";
     } else {
         std::cout << cli::comparisonText(model, comparison, !c.noTiming, c.options.minimize);
         for (const auto& w : written) std::cout << "written " << w << "\n";
@@ -457,7 +457,8 @@ int runEval(EvalCommand& c) {
     const Eigen::MatrixXcd G = realize::modelReference(model)(values, inverseS);
     const Eigen::MatrixXcd F = realize::evaluateAtValues(loaded.lfr, model, loaded.normalized,
                                                          std::vector<double>(values.begin(), values.end()), inverseS);
-    if (c.realize.json) std::cout << cli::evaluationJson(model, values, inverseS, G, F, loaded, notes).dump(2) << "\n";
+    if (c.realize.json)
+        std::cout << cli::jsonText(cli::evaluationJson(model, values, inverseS, G, F, loaded, notes)) << "\n";
     else std::cout << cli::evaluationText(model, values, inverseS, G, F, loaded, notes);
     return kExitSuccess;
 }
@@ -496,7 +497,7 @@ int runLinearize(LinearizeCommand& c) {
         if (c.realize.printMatrix) std::cout << cli::matrixText(jacobian, r.result.lfr);
         if (&r != &results.back()) std::cout << "\n";
     }
-    if (c.realize.json) std::cout << (results.size() == 1 ? json[0] : json).dump(2) << "\n";
+    if (c.realize.json) std::cout << cli::jsonText(results.size() == 1 ? json[0] : json) << "\n";
     if (!passed) {
         std::cerr << "lfrc: verification failed\n";
         return kExitVerificationFailed;
@@ -648,7 +649,7 @@ int main(int argc, char** argv) {
         return guarded([&] {
             const auto model = cas::readModelFile(metricsCommand.modelPath);
             const auto m = realize::methodMatrix(model, realize::RealizeOptions{});
-            if (metricsCommand.json) std::cout << cli::metricsJson(model, m).dump(2) << "\n";
+            if (metricsCommand.json) std::cout << cli::jsonText(cli::metricsJson(model, m)) << "\n";
             else std::cout << cli::metricsText(model, m, metricsCommand.by);
             return kExitSuccess;
         });

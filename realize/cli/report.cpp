@@ -8,11 +8,16 @@
 #include "cas/expression.hpp"
 #include "cas/format.hpp"
 #include "realize/export/blocks.hpp"
+#include "realize/export/escape.hpp"
 #include "realize/lfr/normalize.hpp"
 #include "reduce/internal/terms.hpp"
 #include "reduce/lht.hpp"
 
 namespace lfrc::cli {
+
+std::string jsonText(const nlohmann::ordered_json& json, int indent) {
+    return json.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
 using namespace lfrc::realize;
 using Json = nlohmann::ordered_json;
 
@@ -119,7 +124,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
 std::string resultText(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
     const Lfr& lfr = result.lfr;
     std::ostringstream os;
-    os << "model     " << model.name() << "\n";
+    os << "model     " << realize::printable(model.name()) << "\n";
     os << "method    " << result.method << (result.normalized ? " (normalized to [-1, 1])" : "") << "\n";
     os << "order     " << lfr.order() << "  " << blocksText(model, lfr) << "\n";
     if (result.unminimized.n() != lfr.n() || result.unminimized.order() != lfr.order())
@@ -290,8 +295,8 @@ Json boundJson(const cas::Model& model, const OrderBound& bound) {
 }
 
 std::string boundText(const cas::Model& model, const OrderBound& bound) {
-    return "model        " + model.name() + "\nlower bound  " + std::to_string(bound.lowerBound) + "  " +
-           blocksText(model, bound.blocks) + "\nsimple bound " + std::to_string(bound.simpleBound) + "  " +
+    return "model        " + realize::printable(model.name()) + "\nlower bound  " + std::to_string(bound.lowerBound) +
+           "  " + blocksText(model, bound.blocks) + "\nsimple bound " + std::to_string(bound.simpleBound) + "  " +
            blocksText(model, bound.simpleBlocks) + "  (largest degree per parameter)\n" +
            (bound.note.empty() ? "" : "note         " + bound.note + "\n");
 }
@@ -299,7 +304,7 @@ std::string boundText(const cas::Model& model, const OrderBound& bound) {
 std::string comparisonText(const cas::Model& given, const Comparison& c, bool timing, const std::string& reduction) {
     const cas::Model& model = c.compared(given);
     std::ostringstream os;
-    os << "model " << model.name() << ", normalized, minimized: --minimize " << reduction
+    os << "model " << realize::printable(model.name()) << ", normalized, minimized: --minimize " << reduction
        << (c.objective == "order" ? "" : ", best by --objective " + c.objective) << "\n";
     // The block columns as wide as the widest entry, in the one notation of blocksText.
     std::size_t blocksWidth = std::string("minimized blocks").size();
@@ -532,7 +537,7 @@ std::string evaluationText(const cas::Model& model, const std::vector<long doubl
                            const Eigen::MatrixXcd& lfrValue, const LoadedLfr& lfr,
                            const std::vector<std::string>& notes) {
     std::ostringstream os;
-    os << "model     " << model.name() << "\n";
+    os << "model     " << realize::printable(model.name()) << "\n";
     os << "LFR       " << lfr.method << (lfr.normalized ? " (normalized)" : "") << ", order " << lfr.lfr.order() << "  "
        << blocksText(model, lfr.lfr) << "\n";
     os << "at        ";

@@ -17,6 +17,10 @@ struct ReportOptions {
     bool showForm = false;
 };
 
+// The text of a JSON document; a string that is not UTF-8 (a model's name given from C++) has its
+// invalid bytes replaced by U+FFFD rather than failing the write.
+std::string jsonText(const nlohmann::ordered_json& json, int indent = 2);
+
 // Blocks in JSON, one schema everywhere: a list of {"name", "size", ...} (Delta order, or the
 // model's parameter order for sizes per parameter).
 nlohmann::ordered_json blocksJson(const cas::Model& model, const realize::Lfr& lfr, bool normalized);

@@ -10,6 +10,7 @@
 #include "cas/error.hpp"
 #include "realize/draw/draw.hpp"
 #include "realize/export/blocks.hpp"
+#include "realize/export/escape.hpp"
 
 namespace lfrc::realize {
 
@@ -39,11 +40,12 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size, do
     cairo_save(cr);
     cairo_set_font_size(cr, size);
     cairo_text_extents_t extents;
-    cairo_text_extents(cr, s.c_str(), &extents);
+    const std::string shown = drawableText(s);
+    cairo_text_extents(cr, shown.c_str(), &extents);
     cairo_move_to(cr, x, y);
     cairo_rotate(cr, angle);
     if (alignRight) cairo_rel_move_to(cr, -extents.x_advance, 0);
-    cairo_show_text(cr, s.c_str());
+    cairo_show_text(cr, shown.c_str());
     cairo_restore(cr);
 }
 

@@ -7,6 +7,7 @@
 #include "cas/expression.hpp"
 #include "realize/draw/draw.hpp"
 #include "realize/export/blocks.hpp"
+#include "realize/export/escape.hpp"
 
 namespace lfrc::realize {
 
@@ -58,8 +59,8 @@ Agnode_t* addNode(Drawing& d, const reduce::Form& f) {
     for (long x : order) total += x;
     std::string name = "n" + std::to_string(d.nodes++);
     Agnode_t* node = agnode(d.graph, name.data(), 1);
-    std::string label =
-        operation(f) + "\norder " + std::to_string(total) + (total ? " " + blocksText(d.model, order, true) : "");
+    std::string label = graphvizLabel(operation(f)) + "\norder " + std::to_string(total) +
+                        (total ? " " + graphvizLabel(blocksText(d.model, order, true)) : "");
     agsafeset(node, const_cast<char*>("label"), label.data(), const_cast<char*>(""));
     const bool leaf = f.kind == reduce::Form::Kind::Entries || f.kind == reduce::Form::Kind::Constant;
     agsafeset(node, const_cast<char*>("fillcolor"), const_cast<char*>(leaf ? "#dbe9f6" : "#f6e7cf"),
@@ -79,9 +80,9 @@ void drawFormTree(const reduce::Form& form, const cas::Model& model, const std::
     std::unique_ptr<Agraph_t, int (*)(Agraph_t*)> graph(agopen(const_cast<char*>("form"), Agdirected, nullptr),
                                                         agclose);
     agattr(graph.get(), AGRAPH, const_cast<char*>("label"),
-           const_cast<char*>(
-               ("the rewritten form of " + model.name() + " by " + method + ", each node with its order per parameter")
-                   .c_str()));
+           const_cast<char*>(graphvizLabel("the rewritten form of " + model.name() + " by " + method +
+                                           ", each node with its order per parameter")
+                                 .c_str()));
     agattr(graph.get(), AGNODE, const_cast<char*>("shape"), const_cast<char*>("box"));
     agattr(graph.get(), AGNODE, const_cast<char*>("style"), const_cast<char*>("rounded,filled"));
     agattr(graph.get(), AGNODE, const_cast<char*>("fontname"), const_cast<char*>("Helvetica"));

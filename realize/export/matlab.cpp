@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "realize/export/escape.hpp"
 #include "realize/export/export.hpp"
 
 namespace lfrc::realize {
@@ -28,12 +29,6 @@ std::string matrixLiteral(const Matrix& m, const std::string& indent = "    ") {
         for (Index j = 0; j < m.cols(); ++j) out += (j ? " " : "") + number(m(i, j));
     }
     return out + "]";
-}
-
-std::string quoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-    return out + "'";
 }
 
 template <class T, class Show>
@@ -67,7 +62,7 @@ std::string matlabScript(const ExportedLfr& e) {
     const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
     const std::size_t k = e.parameters.size();
     std::ostringstream os;
-    os << "% LFR of the model '" << e.model << "' written by lfrc (method " << e.method
+    os << "% LFR of the model '" << printable(e.model) << "' written by lfrc (method " << printable(e.method)
        << (e.normalized ? ", normalized to [-1, 1]" : "") << ").\n"
        << "% G = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"
        << "% Delta = blkdiag(blocks(1).value*eye(blocks(1).size), ...): a parameter block holds "
@@ -91,7 +86,7 @@ std::string matlabScript(const ExportedLfr& e) {
         return cellOf(e.parameters, [&](const ExportedParameter& p) { return number(get(p)); });
     };
     os << "parameters = struct('name', "
-       << cellOf(e.parameters, [](const ExportedParameter& p) { return quoted(p.name); }) << ", ...\n    'min', "
+       << cellOf(e.parameters, [](const ExportedParameter& p) { return matlabString(p.name); }) << ", ...\n    'min', "
        << field([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
        << field([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
        << field([](const ExportedParameter& p) { return p.nominal; }) << ", 'gamma', "
@@ -104,7 +99,7 @@ std::string matlabScript(const ExportedLfr& e) {
         return cellOf(blocks,
                       [&](const Block& b) { return b.param >= 0 ? number(get(e.parameters[b.param])) : "NaN"; });
     };
-    os << "blocks = struct('name', " << cellOf(e.blockNames, quoted) << ", ...\n    'size', "
+    os << "blocks = struct('name', " << cellOf(e.blockNames, matlabString) << ", ...\n    'size', "
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); }) << ", 'parameter', "
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.param >= 0 ? b.param + 1 : 0); })
        << ", ...\n    'min', " << blockField([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
@@ -165,7 +160,7 @@ std::string matlabScript(const ExportedLfr& e) {
        << "    try\n";
     for (std::size_t i = 0; i < k; ++i) {
         const auto& p = e.parameters[i];
-        os << "        lfrc_ureal{" << i + 1 << "} = ureal(" << quoted(p.name) << ", " << number(p.nominal)
+        os << "        lfrc_ureal{" << i + 1 << "} = ureal(" << matlabString(p.name) << ", " << number(p.nominal)
            << ", 'Range', [" << number(p.min) << " " << number(p.max) << "]);\n";
     }
     os << "        G_rct = lft(blkdiag("
@@ -179,8 +174,8 @@ std::string matlabScript(const ExportedLfr& e) {
            << "    try\n";
         for (std::size_t i = 0; i < k; ++i) {
             const auto& p = e.parameters[i];
-            os << "        lfrc_lfr{" << i + 1 << "} = lfr(" << quoted(p.name) << ", 'ltisr', 1, [" << number(p.min)
-               << " " << number(p.max) << "], 'minmax');\n";
+            os << "        lfrc_lfr{" << i + 1 << "} = lfr(" << matlabString(p.name) << ", 'ltisr', 1, ["
+               << number(p.min) << " " << number(p.max) << "], 'minmax');\n";
         }
         os << "        lfrc_D = blkdiag("
            << joined(blocks, [&](const Block& b) { return toolboxBlock(e, b, "lfrc_lfr"); }) << ");\n"

@@ -27,7 +27,7 @@ namespace {
 // A JSON value of the report as the Python object json.loads gives.
 py::object toPython(const nlohmann::ordered_json& j) {
     // Not cached in a static: it would outlive the interpreter.
-    return py::module_::import("json").attr("loads")(j.dump());
+    return py::module_::import("json").attr("loads")(cli::jsonText(j, -1));
 }
 
 // A number given as a string ("0.061601", read exactly) or a Python number (by its shortest repr).
@@ -56,7 +56,7 @@ struct Realization {
     void write(const std::string& path, const std::string& format) const {
         const auto f = realize::exportFormat(path, format);
         if (f == realize::ExportFormat::Json) {
-            realize::writeTextFile(path, cli::resultJson(model, result, {}).dump(2) + "\n");
+            realize::writeTextFile(path, cli::jsonText(cli::resultJson(model, result, {})) + "\n");
             return;
         }
         const auto exported = realize::exportedLfr(model, result.lfr, result.normalized, result.method,

@@ -102,5 +102,55 @@ class OctaveTest(unittest.TestCase):
             self.assertEqual(out.stdout.count("largest relative error"), len(paths))
 
 
+class HostileNamesTest(unittest.TestCase):
+    """A model whose name holds quotes, newlines, %, ;, <, & and a control character: every export
+    is written, the script runs in Octave without running the name, the SVGs and the JSON parse and
+    keep the name."""
+    NAME = 'demo\'"\ndisp("INJECTED CODE RAN")\n% ; < & > \\N \x01 end'
+
+    def test_every_export_keeps_the_name_as_text(self):
+        import json
+        import xml.etree.ElementTree as ET
+        with tempfile.TemporaryDirectory() as directory:
+            model = os.path.join(directory, "hostile.json")
+            with open(model, "w") as f:
+                json.dump({"name": self.NAME, "source": "x'\n;disp(1)",
+                           "parameters": [{"name": "x", "min": 1, "max": 2}, "y"],
+                           "matrix": [["x + 1/(y + 3)", "x*y"]]}, f)
+            out = {ext: os.path.join(directory, "h." + ext) for ext in ("m", "json", "mat")}
+            tree = os.path.join(directory, "tree.svg")
+            plot = os.path.join(directory, "plot.svg")
+            run = subprocess.run([BINARY, "realize", model, "-m", "etd", "-o", out["m"], "-o", out["json"], "-o",
+                                  out["mat"], "--tree", tree], capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+            self.assertNotIn("\x01", run.stdout)  # the terminal gets no control characters either
+            subprocess.run([BINARY, "compare", model, "--plot", plot], check=True, capture_output=True)
+            with open(out["json"]) as f:
+                self.assertEqual(json.load(f)["model"], self.NAME)
+            label = "".join(ET.parse(tree).getroot().itertext())
+            self.assertIn('disp("INJECTED CODE RAN")', label)
+            ET.parse(plot)
+            with open(out["m"]) as f:
+                script = f.read()
+            self.assertEqual(script.count("INJECTED"), 1)
+            self.assertTrue(script.splitlines()[0].startswith("% LFR of the model 'demo'\"\\ndisp("))
+            try:
+                from scipy.io import loadmat
+                self.assertIn("M", loadmat(out["mat"]))
+            except ImportError:
+                if REQUIRED:
+                    raise
+            octave = shutil.which("octave") or shutil.which("octave-cli")
+            if octave is None:
+                if REQUIRED:
+                    self.fail("Octave is not installed (run.sh test installs it)")
+                return
+            ran = subprocess.run([octave, "--no-gui", "--quiet", "--no-window-system", "--eval",
+                                  f"run('{out['m']}'); disp(size(M))"], capture_output=True, text=True)
+            self.assertEqual(ran.returncode, 0, ran.stdout + ran.stderr)
+            self.assertNotIn("INJECTED CODE RAN", ran.stdout + ran.stderr)
+            self.assertIn("6   7", ran.stdout)
+
+
 if __name__ == "__main__":
     unittest.main()
