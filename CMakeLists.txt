@@ -51,8 +51,10 @@ lfrc_layer(lfrc_cas SOURCES ${CAS_SOURCES} PUBLIC PkgConfig::GINAC Eigen3::Eigen
 file(GLOB REDUCE_SOURCES CONFIGURE_DEPENDS reduce/*.cpp reduce/internal/*.cpp)
 lfrc_layer(lfrc_reduce SOURCES ${REDUCE_SOURCES} PUBLIC lfrc_cas)
 
+# The system's LAPACK: the accuracy check solves as NumPy and Octave do (their gesv).
+find_package(LAPACK REQUIRED)
 file(GLOB REALIZE_SOURCES CONFIGURE_DEPENDS realize/lfr/*.cpp realize/check/*.cpp realize/driver/*.cpp)
-lfrc_layer(lfrc_realize SOURCES ${REALIZE_SOURCES} PUBLIC lfrc_reduce)
+lfrc_layer(lfrc_realize SOURCES ${REALIZE_SOURCES} PUBLIC lfrc_reduce PRIVATE LAPACK::LAPACK)
 
 file(GLOB OUTPUT_SOURCES CONFIGURE_DEPENDS realize/export/*.cpp realize/draw/*.cpp)
 lfrc_layer(lfrc_output SOURCES ${OUTPUT_SOURCES} PUBLIC lfrc_realize PRIVATE PkgConfig::OUTPUT_LIBS)

@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev
+PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev liblapack-dev catch2 nlohmann-json3-dev libcli11-dev
     libopenmpi-dev openmpi-bin
     libmatio-dev libgraphviz-dev graphviz libcairo2-dev pybind11-dev python3-dev python3-numpy)
 # What the tests need besides: the format check, clang with libFuzzer for the reader's fuzzer, and

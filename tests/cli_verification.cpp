@@ -93,6 +93,68 @@ TEST_CASE("high degrees: verified or refused, never a small order with a large e
     CHECK_THAT(undone.output, Catch::Contains("\"order\": 30") && Catch::Contains("the minimization lost accuracy"));
 }
 
+TEST_CASE("numbers near the ends of the double range: verified or a true message, never a signal",
+          "[cli][verification]") {
+    // 10^300 beside 10^-30: GiNaC's normal form scales the denominator to 10^30 (x + 1), and the SVD
+    // of Morton's step met 10^330 (SIGBUS in Eigen's BDCSVD); the ETD printed "M not finite".
+    for (const char* method : {"morton", "best", "etd", "nasa", "none", "td", "lht"}) {
+        const auto run = runProgram("realize -e \"(1e300 + 1e-30)/(x+1)\" -p x:0.5:1.5 -m " + std::string(method));
+        INFO(method << ": " << run.output);
+        CHECK(run.status == 0);
+        CHECK_THAT(run.output, Catch::Contains("verified"));
+    }
+    // 10^-300 beside 10^300 in one matrix: the symbolic methods verify; the numerical method's
+    // Hankel SVD cannot hold both, and says so by its check (it died by SIGSEGV).
+    const std::string model = lfrc::test::writeTestFile(
+        "verification-range.json",
+        R"json({"parameters": [{"name": "x", "min": 0, "max": 3}, {"name": "y", "min": 0.5, "max": 1.5}],
+            "matrix": [["0", "1e-300*y^10/(y+1)"], ["1e300*y^3*x^10/(y-5)", "1e30*x^10/(y+3)"]]})json");
+    for (const char* method : {"etd", "morton", "none"})
+        CHECK(runProgram("realize " + model + " -m " + method).status == 0);
+    const auto nasa = runProgram("realize " + model + " -m nasa");
+    CHECK(nasa.status == 3);
+    CHECK_THAT(nasa.output, Catch::Contains("relative error") && Catch::Contains("above the tolerance"));
+    // compare normalizes, which these ranges do not survive: no row verifies, said with exit 3.
+    const auto compared = runProgram("compare --no-timing " + model);
+    CHECK(compared.status == 3);
+    CHECK_THAT(compared.output, Catch::Contains("no method gave a verified LFR"));
+}
+
+TEST_CASE("verified means a user's dense solve agrees too: the condition printed, ill-posed LFRs refused",
+          "[cli][verification]") {
+    // lfrc's own evaluation equilibrates I - A Delta; Octave's and NumPy's backslash do not.
+    // x^40/(x+1)^40 was "verified" by none (order 860) and best (order 40), and a dense solve was off by 3e-2.
+    const auto chain = runProgram("realize -e \"x^40/(x+1)^40\" -p x:0.5:20 -m none --json");
+    CHECK(chain.status == 3);
+    CHECK_THAT(chain.output, Catch::Contains("ill-conditioned in the box") && Catch::Contains("\"dense_samples\": 10"));
+    const auto best = runProgram("realize -e \"x^40/(x+1)^40\" -p x:0.5:20 -m best");
+    CHECK(best.status == 3);
+    CHECK_THAT(best.output, Catch::Contains("ill-conditioned in the box"));
+    // The same with a condition of 2.4e23: NumPy's solve of the order-82 realization as written
+    // was off by 3e-2 near x = 8; lfrc's check now uses the same LAPACK routine and fails it.
+    const auto asWritten = runProgram("realize -e \"x^20 - 2*x^10/(x^2+1)^2\" -p x:0.5:10 -m none");
+    CHECK(asWritten.status == 3);
+    CHECK_THAT(asWritten.output, Catch::Contains("ill-conditioned in the box: I - A Delta has condition up to"));
+    // The ETD's order-24 LFR of the same model is as ill-conditioned, yet its solve is accurate: it
+    // verifies, flagged.
+    const auto good = runProgram("realize -e \"x^20 - 2*x^10/(x^2+1)^2\" -p x:0.5:10 -m etd");
+    CHECK(good.status == 0);
+    CHECK_THAT(good.output, Catch::Contains("condition 8.5e+19 at worst") && Catch::Contains("verified") &&
+                                Catch::Contains("warning   I - A Delta is ill-conditioned beyond double precision"));
+    const auto a29 = runProgram("realize " + lfrc::test::examplePath("hecker_rcam_a29") + " -m horner --json");
+    CHECK(a29.status == 0);
+    CHECK_THAT(a29.output, Catch::Contains("\"dense_samples\": 200") && Catch::Contains("\"condition\": ") &&
+                               Catch::Contains("\"ill_conditioned\": false"));
+}
+
+TEST_CASE("an approximation that cannot be made keeps the exact LFR", "[cli][verification]") {
+    // Without --normalize the realization of 1/(x + 3) has spectral radius 1: no Gramians.
+    const auto run = runProgram("realize -e \"1/(x+3)\" -p x:1:2 -m etd --minimize approx:1e-6");
+    CHECK(run.status == 0);
+    CHECK_THAT(run.output, Catch::Contains("the minimization could not be made (approximation: the spectral radius") &&
+                               Catch::Contains("order     1 "));
+}
+
 TEST_CASE("a pole in the box is an error with the entry and the values", "[cli][verification]") {
     struct Case {
         std::string range, entry, where;

@@ -84,17 +84,25 @@ Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const cas::Model& model, bool 
 }
 
 namespace {
-// The 2-norm of model - LFR at a point (infinite where the LFR cannot be evaluated), and relative to
-// max(1, |model|).
+double norm2(const Eigen::MatrixXcd& m) {
+    return m.size() == 0 ? 0.0 : Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(0);
+}
+// The 2-norm of model - value relative to max(1, |model|); infinite where the value is not finite.
+std::pair<double, double> errors(const Eigen::MatrixXcd& model, const Eigen::MatrixXcd& value) {
+    const double absolute = value.allFinite() ? norm2(model - value) : INFINITY;
+    const double checked = std::isfinite(absolute) ? absolute : INFINITY;
+    return {checked, checked / std::max(1.0, norm2(model))};
+}
+double relativeError(const Eigen::MatrixXcd& model, const Eigen::MatrixXcd& value) {
+    return errors(model, value).second;
+}
+// The error of the LFR at a point, absolute and relative (infinite where it cannot be evaluated).
 std::pair<double, double> errorAt(const Lfr& lfr, const SamplePoint& point) {
-    double absolute = INFINITY;
     try {
-        absolute = Eigen::JacobiSVD<Eigen::MatrixXcd>(point.model - evaluateAtSample(lfr, point)).singularValues()(0);
+        return errors(point.model, evaluateAtSample(lfr, point));
     } catch (const NumericalError&) {
+        return {INFINITY, INFINITY};
     }
-    if (!std::isfinite(absolute)) absolute = INFINITY;
-    const double scale = std::max(1.0, Eigen::JacobiSVD<Eigen::MatrixXcd>(point.model).singularValues()(0));
-    return {absolute, absolute / scale};
 }
 
 // The normalized coordinates of a sample point.
@@ -140,6 +148,16 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
         check.relativeErrors.push_back(relative);
         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
         result.maxRelativeError = std::max(result.maxRelativeError, relative);
+        const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
+                                 : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples
+                                                                  : 0;
+        if (result.denseSamples < denseSamples) {
+            const DenseSolve dense = evaluateByDenseSolve(
+                lfr, [&](int p) { return point.lfrValues.at(p); }, point.inverseS);
+            ++result.denseSamples;
+            result.worstCondition = std::max(result.worstCondition, dense.condition);
+            result.denseSolveError = std::max(result.denseSolveError, relativeError(point.model, dense.value));
+        }
     }
     return check;
 }
@@ -160,6 +178,13 @@ void judge(Verification& result, const VerifyOptions& options) {
     else if (!(result.maxRelativeError <= options.tolerance))
         result.failure = "relative error " + scientific(result.maxRelativeError) + " above the tolerance " +
                          scientific(options.tolerance);
+    else if (!(result.denseSolveError <= options.tolerance))
+        result.failure =
+            "ill-conditioned in the box: I - A Delta has condition up to " + scientific(result.worstCondition, 1) +
+            ", and a dense solve (LAPACK's LU with partial pivoting, " +
+            "as NumPy's solve and Octave's backslash) gives relative error " + scientific(result.denseSolveError, 1) +
+            " (lfrc's equilibrated solve: " + scientific(result.maxRelativeError, 1) +
+            "); normalize (--normalize), reduce (--minimize nd) or try another method";
     result.passed = result.failure.empty();
 }
 

@@ -21,12 +21,30 @@ struct VerifyOptions {
 // InputError naming the option when a value would make the check vacuous.
 void checkVerifyOptions(const VerifyOptions& options);
 
+// Points of the check also evaluated as a user's dense solve would: every point up to order
+// kDenseSolveEveryPoint, kDenseSolveSamples of them up to kDenseSolveOrder (the two dense LUs of
+// order 1000 take about 0.1 s; LFRs that large are not final ones), none beyond.
+constexpr Index kDenseSolveEveryPoint = 128;
+constexpr int kDenseSolveSamples = 10;
+constexpr Index kDenseSolveOrder = 1000;
+// Beyond this condition number of I - A Delta (rows and columns equilibrated) an LFR is flagged
+// ill-conditioned: rounding can cost all digits at points the check did not try.
+constexpr double kIllConditioned = 1e15;
+
 struct Verification {
     double maxAbsoluteError = 0;
     double maxRelativeError = 0;
     int samples = 0;   // points checked (the model finite there)
     int replaced = 0;  // points at a pole of the model, replaced by others
     double tolerance = cas::kVerifyTolerance;
+    // What a user's solver gets, at denseSamples of the points: the largest relative error of a
+    // plain dense solve (evaluateByDenseSolve), which counts in the verdict (an LFR that only lfrc's
+    // equilibrated solve evaluates well is not verified), and the worst condition number of
+    // I - A Delta there (reported; beyond kIllConditioned, flagged). 0 samples: not measured.
+    int denseSamples = 0;
+    double denseSolveError = 0;
+    double worstCondition = 0;
+    bool illConditioned() const { return worstCondition > kIllConditioned; }
     bool passed = false;
     std::string failure;  // why it did not pass
     // With worstError: local maximizations started from the worst sample points, and how many

@@ -1,8 +1,14 @@
 #include "realize/lfr/lfr.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
+#include <cmath>
+#include <complex>
 #include <numeric>
 #include <random>
+#include <type_traits>
+#include <vector>
 
 #include <Eigen/Sparse>
 
@@ -310,6 +316,24 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
 }
 
 namespace {
+// S with its rows, then its columns scaled to largest |entry| 1: ranks and conditions that do not
+// depend on the parameters' units. S = rowScale^-1 * scaled * colScale^-1.
+template <class Matrix>
+struct Equilibrated {
+    Eigen::VectorXd rowScale, colScale;
+    Matrix scaled;
+};
+template <class Matrix>
+Equilibrated<Matrix> equilibrate(const Matrix& S) {
+    using Scalar = typename Matrix::Scalar;
+    Equilibrated<Matrix> e;
+    e.rowScale = S.cwiseAbs().rowwise().maxCoeff().cwiseInverse();
+    const Matrix R = e.rowScale.template cast<Scalar>().asDiagonal() * S;
+    e.colScale = R.cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
+    e.scaled = R * e.colScale.template cast<Scalar>().asDiagonal();
+    return e;
+}
+
 // Fu(M, Delta) for the diagonal d of Delta, real or complex (the integrator block at complex s).
 template <class Scalar>
 Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> evaluateAtDiagonal(
@@ -329,13 +353,12 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> evaluateAtDiagonal(
     } else {
         // Rows and columns equilibrated first, so the singularity test does not depend on the
         // parameters' units.
-        Matrix S = Matrix::Identity(n, n) - a.A().template cast<Scalar>() * d.asDiagonal();
-        Eigen::VectorXd rowScale = S.cwiseAbs().rowwise().maxCoeff().cwiseInverse();
-        Matrix R = rowScale.template cast<Scalar>().asDiagonal() * S;
-        Eigen::VectorXd colScale = R.cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
-        Eigen::PartialPivLU<Matrix> lu(R * colScale.template cast<Scalar>().asDiagonal());
+        const Equilibrated<Matrix> S =
+            equilibrate<Matrix>(Matrix::Identity(n, n) - a.A().template cast<Scalar>() * d.asDiagonal());
+        Eigen::PartialPivLU<Matrix> lu(S.scaled);
         if (conditioning == Conditioning::Checked && !(lu.rcond() > kSingularRcond)) throw NumericalError(singular);
-        X = colScale.template cast<Scalar>().asDiagonal() * lu.solve(rowScale.template cast<Scalar>().asDiagonal() * B);
+        X = S.colScale.template cast<Scalar>().asDiagonal() *
+            lu.solve(S.rowScale.template cast<Scalar>().asDiagonal() * B);
     }
     Matrix G = a.D().template cast<Scalar>() + a.C().template cast<Scalar>() * (d.asDiagonal() * X);
     if (!G.allFinite()) throw NumericalError(singular);
@@ -347,8 +370,10 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
     return evaluateAtDiagonal<double>(a, a.deltaDiagonal(valueOf), conditioning);
 }
 
-Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
-                          Conditioning conditioning) {
+namespace {
+// The diagonal of Delta at real parameter values and complex 1/s.
+Eigen::VectorXcd complexDeltaDiagonal(const Lfr& a, const std::function<double(int)>& parameterValue,
+                                      std::complex<double> inverseS) {
     Eigen::VectorXcd d(a.n());
     Index k = 0;
     for (const auto& b : a.blocks()) {
@@ -357,7 +382,93 @@ Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parame
                                                                      : parameterValue(b.param));
         k += b.size;
     }
-    return evaluateAtDiagonal<std::complex<double>>(a, d, conditioning);
+    return d;
+}
+}  // namespace
+
+Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+                          Conditioning conditioning) {
+    return evaluateAtDiagonal<std::complex<double>>(a, complexDeltaDiagonal(a, parameterValue, inverseS), conditioning);
+}
+
+namespace {
+// LAPACK's LU with partial pivoting and solve, the routines behind NumPy's solve and Octave's
+// backslash (on this machine the same library: the system's LAPACK).
+extern "C" void dgesv_(const int* n, const int* nrhs, double* a, const int* lda, int* ipiv, double* b, const int* ldb,
+                       int* info);
+extern "C" void zgesv_(const int* n, const int* nrhs, std::complex<double>* a, const int* lda, int* ipiv,
+                       std::complex<double>* b, const int* ldb, int* info);
+extern "C" void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+extern "C" void zgetrf_(const int* m, const int* n, std::complex<double>* a, const int* lda, int* ipiv, int* info);
+extern "C" void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
+                        double* rcond, double* work, int* iwork, int* info);
+extern "C" void zgecon_(const char* norm, const int* n, const std::complex<double>* a, const int* lda,
+                        const double* anorm, double* rcond, std::complex<double>* work, double* rwork, int* info);
+
+// OpenBLAS (Debian's LAPACK of choice) starts threads of its own; the solves here are small, and
+// run in forked workers too, so it is kept to the calling thread where it is the LAPACK linked.
+void singleThreadedLapack() {
+    static const bool once = [] {
+        using SetThreads = void (*)(int);
+        if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+        return true;
+    }();
+    (void)once;
+}
+
+template <class Matrix>
+bool lapackSolve(Matrix S, Matrix& X) {  // solves S X = B, B given in X; false where S is singular
+    singleThreadedLapack();
+    const int n = static_cast<int>(S.rows()), nrhs = static_cast<int>(X.cols());
+    std::vector<int> pivots(static_cast<std::size_t>(n));
+    int info = 0;
+    if constexpr (std::is_same_v<typename Matrix::Scalar, double>)
+        dgesv_(&n, &nrhs, S.data(), &n, pivots.data(), X.data(), &n, &info);
+    else zgesv_(&n, &nrhs, S.data(), &n, pivots.data(), X.data(), &n, &info);
+    return info == 0;
+}
+
+// The reciprocal condition number (1-norm, LAPACK's estimate) of S; 0 where S is singular.
+template <class Matrix>
+double lapackRcond(Matrix S) {
+    singleThreadedLapack();
+    const int n = static_cast<int>(S.rows());
+    const double norm = S.cwiseAbs().colwise().sum().maxCoeff();
+    std::vector<int> pivots(static_cast<std::size_t>(n));
+    int info = 0;
+    double rcond = 0;
+    if constexpr (std::is_same_v<typename Matrix::Scalar, double>) {
+        dgetrf_(&n, &n, S.data(), &n, pivots.data(), &info);
+        std::vector<double> work(4 * static_cast<std::size_t>(n));
+        if (info == 0) dgecon_("1", &n, S.data(), &n, &norm, &rcond, work.data(), pivots.data(), &info);
+    } else {
+        zgetrf_(&n, &n, S.data(), &n, pivots.data(), &info);
+        std::vector<std::complex<double>> work(2 * static_cast<std::size_t>(n));
+        std::vector<double> real(2 * static_cast<std::size_t>(n));
+        if (info == 0) zgecon_("1", &n, S.data(), &n, &norm, &rcond, work.data(), real.data(), &info);
+    }
+    return info == 0 ? rcond : 0.0;
+}
+
+template <class Matrix>
+DenseSolve denseSolveAtDiagonal(const Lfr& a, const Eigen::Matrix<typename Matrix::Scalar, Eigen::Dynamic, 1>& d) {
+    using Scalar = typename Matrix::Scalar;
+    const Matrix S = Matrix::Identity(a.n(), a.n()) - a.A().template cast<Scalar>() * d.asDiagonal();
+    // The condition after equilibration: what no scaling of the parameters' units removes.
+    const double rcond = lapackRcond(equilibrate(S).scaled);
+    Matrix X = a.B().template cast<Scalar>();
+    if (!lapackSolve(S, X)) return {Eigen::MatrixXcd::Constant(a.rows(), a.cols(), INFINITY), INFINITY};
+    const Matrix G = a.D().template cast<Scalar>() + a.C().template cast<Scalar>() * (d.asDiagonal() * X);
+    return {G.template cast<std::complex<double>>(), rcond > 0 ? 1.0 / rcond : INFINITY};
+}
+}  // namespace
+
+DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& parameterValue,
+                                std::complex<double> inverseS) {
+    if (a.n() == 0) return {a.D().cast<std::complex<double>>(), 1.0};
+    // Real where Delta is (a static model), as a user's code would have it.
+    if (a.blockSize(kIntegratorBlock) == 0) return denseSolveAtDiagonal<MatrixXd>(a, a.deltaDiagonal(parameterValue));
+    return denseSolveAtDiagonal<Eigen::MatrixXcd>(a, complexDeltaDiagonal(a, parameterValue, inverseS));
 }
 
 Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf) {

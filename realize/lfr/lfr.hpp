@@ -99,6 +99,18 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
 // At complex s (the integrator block 1/s given as inverseS), the parameters real.
 Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning = Conditioning::Checked);
+// G as a user's code computes it: D + C Delta X with X from LAPACK's dense LU with partial pivoting
+// (gesv) of I - A Delta, neither equilibrated nor sparse (NumPy's solve, Octave's backslash), and
+// the condition number of I - A Delta with rows and columns equilibrated (1-norm, Eigen's estimate;
+// infinite where it is singular: the part of the condition no choice of units removes). lfrc's own evaluation above
+// equilibrates, so an ill-conditioned LFR can evaluate well there and badly in the user's hands: the accuracy check
+// compares both.
+struct DenseSolve {
+    Eigen::MatrixXcd value;
+    double condition;
+};
+DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& parameterValue,
+                                std::complex<double> inverseS);
 // Shared by evaluation and normalization: whether I - A Delta deserves a sparse LU (beyond small
 // sizes, mostly zeros, as realizations are), and that matrix for the diagonal d of Delta.
 bool worthSparse(const MatrixXd& A);
