@@ -109,6 +109,10 @@ endif()
 if(LFRC_FUZZ)
   add_executable(lfrc-fuzz-reader tests/fuzz/fuzz_reader.cpp)
   target_link_libraries(lfrc-fuzz-reader PRIVATE lfrc_cas -fsanitize=fuzzer)
+  # The export writers alone (the script and the escapes), not the whole library under the fuzzer.
+  add_executable(lfrc-fuzz-export tests/fuzz/fuzz_export.cpp realize/export/escape.cpp realize/export/matlab.cpp
+                                  realize/lfr/lfr.cpp)
+  target_link_libraries(lfrc-fuzz-export PRIVATE lfrc_cas LAPACK::LAPACK -fsanitize=fuzzer)
 endif()
 
 # --- C++ examples (examples/*.cpp), built here and run by the test suite ---

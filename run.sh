@@ -87,6 +87,17 @@ fuzz_readers() {
         { tail -40 build/fuzz/log; return 1; }
     grep -E "^Done" build/fuzz/log
     echo "run.sh: $FUZZ_RUNS fuzzed inputs to the readers, no crash, hang, leak or sanitizer report"
+    # The export writers, seeded with hostile names (quotes, newlines, %, control bytes, bad UTF-8).
+    cmake --build build/fuzz -j"$(nproc)" --target lfrc-fuzz-export >/dev/null
+    local names=build/fuzz/names
+    rm -rf "$names" && mkdir -p "$names"
+    printf 'demo\ndisp("INJECTED")\n%%' >"$names/newline"
+    printf "it's ; < & > \\N \001 \377 \316\261" >"$names/mixed"
+    ./build/fuzz/lfrc-fuzz-export -runs="$FUZZ_RUNS" -max_len=256 -timeout=10 -rss_limit_mb=2048 \
+        -artifact_prefix=build/fuzz/export- "$names" 2>build/fuzz/export.log ||
+        { tail -40 build/fuzz/export.log; return 1; }
+    grep -E "^Done" build/fuzz/export.log
+    echo "run.sh: $FUZZ_RUNS fuzzed names to the export writers, no code, control character or sanitizer report"
 }
 
 # The sources follow .clang-format.
