@@ -1,6 +1,9 @@
 // "Never stuck, never a crash": each hostile case ends quickly with a result or a clear error.
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "tests/support.hpp"
 
@@ -162,4 +165,48 @@ TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
     std::ifstream in(out);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains(" none ") && Catch::Contains("status=0"));
+}
+
+namespace {
+// The processes whose command line holds `marker` (the program and the workers it forked).
+int processesWith(const std::string& marker) {
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::ifstream in(entry.path() / "cmdline", std::ios::binary);
+        const std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        count += cmdline.find(marker) != std::string::npos && cmdline.find(std::string(LFRC_BINARY)) == 0;
+    }
+    return count;
+}
+}  // namespace
+
+TEST_CASE("a worker never outlives its parent: compare killed by SIGTERM or SIGKILL leaves no process",
+          "[cli][limits][signals]") {
+    std::string names, parameters;
+    const std::string sum = chainOf(24, &names);
+    for (std::size_t k = 0, start = 0; k <= names.size(); ++k)
+        if (k == names.size() || names[k] == ',') {
+            parameters += (parameters.empty() ? "\"" : ", \"") + names.substr(start, k - start) + "\"";
+            start = k + 1;
+        }
+    for (const char* signal : {"TERM", "KILL"}) {
+        // A file of its own per signal: its path tells this run's processes from any other.
+        const std::string model =
+            lfrc::test::writeTestFile("limits-orphans-" + std::string(signal) + ".json",
+                                      "{\"parameters\": [" + parameters + "], \"matrix\": [[\"" + sum + "\"]]}");
+        // compare's rows run in workers, whose try-hard searches fork workers of their own.
+        const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --workers 2 " + model +
+                                    " > /dev/null 2>&1 & p=$!; sleep 2; kill -" + signal + " $p; wait $p'";
+        INFO("SIGTERM or SIGKILL: " << signal);
+        CHECK(processesWith(model) == 0);
+        std::system(command.c_str());
+        int left = processesWith(model);
+        for (int wait = 0; wait < 50 && left > 0; ++wait) {  // the kernel's kill of the workers is asynchronous
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            left = processesWith(model);
+        }
+        CHECK(left == 0);
+    }
 }

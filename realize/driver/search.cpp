@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -109,7 +110,22 @@ struct Forked {
 Forked forkWithPipe(const std::string& what) {
     int pipefd[2];
     if (pipe(pipefd) != 0) throw NumericalError(what + ": cannot create a pipe");
+    const pid_t parent = getpid();
+    // Signals wait until the child has its own handling: a handler inherited from the parent (a test
+    // framework's, say) running inside fork's return in the child can deadlock on malloc's lock.
+    sigset_t all, previous;
+    sigfillset(&all);
+    sigprocmask(SIG_BLOCK, &all, &previous);
     const pid_t pid = fork();
+    if (pid == 0) {
+        // SIGTERM (a worker no longer needed) ends it, whatever handler the program installed. A
+        // worker never outlives its parent: the kernel kills it when the parent dies, by any signal
+        // or exit; the parent may have died before the request was made.
+        signal(SIGTERM, SIG_DFL);
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(1);
+    }
+    sigprocmask(SIG_SETMASK, &previous, nullptr);
     if (pid < 0) {
         close(pipefd[0]);
         close(pipefd[1]);
@@ -172,10 +188,8 @@ public:
 
 private:
     [[noreturn]] static void runWorker(const reduce::SearchSpace& space, int w, int workers, int fd) {
-        // The worker has its own copy of every GiNaC object. SIGTERM (a worker no longer needed) ends
-        // it, whatever handler the program installed.
+        // The worker has its own copy of every GiNaC object; Ctrl-C is its parent's to handle.
         signal(SIGINT, SIG_DFL);
-        signal(SIGTERM, SIG_DFL);
         FILE* out = fdopen(fd, "w");
         for (long t = w; t < space.candidates; t += workers) {
             std::string why;
