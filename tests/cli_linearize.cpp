@@ -59,6 +59,12 @@ TEST_CASE("linearize refuses what it cannot do, saying why", "[cli][linearize]")
     CHECK_THAT(pole.output, Catch::Contains("the Jacobian [df/dx df/du; dg/dx dg/du] entry (1,1) has a pole"));
     const auto route = runProgram("linearize " + example("marcos_cstr") + " --route numeric");
     CHECK(route.status == 2);
+    // The lft route realizes before the equilibrium is put in: no symbolic normalization first
+    // (it gave the CSTR a relative error of 4 against its Jacobian).
+    const auto first = runProgram("linearize " + example("marcos_cstr") + " --route lft --normalize-first");
+    CHECK(first.status == 1);
+    CHECK_THAT(first.output, Catch::Contains("--normalize-first does not go with --route lft"));
+    CHECK(runProgram("linearize " + example("marcos_cstr") + " --route symbolic --normalize-first").status == 0);
 }
 
 TEST_CASE("compare --linearize: every method by both routes, the bound of the Jacobian", "[cli][linearize]") {

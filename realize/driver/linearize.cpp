@@ -93,7 +93,14 @@ LinearizeResult linearizeModel(const cas::Model& model, LinearizationRoute route
         out.result = realizeModel(out.linearization.model, options);
         return out;
     }
-    if (options.normalize || options.normalizeFirst) out.linearization.model.checkNominalPoint();
+    // The nonlinear LFT holds states and inputs, which normalizing symbolically would map too, and
+    // whose equilibrium values enter the Jacobian only after the derivative: not that route's order.
+    if (options.normalizeFirst)
+        throw InputError(
+            "--normalize-first does not go with --route lft: the lft route realizes the nonlinear "
+            "model before the equilibrium is put in, so the Jacobian's parameters cannot be normalized "
+            "first; use --normalize (after the realization) or --route symbolic");
+    if (options.normalize) out.linearization.model.checkNominalPoint();
     return lftRoute(model, std::move(out), options);
 }
 

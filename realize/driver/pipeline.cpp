@@ -311,9 +311,19 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     const Minimization how = parseMinimization(options.minimize);
     if (how.kind != Minimization::Kind::None && result.unminimizedCheck.passed) {
         const auto minimizeStart = std::chrono::steady_clock::now();
-        Lfr minimized = minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
+        Lfr minimized = result.lfr;
         Verification minimizedCheck;
-        if (how.kind == Minimization::Kind::Approximate) {
+        std::string impossible;  // why the minimization could not be made
+        try {
+            minimized = minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
+        } catch (const NumericalError& e) {
+            // The approximation's Gramians need the spectral radius of A below 1, which a fraction's
+            // realization need not have without --normalize: the exact LFR stands.
+            impossible = e.what();
+        }
+        if (!impossible.empty()) {
+            minimizedCheck.failure = impossible;
+        } else if (how.kind == Minimization::Kind::Approximate) {
             // An approximation has no error bound: it is judged by an estimate of its worst error
             // (sampling and local maximization) against the budget.
             VerifyOptions check = options.verify;
@@ -335,8 +345,9 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
             result.lfr = minimized;
             result.check = minimizedCheck;
         } else {
-            result.minimizationNote =
-                "the minimization lost accuracy (" + minimizedCheck.failure + "): the LFR before minimization is kept";
+            result.minimizationNote = std::string(impossible.empty() ? "the minimization lost accuracy ("
+                                                                     : "the minimization could not be made (") +
+                                      minimizedCheck.failure + "): the LFR before minimization is kept";
         }
     }
     result.seconds = seconds;
