@@ -58,6 +58,10 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"max_error", result.check.maxAbsoluteError},
              {"max_relative_error", result.check.maxRelativeError},
              {"samples", result.check.samples},
+             {"condition", result.check.worstCondition},
+             {"dense_solve_error", result.check.denseSolveError},
+             {"ill_conditioned", result.check.illConditioned()},
+             {"dense_samples", result.check.denseSamples},
              {"tolerance", result.check.tolerance},
              {"verified", result.check.passed}};
     if (!result.check.passed) out["failure"] = result.check.failure;
@@ -152,6 +156,14 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
                      std::to_string(result.check.localEvaluations) + " more points: an estimate of the worst"
                : "")
        << ")\n";
+    if (result.check.denseSamples)
+        os << "condition " << cas::scientific(result.check.worstCondition, 1)
+           << " at worst for I - A Delta; a dense solve (LAPACK, as NumPy and Octave) gives relative error "
+           << cas::scientific(result.check.denseSolveError, 1) << " (at " << result.check.denseSamples
+           << " of the points)\n";
+    if (result.check.illConditioned())
+        os << "warning   I - A Delta is ill-conditioned beyond double precision: rounding can cost every digit "
+              "at points the check did not try (normalize, reduce or try another method)\n";
     if (result.check.passed)
         os << "verified  relative error within the tolerance " << cas::scientific(result.check.tolerance) << "\n";
     else os << "FAILED    " << result.check.failure << "\n";
