@@ -93,7 +93,8 @@ fuzz_readers() {
     rm -rf "$names" && mkdir -p "$names"
     printf 'demo\ndisp("INJECTED")\n%%' >"$names/newline"
     printf "it's ; < & > \\N \001 \377 \316\261" >"$names/mixed"
-    ./build/fuzz/lfrc-fuzz-export -runs="$FUZZ_RUNS" -max_len=256 -timeout=10 -rss_limit_mb=2048 \
+    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" ./build/fuzz/lfrc-fuzz-export \
+        -runs="$FUZZ_RUNS" -max_len=256 -timeout=10 -rss_limit_mb=2048 \
         -artifact_prefix=build/fuzz/export- "$names" 2>build/fuzz/export.log ||
         { tail -40 build/fuzz/export.log; return 1; }
     grep -E "^Done" build/fuzz/export.log

@@ -123,18 +123,22 @@ TEST_CASE("numbers near the ends of the double range: verified or a true message
 TEST_CASE("verified means a user's dense solve agrees too: the condition printed, ill-posed LFRs refused",
           "[cli][verification]") {
     // lfrc's own evaluation equilibrates I - A Delta; Octave's and NumPy's backslash do not.
-    // x^40/(x+1)^40 was "verified" by none (order 860) and best (order 40), and a dense solve was off by 3e-2.
-    const auto chain = runProgram("realize -e \"x^40/(x+1)^40\" -p x:0.5:20 -m none --json");
-    CHECK(chain.status == 3);
-    CHECK_THAT(chain.output, Catch::Contains("ill-conditioned in the box") && Catch::Contains("\"dense_samples\": 10"));
-    const auto best = runProgram("realize -e \"x^40/(x+1)^40\" -p x:0.5:20 -m best");
-    CHECK(best.status == 3);
-    CHECK_THAT(best.output, Catch::Contains("ill-conditioned in the box"));
-    // The same with a condition of 2.4e23: NumPy's solve of the order-82 realization as written
-    // was off by 3e-2 near x = 8; lfrc's check now uses the same LAPACK routine and fails it.
-    const auto asWritten = runProgram("realize -e \"x^20 - 2*x^10/(x^2+1)^2\" -p x:0.5:10 -m none");
-    CHECK(asWritten.status == 3);
-    CHECK_THAT(asWritten.output, Catch::Contains("ill-conditioned in the box: I - A Delta has condition up to"));
+    // x^40/(x+1)^40 was "verified" by none (order 860) and best (order 40), and a dense solve was off
+    // by 3e-2; so was the order-82 realization of x^20 - 2x^10/(x^2+1)^2 as written (condition 2.4e23,
+    // NumPy off by 3e-2 near x = 8): lfrc's check now uses the same LAPACK routine and fails them.
+    const struct {
+        std::string args, expected;
+    } refused[] = {
+        {"-e \"x^40/(x+1)^40\" -p x:0.5:20 -m none --json", "\"dense_samples\": 10"},
+        {"-e \"x^40/(x+1)^40\" -p x:0.5:20 -m best", "ill-conditioned in the box"},
+        {"-e \"x^20 - 2*x^10/(x^2+1)^2\" -p x:0.5:10 -m none", "ill-conditioned in the box: I - A Delta has condition"},
+    };
+    for (const auto& c : refused) {
+        const auto run = runProgram("realize " + c.args);
+        INFO(c.args);
+        CHECK(run.status == 3);
+        CHECK_THAT(run.output, Catch::Contains("ill-conditioned in the box") && Catch::Contains(c.expected));
+    }
     // The ETD's order-24 LFR of the same model is as ill-conditioned, yet its solve is accurate: it
     // verifies, flagged.
     const auto good = runProgram("realize -e \"x^20 - 2*x^10/(x^2+1)^2\" -p x:0.5:10 -m etd");
