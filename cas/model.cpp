@@ -12,6 +12,7 @@
 #include "cas/expression.hpp"
 #include "cas/nonlinear.hpp"
 #include "cas/poles.hpp"
+#include "cas/tolerances.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;
@@ -301,6 +302,11 @@ void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std:
     system_ = s;
 }
 
+void Model::checkComplete() const {
+    if (!matrix_ && !system_ && !nonlinear_)
+        throw InputError("the model '" + name_ + "' has no matrix, descriptor system or dynamics yet (set_matrix)");
+}
+
 const GiNaC::matrix& Model::matrix() const {
     if (!matrix_) throw InputError("model '" + name_ + "' is a descriptor system, not a matrix");
     return *matrix_;
@@ -340,9 +346,21 @@ void Model::forEachMatrix(const std::function<void(const GiNaC::matrix&, const s
             visit(*m, label);
 }
 
+void checkNominalInside(const Parameter& p) {
+    const numeric margin = std::min(p.nominal - p.min, p.max - p.nominal) / (p.max - p.min);
+    if (margin.to_double() >= kNominalMargin) return;
+    throw InputError(std::string(toString(p.role)) + " '" + p.name + "': the nominal value " + toText(p.nominal) +
+                     " is at the end of its range [" + toText(p.min) + ", " + toText(p.max) +
+                     "], so it cannot be normalized to [-1, 1] with the nominal at 0 (the map of Hecker "
+                     "(2.31) would be constant); choose a nominal value inside the range, or do not normalize");
+}
+
 void Model::checkNominalPoint() const {
     exmap nominal;
-    for (const auto& p : parameters_) nominal[p.symbol] = p.nominal;
+    for (const auto& p : parameters_) {
+        if (p.role != Role::Substituted) checkNominalInside(p);
+        nominal[p.symbol] = p.nominal;
+    }
     auto check = [&](const GiNaC::matrix& m, const std::string& label) {
         for (unsigned i = 0; i < m.rows(); ++i)
             for (unsigned j = 0; j < m.cols(); ++j) {

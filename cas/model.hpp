@@ -41,6 +41,11 @@ struct Parameter {
     double magnitude() const;
 };
 
+// Normalization [Hecker, (2.31)] maps t = 0 to the nominal value, t = -1 and 1 to the ends: that is
+// a bijection of the box only with the nominal inside the range. Throws InputError where it lies at
+// an end (or within kNominalMargin of the width from one).
+void checkNominalInside(const Parameter& p);
+
 // [Hecker, §3.2]: the classes of matrices the passes distinguish.
 enum class EntryKind { Constant, Polynomial, Laurent, Rational };
 const char* toString(EntryKind kind);
@@ -115,6 +120,9 @@ public:
     std::vector<GiNaC::symbol> symbols() const;
 
     bool hasMatrix() const { return matrix_.has_value(); }
+    // A model built piece by piece (C++, Python) may have nothing to realize yet: InputError unless it
+    // has a matrix, a descriptor system or dynamics.
+    void checkComplete() const;
     // The model's matrix, substitutions expanded: what the model means. Throws for descriptor models.
     const GiNaC::matrix& matrix() const;
     // The matrix as written, substituted parameters kept as symbols: what a method sees first.
@@ -125,8 +133,9 @@ public:
 
     EntryKind classify(const GiNaC::ex& entry) const;
 
-    // Exact check that every entry is defined at the nominal point; throws lfrc::Error naming the
-    // first entry with a pole there.
+    // The checks before normalizing [Hecker, (2.31)]: every nominal value inside its range
+    // (checkNominalInside) and every entry defined at the nominal point (exact); throws InputError
+    // naming the first parameter or entry that fails.
     void checkNominalPoint() const;
 
     // Well-posedness over the box: InputError naming the entry, the factor of its denominator and

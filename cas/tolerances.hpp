@@ -14,4 +14,8 @@ constexpr double kVerifyTolerance = 1e-8;
 // The accuracy check's default number of sample points: --samples.
 constexpr int kVerifySamples = 200;
 
+// Normalization needs the nominal value inside its range: closer to an end than this fraction of the
+// width, the map (2.31) degenerates (at the end it is constant: delta(t) = nominal for every t).
+constexpr double kNominalMargin = 1e-9;
+
 }  // namespace lfrc::cas

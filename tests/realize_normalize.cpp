@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include "cas/error.hpp"
+#include "realize/check/reference.hpp"
+#include "realize/check/verify.hpp"
 #include "realize/lfr/lfr.hpp"
 #include "realize/lfr/normalize.hpp"
 
@@ -41,4 +43,48 @@ TEST_CASE("normalizing an LFR with a pole at the nominal point is an error", "[r
     Lfr pole = inverse(add(elementary(0), constantLfr(MatrixXd::Constant(1, 1, -1.5))));
     std::vector<NormalizationMap> maps{{1.5, 0.5, 0.0}};
     CHECK_THROWS_WITH(normalize(pole, maps), Catch::Contains("pole at the nominal point"));
+}
+
+TEST_CASE("a nominal value at an end of its range is refused: the map (2.31) would be constant",
+          "[realize][normalize]") {
+    cas::Model model("boundary");
+    model.addParameter("mu", GiNaC::numeric(1, 2), 1, 1);  // road adhesion: nominal 1 in [0.5, 1]
+    model.addParameter("x", 1, 2, GiNaC::numeric(3, 2));
+    model.setMatrix({{"mu*x + mu^2", "x"}});
+    CHECK_THROWS_WITH(model.checkNominalPoint(), Catch::Contains("parameter 'mu'") &&
+                                                     Catch::Contains("at the end of its range") &&
+                                                     Catch::Contains("do not normalize"));
+    CHECK_THROWS_AS(normalizationMaps(model), InputError);
+    // Numerically at the end (within 1e-9 of the width): refused as well; just inside: a bijection.
+    cas::Model near("near");
+    near.addParameter("mu", 0, 1, GiNaC::numeric(999999999999LL, 1000000000000LL));
+    CHECK_THROWS_AS(normalizationMaps(near), InputError);
+    cas::Model inside("inside");
+    inside.addParameter("mu", 0, 1, GiNaC::numeric(999, 1000));
+    const auto map = normalizationMaps(inside).at(0);
+    CHECK(map(-1) == Approx(0).margin(1e-15));
+    CHECK(map(0) == Approx(0.999));
+    CHECK(map(1) == Approx(1));
+}
+
+TEST_CASE("the check samples the physical box, the LFR's coordinates through the inverse map",
+          "[realize][normalize][verify]") {
+    // A nominal close to the top: the map crowds most of [-1, 1] near the nominal, the box is still
+    // sampled evenly (a map that missed part of the box could not verify).
+    cas::Model model("skewed");
+    model.addParameter("mu", GiNaC::numeric(1, 2), 1, GiNaC::numeric(99, 100));
+    model.setMatrix({{"mu"}});
+    const auto set = samplePoints(model, modelReference(model), true, false, 400, 1);
+    REQUIRE(set.points.size() == 400);
+    int lowerHalf = 0;
+    const auto map = normalizationMaps(model).at(0);
+    for (const auto& point : set.points) {
+        const double value = static_cast<double>(point.values.at(0));
+        CHECK(value >= 0.5);
+        CHECK(value <= 1.0);
+        lowerHalf += value < 0.75;
+        CHECK(map(point.lfrValues.at(0)) == Approx(value).epsilon(1e-12));
+    }
+    CHECK(lowerHalf > 150);  // uniform in [0.5, 1]: about 200 of 400 below 0.75
+    CHECK(lowerHalf < 250);
 }

@@ -26,17 +26,20 @@ constexpr int kAttemptsPerSample = 20;
 }  // namespace
 
 namespace {
-// The point of the box that normalized coordinates t stand for (the model's values and the LFR's).
-void placePoint(const cas::Model& model, const std::vector<NormalizationMap>& maps, bool normalized,
-                const std::vector<double>& t, SamplePoint& point) {
+// The point of the physical box at box coordinates t in [-1, 1]^k (affine: lo at -1, hi at 1), the
+// model's values there and the LFR's coordinates (t = map^-1(delta) if normalized). The box is
+// sampled itself, never the image of the map, so a map that does not cover it cannot verify.
+void placePoint(const cas::Model& model, const std::vector<NormalizationMap>& maps, const std::vector<double>& t,
+                SamplePoint& point) {
     const auto& parameters = model.parameters();
     point.values.clear();
     point.lfrValues.clear();
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         const double lo = parameters[i].min.to_double(), hi = parameters[i].max.to_double();
         const double s = (t[i] + 1) / 2;  // lo (1 - s) + hi s: no overflow for ranges near the double limit
-        point.values.push_back(normalized ? maps[i](t[i]) : lo * (1 - s) + hi * s);
-        point.lfrValues.push_back(normalized ? t[i] : static_cast<double>(point.values.back()));
+        const double value = lo * (1 - s) + hi * s;
+        point.values.push_back(value);
+        point.lfrValues.push_back(maps.empty() ? value : maps[i].inverse(value));
     }
 }
 }  // namespace
@@ -44,7 +47,7 @@ void placePoint(const cas::Model& model, const std::vector<NormalizationMap>& ma
 SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool normalized, bool dynamic, int count,
                        std::uint64_t seed) {
     const auto& parameters = model.parameters();
-    const auto maps = normalizationMaps(model);
+    const auto maps = coordinateMaps(model, normalized);
     std::mt19937_64 gen(seed);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0), laplace(0.5, 5.0);
     SampleSet set;
@@ -53,7 +56,7 @@ SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool
         SamplePoint point;
         std::vector<double> t(parameters.size());
         for (auto& x : t) x = uniform(gen);
-        placePoint(model, maps, normalized, t, point);
+        placePoint(model, maps, t, point);
         if (dynamic) {
             const double magnitude = laplace(gen);
             const bool imaginary = attempt % 2 == 1;
@@ -75,10 +78,9 @@ Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point) {
     return evaluate(lfr, parameter, Conditioning::Unchecked).cast<std::complex<double>>();
 }
 
-Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const cas::Model& model, bool normalized,
+Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<NormalizationMap>& maps,
                                   const std::vector<double>& values, std::complex<double> inverseS) {
-    const auto maps = normalizationMaps(model);
-    auto coordinate = [&](int p) { return normalized ? maps.at(p).inverse(values.at(p)) : values.at(p); };
+    auto coordinate = [&](int p) { return maps.empty() ? values.at(p) : maps.at(p).inverse(values.at(p)); };
     if (lfr.blockSize(kIntegratorBlock) > 0) return evaluate(lfr, coordinate, inverseS);
     return evaluate(lfr, coordinate).cast<std::complex<double>>();
 }
@@ -105,16 +107,12 @@ std::pair<double, double> errorAt(const Lfr& lfr, const SamplePoint& point) {
     }
 }
 
-// The normalized coordinates of a sample point.
-std::vector<double> coordinatesOf(const cas::Model& model, bool normalized, const SamplePoint& point) {
+// The box coordinates of a sample point (the t that placePoint maps to it).
+std::vector<double> boxCoordinatesOf(const cas::Model& model, const SamplePoint& point) {
     std::vector<double> t;
     for (std::size_t i = 0; i < model.parameters().size(); ++i) {
-        if (normalized) {
-            t.push_back(point.lfrValues[i]);
-            continue;
-        }
         const double lo = model.parameters()[i].min.to_double(), hi = model.parameters()[i].max.to_double();
-        t.push_back(hi > lo ? 2 * (point.lfrValues[i] - lo) / (hi - lo) - 1 : 0);
+        t.push_back(2 * (static_cast<double>(point.values[i]) - lo) / (hi - lo) - 1);
     }
     return t;
 }
@@ -142,15 +140,15 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
     check.set =
         samplePoints(model, reference, normalized, lfr.blockSize(kIntegratorBlock) > 0, options.samples, options.seed);
     result.replaced = check.set.replaced;
+    const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
+                             : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples
+                                                              : 0;
     for (const auto& point : check.set.points) {
         ++result.samples;
         const auto [absolute, relative] = errorAt(lfr, point);
         check.relativeErrors.push_back(relative);
         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
         result.maxRelativeError = std::max(result.maxRelativeError, relative);
-        const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
-                                 : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples
-                                                                  : 0;
         if (result.denseSamples < denseSamples) {
             const DenseSolve dense = evaluateByDenseSolve(
                 lfr, [&](int p) { return point.lfrValues.at(p); }, point.inverseS);
@@ -198,10 +196,10 @@ Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference
     std::vector<std::pair<double, std::size_t>> ranked;
     for (std::size_t k = 0; k < set.points.size(); ++k) ranked.push_back({check.relativeErrors[k], k});
     std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    const auto maps = normalizationMaps(model);
+    const auto maps = coordinateMaps(model, normalized);
     for (int start = 0; start < std::min<int>(starts, static_cast<int>(ranked.size())); ++start) {
         SamplePoint point = set.points[ranked[start].second];
-        std::vector<double> t = coordinatesOf(model, normalized, point);
+        std::vector<double> t = boxCoordinatesOf(model, point);
         double best = ranked[start].first;
         // Pattern search: a step along each coordinate both ways, halved when nothing improves.
         for (double step = 0.25; step >= 1.0 / 1024; step /= 2) {
@@ -213,7 +211,7 @@ Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference
                         trial[i] = std::clamp(trial[i] + direction * step, -1.0, 1.0);
                         if (trial[i] == t[i]) continue;
                         SamplePoint candidate = point;
-                        placePoint(model, maps, normalized, trial, candidate);
+                        placePoint(model, maps, trial, candidate);
                         candidate.model = reference(candidate.values, candidate.inverseS);
                         ++result.localEvaluations;
                         if (!candidate.model.allFinite()) continue;

@@ -10,6 +10,7 @@
 #include "cas/tolerances.hpp"
 #include "realize/check/reference.hpp"
 #include "realize/lfr/lfr.hpp"
+#include "realize/lfr/normalize.hpp"
 
 namespace lfrc::realize {
 
@@ -66,18 +67,19 @@ struct SampleSet {
     int replaced = 0;                 // points at a pole of the model, replaced by others
 };
 
-// t uniform in [-1, 1]^k; delta = map(t) for a normalized LFR, else the point of [min, max] that t
-// stands for. With an integrator block s alternates between the real axis and the imaginary axis:
-// s in [0.5, 5], s = j omega with omega in [0.5, 5]. Fewer than `count` points when the model is not
-// finite at 20 random points per point asked for.
+// delta uniform in the box [min, max]^k; the LFR's coordinates are delta itself, or t = map^-1(delta)
+// for a normalized LFR (the box is sampled, not the image of the map). With an integrator block s alternates between
+// the real axis and the imaginary axis: s in [0.5, 5], s = j omega with omega in [0.5, 5]. Fewer than `count` points
+// when the model is not finite at 20 random points per point asked for.
 SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool normalized, bool dynamic, int count,
                        std::uint64_t seed);
 
 // The LFR at one sample point (complex only through s).
 Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point);
-// The LFR of the model at physical parameter values (a normalized LFR at t = map^-1(delta)) and, with
-// an integrator block, at 1/s; lfrc::Error when I - A Delta is singular there.
-Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const cas::Model& model, bool normalized,
+// The LFR at physical parameter values (normalized by `maps`, one per parameter: at t = map^-1(delta);
+// none: the LFR holds the parameters themselves) and, with an integrator block, at 1/s; lfrc::Error
+// when I - A Delta is singular there.
+Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<NormalizationMap>& maps,
                                   const std::vector<double>& values, std::complex<double> inverseS);
 
 // The LFR against the model at samplePoints(options.samples, options.seed).

@@ -6,6 +6,7 @@ namespace lfrc::realize {
 using namespace GiNaC;
 
 ExactNormalizationMap exactNormalizationMap(const cas::Parameter& p) {
+    cas::checkNominalInside(p);
     const numeric width = p.max - p.min;
     numeric alpha = (p.max * (p.nominal - p.min) - p.min * (p.max - p.nominal)) / width;
     numeric beta = ((p.nominal - p.min) - (p.max - p.nominal)) / width;
@@ -19,6 +20,10 @@ std::vector<NormalizationMap> normalizationMaps(const cas::Model& model) {
         maps.push_back({m.gamma.to_double(), m.alpha.to_double(), m.beta.to_double()});
     }
     return maps;
+}
+
+std::vector<NormalizationMap> coordinateMaps(const cas::Model& model, bool normalized) {
+    return normalized ? normalizationMaps(model) : std::vector<NormalizationMap>{};
 }
 
 Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {

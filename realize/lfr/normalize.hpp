@@ -16,9 +16,13 @@ struct ExactNormalizationMap {
     GiNaC::numeric gamma, alpha, beta;
 };
 
-// (2.31): gamma = nominal, alpha and beta from min, max, nominal.
+// (2.31): gamma = nominal, alpha and beta from min, max, nominal; refuses a nominal at an end of its
+// range (cas::checkNominalInside).
 ExactNormalizationMap exactNormalizationMap(const cas::Parameter& p);
 std::vector<NormalizationMap> normalizationMaps(const cas::Model& model);
+// The maps of an LFR's coordinates: the model's if the LFR is normalized, none if it holds the
+// parameters themselves.
+std::vector<NormalizationMap> coordinateMaps(const cas::Model& model, bool normalized);
 
 // [Hecker, Lemma 2.8] with E = I (special form): the constant block disappears, the parameter blocks become
 // the normalized t_i; an integrator block is kept as it is. Throws lfrc::Error on a pole at the
