@@ -125,10 +125,28 @@ Linearization linearization(const Model& nonlinear, const std::vector<std::pair<
     equations.insert(equations.end(), system.outputs.begin(), system.outputs.end());
     std::vector<int> variables = system.states;
     variables.insert(variables.end(), system.inputs.begin(), system.inputs.end());
+    // A pole at the equilibrium is the user's trim (or --at) putting it there: named, exit 1.
+    auto equationName = [&](std::size_t i) {
+        return i < system.states.size() ? "the dynamics of " + parameters[system.states[i]].name
+                                        : "the output " + system.outputNames.at(i - system.states.size());
+    };
+    auto where = [&]() {
+        std::string text;
+        for (const auto& [k, value] : system.trim)
+            text += (text.empty() ? "" : ", ") + parameters[k].name + " = " + toText(value);
+        for (const auto& [name, value] : fixed) text += (text.empty() ? "" : ", ") + name + " = " + toText(value);
+        return text.empty() ? std::string("the equilibrium") : "the equilibrium (trim and --at: " + text + ")";
+    };
     matrix J(equations.size(), variables.size());
     for (std::size_t i = 0; i < equations.size(); ++i)
-        for (std::size_t j = 0; j < variables.size(); ++j)
-            J(i, j) = out.atEquilibrium(equations[i].diff(parameters[variables[j]].symbol));
+        for (std::size_t j = 0; j < variables.size(); ++j) {
+            try {
+                J(i, j) = out.atEquilibrium(equations[i].diff(parameters[variables[j]].symbol));
+            } catch (const std::domain_error&) {  // GiNaC's division by zero in the substitution
+                throw InputError("trim: the derivative of " + equationName(i) + " by " + parameters[variables[j]].name +
+                                 " has a pole at " + where() + ", so the model cannot be linearized there");
+            }
+        }
     model.setMatrix(J);
     return out;
 }

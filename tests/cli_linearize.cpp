@@ -65,6 +65,17 @@ TEST_CASE("linearize refuses what it cannot do, saying why", "[cli][linearize]")
     CHECK(first.status == 1);
     CHECK_THAT(first.output, Catch::Contains("--normalize-first does not go with --route lft"));
     CHECK(runProgram("linearize " + example("marcos_cstr") + " --route symbolic --normalize-first").status == 0);
+    // A trim that puts the equilibrium on a pole: bad input naming the trim and the equation.
+    const std::string trimmed = lfrc::test::writeTestFile(
+        "trim-pole.json", R"({"states": [{"name": "x", "min": 2, "max": 4, "nominal": 3}], "inputs": ["u"],
+                              "dynamics": {"x": "1/(x-3) + x*u"}, "trim": {"x": "3"}})");
+    for (const std::string r : {"symbolic", "lft"}) {
+        const auto trim = runProgram("linearize " + trimmed + " --route " + r);
+        INFO(r);
+        CHECK(trim.status == 1);
+        CHECK_THAT(trim.output, Catch::Contains("the dynamics of x by x has a pole at the equilibrium (trim and "
+                                                "--at: x = 3)"));
+    }
 }
 
 TEST_CASE("compare --linearize: every method by both routes, the bound of the Jacobian", "[cli][linearize]") {
