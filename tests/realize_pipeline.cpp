@@ -224,3 +224,25 @@ TEST_CASE("the worst-error estimate: local maximization from the worst samples f
     CHECK(estimated.maxRelativeError > 1.2 * sampled.maxRelativeError);
     CHECK(estimated.maxRelativeError <= worstError(rough, m, reference, true, {2000, 2, 0.5}).maxRelativeError * 1.5);
 }
+
+TEST_CASE("the nodes of a realization do not depend on how GiNaC wrote a sign (--reduce-nodes is deterministic)",
+          "[realize][pipeline][reduce-nodes]") {
+    // -y*(z - y*(z - 1)) and y*(y*(z - 1) - z) are one expression; GiNaC writes it either way from
+    // run to run (which term leads a sum follows its hash order), the inner -z once as the term z
+    // of a sum with a minus in front and once as the product z*(-1). Held, the first keeps its form.
+    GiNaC::symbol y("y"), z("z");
+    const std::vector<GiNaC::symbol> parameters{y, z};
+    const GiNaC::ex one = GiNaC::mul(GiNaC::exvector{-1, y, z - y * (z - 1)}).hold(), other = y * (y * (z - 1) - z);
+    REQUIRE((one - other).expand().is_zero());
+    auto nodes = [&](const GiNaC::ex& e) {
+        std::vector<long> orders;
+        const Lfr lfr = realizeForm(reduce::Form::ofEntries(GiNaC::matrix{{e}}), parameters, kDefaultMaxOrder,
+                                    [&](const Lfr& node) {
+                                        orders.push_back(node.order());
+                                        return node;
+                                    });
+        orders.push_back(lfr.order());
+        return orders;
+    };
+    CHECK(nodes(one) == nodes(other));  // were 11 and 13 nodes
+}

@@ -54,6 +54,19 @@ Lfr realizeSigned(const ex& e, double sign, const std::vector<symbol>& parameter
         for (const auto& t : cas::sortedOperands(e)) terms.push_back(realizeSigned(t, sign, parameters, reduceNode));
         return reducedNode(sum(terms), reduceNode);
     }
+    if (is_a<GiNaC::mul>(e)) {
+        // c * f with one factor f that is no power: f scaled, as if f were written with the sign.
+        // GiNaC writes -z in a sum as z*(-1) in one run and as the term z with a minus in another:
+        // the realization (and the nodes --reduce-nodes sees) must not depend on which.
+        numeric c = 1;
+        std::vector<ex> factors;
+        for (const auto& f : e) {
+            if (is_a<numeric>(f)) c *= ex_to<numeric>(f);
+            else factors.push_back(f);
+        }
+        if (factors.size() == 1 && !is_a<GiNaC::power>(factors.front()))
+            return realizeSigned(factors.front(), sign * c.to_double(), parameters, reduceNode);
+    }
     double coefficient = sign;
     std::vector<Lfr> numerator, denominator;
     auto factor = [&](const ex& f) {
