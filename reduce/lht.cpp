@@ -429,7 +429,7 @@ SearchSpace lhtSearch(const matrix& m, const PassOptions& options) {
         return totalWrittenOrder(lhtForm(m, parameters, tiesOf(k, parameters)), parameters);
     };
     space.assemble = [m, parameters](const Winners& won) {
-        if (won.best[0] < 0) throw InputError("lht: no tie-break could be evaluated: " + won.firstFailure);
+        if (won.best[0] < 0) throw InputError("lht: no tie-break could be evaluated: " + won.failureReason());
         const LhtTies ties = tiesOf(won.best[0], parameters);
         Rewritten out{lhtForm(m, parameters, ties), {}};
         std::vector<std::size_t> byRank(parameters.size());

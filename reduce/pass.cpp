@@ -1,5 +1,6 @@
 #include "reduce/pass.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "cas/error.hpp"
@@ -32,12 +33,11 @@ void Winners::record(const SearchSpace& space, long candidate, long score, const
     }
 }
 
-Rewritten searchInProcess(const SearchSpace& space, double timeLimit) {
+Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::time_point deadline) {
     Winners winners(space.groups);
-    const auto start = std::chrono::steady_clock::now();
     long k = 0;
     for (; k < space.candidates; ++k) {
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeLimit) break;
+        if (k >= space.mandatory && std::chrono::steady_clock::now() > deadline) break;
         std::string why;
         const long score = scoreOrFailed(space, k, &why);
         winners.record(space, k, score, why);
@@ -48,6 +48,11 @@ Rewritten searchInProcess(const SearchSpace& space, double timeLimit) {
         out.choices.splitsSearched = std::min(out.choices.splitsSearched, k);
     }
     return out;
+}
+
+Rewritten ownSearch(SearchSpace space, std::chrono::steady_clock::time_point deadline) {
+    if (space.candidates <= kOwnSearchCandidates) space.mandatory = space.candidates;
+    return searchInProcess(space, deadline);
 }
 
 }  // namespace lfrc::reduce

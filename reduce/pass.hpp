@@ -3,6 +3,7 @@
 // as a SearchSpace; the driver (realize/driver) runs such searches in worker processes.
 #pragma once
 #include <ginac/ginac.h>
+#include <chrono>
 
 #include <functional>
 #include <string>
@@ -30,9 +31,11 @@ struct PassOptions {
     double svdTolerance = cas::kSvdTolerance;
     std::vector<double> magnitudes;                 // per parameter: the largest |value| in its box (numerical scaling)
     std::vector<std::pair<double, double>> ranges;  // per parameter: its box [min, max]
-    double timeLimit = 300;                         // seconds a search the pass runs itself may take (vs_etd's splits)
-    int beam = 1;                                   // --beam: the ETD's steps tried at each of its first decisions
-    bool exhaustive = false;                        // --exhaustive: the ETD tries every step, cut by a lower bound
+    // When a search the pass runs itself (vs_etd's splits, best's starts) stops with the best so far:
+    // the command's deadline, shared by every search under it.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    int beam = 1;             // --beam: the ETD's steps tried at each of its first decisions
+    bool exhaustive = false;  // --exhaustive: the ETD tries every step, cut by a lower bound
 };
 
 // What the ETD's exhaustive search tried (--exhaustive).
@@ -86,6 +89,9 @@ struct SearchSpace {
     long floor = -1;
     // Scores may carry a tie-break below the order: order = score / orderUnit.
     long orderUnit = 1;
+    // Candidates 0..mandatory-1 are scored whatever the deadline: a search cut short still has a
+    // result, and where they hold the method's own choice (best's starts), one no worse than it.
+    long mandatory = 1;
 };
 using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions& options);
 
@@ -102,9 +108,20 @@ struct Winners {
     long firstFailed = -1;        // the failed candidate of the lowest index, and why it failed
     std::string firstFailure;
     void record(const SearchSpace& space, long candidate, long score, const std::string& why = "");
+    // Why no candidate won, for the message of a search without a result (never empty).
+    std::string failureReason() const {
+        return firstFailure.empty() ? "none was scored before the search stopped" : firstFailure;
+    }
 };
 
-// The whole search in this process, candidate after candidate, until `timeLimit` seconds have passed.
-Rewritten searchInProcess(const SearchSpace& space, double timeLimit);
+// The whole search in this process, candidate after candidate, until the deadline.
+Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::time_point deadline);
+
+// A method's own search (its result without --tryhard: vs_etd's splits, best's starts) of at most
+// kOwnSearchCandidates candidates is scored whole whatever the deadline: on such models the method's
+// result does not depend on the budget, and a try-hard search cut short can fall back on it. A
+// larger one (a split of 40 variables) stops at the deadline after its first candidate.
+constexpr long kOwnSearchCandidates = 64;
+Rewritten ownSearch(SearchSpace space, std::chrono::steady_clock::time_point deadline);
 
 }  // namespace lfrc::reduce

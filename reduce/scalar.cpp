@@ -138,6 +138,7 @@ SearchSpace orderingSearch(const matrix& m, const EntryRewrite& rewrite, const P
     space.candidates = offset->back();
     space.groups = entries->size();
     space.what = "orderings";
+    space.mandatory = 0;  // an entry not reached keeps the pass's own ordering (assemble)
     space.groupOf = [locate](long t) { return locate(t).first; };
     space.score = [=](long t) {
         auto [e, rank] = locate(t);
@@ -152,10 +153,18 @@ SearchSpace orderingSearch(const matrix& m, const EntryRewrite& rewrite, const P
             const SearchedEntry& entry = (*entries)[e];
             const ex& original = m(entry.row, entry.col);
             Ordering ordering;
-            ex form = original;  // not reached before an interruption: the entry as it is
+            ex form = original;
             if (winners[e] >= 0) {
                 ordering = orderingOf(entry, locate(winners[e]).second, parameters);
                 form = rewrite(original, ordering);
+            }
+            // An entry the search did not reach, or not through (a time limit, Ctrl-C), keeps at least
+            // the pass's own ordering: a search cut short is never worse than no search.
+            const Ordering own = defaultOrdering(original, parameters);
+            const ex byOwn = rewrite(original, own);
+            if (winners[e] < 0 || totalWrittenOrder(byOwn, parameters) < totalWrittenOrder(form, parameters)) {
+                ordering = own;
+                form = byOwn;
             }
             chosen(entry.row, entry.col) = smallestForm(original, form, parameters);
             out.choices.orderings.push_back(

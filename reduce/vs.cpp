@@ -299,7 +299,7 @@ SearchSpace splitSpace(const matrix& m, const PassOptions& options, FactorMethod
     space.score = [formOf, options](long k) { return totalWrittenOrder(formOf(k), options.parameters); };
     space.assemble = [formOf, options, splitOf, count, skipped](const Winners& won) {
         const std::vector<long>& winners = won.best;
-        if (winners[0] < 0) throw InputError("variable splitting: no split could be evaluated: " + won.firstFailure);
+        if (winners[0] < 0) throw InputError("variable splitting: no split could be evaluated: " + won.failureReason());
         Rewritten out{formOf(winners[0]), {}};
         out.choices.split = describeSplit(splitOf(winners[0]), options.parameters);
         out.choices.splitsSearched = count;
@@ -386,7 +386,7 @@ SearchSpace elementwiseSpace(const matrix& m, const PassOptions& options, bool s
 }  // namespace
 
 Rewritten vsElementwise(const matrix& m, const PassOptions& options) {
-    return searchInProcess(elementwiseSpace(m, options, false), options.timeLimit);
+    return ownSearch(elementwiseSpace(m, options, false), options.deadline);
 }
 
 SearchSpace vsElementwiseSearch(const matrix& m, const PassOptions& options) {
@@ -394,7 +394,7 @@ SearchSpace vsElementwiseSearch(const matrix& m, const PassOptions& options) {
 }
 
 Rewritten vsEtd(const matrix& m, const PassOptions& options) {
-    return searchInProcess(splitSpace(m, options, false, FactorMethod::Etd), options.timeLimit);
+    return ownSearch(splitSpace(m, options, false, FactorMethod::Etd), options.deadline);
 }
 
 SearchSpace vsEtdSearch(const matrix& m, const PassOptions& options) {
@@ -402,7 +402,7 @@ SearchSpace vsEtdSearch(const matrix& m, const PassOptions& options) {
 }
 
 Rewritten vsLht(const matrix& m, const PassOptions& options) {
-    return searchInProcess(splitSpace(m, options, false, FactorMethod::Lht), options.timeLimit);
+    return ownSearch(splitSpace(m, options, false, FactorMethod::Lht), options.deadline);
 }
 
 SearchSpace vsLhtSearch(const matrix& m, const PassOptions& options) {

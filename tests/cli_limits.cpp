@@ -137,15 +137,47 @@ TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
     const auto plain = runProgram("realize -e " + sum40 + " -p " + names40 + " -m vs_etd --time-limit 1");
     CHECK(plain.status == 0);
     CHECK_THAT(plain.output, Catch::Contains("stopped by the time limit"));
-    std::string names12, product12;
-    for (int i = 0; i < 12; ++i) {
-        names12 += (i ? "," : "") + ("p" + std::to_string(i));
-        product12 += (i ? "*" : "") + ("(p" + std::to_string(i) + " + 1)");
+    // 8! orderings; an entry the search did not reach keeps the pass's own ordering, so the cut
+    // search costs what plain horner does (52 s on 12 such factors, 1 s on these 8).
+    std::string names8, product8;
+    for (int i = 0; i < 8; ++i) {
+        names8 += (i ? "," : "") + ("p" + std::to_string(i));
+        product8 += (i ? "*" : "") + ("(p" + std::to_string(i) + " + 1)");
     }
-    const auto orderings = runProgram("realize -e \"" + product12 + " + p0^2\" -p " + names12 +
+    const auto orderings = runProgram("realize -e \"" + product8 + " + p0^2\" -p " + names8 +
                                       " -m horner --tryhard --time-limit 1 --json --no-timing");
     CHECK(orderings.status == 0);
     CHECK_THAT(orderings.output, Catch::Contains("\"candidates\": 40320") && Catch::Contains("\"time limit\""));
+}
+
+namespace {
+long orderIn(const std::string& output) {
+    const auto at = output.find("\"order\": ");
+    return at == std::string::npos ? -1 : std::stol(output.substr(at + 9));
+}
+}  // namespace
+
+TEST_CASE("a search cut by its budget is no worse than no search, and every error has its reason",
+          "[cli][limits][budget]") {
+    const std::string generic = lfrc::test::examplePath("belcastro_generic");
+    for (const std::string method : {"horner", "best", "vs_etd", "lht", "nasa"}) {
+        INFO(method);
+        const auto own = runProgram("realize " + generic + " -m " + method + " --json --no-timing");
+        const auto cut =
+            runProgram("realize " + generic + " -m " + method + " --tryhard --time-limit 0.001 --json --no-timing");
+        REQUIRE(own.status == 0);
+        CHECK(cut.status == 0);  // was exit 1 with an empty reason: nothing scored before the deadline
+        CHECK(orderIn(cut.output) > 0);
+        CHECK(orderIn(cut.output) <= orderIn(own.output));  // horner was 721 at 0.3 s against 446
+    }
+    // One budget for the command: the pieces of a substituted model share it (it was one per piece).
+    const auto start = std::chrono::steady_clock::now();
+    const auto aoa = runProgram("realize " + lfrc::test::examplePath("marcos_aoa") +
+                                " -m best --tryhard --time-limit 2 --json --no-timing");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    CHECK(aoa.status == 0);
+    CHECK_THAT(aoa.output, Catch::Contains("\"interrupted\": \"time limit\""));
+    CHECK(seconds < 30);  // 2 s of search and the realization; without a shared budget 15 s at 5 s, 223 s at none
 }
 
 TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {

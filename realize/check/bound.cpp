@@ -189,6 +189,7 @@ matrix transferAt(const cas::DescriptorSystem& system, const numeric& s0) {
 }  // namespace
 
 OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmetic arithmetic) {
+    model.checkComplete();
     const auto& parameters = model.parameters();
     std::mt19937_64 gen(seed);
     matrix G;

@@ -80,7 +80,7 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
         chosen.best[0] = start.choice;
         out = method.search(m, own).assemble(chosen);
     } else if (start.tryHard) {
-        out = reduce::searchInProcess(method.search(m, own), own.timeLimit);
+        out = reduce::searchInProcess(method.search(m, own), own.deadline);
     } else if (start.blocks != StartingPoint::Blocks::Whole) {
         const bool rows = start.blocks == StartingPoint::Blocks::Rows;
         std::vector<reduce::Form> parts;
@@ -127,8 +127,10 @@ reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions
         const long written = std::min(reduce::totalWrittenOrder(form, options.parameters), kWrittenOrderTieBreak - 1);
         return reducedOrder(form, options, (*points)[k].reduceNodes) * kWrittenOrderTieBreak + written;
     };
+    // The starts of best without --tryhard come first in the deep search: both score them all.
+    space.mandatory = deep ? static_cast<long>(startingPoints(m, options, false).size()) : space.candidates;
     space.assemble = [m, options, points](const reduce::Winners& won) {
-        if (won.best[0] < 0) throw InputError("best: no starting point could be realized: " + won.firstFailure);
+        if (won.best[0] < 0) throw InputError("best: no starting point could be realized: " + won.failureReason());
         reduce::Rewritten out = startingForm(m, options, (*points)[won.best[0]]);
         out.choices.startsSearched = static_cast<long>(points->size());
         return out;
@@ -138,7 +140,7 @@ reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions
 }  // namespace
 
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options) {
-    return reduce::searchInProcess(startSpace(m, options, false), options.timeLimit);
+    return reduce::ownSearch(startSpace(m, options, false), options.deadline);
 }
 
 reduce::SearchSpace bestSearch(const GiNaC::matrix& m, const reduce::PassOptions& options) {

@@ -157,6 +157,7 @@ std::string rowText(const ComparisonRow& row) {
         w.text(r.search->stopped);
         w.integer(r.search->skipped);
         w.text(r.search->what);
+        w.integer(r.search->ownResultKept);
     }
     return w.str();
 }
@@ -191,6 +192,7 @@ void readRow(const std::string& text, const cas::Model& model, ComparisonRow& ro
         summary.stopped = in.text();
         summary.skipped = in.integer();
         summary.what = in.text();
+        summary.ownResultKept = in.integer() != 0;
         r.search = summary;
     }
     row.result = std::move(r);
@@ -246,12 +248,14 @@ Objective parseObjective(const std::string& text, const cas::Model& model) {
 }
 
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
+    model.checkComplete();
     checkSearchOptions(options.search);
     Comparison out;
     if (options.linearize) out.linearization = cas::linearization(model);
     const cas::Model& compared = out.compared(model);
     const Objective objective = parseObjective(options.objective, compared);
     out.objective = options.objective;
+    compared.checkNominalPoint();  // every row is normalized: refused once, not in every row
     if (!options.allowPoles) {
         if (options.linearize) model.checkPolesInBox();  // the lft rows realize the nonlinear model
         out.wellPosedness = compared.checkPolesInBox();
@@ -294,6 +298,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     // The methods in worker processes, one per core; a method's own search runs in its worker.
     CompareOptions inner = options;
     inner.search.workers = 1;
+    inner.search = withDeadline(inner.search);  // one budget for the table: the rows run side by side
     inner.search.progress = false;
     const std::optional<long> floor = out.bound ? std::optional<long>(out.bound->lowerBound) : std::nullopt;
     const int workers = workerCount(options.search.workers);

@@ -86,8 +86,10 @@ LinearizeResult lftRoute(const cas::Model& model, LinearizeResult out, const Rea
 
 LinearizeResult linearizeModel(const cas::Model& model, LinearizationRoute route,
                                const std::vector<std::pair<std::string, GiNaC::numeric>>& fixed,
-                               const RealizeOptions& options) {
-    checkRealizeOptions(options);
+                               const RealizeOptions& given) {
+    checkRealizeOptions(given);
+    RealizeOptions options = given;
+    options.search = withDeadline(given.search);  // one budget for both realizations of the lft route
     LinearizeResult out{cas::linearization(model, fixed), route, {}, std::nullopt, std::nullopt, std::nullopt};
     if (route == LinearizationRoute::Symbolic) {
         out.result = realizeModel(out.linearization.model, options);

@@ -58,6 +58,19 @@ Lfr numericalLfr(const Method& method, const GiNaC::matrix& m, const cas::Model&
         SearchOutcome outcome = runSearch(method.search(m, pass), options.search);
         result.search = outcome.summary;
         result.choices = std::move(outcome.rewritten.choices);
+        if (outcome.summary.stopped == "time limit") {
+            // Cut short: the order found so far against the method's own (no worse than no search).
+            NumericalRealization own = method.numerical(m, pass);
+            reduce::PassOptions searched = pass;
+            searched.ordering = result.choices.parameterOrder;
+            NumericalRealization found = method.numerical(m, searched);
+            NumericalRealization& kept = found.lfr.order() <= own.lfr.order() ? found : own;
+            if (&kept == &own) result.choices.parameterOrder.clear();
+            result.methodNote = std::move(kept.note);
+            if (!model.hasMatrix() && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible)
+                return mergeBlocks(leftFraction(kept.lfr, m.rows()));
+            return kept.lfr;
+        }
         pass.ordering = result.choices.parameterOrder;
     }
     NumericalRealization realization = method.numerical(m, pass);
@@ -74,11 +87,23 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
     const reduce::PassOptions pass = passOptions(model, options);
     reduce::Rewritten rewritten;
     if (options.tryHard) {
-        SearchOutcome outcome =
-            runSearch(withFloor(method.search(m, pass), model, options.knownLowerBound), options.search);
+        const reduce::SearchSpace space = withFloor(method.search(m, pass), model, options.knownLowerBound);
+        SearchOutcome outcome = runSearch(space, options.search);
         rewritten = std::move(outcome.rewritten);
         if (!rewritten.choices.split.empty()) rewritten.choices.splitsSearched = outcome.summary.evaluated;
         result.search = outcome.summary;
+        if (outcome.summary.stopped == "time limit" && space.groups == 1 && space.orderUnit == 1) {
+            // Cut short by the time limit: no worse than the method without the search (its own
+            // searches score their first candidates whatever the budget: reduce::ownSearch; best's
+            // starts are among its mandatory candidates; an entry-wise search keeps the pass's own
+            // ordering for each entry it did not reach).
+            reduce::Rewritten own = method.rewrite(m, pass);
+            if (reduce::totalWrittenOrder(own.form, pass.parameters) <
+                reduce::totalWrittenOrder(rewritten.form, pass.parameters)) {
+                rewritten = std::move(own);
+                result.search->ownResultKept = true;
+            }
+        }
     } else {
         rewritten = method.rewrite(m, pass);
     }
@@ -143,7 +168,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
         out.magnitudes.push_back(p.magnitude());
         out.ranges.push_back({p.min.to_double(), p.max.to_double()});
     }
-    out.timeLimit = options.search.timeLimit;
+    out.deadline = deadlineOf(options.search);
     out.beam = options.beam;
     out.exhaustive = options.exhaustive;
     return out;
@@ -218,7 +243,10 @@ void checkRealizeOptions(const RealizeOptions& options) {
         throw InputError("--svd-tol must be a number in (0, 1), not " + std::to_string(options.svdTolerance));
 }
 
-RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& options) {
+RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given) {
+    model.checkComplete();
+    RealizeOptions options = given;
+    options.search = withDeadline(given.search);  // one budget for every search of this realization
     const Method& method = findMethod(options.method);
     checkRealizeOptions(options);
     if (options.normalizeFirst && model.hasSubstitutions())

@@ -2,7 +2,6 @@
 
 #include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,8 +14,11 @@
 
 #include "cas/error.hpp"
 #include "cas/interrupt.hpp"
+#include "cas/workers.hpp"
 
 namespace lfrc::realize {
+
+using Clock = std::chrono::steady_clock;
 
 ProgressLine::ProgressLine(bool enabled, double delay) : terminal_(enabled && isatty(STDERR_FILENO)), delay_(delay) {}
 
@@ -87,9 +89,10 @@ bool floorReached(const reduce::SearchSpace& space, const reduce::Winners& winne
            winners.bestScore[0] / space.orderUnit <= space.floor && scoredPrefix >= winners.best[0];
 }
 
-void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& interrupt, Progress& progress,
-                    double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
-    for (long t = 0; t < space.candidates && !interrupt.requested() && progress.elapsed() <= timeLimit; ++t) {
+void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& interrupt, Clock::time_point deadline,
+                    Progress& progress, reduce::Winners& winners, SearchSummary& summary) {
+    for (long t = 0;
+         t < space.candidates && !interrupt.requested() && (t < space.mandatory || Clock::now() <= deadline); ++t) {
         std::string why;
         const long score = reduce::scoreOrFailed(space, t, &why);
         winners.record(space, t, score, why);
@@ -101,40 +104,6 @@ void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& inte
     }
 }
 
-// A pipe and a forked process that writes into it: in the child pid is 0 and fd the write end,
-// in this process fd is the read end.
-struct Forked {
-    pid_t pid;
-    int fd;
-};
-Forked forkWithPipe(const std::string& what) {
-    int pipefd[2];
-    if (pipe(pipefd) != 0) throw NumericalError(what + ": cannot create a pipe");
-    const pid_t parent = getpid();
-    // Signals wait until the child has its own handling: a handler inherited from the parent (a test
-    // framework's, say) running inside fork's return in the child can deadlock on malloc's lock.
-    sigset_t all, previous;
-    sigfillset(&all);
-    sigprocmask(SIG_BLOCK, &all, &previous);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        // SIGTERM (a worker no longer needed) ends it, whatever handler the program installed. A
-        // worker never outlives its parent: the kernel kills it when the parent dies, by any signal
-        // or exit; the parent may have died before the request was made.
-        signal(SIGTERM, SIG_DFL);
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (getppid() != parent) _exit(1);
-    }
-    sigprocmask(SIG_SETMASK, &previous, nullptr);
-    if (pid < 0) {
-        close(pipefd[0]);
-        close(pipefd[1]);
-        throw NumericalError(what + ": cannot fork a worker");
-    }
-    close(pipefd[pid == 0 ? 0 : 1]);
-    return {pid, pipefd[pid == 0 ? 1 : 0]};
-}
-
 // Forked workers, each scoring every workers-th candidate and writing "candidate score [message]"
 // lines; killed (on an interruption or a throw) and reaped when the pool goes out of scope.
 class WorkerPool {
@@ -142,7 +111,7 @@ public:
     WorkerPool(const reduce::SearchSpace& space, int workers) {
         std::fflush(nullptr);
         for (int w = 0; w < workers; ++w) {
-            const Forked child = forkWithPipe("try-hard");
+            const cas::Forked child = cas::forkWithPipe("try-hard");
             if (child.pid == 0) runWorker(space, w, workers, child.fd);
             pids_.push_back(child.pid);
             fds_.push_back(child.fd);
@@ -208,8 +177,8 @@ private:
     std::vector<int> fds_;
 };
 
-void scoreInWorkers(const reduce::SearchSpace& space, int workers, const InterruptGuard& interrupt, Progress& progress,
-                    double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
+void scoreInWorkers(const reduce::SearchSpace& space, int workers, const InterruptGuard& interrupt,
+                    Clock::time_point deadline, Progress& progress, reduce::Winners& winners, SearchSummary& summary) {
     std::string internal;
     std::set<long> ahead;                // scored candidates beyond the prefix (workers score in index order, so few)
     long prefix = 0;                     // candidates 0..prefix-1 are all scored
@@ -222,7 +191,8 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
     {
         WorkerPool pool(space, workers);
         pool.collect(
-            interrupt, [&] { return progress.elapsed() > timeLimit || floorReached(space, live, prefix); },
+            interrupt,
+            [&] { return (prefix >= space.mandatory && Clock::now() > deadline) || floorReached(space, live, prefix); },
             [&](const std::string& line) {
                 long t = 0, score = 0;
                 int consumed = 0;
@@ -232,10 +202,8 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
                 live.record(space, t, score, why);
                 scored.push_back({t, score, why});
                 progress.update(++summary.evaluated);
-                if (space.floor >= 0) {
-                    ahead.insert(t);
-                    while (!ahead.empty() && *ahead.begin() == prefix) ahead.erase(prefix++);
-                }
+                ahead.insert(t);  // the prefix: for the floor and the mandatory candidates
+                while (!ahead.empty() && *ahead.begin() == prefix) ahead.erase(prefix++);
             });
     }
     // What workers scored beyond the first candidate at the floor is not counted: one process would
@@ -250,15 +218,14 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
     if (!internal.empty()) throw InternalError("in a try-hard worker: " + internal);
 }
 
-int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
-
 }  // namespace
 
 namespace {
 // This process's share of a distributed search, then the winners of all shares: the same winners and
 // counts as one process scoring every candidate in index order (stopping at the floor as it would).
 void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, const InterruptGuard& interrupt,
-                      Progress& progress, double timeLimit, reduce::Winners& winners, SearchSummary& summary) {
+                      Clock::time_point deadline, Progress& progress, reduce::Winners& winners,
+                      SearchSummary& summary) {
     using Op = Distribution::Operation;
     constexpr long kNone = std::numeric_limits<long>::max();
     std::vector<std::pair<long, long>> scored;  // (candidate, score) of this share
@@ -266,7 +233,7 @@ void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, c
     std::string internal;
     bool stopped = false;
     for (long t = d.rank; t < space.candidates; t += d.size) {
-        if (interrupt.requested() || progress.elapsed() > timeLimit) {
+        if (interrupt.requested() || (t >= space.mandatory && Clock::now() > deadline)) {
             stopped = true;
             break;
         }
@@ -327,13 +294,23 @@ void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, c
 }  // namespace
 
 void checkSearchOptions(const SearchOptions& options) {
-    const int most = kMaxWorkersPerCore * cores();
+    const int most = kMaxWorkersPerCore * cas::cores();
     if (options.workers < 0 || options.workers > most)
         throw InputError("--workers must be 0 (one per core) to " + std::to_string(most) + " (" +
                          std::to_string(kMaxWorkersPerCore) + " per core), not " + std::to_string(options.workers));
     if (!(options.timeLimit > 0 && options.timeLimit <= 1e7))
         throw InputError("--time-limit must be a number of seconds in (0, 1e7], not " +
                          std::to_string(options.timeLimit));
+}
+
+SearchOptions withDeadline(SearchOptions options) {
+    if (!options.deadline) options.deadline = deadlineOf(options);
+    return options;
+}
+
+Clock::time_point deadlineOf(const SearchOptions& options) {
+    if (options.deadline) return *options.deadline;
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeLimit));
 }
 
 namespace {
@@ -343,78 +320,6 @@ std::string stopReason(bool interrupted, bool complete) {
 }
 }  // namespace
 
-int workerCount(int workers) { return workers > 0 ? workers : cores(); }
-
-std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
-                            const std::function<void(long, std::optional<std::string>)>& onDone,
-                            const std::function<void(long)>& onStart) {
-    struct Running {
-        long task;
-        pid_t pid;
-        int fd;
-        std::string text;
-    };
-    std::vector<bool> started(count, false);
-    std::vector<Running> running;
-    bool forwarded = false;
-    long next = 0;
-    const int most = workerCount(workers);
-    std::fflush(nullptr);
-    while (next < count || !running.empty()) {
-        while (next < count && static_cast<int>(running.size()) < most && !InterruptGuard::requested()) {
-            const Forked child = forkWithPipe("a worker");
-            if (child.pid == 0) {  // the worker has its own copy of every GiNaC object
-                std::string text;
-                try {
-                    text = task(next);
-                } catch (...) {  // a task reports its own failures; anything else is a dead worker
-                    _exit(1);
-                }
-                // The length first: a result cut short (a crash) is told from a complete one.
-                const std::string framed = std::to_string(text.size()) + "\n" + text;
-                for (std::size_t at = 0; at < framed.size();) {
-                    const ssize_t n = write(child.fd, framed.data() + at, framed.size() - at);
-                    if (n <= 0) _exit(1);
-                    at += static_cast<std::size_t>(n);
-                }
-                _exit(0);
-            }
-            started[next] = true;
-            if (onStart) onStart(next);
-            running.push_back({next++, child.pid, child.fd, {}});
-        }
-        if (next < count && InterruptGuard::requested()) next = count;  // no more tasks after Ctrl-C
-        if (InterruptGuard::requested() && !forwarded) {
-            for (const auto& r : running) kill(r.pid, SIGINT);  // they stop with what they have
-            forwarded = true;
-        }
-        if (running.empty()) break;
-        std::vector<pollfd> polls;
-        for (const auto& r : running) polls.push_back({r.fd, POLLIN, 0});
-        if (poll(polls.data(), polls.size(), 200) < 0) continue;
-        for (std::size_t k = running.size(); k-- > 0;) {
-            if (!(polls[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-            char buf[65536];
-            const ssize_t n = read(running[k].fd, buf, sizeof buf);
-            if (n > 0) {
-                running[k].text.append(buf, static_cast<std::size_t>(n));
-                continue;
-            }
-            close(running[k].fd);
-            waitpid(running[k].pid, nullptr, 0);
-            std::optional<std::string> result;
-            const std::string& text = running[k].text;
-            const std::size_t newline = text.find('\n');
-            if (newline != std::string::npos && text.size() - newline - 1 == std::stoul(text.substr(0, newline)))
-                result = text.substr(newline + 1);
-            const long done = running[k].task;
-            running.erase(running.begin() + static_cast<long>(k));
-            onDone(done, std::move(result));
-        }
-    }
-    return started;
-}
-
 SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options) {
     checkSearchOptions(options);
     const int workers = static_cast<int>(std::min<long>(workerCount(options.workers), space.candidates));
@@ -422,15 +327,16 @@ SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& o
     summary.candidates = space.candidates;
     summary.what = space.what;
     reduce::Winners winners(space.groups);
+    const Clock::time_point deadline = deadlineOf(options);
     {
         InterruptGuard interrupt;
         Progress progress(options, space.candidates, space.what);
         if (options.distribution && options.distribution->size > 1) {
-            scoreDistributed(space, *options.distribution, interrupt, progress, options.timeLimit, winners, summary);
+            scoreDistributed(space, *options.distribution, interrupt, deadline, progress, winners, summary);
             if (interrupt.requested()) summary.stopped = "Ctrl-C";
         } else {
-            if (workers <= 1) scoreInProcess(space, interrupt, progress, options.timeLimit, winners, summary);
-            else scoreInWorkers(space, workers, interrupt, progress, options.timeLimit, winners, summary);
+            if (workers <= 1) scoreInProcess(space, interrupt, deadline, progress, winners, summary);
+            else scoreInWorkers(space, workers, interrupt, deadline, progress, winners, summary);
             summary.stopped =
                 stopReason(interrupt.requested(), summary.evaluated + summary.skipped == space.candidates);
         }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cas/workers.hpp"
 #include "reduce/pass.hpp"
 
 namespace lfrc::realize {
@@ -30,19 +31,27 @@ struct SearchOptions {
     int workers = 0;         // 0: one per core; at most kMaxWorkersPerCore per core
     bool progress = true;    // a progress line (with an estimate of the time left) on a terminal after a second
     double timeLimit = 300;  // seconds; then the search stops with the best found so far
+    // The command's budget: timeLimit from its start, set once (withDeadline) and shared by every
+    // search under it (the pieces of a substituted model, the rows of compare, best's starts).
+    std::optional<std::chrono::steady_clock::time_point> deadline;
     // Shared with other processes (no forked workers then); nullptr: this process alone.
     std::shared_ptr<const Distribution> distribution;
 };
 constexpr int kMaxWorkersPerCore = 4;
 // InputError naming the option when --workers or --time-limit is out of range.
 void checkSearchOptions(const SearchOptions& options);
+// The options with the deadline set, timeLimit from now, unless a caller set it already.
+SearchOptions withDeadline(SearchOptions options);
+// The deadline of the options (timeLimit from now when none was set).
+std::chrono::steady_clock::time_point deadlineOf(const SearchOptions& options);
 
 struct SearchSummary {
     long candidates = 0;
     long evaluated = 0;
-    std::string stopped;  // a search that stopped early, with the best so far: "Ctrl-C" or "time limit"
-    long skipped = 0;     // candidates left out because the best reached the lower bound (SearchSpace::floor)
-    std::string what;     // what a candidate is: "orderings", "splits", "starting points", ...
+    std::string stopped;         // a search that stopped early, with the best so far: "Ctrl-C" or "time limit"
+    bool ownResultKept = false;  // stopped by the time limit above the method's own result, which is kept
+    long skipped = 0;            // candidates left out because the best reached the lower bound (SearchSpace::floor)
+    std::string what;            // what a candidate is: "orderings", "splits", "starting points", ...
 };
 
 struct SearchOutcome {
@@ -70,16 +79,8 @@ private:
 
 SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options);
 
-// Independent tasks 0..count-1, each in a forked process of its own (at most `workers` at a time,
-// 0: one per core), its result a text handed to onDone(task, text) in this process as it arrives
-// (a task that died without a complete result: onDone(task, nullopt)). Ctrl-C (the flag of an
-// InterruptGuard the caller holds) starts no more tasks and passes SIGINT on to the running ones,
-// whose results are still collected. Returns whether each task was started.
-// onStart(task), when given, is called as each task is started.
-std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
-                            const std::function<void(long, std::optional<std::string>)>& onDone,
-                            const std::function<void(long)>& onStart = {});
-// The number of workers `workers` (0: one per core) stands for.
-int workerCount(int workers);
+// Worker processes (cas/workers.hpp), named here as the driver always has.
+using cas::runForked;
+using cas::workerCount;
 
 }  // namespace lfrc::realize

@@ -602,7 +602,7 @@ reduce::SearchSpace nasaSearch(const matrix& m, const reduce::PassOptions& optio
         return reduced.order() * (kLargestMaxOrder + 1) + lfr.order();
     };
     space.assemble = [permuted, fixed](const reduce::Winners& winners) {
-        if (winners.best[0] < 0) throw NumericalError("no parameter order gave an LFR: " + winners.firstFailure);
+        if (winners.best[0] < 0) throw NumericalError("no parameter order gave an LFR: " + winners.failureReason());
         reduce::Rewritten out;
         out.choices.parameterOrder = orderOf(permuted, fixed, winners.best[0]);
         return out;

@@ -1,0 +1,120 @@
+#include "cas/workers.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <thread>
+
+#include "cas/error.hpp"
+#include "cas/interrupt.hpp"
+
+namespace lfrc::cas {
+
+Forked forkWithPipe(const std::string& what) {
+    int pipefd[2];
+    if (pipe(pipefd) != 0) throw NumericalError(what + ": cannot create a pipe");
+    const pid_t parent = getpid();
+    // Signals wait until the child has its own handling: a handler inherited from the parent (a test
+    // framework's, say) running inside fork's return in the child can deadlock on malloc's lock.
+    sigset_t all, previous;
+    sigfillset(&all);
+    sigprocmask(SIG_BLOCK, &all, &previous);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        // SIGTERM (a worker no longer needed) ends it, whatever handler the program installed. A
+        // worker never outlives its parent: the kernel kills it when the parent dies, by any signal
+        // or exit; the parent may have died before the request was made.
+        signal(SIGTERM, SIG_DFL);
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(1);
+    }
+    sigprocmask(SIG_SETMASK, &previous, nullptr);
+    if (pid < 0) {
+        close(pipefd[0]);
+        close(pipefd[1]);
+        throw NumericalError(what + ": cannot fork a worker");
+    }
+    close(pipefd[pid == 0 ? 0 : 1]);
+    return {pid, pipefd[pid == 0 ? 1 : 0]};
+}
+
+int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+int workerCount(int workers) { return workers > 0 ? workers : cores(); }
+
+std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
+                            const std::function<void(long, std::optional<std::string>)>& onDone,
+                            const std::function<void(long)>& onStart) {
+    struct Running {
+        long task;
+        pid_t pid;
+        int fd;
+        std::string text;
+    };
+    std::vector<bool> started(count, false);
+    std::vector<Running> running;
+    bool forwarded = false;
+    long next = 0;
+    const int most = workerCount(workers);
+    std::fflush(nullptr);
+    while (next < count || !running.empty()) {
+        while (next < count && static_cast<int>(running.size()) < most && !InterruptGuard::requested()) {
+            const Forked child = forkWithPipe("a worker");
+            if (child.pid == 0) {  // the worker has its own copy of every GiNaC object
+                std::string text;
+                try {
+                    text = task(next);
+                } catch (...) {  // a task reports its own failures; anything else is a dead worker
+                    _exit(1);
+                }
+                // The length first: a result cut short (a crash) is told from a complete one.
+                const std::string framed = std::to_string(text.size()) + "\n" + text;
+                for (std::size_t at = 0; at < framed.size();) {
+                    const ssize_t n = write(child.fd, framed.data() + at, framed.size() - at);
+                    if (n <= 0) _exit(1);
+                    at += static_cast<std::size_t>(n);
+                }
+                _exit(0);
+            }
+            started[next] = true;
+            if (onStart) onStart(next);
+            running.push_back({next++, child.pid, child.fd, {}});
+        }
+        if (next < count && InterruptGuard::requested()) next = count;  // no more tasks after Ctrl-C
+        if (InterruptGuard::requested() && !forwarded) {
+            for (const auto& r : running) kill(r.pid, SIGINT);  // they stop with what they have
+            forwarded = true;
+        }
+        if (running.empty()) break;
+        std::vector<pollfd> polls;
+        for (const auto& r : running) polls.push_back({r.fd, POLLIN, 0});
+        if (poll(polls.data(), polls.size(), 200) < 0) continue;
+        for (std::size_t k = running.size(); k-- > 0;) {
+            if (!(polls[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+            char buf[65536];
+            const ssize_t n = read(running[k].fd, buf, sizeof buf);
+            if (n > 0) {
+                running[k].text.append(buf, static_cast<std::size_t>(n));
+                continue;
+            }
+            close(running[k].fd);
+            waitpid(running[k].pid, nullptr, 0);
+            std::optional<std::string> result;
+            const std::string& text = running[k].text;
+            const std::size_t newline = text.find('\n');
+            if (newline != std::string::npos && text.size() - newline - 1 == std::stoul(text.substr(0, newline)))
+                result = text.substr(newline + 1);
+            const long done = running[k].task;
+            running.erase(running.begin() + static_cast<long>(k));
+            onDone(done, std::move(result));
+        }
+    }
+    return started;
+}
+
+}  // namespace lfrc::cas

@@ -1,0 +1,36 @@
+// Worker processes: forked children that report through a pipe and never outlive their parent
+// (searches, compare's rows, the MAT-file v7.3 writer). Ctrl-C is an InterruptGuard's request.
+#pragma once
+#include <sys/types.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lfrc::cas {
+
+// A pipe and a forked process that writes into it: in the child pid is 0 and fd the write end,
+// in this process fd is the read end. The child ends on SIGTERM whatever handler the program
+// installed, and is killed by the kernel when its parent dies. NumericalError when it cannot fork.
+struct Forked {
+    pid_t pid;
+    int fd;
+};
+Forked forkWithPipe(const std::string& what);
+
+// The cores of this machine (at least 1), and the number of workers `workers` (0: one per core) stands for.
+int cores();
+int workerCount(int workers);
+
+// Independent tasks 0..count-1, each in a forked process of its own (at most `workers` at a time,
+// 0: one per core), its result a text handed to onDone(task, text) in this process as it arrives
+// (a task that died without a complete result: onDone(task, nullopt)). Ctrl-C (the flag of an
+// InterruptGuard the caller holds) starts no more tasks and passes SIGINT on to the running ones,
+// whose results are still collected. Returns whether each task was started.
+// onStart(task), when given, is called as each task is started.
+std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
+                            const std::function<void(long, std::optional<std::string>)>& onDone,
+                            const std::function<void(long)>& onStart = {});
+
+}  // namespace lfrc::cas
