@@ -10,12 +10,7 @@ namespace {
 using lfrc::test::runProgram;
 std::string example(const std::string& name) { return lfrc::test::examplePath(name); }
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using lfrc::test::readFile;
 
 }  // namespace
 

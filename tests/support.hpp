@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <string>
 #include <vector>
@@ -44,6 +45,14 @@ inline std::string writeTestFile(const std::string& fileName, const std::string&
     const std::string path = "/tmp/lfrc-test-" + fileName;
     std::ofstream(path, std::ios::binary) << text;
     return path;
+}
+
+// The bytes of a file (empty when it cannot be read).
+inline std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
 
 inline cas::Model example(const std::string& name) {

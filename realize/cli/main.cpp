@@ -19,6 +19,7 @@
 #include "realize/driver/pipeline.hpp"
 #include "realize/export/blocks.hpp"
 #include "realize/export/export.hpp"
+#include "realize/export/output_file.hpp"
 
 namespace {
 using namespace lfrc;
@@ -253,11 +254,11 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
         };
         switch (format) {
             case realize::ExportFormat::Json:
-                realize::writeTextFile(path, cli::jsonText(cli::resultJson(model, result, report)) + "\n");
+                realize::writeFileAtomically(path, cli::jsonText(cli::resultJson(model, result, report)) + "\n");
                 written.push_back(path + " (JSON)");
                 break;
             case realize::ExportFormat::Matlab:
-                realize::writeTextFile(path, realize::matlabScript(exported()));
+                realize::writeFileAtomically(path, realize::matlabScript(exported()));
                 written.push_back(path + " (MATLAB/Octave script)");
                 break;
             case realize::ExportFormat::Mat5:
@@ -270,6 +271,18 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
     }
     return written;
 }
+
+// The files a command writes, as (option, path), for checkDistinctOutputs.
+std::vector<std::pair<std::string, std::string>> outputPaths(
+    const OutputOptions& output, const std::vector<std::pair<std::string, std::string>>& pictures) {
+    std::vector<std::pair<std::string, std::string>> paths;
+    for (const auto& path : output.files) paths.push_back({"--output", path});
+    paths.insert(paths.end(), pictures.begin(), pictures.end());
+    return paths;
+}
+
+// A run whose LFR failed its check writes no file: an old file of that name is kept.
+const char* const kNothingWritten = "; no file was written";
 
 cas::Model commandModel(const RealizeCommand& c) {
     if (c.modelPath.empty() == c.expression.empty())
@@ -285,6 +298,7 @@ void prepare(RealizeCommand& c) {
     c.options.ordering = splitList(c.ordering, ',');
     c.options.coefficients = splitList(c.coefficients, ',');
     for (const auto& path : c.output.files) realize::exportFormat(path, c.output.format);  // refused before the work
+    realize::checkDistinctOutputs(outputPaths(c.output, {{"--tree", c.tree}}));
 }
 
 int runRealize(RealizeCommand& c) {
@@ -292,22 +306,25 @@ int runRealize(RealizeCommand& c) {
     const cas::Model model = commandModel(c);
     const auto result = realize::realizeModel(model, c.options);
     if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;
-    if (!c.tree.empty()) {
+    const bool writes = result.check.passed;
+    if (!c.tree.empty() && writes) {
         if (!result.form)
             throw InputError("--tree: the method " + result.method + " hands on no rewritten form (it is numerical)");
         realize::drawFormTree(*result.form, model, result.method, c.tree);
     }
-    const auto written = writeOutputs(model, result, result.method, c.output, c.options.verify, c.report);
+    const auto written = writes ? writeOutputs(model, result, result.method, c.output, c.options.verify, c.report)
+                                : std::vector<std::string>{};
     if (c.json) {
         std::cout << cli::jsonText(cli::resultJson(model, result, c.report)) << "\n";
     } else {
         std::cout << cli::resultText(model, result, c.report);
         for (const auto& w : written) std::cout << "written   " << w << "\n";
-        if (!c.tree.empty()) std::cout << "written   " << c.tree << " (the form as a tree)\n";
+        if (!c.tree.empty() && writes) std::cout << "written   " << c.tree << " (the form as a tree)\n";
         if (c.printMatrix) std::cout << cli::matrixText(model, result.lfr);
     }
     if (!result.check.passed) {
-        std::cerr << "lfrc: verification failed: " << result.check.failure << "\n";
+        const bool asked = !c.output.files.empty() || !c.tree.empty();
+        std::cerr << "lfrc: verification failed: " << result.check.failure << (asked ? kNothingWritten : "") << "\n";
         return kExitVerificationFailed;
     }
     return kExitSuccess;
@@ -323,6 +340,7 @@ int runBound(const BoundCommand& c) {
 
 int runCompare(const CompareCommand& c) {
     for (const auto& path : c.output.files) realize::exportFormat(path, c.output.format);  // refused before the work
+    realize::checkDistinctOutputs(outputPaths(c.output, {{"--tree", c.tree}, {"--plot", c.plot}}));
     const auto model = cas::readModelFile(c.modelPath, c.read.options());
     const auto comparison = realize::compareMethods(model, c.options);
     const cas::Model& compared = comparison.compared(model);
@@ -450,13 +468,19 @@ int runEval(EvalCommand& c) {
     cli::LoadedLfr loaded;
     if (!c.lfrPath.empty()) {
         loaded = cli::readLfrFile(c.lfrPath, model);
+        for (std::size_t p = 0; p < values.size(); ++p)
+            if (const auto& range = loaded.ranges[p];
+                range && !(range->first <= values[p] && values[p] <= range->second))
+                notes.push_back(model.parameters()[p].name + " = " + std::to_string(static_cast<double>(values[p])) +
+                                " lies outside the range [" + std::to_string(range->first) + ", " +
+                                std::to_string(range->second) + "] the LFR was made for");
     } else {
         const auto result = realize::realizeModel(model, c.realize.options);
-        loaded = {result.lfr, result.normalized, result.method};
+        loaded = {result.lfr, result.normalized, result.method, realize::coordinateMaps(model, result.normalized), {}};
     }
     const Eigen::MatrixXcd G = realize::modelReference(model)(values, inverseS);
-    const Eigen::MatrixXcd F = realize::evaluateAtValues(loaded.lfr, model, loaded.normalized,
-                                                         std::vector<double>(values.begin(), values.end()), inverseS);
+    const Eigen::MatrixXcd F =
+        realize::evaluateAtValues(loaded.lfr, loaded.maps, std::vector<double>(values.begin(), values.end()), inverseS);
     if (c.realize.json)
         std::cout << cli::jsonText(cli::evaluationJson(model, values, inverseS, G, F, loaded, notes)) << "\n";
     else std::cout << cli::evaluationText(model, values, inverseS, G, F, loaded, notes);
@@ -479,13 +503,15 @@ int runLinearize(LinearizeCommand& c) {
     for (const auto& r : results) {
         const cas::Model& jacobian = r.linearization.model;
         passed &= r.result.check.passed;
-        if (!c.realize.tree.empty()) {
+        const bool writes = r.result.check.passed;
+        if (!c.realize.tree.empty() && writes) {
             if (!r.result.form)
                 throw InputError("--tree: the lft route assembles M_bar of Lemma 1 and hands on no rewritten form");
             realize::drawFormTree(*r.result.form, jacobian, r.result.method, c.realize.tree);
         }
-        const auto written = writeOutputs(jacobian, r.result, r.result.method, c.realize.output,
-                                          c.realize.options.verify, c.realize.report);
+        const auto written = writes ? writeOutputs(jacobian, r.result, r.result.method, c.realize.output,
+                                                   c.realize.options.verify, c.realize.report)
+                                    : std::vector<std::string>{};
         if (c.realize.json) {
             json.push_back(cli::linearizationJson(model, r, c.realize.report));
             continue;
@@ -493,13 +519,14 @@ int runLinearize(LinearizeCommand& c) {
         std::cout << cli::linearizationText(model, r, c.showJacobian)
                   << cli::resultText(jacobian, r.result, c.realize.report);
         for (const auto& w : written) std::cout << "written   " << w << "\n";
-        if (!c.realize.tree.empty()) std::cout << "written   " << c.realize.tree << " (the form as a tree)\n";
+        if (!c.realize.tree.empty() && writes) std::cout << "written   " << c.realize.tree << " (the form as a tree)\n";
         if (c.realize.printMatrix) std::cout << cli::matrixText(jacobian, r.result.lfr);
         if (&r != &results.back()) std::cout << "\n";
     }
     if (c.realize.json) std::cout << cli::jsonText(results.size() == 1 ? json[0] : json) << "\n";
     if (!passed) {
-        std::cerr << "lfrc: verification failed\n";
+        const bool asked = !c.realize.output.files.empty() || !c.realize.tree.empty();
+        std::cerr << "lfrc: verification failed" << (asked ? kNothingWritten : "") << "\n";
         return kExitVerificationFailed;
     }
     return kExitSuccess;

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "cas/error.hpp"
 #include "realize/draw/draw.hpp"
 #include "realize/export/blocks.hpp"
 #include "realize/export/escape.hpp"
+#include "realize/export/output_file.hpp"
 
 namespace lfrc::realize {
 
@@ -155,21 +157,30 @@ void plotComparison(const Comparison& comparison, const cas::Model& given, const
     const double width = std::max(700.0, 230.0 + 70.0 * bars.size()), height = 420;
     const auto dot = path.rfind('.');
     const std::string format = dot == std::string::npos ? "" : path.substr(dot + 1);
+    // Drawn in memory and written by lfrc (atomically): cairo's own file writing leaves half a file
+    // on a full disk.
+    std::string bytes;
+    const cairo_write_func_t append = [](void* closure, const unsigned char* data, unsigned int length) {
+        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+        return CAIRO_STATUS_SUCCESS;
+    };
     cairo_surface_t* surface = nullptr;
-    if (format == "svg") surface = cairo_svg_surface_create(path.c_str(), width, height);
-    else if (format == "pdf") surface = cairo_pdf_surface_create(path.c_str(), width, height);
+    if (format == "svg") surface = cairo_svg_surface_create_for_stream(append, &bytes, width, height);
+    else if (format == "pdf") surface = cairo_pdf_surface_create_for_stream(append, &bytes, width, height);
     else if (format == "png")
         surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width), static_cast<int>(height));
     else throw InputError("--plot '" + path + "': the extension must be .svg, .png or .pdf");
     std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> owned(surface, cairo_surface_destroy);
-    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) throw InputError("--plot: cannot write '" + path + "'");
+    const auto failed = [&] { return InputError("--plot: cairo could not draw '" + path + "'"); };
+    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) throw failed();
     cairo_t* cr = cairo_create(surface);
     drawChart(cr, width, height, bars, names, bound, title);
     cairo_destroy(cr);
-    if (format == "png" && cairo_surface_write_to_png(surface, path.c_str()) != CAIRO_STATUS_SUCCESS)
-        throw InputError("--plot: cannot write '" + path + "'");
+    if (format == "png" && cairo_surface_write_to_png_stream(surface, append, &bytes) != CAIRO_STATUS_SUCCESS)
+        throw failed();
     cairo_surface_finish(surface);
-    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) throw InputError("--plot: cannot write '" + path + "'");
+    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) throw failed();
+    writeFileAtomically(path, bytes);
 }
 
 }  // namespace lfrc::realize

@@ -8,6 +8,7 @@
 #include "realize/draw/draw.hpp"
 #include "realize/export/blocks.hpp"
 #include "realize/export/escape.hpp"
+#include "realize/export/output_file.hpp"
 
 namespace lfrc::realize {
 
@@ -90,9 +91,15 @@ void drawFormTree(const reduce::Form& form, const cas::Model& model, const std::
     Drawing d{graph.get(), model, model.symbols()};
     addNode(d, form);
     if (gvLayout(context.get(), graph.get(), "dot") != 0) throw NumericalError("Graphviz could not lay out the tree");
-    const int rendered = gvRenderFilename(context.get(), graph.get(), format.c_str(), path.c_str());
+    // Rendered in memory and written by lfrc (atomically): Graphviz's own writing does not report a
+    // missing directory or a full disk.
+    char* data = nullptr;
+    unsigned int length = 0;
+    const int rendered = gvRenderData(context.get(), graph.get(), format.c_str(), &data, &length);
     gvFreeLayout(context.get(), graph.get());
-    if (rendered != 0) throw InputError("--tree: Graphviz could not write '" + path + "' as " + format);
+    std::unique_ptr<char, void (*)(char*)> owned(data, gvFreeRenderData);
+    if (rendered != 0 || !data) throw InputError("--tree: Graphviz could not render '" + path + "' as " + format);
+    writeFileAtomically(path, std::string(data, length));
 }
 
 }  // namespace lfrc::realize

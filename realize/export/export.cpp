@@ -1,7 +1,5 @@
 #include "realize/export/export.hpp"
 
-#include <fstream>
-
 #include "cas/error.hpp"
 #include "realize/check/reference.hpp"
 #include "realize/export/blocks.hpp"
@@ -17,7 +15,9 @@ ExportedLfr exportedLfr(const cas::Model& model, const Lfr& lfr, bool normalized
     out.lfr = lfr;
     out.maxRelativeError = maxRelativeError;
     for (const auto& b : lfr.blocks()) out.blockNames.push_back(blockName(model, b.param));
-    const auto maps = normalizationMaps(model);
+    // An LFR in the parameters themselves has the identity map t = p (gamma 0, alpha 1, beta 0).
+    const auto maps =
+        normalized ? normalizationMaps(model) : std::vector<NormalizationMap>(model.parameters().size(), {0, 1, 0});
     for (std::size_t i = 0; i < model.parameters().size(); ++i) {
         const auto& p = model.parameters()[i];
         out.parameters.push_back({p.name, p.min.to_double(), p.max.to_double(), p.nominal.to_double(), maps[i]});
@@ -44,13 +44,6 @@ ExportFormat exportFormat(const std::string& path, const std::string& format) {
     if (format.empty())
         throw InputError("output file '" + path + "': no format from its extension (.json, .m, .mat); give --format");
     throw InputError("--format '" + format + "': not json, m, mat or mat73");
-}
-
-void writeTextFile(const std::string& path, const std::string& text) {
-    std::ofstream file(path, std::ios::binary);
-    file << text;
-    file.close();
-    if (!file) throw InputError("cannot write '" + path + "'");
 }
 
 }  // namespace lfrc::realize

@@ -41,9 +41,8 @@ ExportFormat exportFormat(const std::string& path, const std::string& format);
 // at physical parameter values, the check's points, and where the toolboxes exist the Robust
 // Control Toolbox (ureal, lft) and LFR-toolbox objects.
 std::string matlabScript(const ExportedLfr& lfr);
-// The same variables in a MAT-file (v5, or v7.3 when libmatio has HDF5); lfrc::Error on failure.
+// The same variables in a MAT-file (v5, or v7.3 when libmatio has HDF5), written atomically and read
+// back (writeThroughTemporary); InputError with the library's own messages on failure.
 void writeMatFile(const std::string& path, const ExportedLfr& lfr, ExportFormat format);
-// Writes the .m script to the path; lfrc::Error when it cannot be written.
-void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace lfrc::realize

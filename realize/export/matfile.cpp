@@ -2,12 +2,18 @@
 // block list as a struct array (name, size, parameter, min, max, nominal, gamma, alpha, beta).
 #include <matio.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "cas/error.hpp"
+#include "cas/workers.hpp"
 #include "realize/export/export.hpp"
+#include "realize/export/output_file.hpp"
 
 namespace lfrc::realize {
 
@@ -56,15 +62,8 @@ Variable structArray(const char* name, const std::vector<const char*>& fields, s
     return s;
 }
 
-}  // namespace
-
-void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat format) {
-    LFRC_ASSERT(format == ExportFormat::Mat5 || format == ExportFormat::Mat73, "a MAT-file format");
-    const mat_ft version = format == ExportFormat::Mat73 ? MAT_FT_MAT73 : MAT_FT_MAT5;
-    std::unique_ptr<mat_t, int (*)(mat_t*)> file(Mat_CreateVer(path.c_str(), nullptr, version), Mat_Close);
-    if (!file)
-        throw InputError("cannot write the MAT-file '" + path + "'" +
-                         (format == ExportFormat::Mat73 ? " (v7.3 needs libmatio with HDF5)" : ""));
+// The variables of the file, in the order of the .m script.
+std::vector<Variable> matVariables(const ExportedLfr& e) {
     const Lfr& lfr = e.lfr;
     const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
     std::vector<Variable> variables;
@@ -123,11 +122,111 @@ void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat fo
     variables.push_back(dynamic ? complexArray("check_G", {rows, cols, count}, gRe, gIm)
                                 : realArray("check_G", {rows, cols, count}, gRe.data()));
     variables.push_back(scalar("check_max_relative_error", e.maxRelativeError));
-    for (const auto& v : variables) {
-        LFRC_ASSERT(v != nullptr, "libmatio created every variable");
-        if (Mat_VarWrite(file.get(), v.get(), MAT_COMPRESSION_NONE) != 0)
-            throw InputError("cannot write the variable '" + std::string(v->name) + "' to '" + path + "'");
+    return variables;
+}
+
+// What a library prints on stderr while it works (HDF5's error stack runs to a hundred lines),
+// kept to be one line of lfrc's message instead.
+class CapturedStderr {
+public:
+    CapturedStderr() : file_(std::tmpfile()) {
+        std::fflush(stderr);
+        saved_ = dup(2);
+        if (file_ && saved_ >= 0) dup2(fileno(file_), 2);
     }
+    ~CapturedStderr() {
+        restore();
+        if (file_) std::fclose(file_);
+    }
+    CapturedStderr(const CapturedStderr&) = delete;
+    CapturedStderr& operator=(const CapturedStderr&) = delete;
+    // The first line printed, if any (the rest is the library's stack).
+    std::string firstLine() {
+        if (!file_) return "";
+        std::fflush(stderr);
+        std::rewind(file_);
+        char line[512] = "";
+        if (!std::fgets(line, sizeof line, file_)) return "";
+        std::string text(line);
+        while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+        return text;
+    }
+
+private:
+    void restore() {
+        if (saved_ < 0) return;
+        std::fflush(stderr);
+        dup2(saved_, 2);
+        close(saved_);
+        saved_ = -1;
+    }
+    std::FILE* file_;
+    int saved_ = -1;
+};
+
+// Reads the file back as a user's reader would: every variable there, M of the size written.
+void checkMatFile(const std::string& file, const std::string& path, const ExportedLfr& e, std::size_t count) {
+    std::unique_ptr<mat_t, int (*)(mat_t*)> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY), Mat_Close);
+    auto bad = [&](const std::string& why) { return InputError("cannot write the MAT-file '" + path + "': " + why); };
+    if (!mat) throw bad("the file written cannot be read back");
+    std::size_t found = 0;
+    for (matvar_t* v; (v = Mat_VarReadNextInfo(mat.get())) != nullptr; ++found) {
+        const Variable info(v);
+        if (std::string(info->name) == "M" &&
+            (info->rank != 2 || info->dims[0] != static_cast<std::size_t>(e.lfr.M().rows()) ||
+             info->dims[1] != static_cast<std::size_t>(e.lfr.M().cols())))
+            throw bad("M read back is not of the size written");
+    }
+    if (found != count)
+        throw bad("read back " + std::to_string(found) + " of the " + std::to_string(count) + " variables written");
+}
+
+}  // namespace
+
+void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat format) {
+    LFRC_ASSERT(format == ExportFormat::Mat5 || format == ExportFormat::Mat73, "a MAT-file format");
+    const mat_ft version = format == ExportFormat::Mat73 ? MAT_FT_MAT73 : MAT_FT_MAT5;
+    const std::vector<Variable> variables = matVariables(e);
+    auto write = [&](const std::string& file) {
+        CapturedStderr library;
+        auto fail = [&](const std::string& what) {
+            const std::string said = library.firstLine();
+            return InputError("cannot write the MAT-file '" + path + "': " + what +
+                              (said.empty() ? "" : " (libmatio: " + said + ")"));
+        };
+        mat_t* created = Mat_CreateVer(file.c_str(), nullptr, version);
+        if (!created)
+            throw fail(format == ExportFormat::Mat73 ? "it cannot be created (v7.3 needs libmatio with HDF5)"
+                                                     : "it cannot be created");
+        std::unique_ptr<mat_t, int (*)(mat_t*)> mat(created, Mat_Close);
+        for (const auto& v : variables) {
+            LFRC_ASSERT(v != nullptr, "libmatio created every variable");
+            if (Mat_VarWrite(mat.get(), v.get(), MAT_COMPRESSION_NONE) != 0)
+                throw fail("the variable '" + std::string(v->name) + "' could not be written");
+        }
+        if (Mat_Close(mat.release()) != 0) throw fail("it could not be closed (the disk may be full)");
+    };
+    auto writeChecked = [&] {
+        writeThroughTemporary(path, write,
+                              [&](const std::string& file) { checkMatFile(file, path, e, variables.size()); });
+    };
+    if (format == ExportFormat::Mat5) return writeChecked();
+    // HDF5 prints a stack on its errors and again when it closes with a file left open (at exit):
+    // v7.3 is written in a process of its own, whose stderr is captured and whose exit runs nothing.
+    std::optional<std::string> outcome;
+    cas::runForked(
+        1, 1,
+        [&](long) {
+            try {
+                writeChecked();
+            } catch (const Error& error) {
+                return std::string(error.what());
+            }
+            return std::string();
+        },
+        [&](long, std::optional<std::string> text) { outcome = std::move(text); });
+    if (!outcome) throw InputError("cannot write the MAT-file '" + path + "': its writer process died");
+    if (!outcome->empty()) throw InputError(*outcome);
 }
 
 }  // namespace lfrc::realize
