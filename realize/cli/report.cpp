@@ -1,7 +1,10 @@
 #include "realize/cli/report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "cas/error.hpp"
@@ -22,12 +25,17 @@ using namespace lfrc::realize;
 using Json = nlohmann::ordered_json;
 
 Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
-    const auto maps = normalizationMaps(model);
+    const auto maps = coordinateMaps(model, normalized);
     Json blocks = Json::array();
     for (const auto& b : lfr.blocks()) {
         Json block{{"name", blockName(model, b.param)}, {"size", b.size}};
         if (b.param >= 0) block["role"] = cas::toString(model.parameters()[b.param].role);
         if (normalized && b.param >= 0) {
+            // The range with its map: a file read back (eval --lfr) is checked and evaluated by them.
+            const auto& p = model.parameters()[b.param];
+            block["min"] = p.min.to_double();
+            block["max"] = p.max.to_double();
+            block["nominal"] = p.nominal.to_double();
             block["gamma"] = maps[b.param].gamma;
             block["alpha"] = maps[b.param].alpha;
             block["beta"] = maps[b.param].beta;
@@ -119,6 +127,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
                  {"skipped", result.search->skipped},
                  {"what", result.search->what},
                  {"interrupted", result.search->stopped.empty() ? Json(false) : Json(result.search->stopped)},
+                 {"own_result_kept", result.search->ownResultKept},
                  {"orderings", orderings}};
     }
     if (options.showForm && result.form) out["form"] = reduce::describe(*result.form);
@@ -186,7 +195,10 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (result.search) {
         os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates << " "
            << result.search->what
-           << (result.search->stopped.empty() ? "" : " (stopped by " + result.search->stopped + ": the best so far)")
+           << (result.search->stopped.empty() ? ""
+               : result.search->ownResultKept
+                   ? " (stopped by " + result.search->stopped + " above the method's own result, which is kept)"
+                   : " (stopped by " + result.search->stopped + ": the best so far)")
            << (result.search->skipped ? " (the other " + std::to_string(result.search->skipped) +
                                             " not needed: the best reached the lower bound)"
                                       : "")
@@ -450,6 +462,32 @@ std::string matrixText(const cas::Model& model, const Lfr& lfr) {
     return os.str();
 }
 
+namespace {
+// A normalized block's map delta = (gamma + alpha t)/(1 + beta t), checked: a bijection of [-1, 1]
+// (|beta| < 1, alpha != gamma beta) onto the block's stated range, t = 0 at its nominal value.
+NormalizationMap checkedMap(const Json& block, const std::string& name,
+                            const std::function<std::string(const std::string&)>& where) {
+    const NormalizationMap map{block.at("gamma").get<double>(), block.at("alpha").get<double>(),
+                               block.at("beta").get<double>()};
+    const std::string what = "block '" + name + "': ";
+    if (!std::isfinite(map.gamma) || !std::isfinite(map.alpha) || !(std::abs(map.beta) < 1) ||
+        !(std::abs(map.alpha - map.gamma * map.beta) > 0))
+        throw InputError(where(what + "gamma, alpha, beta are not a map of [-1, 1] onto a range"));
+    if (!block.contains("min")) return map;  // a file of an earlier lfrc: no range to check against
+    const double lo = block.at("min").get<double>(), hi = block.at("max").get<double>(),
+                 nominal = block.at("nominal").get<double>();
+    if (!(lo < nominal && nominal < hi))
+        throw InputError(where(what + "its nominal value is not inside its range [min, max]"));
+    const double scale = std::max({std::abs(lo), std::abs(hi), hi - lo});
+    for (auto [t, value] : {std::pair{-1.0, lo}, {0.0, nominal}, {1.0, hi}})
+        if (!(std::abs(map(t) - value) <= 1e-9 * scale))
+            throw InputError(where(what + "its map (gamma, alpha, beta) gives " + cas::scientific(map(t), 6) +
+                                   " at t = " + std::to_string(static_cast<int>(t)) + ", not " +
+                                   cas::scientific(value, 6) + " (its min, nominal, max): the file was altered"));
+    return map;
+}
+}  // namespace
+
 LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
     std::ifstream file(path, std::ios::binary);
     if (!file) throw InputError("--lfr: cannot read '" + path + "'");
@@ -471,6 +509,10 @@ LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
                                    model.name() + "'"));
         std::vector<Block> blocks;
         Index n = 0;
+        const std::size_t parameters = model.parameters().size();
+        if (out.normalized) out.maps.assign(parameters, NormalizationMap{0, 1, 0});
+        out.ranges.assign(parameters, std::nullopt);
+        std::vector<bool> mapRead(parameters, false);
         for (const auto& b : j.at("blocks")) {
             const auto name = b.at("name").get<std::string>();
             const long size = b.at("size").get<long>();
@@ -482,6 +524,16 @@ LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
             if (size < 0) throw InputError(where("block '" + name + "' has a negative size"));
             blocks.push_back({param, size});
             n += size;
+            if (param < 0) continue;
+            if (b.contains("min") || b.contains("max"))
+                out.ranges[param] = std::pair{b.at("min").get<double>(), b.at("max").get<double>()};
+            if (!out.normalized) continue;
+            const NormalizationMap map = checkedMap(b, name, where);
+            if (mapRead[param] && (map.gamma != out.maps[param].gamma || map.alpha != out.maps[param].alpha ||
+                                   map.beta != out.maps[param].beta))
+                throw InputError(where("the blocks of '" + name + "' have different maps"));
+            out.maps[param] = map;
+            mapRead[param] = true;
         }
         const Index rows = j.at("rows").get<long>(), cols = j.at("cols").get<long>();
         const auto& M = j.at("M");

@@ -2,6 +2,7 @@
 #pragma once
 #include <complex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "cas/model.hpp"
@@ -9,6 +10,7 @@
 #include "realize/driver/compare.hpp"
 #include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
+#include "realize/lfr/normalize.hpp"
 
 namespace lfrc::cli {
 
@@ -54,10 +56,14 @@ nlohmann::ordered_json metricsJson(const cas::Model& model, const GiNaC::matrix&
 std::string matrixText(const cas::Model& model, const realize::Lfr& lfr);
 
 // An LFR read back from realize --json / -o FILE.json, its blocks matched to the model's parameters.
+// A normalized file's own maps (and ranges, where it states them) are used, not the model's: the
+// LFR stands for the box it was made for.
 struct LoadedLfr {
     realize::Lfr lfr;
     bool normalized = false;
     std::string method;
+    std::vector<realize::NormalizationMap> maps;                   // one per model parameter if normalized, else none
+    std::vector<std::optional<std::pair<double, double>>> ranges;  // per model parameter, as the file states
 };
 LoadedLfr readLfrFile(const std::string& path, const cas::Model& model);
 

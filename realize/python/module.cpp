@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "cas/error.hpp"
+#include "cas/interrupt.hpp"
 #include "cas/model.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/cli/report.hpp"
@@ -18,6 +19,8 @@
 #include "realize/driver/linearize.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/export/export.hpp"
+#include "realize/export/output_file.hpp"
+#include "realize/lfr/normalize.hpp"
 
 namespace py = pybind11;
 using namespace lfrc;
@@ -50,18 +53,19 @@ struct Realization {
         const bool dynamic = result.lfr.blockSize(realize::kIntegratorBlock) > 0;
         if (dynamic != s.has_value())
             throw InputError(dynamic ? "evaluate: a descriptor model needs s" : "evaluate: this model has no s");
-        return realize::evaluateAtValues(result.lfr, model, result.normalized, values, dynamic ? 1.0 / *s : 0.0);
+        return realize::evaluateAtValues(result.lfr, realize::coordinateMaps(model, result.normalized), values,
+                                         dynamic ? 1.0 / *s : 0.0);
     }
 
     void write(const std::string& path, const std::string& format) const {
         const auto f = realize::exportFormat(path, format);
         if (f == realize::ExportFormat::Json) {
-            realize::writeTextFile(path, cli::jsonText(cli::resultJson(model, result, {})) + "\n");
+            realize::writeFileAtomically(path, cli::jsonText(cli::resultJson(model, result, {})) + "\n");
             return;
         }
         const auto exported = realize::exportedLfr(model, result.lfr, result.normalized, result.method,
                                                    result.check.maxRelativeError, {});
-        if (f == realize::ExportFormat::Matlab) realize::writeTextFile(path, realize::matlabScript(exported));
+        if (f == realize::ExportFormat::Matlab) realize::writeFileAtomically(path, realize::matlabScript(exported));
         else realize::writeMatFile(path, exported, f);
     }
 };
@@ -86,6 +90,28 @@ realize::RealizeOptions realizeOptions(const std::string& method, bool normalize
 }
 
 }  // namespace
+
+// Ctrl-C during a call: lfrc's searches stop at the request (their workers end with them), and the
+// call raises KeyboardInterrupt instead of returning what the search had, as Python code expects.
+template <class Call>
+auto interruptible(Call&& call) {
+    const cas::InterruptGuard guard;  // the outermost: the request stays set until it is read here
+    auto raiseIfInterrupted = [] {
+        if (!cas::InterruptGuard::requested()) return;
+        PyErr_SetNone(PyExc_KeyboardInterrupt);
+        throw py::error_already_set();
+    };
+    try {
+        auto result = call();
+        raiseIfInterrupted();
+        return result;
+    } catch (const py::error_already_set&) {
+        throw;
+    } catch (...) {
+        raiseIfInterrupted();  // a failure caused by the interruption is the interruption
+        throw;
+    }
+}
 
 PYBIND11_MODULE(lfrc, m) {
     m.doc() = "lfrc: low-order Linear Fractional Representations of symbolic parametric matrices";
@@ -178,10 +204,11 @@ PYBIND11_MODULE(lfrc, m) {
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
            int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes) {
-            Realization r{
-                model, realize::realizeModel(model, realizeOptions(method, normalize, reduce, tryhard, samples, seed,
-                                                                   workers, maxError, beam, exhaustive, reduceNodes))};
-            return r;
+            return interruptible([&] {
+                return Realization{model, realize::realizeModel(
+                                              model, realizeOptions(method, normalize, reduce, tryhard, samples, seed,
+                                                                    workers, maxError, beam, exhaustive, reduceNodes))};
+            });
         },
         py::arg("model"), py::arg("method") = "none", py::arg("normalize") = false, py::arg("reduce") = "none",
         py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1, py::arg("workers") = 0,
@@ -197,9 +224,11 @@ PYBIND11_MODULE(lfrc, m) {
             std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
             for (const auto& [name, text] : at)
                 fixed.emplace_back(name, model.parseNumber(text, "at value of " + name));
-            auto r = realize::linearizeModel(model, realize::parseRoute(route), fixed,
-                                             realizeOptions(method, normalize, reduce, false, samples, seed, 1));
-            return Realization{r.linearization.model, r.result};
+            return interruptible([&] {
+                auto r = realize::linearizeModel(model, realize::parseRoute(route), fixed,
+                                                 realizeOptions(method, normalize, reduce, false, samples, seed, 1));
+                return Realization{r.linearization.model, r.result};
+            });
         },
         py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, std::string>{},
         py::arg("method") = "lht", py::arg("normalize") = false, py::arg("reduce") = "none", py::arg("samples") = 200,
@@ -215,14 +244,18 @@ PYBIND11_MODULE(lfrc, m) {
             o.minimize = reduce;
             o.search.workers = workers;
             o.search.progress = false;
-            return toPython(cli::comparisonJson(model, realize::compareMethods(model, o), true));
+            return toPython(
+                cli::comparisonJson(model, interruptible([&] { return realize::compareMethods(model, o); }), true));
         },
         py::arg("model"), py::arg("quick") = false, py::arg("reduce") = "nd", py::arg("workers") = 0,
         py::arg("linearize") = false,
         "every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); linearize: a "
         "nonlinear model's Jacobian, every method by both routes (rows carry `route`)");
     m.def(
-        "bound", [](const cas::Model& model) { return toPython(cli::boundJson(model, realize::orderBound(model))); },
+        "bound",
+        [](const cas::Model& model) {
+            return toPython(cli::boundJson(model, interruptible([&] { return realize::orderBound(model); })));
+        },
         py::arg("model"), "the lower bound of the LFR order, as `lfrc bound --json` prints it");
     m.def("methods", [] {
         std::vector<std::string> names;

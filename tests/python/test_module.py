@@ -6,8 +6,11 @@ Run by ctest with PYTHONPATH at the built module and LFRC_BINARY, LFRC_EXAMPLES 
 import json
 import os
 import re
+import signal
 import subprocess
+import sys
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -136,6 +139,40 @@ class RealizeTest(unittest.TestCase):
             lfrc.realize(model, method="no such method")
         with self.assertRaises(lfrc.InputError):
             lfrc.read_model("/nonexistent/model.json")
+
+    def test_a_model_without_a_matrix_is_refused(self):
+        # It grew to 24 GB and died by SIGSEGV: the descriptor system it does not have was read.
+        empty = lfrc.Model("empty")
+        empty.add_parameter("a", 0, 1)
+        for call in (lfrc.realize, lfrc.compare, lfrc.bound):
+            with self.assertRaises(lfrc.InputError) as caught:
+                call(empty)
+            self.assertIn("has no matrix", str(caught.exception))
+
+    def test_ctrl_c_raises_keyboard_interrupt_and_leaves_no_worker(self):
+        # A try-hard search in a child Python, sent SIGINT after a second: KeyboardInterrupt, promptly,
+        # and no process of its tree left (the search's workers end with it).
+        script = (
+            "import lfrc, sys\n"
+            "m = lfrc.read_model(sys.argv[1])\n"
+            "print('started', flush=True)\n"
+            "try:\n"
+            "    lfrc.realize(m, method='best', tryhard=True)\n"
+            "    print('returned')\n"
+            "except KeyboardInterrupt:\n"
+            "    print('KeyboardInterrupt')\n")
+        child = subprocess.Popen([sys.executable, "-c", script, example("belcastro_generic")],
+                                 stdout=subprocess.PIPE, text=True, start_new_session=True)
+        self.assertEqual(child.stdout.readline().strip(), "started")
+        time.sleep(1.5)
+        os.killpg(child.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
+        started = time.time()
+        out, _ = child.communicate(timeout=60)
+        self.assertEqual(out.strip(), "KeyboardInterrupt")
+        self.assertLess(time.time() - started, 10)
+        time.sleep(0.5)
+        left = subprocess.run(["pgrep", "-g", str(child.pid)], capture_output=True, text=True).stdout.split()
+        self.assertEqual(left, [])
 
 
 class CompareTest(unittest.TestCase):
