@@ -9,6 +9,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <cmath>
+#include <sstream>
 
 #include "cas/error.hpp"
 #include "cas/interrupt.hpp"
@@ -33,6 +35,16 @@ py::object toPython(const nlohmann::ordered_json& j) {
     return py::module_::import("json").attr("loads")(cli::jsonText(j, -1));
 }
 
+// Raises the Python exception of an lfrc error. Its message may quote bytes of the user's that are
+// not UTF-8 (a binary model file): they are kept as \xHH, where PyErr_SetString would lose the
+// whole message.
+void raise(const py::object& type, const Error& e) {
+    const std::string text = e.what();
+    py::handle message(PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "backslashreplace"));
+    PyErr_SetObject(type.ptr(), message.ptr());
+    message.dec_ref();
+}
+
 // A number given as a string ("0.061601", read exactly) or a Python number (by its shortest repr).
 std::string numberText(const py::handle& value) { return py::str(value); }
 
@@ -48,6 +60,14 @@ struct Realization {
         for (const auto& [name, value] : at) {
             const int index = model.parameterIndex(name);
             if (index < 0) throw InputError("evaluate: '" + name + "' is not a parameter of the model " + model.name());
+            if (!std::isfinite(value)) throw InputError("evaluate: the value of '" + name + "' is not a finite number");
+            const auto& p = model.parameters()[index];
+            if (value < p.min.to_double() || value > p.max.to_double()) {
+                std::ostringstream note;
+                note << "evaluate: " << name << " = " << value << " is outside its range [" << p.min << ", " << p.max
+                     << "], where the LFR was not checked";
+                if (PyErr_WarnEx(PyExc_RuntimeWarning, note.str().c_str(), 1) != 0) throw py::error_already_set();
+            }
             values[index] = value;
         }
         const bool dynamic = result.lfr.blockSize(realize::kIntegratorBlock) > 0;
@@ -95,6 +115,9 @@ realize::RealizeOptions realizeOptions(const std::string& method, bool normalize
 // call raises KeyboardInterrupt instead of returning what the search had, as Python code expects.
 template <class Call>
 auto interruptible(Call&& call) {
+    // A Ctrl-C that came before (in Python, or in a call that does not watch for it, as read_model)
+    // is Python's pending signal, which the guard below would hide until the call returned.
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     const cas::InterruptGuard guard;  // the outermost: the request stays set until it is read here
     auto raiseIfInterrupted = [] {
         if (!cas::InterruptGuard::requested()) return;
@@ -123,11 +146,11 @@ PYBIND11_MODULE(lfrc, m) {
         try {
             if (p) std::rethrow_exception(p);
         } catch (const InputError& e) {
-            inputError(e.what());
+            raise(inputError, e);
         } catch (const NumericalError& e) {
-            numericalError(e.what());
+            raise(numericalError, e);
         } catch (const InternalError& e) {
-            internalError(e.what());
+            raise(internalError, e);
         }
     });
 
