@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <thread>
 
@@ -58,7 +59,8 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
     };
     std::vector<bool> started(count, false);
     std::vector<Running> running;
-    bool forwarded = false;
+    bool forwarded = false, killed = false;
+    std::chrono::steady_clock::time_point forwardedAt;
     long next = 0;
     const int most = workerCount(workers);
     std::fflush(nullptr);
@@ -89,6 +91,13 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
         if (InterruptGuard::requested() && !forwarded) {
             for (const auto& r : running) kill(r.pid, SIGINT);  // they stop with what they have
             forwarded = true;
+            forwardedAt = std::chrono::steady_clock::now();
+        }
+        // A task with no search to stop (a long realization) does not hear the request: after the
+        // grace it is ended, so that Ctrl-C is prompt (its result is lost, onDone(task, nullopt)).
+        if (forwarded && !killed && std::chrono::steady_clock::now() - forwardedAt > kInterruptGrace) {
+            for (const auto& r : running) kill(r.pid, SIGKILL);
+            killed = true;
         }
         if (running.empty()) break;
         std::vector<pollfd> polls;

@@ -3,6 +3,7 @@
 #pragma once
 #include <sys/types.h>
 
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -23,11 +24,15 @@ Forked forkWithPipe(const std::string& what);
 int cores();
 int workerCount(int workers);
 
+// How long the workers running at Ctrl-C may take to stop with what they have before they are killed.
+constexpr std::chrono::seconds kInterruptGrace{2};
+
 // Independent tasks 0..count-1, each in a forked process of its own (at most `workers` at a time,
 // 0: one per core), its result a text handed to onDone(task, text) in this process as it arrives
 // (a task that died without a complete result: onDone(task, nullopt)). Ctrl-C (the flag of an
 // InterruptGuard the caller holds) starts no more tasks and passes SIGINT on to the running ones,
-// whose results are still collected. Returns whether each task was started.
+// whose results are still collected for kInterruptGrace; then the tasks still running are killed
+// (onDone(task, nullopt)). Returns whether each task was started.
 // onStart(task), when given, is called as each task is started.
 std::vector<bool> runForked(long count, int workers, const std::function<std::string(long)>& task,
                             const std::function<void(long, std::optional<std::string>)>& onDone,

@@ -312,6 +312,9 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
         ComparisonRow& row = out.rows[k];
         row.tryHard = !options.quick && methodOf(k).accepts(kTakesTryHard);
         if (text) readRow(*text, compared, row);
+        else if (interrupt.requested())
+            row.failure = "interrupted (Ctrl-C): its worker did not stop within " +
+                          std::to_string(cas::kInterruptGrace.count()) + " s";
         else row.failure = "its worker process died";
         if (interrupt.requested() && row.result) row.failure = "interrupted (Ctrl-C) during this row";
         done[k] = true;
