@@ -109,6 +109,9 @@ endif()
 if(LFRC_FUZZ)
   add_executable(lfrc-fuzz-reader tests/fuzz/fuzz_reader.cpp)
   target_link_libraries(lfrc-fuzz-reader PRIVATE lfrc_cas -fsanitize=fuzzer)
+  # The C++ Model builders: programs of builder calls, then the checks a realization starts with.
+  add_executable(lfrc-fuzz-model tests/fuzz/fuzz_model.cpp)
+  target_link_libraries(lfrc-fuzz-model PRIVATE lfrc_cas -fsanitize=fuzzer)
   # The export writers alone (the script and the escapes), not the whole library under the fuzzer.
   add_executable(lfrc-fuzz-export tests/fuzz/fuzz_export.cpp realize/export/escape.cpp realize/export/matlab.cpp
                                   realize/lfr/lfr.cpp)
@@ -165,7 +168,7 @@ if(LFRC_TESTS)
   endforeach()
   # Python's unittest: the module against the command line; the exports read by SciPy and run by Octave.
   if(pybind11_FOUND)
-    foreach(suite module exports)
+    foreach(suite module exports fuzz)
       add_test(NAME python_${suite} COMMAND ${Python_EXECUTABLE} -m unittest -v test_${suite}
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
       set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT

@@ -99,6 +99,17 @@ fuzz_readers() {
         { tail -40 build/fuzz/export.log; return 1; }
     grep -E "^Done" build/fuzz/export.log
     echo "run.sh: $FUZZ_RUNS fuzzed names to the export writers, no code, control character or sanitizer report"
+    # The C++ Model builders: programs of builder calls from an empty corpus (-len_control=0: long
+    # programs from the start), then the checks a realization starts with and the linearization.
+    cmake --build build/fuzz -j"$(nproc)" --target lfrc-fuzz-model >/dev/null
+    local programs=build/fuzz/programs
+    rm -rf "$programs" && mkdir -p "$programs"
+    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" ./build/fuzz/lfrc-fuzz-model \
+        -runs="$FUZZ_RUNS" -max_len=512 -len_control=0 -timeout=10 -rss_limit_mb=2048 \
+        -artifact_prefix=build/fuzz/model- "$programs" 2>build/fuzz/model.log ||
+        { tail -40 build/fuzz/model.log; return 1; }
+    grep -E "^Done" build/fuzz/model.log
+    echo "run.sh: $FUZZ_RUNS fuzzed programs of Model builder calls, no exception but lfrc's, no half-built model, no sanitizer report"
 }
 
 # The sources follow .clang-format.
