@@ -3,12 +3,12 @@
 Each case builds a Model with calls whose arguments are drawn from hostile vocabularies (wrong
 types, NaN and infinities, 10**400, empty and control-character names, ragged matrices, ^1000000),
 then calls one of realize, linearize, compare, bound, read_model, evaluate or write; some cases
-send SIGINT to the process during the call (an interrupted call, most of them a try-hard search). An lfrc error, TypeError,
-ValueError or OverflowError is a refusal with a message (the message must not be empty); a
-KeyboardInterrupt is the answer to the interruption only. Anything else (InternalError, MemoryError,
-another exception, a crash, a hang, a worker left behind) is a bug: the case is printed and the
-harness exits 1. Before each case its number is written to stderr, so a crash names its case.
-test_fuzz.py runs this under a memory limit and a time limit.
+send SIGINT to the process during the call (an interrupted call, most of them a try-hard search).
+An lfrc error, TypeError, ValueError or OverflowError is a refusal with a message (the message
+must not be empty); a KeyboardInterrupt is the answer to the interruption only, within 10 s of it.
+Anything else (InternalError, MemoryError, another exception, a crash, a hang, a worker left
+behind) is a bug: the harness exits 1 naming the case. Before each case its number is written to
+stderr, so a crash names its case too. test_fuzz.py runs this under a memory and a time limit.
 """
 import math
 import os
@@ -207,7 +207,9 @@ def main():
         interrupt = r.random() < 0.03
         if interrupt:
             # From another process: a thread of this one could not run while a call holds the GIL.
-            timer = subprocess.Popen(["/bin/sh", "-c", "sleep %.3f; kill -INT %d" % (r.uniform(0.0, 0.4), os.getpid())])
+            delay = r.uniform(0.0, 0.4)
+            timer = subprocess.Popen(["/bin/sh", "-c", "sleep %.3f; kill -INT %d" % (delay, os.getpid())])
+        started = time.monotonic()
         outcome = "returned"
         try:
             try:
@@ -225,6 +227,10 @@ def main():
             if not interrupt:
                 raise AssertionError("case %d: KeyboardInterrupt without an interruption" % case)
             outcome = "interrupted"
+            # Prompt: the searches stop at once, a worker without one is ended after 2 s.
+            if time.monotonic() - started > delay + 10:
+                raise AssertionError("case %d: KeyboardInterrupt %.1f s after SIGINT" %
+                                     (case, time.monotonic() - started - delay))
         counts[outcome] += 1
         if children():
             raise AssertionError("case %d: worker processes left: %s" % (case, children()))
