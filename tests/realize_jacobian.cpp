@@ -159,3 +159,59 @@ TEST_CASE("the missile short-period model: both routes verified, --at fixes the 
     CHECK(fixed.result.lfr.blockSize(2) == 0);
     CHECK_THROWS_AS(linearizeModel(model, LinearizationRoute::Lft, {}, withMethod("nasa")), InputError);
 }
+
+// The Jacobian [df/dx df/du; dg/dx dg/du] of a nonlinear model by central differences of its own
+// equations at one point (states, inputs and parameters by name): independent of cas::linearization.
+static Eigen::MatrixXd centralDifferences(const cas::Model& model, const std::map<std::string, double>& point) {
+    const cas::NonlinearSystem& system = *model.nonlinear();
+    std::vector<int> variables = system.states;
+    variables.insert(variables.end(), system.inputs.begin(), system.inputs.end());
+    GiNaC::exvector equations = system.dynamics;
+    equations.insert(equations.end(), system.outputs.begin(), system.outputs.end());
+    auto valueAt = [&](const GiNaC::ex& e, int moved, double by) {
+        GiNaC::exmap values;
+        for (std::size_t p = 0; p < model.parameters().size(); ++p) {
+            const double v = point.at(model.parameters()[p].name) + (static_cast<int>(p) == moved ? by : 0.0);
+            values[model.parameters()[p].symbol] = v;
+        }
+        return GiNaC::ex_to<GiNaC::numeric>(model.expandSubstitutions(e).subs(values).evalf()).to_double();
+    };
+    Eigen::MatrixXd J(equations.size(), variables.size());
+    for (std::size_t j = 0; j < variables.size(); ++j) {
+        const double h = 1e-6 * std::max(1.0, std::abs(point.at(model.parameters()[variables[j]].name)));
+        for (std::size_t i = 0; i < equations.size(); ++i)
+            J(i, j) = (valueAt(equations[i], variables[j], h) - valueAt(equations[i], variables[j], -h)) / (2 * h);
+    }
+    return J;
+}
+
+TEST_CASE(
+    "the lft route on a cart-pole, a light aircraft and a single-track model: verified, equal to "
+    "central differences of the equations",
+    "[realize][jacobian]") {
+    // Each model's nominal point moved off the equilibrium so that every term of the Jacobian counts.
+    const std::vector<std::pair<std::string, std::map<std::string, double>>> cases{
+        {"cart_pole", {{"mp", 0.25}, {"l", 0.45}, {"x", 0.3}, {"v", -0.4}, {"th", 0.35}, {"w", 0.7}, {"F", 2}}},
+        {"light_aircraft_longitudinal",
+         {{"m", 1100}, {"xcg", 0.3}, {"V", 48}, {"al", 0.08}, {"q", 0.1}, {"th", 0.12}, {"de", -0.05}, {"T", 1800}}},
+        {"single_track_cubic_tyres",
+         {{"mu", 0.6}, {"v", 18}, {"m", 1700}, {"beta", 0.04}, {"r", 0.2}, {"delta", 0.05}}}};
+    for (const auto& [name, point] : cases) {
+        INFO(name);
+        const auto model = cas::readModelFile(test::testModelPath(name));
+        const auto lft = linearizeModel(model, LinearizationRoute::Lft, {}, withMethod("lht"));
+        REQUIRE(lft.result.check.passed);
+        REQUIRE(lft.deltaPart);
+        CHECK(lft.deltaPart->check.passed);
+        // The LFR's parameters: the model's, then x_eq and u_eq for each state and input.
+        std::vector<double> values;
+        for (const auto& p : lft.linearization.model.parameters()) {
+            std::string variable = p.name;
+            for (const auto& q : model.parameters())
+                if (cas::equilibriumName(q.name) == p.name) variable = q.name;
+            values.push_back(point.at(variable));
+        }
+        const MatrixXd J = at(lft.result.lfr, values), differences = centralDifferences(model, point);
+        CHECK((J - differences).norm() <= 1e-6 * std::max(1.0, differences.norm()));
+    }
+}

@@ -40,6 +40,11 @@ inline ProgramRun runProgram(const std::string& args) { return runCommand(std::s
 // The path of an example model file.
 inline std::string examplePath(const std::string& name) { return std::string(LFRC_EXAMPLES) + "/" + name + ".json"; }
 
+// The path of a model kept for the tests (tests/models: regression models that are not examples).
+inline std::string testModelPath(const std::string& name) {
+    return std::string(LFRC_SOURCE_DIR) + "/tests/models/" + name + ".json";
+}
+
 // Writes a file for a test under /tmp (named lfrc-test-FILENAME) and returns its path.
 inline std::string writeTestFile(const std::string& fileName, const std::string& text) {
     const std::string path = "/tmp/lfrc-test-" + fileName;
