@@ -6,9 +6,11 @@
 #include <chrono>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cas/poles.hpp"
 #include "cas/tolerances.hpp"
 #include "reduce/form.hpp"
 
@@ -31,6 +33,10 @@ struct PassOptions {
     double svdTolerance = cas::kSvdTolerance;
     std::vector<double> magnitudes;                 // per parameter: the largest |value| in its box (numerical scaling)
     std::vector<std::pair<double, double>> ranges;  // per parameter: its box [min, max]
+    // The box exactly, where the model's denominators were proven not to vanish in it; a pass that
+    // divides by a polynomial of its own (confrac's remainders) checks that it does not vanish either.
+    // Empty (--allow-poles): not checked.
+    std::optional<cas::Box> box;
     // When a search the pass runs itself (vs_etd's splits, best's starts) stops with the best so far:
     // the command's deadline, shared by every search under it.
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();

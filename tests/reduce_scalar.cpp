@@ -26,7 +26,7 @@ namespace {
 std::vector<std::pair<std::string, reduce::EntryRewrite>> entryRewrites() {
     return {{"horner", reduce::hornerEntry},
             {"parfrac", reduce::partialFractionEntry},
-            {"confrac", reduce::continuedFractionEntry}};
+            {"confrac", [](const ex& e, const reduce::Ordering& o) { return reduce::continuedFractionEntry(e, o); }}};
 }
 }  // namespace
 
@@ -123,4 +123,19 @@ TEST_CASE("a parameter that appears only with negative powers", "[reduce][scalar
         CHECK(equal(r, g));
         CHECK(order(r, v.all) == 3);  // d1^-1 (d2 + d1^-1)
     }
+}
+
+TEST_CASE("confrac: a Euclid step whose remainder vanishes in the box is not taken", "[reduce][confrac]") {
+    const symbol x("x");
+    // (x^3 + 2)/(x^2 + 1) = x + 1/((x^2 + 1)/(2 - x)): the nested denominator 2 - x vanishes at 2.
+    const ex g = (pow(x, 3) + 2) / (pow(x, 2) + 1);
+    const ex unchecked = reduce::continuedFractionEntry(g, {x});
+    CHECK(equal(unchecked, g));
+    CHECK_THROWS(unchecked.subs(x == 2));  // the form (and its LFR) is singular where g is 2
+    const cas::Box box{{x}, {0}, {3}};
+    const ex checked = reduce::continuedFractionEntry(g, {x}, box);
+    CHECK(equal(checked, g));
+    CHECK(checked.subs(x == 2) == 2);
+    // In a box without the zero the continued fraction stays.
+    CHECK(reduce::continuedFractionEntry(g, {x}, cas::Box{{x}, {-1}, {1}}) == unchecked);
 }

@@ -168,6 +168,16 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
         out.magnitudes.push_back(p.magnitude());
         out.ranges.push_back({p.min.to_double(), p.max.to_double()});
     }
+    if (!options.allowPoles) {
+        // The box of the matrix the method sees: normalized first, its parameters range over [-1, 1].
+        cas::Box box;
+        for (const auto& p : model.parameters()) {
+            box.parameters.push_back(p.symbol);
+            box.min.push_back(options.normalizeFirst ? GiNaC::numeric(-1) : p.min);
+            box.max.push_back(options.normalizeFirst ? GiNaC::numeric(1) : p.max);
+        }
+        out.box = box;
+    }
     out.deadline = deadlineOf(options.search);
     out.beam = options.beam;
     out.exhaustive = options.exhaustive;
