@@ -199,6 +199,21 @@ TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
     CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains(" none ") && Catch::Contains("status=0"));
 }
 
+TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli][limits]") {
+    // Horner's and the LHT's rows of x^60 + y^60 take over a minute outside any search: their workers
+    // are ended kInterruptGrace (2 s) after Ctrl-C (they were waited for, over 200 s).
+    const std::string out = "/tmp/lfrc-limits-interrupt-rows.txt";
+    const std::string model =
+        writeFile("x60.json", "{\"parameters\": [\"x\", \"y\"], \"matrix\": [[\"x^60 + y^60\"]]}");
+    const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --workers 2 " + model + " > " + out +
+                                " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
+    const auto start = std::chrono::steady_clock::now();
+    REQUIRE(std::system(command.c_str()) == 0);
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+    CHECK_THAT(lfrc::test::readFile(out),
+               Catch::Contains("its worker did not stop within 2 s") && Catch::Contains("status=0"));
+}
+
 namespace {
 // The processes whose command line holds `marker` (the program and the workers it forked).
 int processesWith(const std::string& marker) {
