@@ -88,6 +88,8 @@ void Model::addEquilibrium(const std::string& name, const numeric& min, const nu
 void Model::addVariable(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal,
                         Role role) {
     const std::string what = toString(role);
+    if (nonlinear_ && (role == Role::State || role == Role::Input))
+        throw InputError(what + " '" + name + "': states and inputs are declared before the dynamics");
     if (!(min < max)) throw InputError(what + " '" + name + "': min must be less than max");
     if (nominal < min || nominal > max)
         throw InputError(what + " '" + name + "': nominal value lies outside [min, max]");
@@ -163,6 +165,7 @@ void Model::addSubstitution(const std::string& name, const ex& value) {
 void Model::setDynamics(const std::vector<std::pair<std::string, std::string>>& dynamics,
                         const std::vector<std::pair<std::string, std::string>>& outputs) {
     const std::string prefix = origin.empty() ? "" : origin + ": ";
+    requireOneKind("dynamics", !system_ && (!matrix_ || nonlinear_));  // new dynamics replace the old
     NonlinearSystem system;
     std::vector<symbol> states, inputs;
     for (std::size_t k = 0; k < parameters_.size(); ++k) {
@@ -200,7 +203,7 @@ void Model::setDynamics(const std::vector<std::pair<std::string, std::string>>& 
     AffineSplit split = affineSplit(equations, states, inputs);
     system.fictitiousInput = split.fictitiousInput;
     nonlinear_ = system;
-    setMatrix(split.matrix);
+    assignMatrix(split.matrix);
 }
 
 void Model::addTrim(const std::string& variable, const std::string& value) {
@@ -276,6 +279,19 @@ void Model::setMatrix(const std::vector<std::vector<std::string>>& entries) {
 }
 
 void Model::setMatrix(const GiNaC::matrix& entries) {
+    requireOneKind("a matrix", !nonlinear_ && !system_);
+    assignMatrix(entries);
+}
+
+void Model::requireOneKind(const std::string& kind, bool free) const {
+    if (free) return;
+    const std::string has = nonlinear_ ? "dynamics (a nonlinear model)" : system_ ? "a descriptor system" : "a matrix";
+    throw InputError((origin.empty() ? "" : origin + ": ") + "the model '" + name_ + "' has " + has +
+                     ", so it cannot " + "take " + kind +
+                     " too: a model is one of a matrix, a descriptor system and a nonlinear model");
+}
+
+void Model::assignMatrix(const GiNaC::matrix& entries) {
     structuredMatrix_ = entries;
     GiNaC::matrix expanded = entries;
     if (hasSubstitutions())
@@ -299,6 +315,7 @@ void Model::setSystem(const std::vector<std::vector<std::string>>& E, const std:
     check(s.B.rows() == n, "B must have as many rows as A");
     check(s.C.cols() == n, "C must have as many columns as A");
     check(s.D.rows() == s.C.rows() && s.D.cols() == s.B.cols(), "D must be (rows of C) x (columns of B)");
+    requireOneKind("a descriptor system", !matrix_ && !nonlinear_);
     system_ = s;
 }
 

@@ -144,6 +144,10 @@ public:
     std::string checkPolesInBox() const;
 
 private:
+    // A model is one kind (matrix, descriptor system, nonlinear): InputError naming the kind it has
+    // unless `free`. assignMatrix sets the matrix without the check (dynamics set their Eq. (11)).
+    void requireOneKind(const std::string& kind, bool free) const;
+    void assignMatrix(const GiNaC::matrix& entries);
     // The model's matrix, or each matrix of its descriptor system, with its label ("system E").
     void forEachMatrix(const std::function<void(const GiNaC::matrix&, const std::string&)>& visit) const;
     GiNaC::matrix parseMatrix(const std::vector<std::vector<std::string>>& rows, const std::string& label) const;

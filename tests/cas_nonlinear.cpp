@@ -163,3 +163,27 @@ TEST_CASE("trim: the missile's deflection and pitch rate at the equilibrium, thr
     cycle.addTrim("v", "u");
     CHECK_THROWS_WITH(linearization(cycle), Catch::Contains("refer to each other in a cycle"));
 }
+
+TEST_CASE("a model is one kind: dynamics, a matrix and a descriptor system do not mix", "[cas][nonlinear]") {
+    // Found by lfrc-fuzz-model: a matrix set after the dynamics kept the nonlinear system, whose
+    // labels then read past its outputs (a crash in checkNominalPoint).
+    Model m("mixed");
+    m.addParameter("p", 1, 2);
+    m.addState("x", -1, 1, 0);
+    m.addInput("u", -1, 1, 0);
+    m.setDynamics({{"x", "p*x + u"}}, {{"y", "x"}});
+    CHECK_THROWS_WITH(m.setMatrix(std::vector<std::vector<std::string>>{{"p"}, {"p"}, {"p"}}),
+                      Catch::Contains("has dynamics (a nonlinear model), so it cannot take a matrix"));
+    CHECK_THROWS_WITH(m.setSystem({{"1"}}, {{"p"}}, {{"1"}}, {{"1"}}, {{"0"}}),
+                      Catch::Contains("cannot take a descriptor system"));
+    CHECK_THROWS_WITH(m.addState("z", -1, 1, 0), Catch::Contains("declared before the dynamics"));
+    m.setDynamics({{"x", "p*x^2 + u"}});  // new dynamics replace the old
+    CHECK(m.nonlinear()->outputs.empty());
+    m.checkNominalPoint();
+    Model matrix("matrix");
+    matrix.addParameter("p", 1, 2);
+    matrix.addState("x", -1, 1, 0);
+    matrix.setMatrix(std::vector<std::vector<std::string>>{{"p"}});
+    matrix.setMatrix(std::vector<std::vector<std::string>>{{"p^2"}});  // a matrix replaces a matrix
+    CHECK_THROWS_WITH(matrix.setDynamics({{"x", "x"}}), Catch::Contains("has a matrix, so it cannot take dynamics"));
+}
