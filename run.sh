@@ -75,6 +75,7 @@ check_sanitizers() {
 # The readers fuzzed by libFuzzer for a fixed number of inputs, seeded with examples/ (model reader)
 # and tests/fuzz/seeds (expression reader); a crash, a hang, a leak or a sanitizer report fails.
 FUZZ_RUNS=${FUZZ_RUNS:-200000}
+MODEL_FUZZ_SECONDS=${MODEL_FUZZ_SECONDS:-150}
 fuzz_readers() {
     CXX=clang++ cmake -S . -B build/fuzz -DLFRC_FUZZ=ON -DLFRC_TESTS=OFF -DCMAKE_BUILD_TYPE=Release >/dev/null
     cmake --build build/fuzz -j"$(nproc)" --target lfrc-fuzz-reader >/dev/null
@@ -101,15 +102,16 @@ fuzz_readers() {
     echo "run.sh: $FUZZ_RUNS fuzzed names to the export writers, no code, control character or sanitizer report"
     # The C++ Model builders: programs of builder calls from an empty corpus (-len_control=0: long
     # programs from the start), then the checks a realization starts with and the linearization.
+    # Its programs reach the symbolic work (about 160 a second, not thousands): a time budget.
     cmake --build build/fuzz -j"$(nproc)" --target lfrc-fuzz-model >/dev/null
     local programs=build/fuzz/programs
     rm -rf "$programs" && mkdir -p "$programs"
     LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" ./build/fuzz/lfrc-fuzz-model \
-        -runs="$FUZZ_RUNS" -max_len=512 -len_control=0 -timeout=10 -rss_limit_mb=2048 \
+        -max_total_time="$MODEL_FUZZ_SECONDS" -max_len=512 -len_control=0 -timeout=10 -rss_limit_mb=3072 \
         -artifact_prefix=build/fuzz/model- "$programs" 2>build/fuzz/model.log ||
         { tail -40 build/fuzz/model.log; return 1; }
     grep -E "^Done" build/fuzz/model.log
-    echo "run.sh: $FUZZ_RUNS fuzzed programs of Model builder calls, no exception but lfrc's, no half-built model, no sanitizer report"
+    echo "run.sh: $(grep -oE '^Done [0-9]+' build/fuzz/model.log | cut -d' ' -f2) fuzzed programs of Model builder calls in $MODEL_FUZZ_SECONDS s, no exception but lfrc's, no half-built model, no sanitizer report"
 }
 
 # The sources follow .clang-format.

@@ -29,6 +29,7 @@ const char* const kTokens[] = {"m",       "x",      "y",   "u",     "q",    "1",
                                "1e400",   "1e-400", "+",   "-",     "*",    "/",     "^",  "^1000000", "^-3",
                                "(",       ")",      "/0",  "sqrt(", "abs(", ",",     " ",  "3/7",      "x^2",
                                "1/(x-1)", "(m+1)",  "nan", "inf",   "\x01", "m^2*x", "u*x"};
+const char* const kOperators[] = {"+", "-", "*", "/", "*", "+"};
 const char* const kNumberTexts[] = {"0",        "1",     "-1",     "0.5",    "1/3",
                                     "0.061601", "1e400", "-1e400", "1e-400", "nan",
                                     "inf",      "",      "x",      "2^1000", "99999999999999999999999999999",
@@ -46,10 +47,25 @@ std::string name(FuzzedDataProvider& in) {
     return in.ConsumeBool() ? pick(in, kNames) : in.ConsumeRandomLengthString(8);
 }
 
+// A term of the grammar (a name, a number, a power, a parenthesized sum), or a hostile token.
+std::string term(FuzzedDataProvider& in, int depth) {
+    switch (in.ConsumeIntegralInRange(0, depth > 2 ? 2 : 4)) {
+        case 0: return pick(in, kTokens);
+        case 1: return pick(in, kNames, 5);  // m, x, y, u, m: names the skeletons declare
+        case 2: return pick(in, kNumberTexts, 6);
+        case 3: return pick(in, kNames, 5) + "^" + std::to_string(in.ConsumeIntegralInRange(-3, 4));
+        default: {
+            std::string sum = "(" + term(in, depth + 1);
+            for (int k = in.ConsumeIntegralInRange(0, 2); k > 0; --k) sum += pick(in, kOperators) + term(in, depth + 1);
+            return sum + ")";
+        }
+    }
+}
+
 std::string expression(FuzzedDataProvider& in) {
     if (in.ConsumeIntegralInRange(0, 7) == 0) return in.ConsumeRandomLengthString(24);
-    std::string text;
-    for (int k = in.ConsumeIntegralInRange(1, 7); k > 0; --k) text += pick(in, kTokens);
+    std::string text = term(in, 0);
+    for (int k = in.ConsumeIntegralInRange(0, 4); k > 0; --k) text += pick(in, kOperators) + term(in, 0);
     return text;
 }
 
@@ -125,6 +141,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FuzzedDataProvider in(data, size);
     Model model("fuzz");
     try {
+        // A skeleton first, so that the calls after it meet a model that can be realized: parameters in
+        // good ranges (a matrix model), or a nonlinear one (m; state x, input u), or nothing.
+        const int skeleton = in.ConsumeIntegralInRange(0, 2);
+        if (skeleton > 0) {
+            model.addParameter("m", 1, 2);
+            if (skeleton == 1) model.addParameter("x", -1, 1);
+            if (skeleton == 2) {
+                model.addState("x", -1, 1, 0);
+                model.addInput("u", -1, 1, 0);
+                try {
+                    model.setDynamics({{"x", expression(in)}}, {{"y", expression(in)}});
+                } catch (const lfrc::Error&) {
+                    // equations the model refuses: the calls below meet it without dynamics
+                }
+            }
+        }
         for (int k = in.ConsumeIntegralInRange(1, 12); k > 0 && in.remaining_bytes() > 0; --k) {
             const auto parameters = model.parameters().size();
             const bool hadMatrix = model.hasMatrix(), hadSystem = model.system().has_value(),
