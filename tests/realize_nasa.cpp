@@ -248,3 +248,19 @@ TEST_CASE("nasa: the place of a parameter in no cross term changes nothing (what
     options.parameters = xyz;
     CHECK(nasaSearch(S, options).candidates == 2);  // only x and y are permuted
 }
+
+TEST_CASE("nasa on the thesis' RCAM S is normalized (its S at the nominal point once failed the sparse LU)",
+          "[realize][nasa]") {
+    // At the centre of the box the normalized parameters are 0: A Delta_nom keeps only the constant
+    // block's columns, and a sparse LU of that pattern met a zero pivot ("pole at the nominal point"
+    // on a static model). Now the pattern of A is kept, and a failed sparse LU falls back to a dense one.
+    const cas::Model model = cas::readModelFile(test::testModelPath("hecker_rcam_s"));
+    RealizeOptions o;
+    o.method = "nasa";
+    o.normalize = true;
+    const RealizeResult r = realizeModel(model, o);
+    CHECK(r.normalized);
+    CHECK(r.lfr.blockSize(kConstantBlock) == 0);
+    CHECK(r.check.passed);
+    CHECK(r.lfr.order() <= 102);
+}

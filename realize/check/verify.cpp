@@ -72,10 +72,14 @@ SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool
     return set;
 }
 
-Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point) {
+Eigen::MatrixXcd evaluateAtSample(const Evaluator& lfr, bool dynamic, const SamplePoint& point) {
     auto parameter = [&](int p) { return point.lfrValues.at(p); };
-    if (lfr.blockSize(kIntegratorBlock) > 0) return evaluate(lfr, parameter, point.inverseS, Conditioning::Unchecked);
-    return evaluate(lfr, parameter, Conditioning::Unchecked).cast<std::complex<double>>();
+    if (dynamic) return lfr.at(parameter, point.inverseS, Conditioning::Unchecked);
+    return lfr.at(parameter, Conditioning::Unchecked).cast<std::complex<double>>();
+}
+
+Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point) {
+    return evaluateAtSample(Evaluator(lfr), lfr.blockSize(kIntegratorBlock) > 0, point);
 }
 
 Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<NormalizationMap>& maps,
@@ -99,9 +103,9 @@ double relativeError(const Eigen::MatrixXcd& model, const Eigen::MatrixXcd& valu
     return errors(model, value).second;
 }
 // The error of the LFR at a point, absolute and relative (infinite where it cannot be evaluated).
-std::pair<double, double> errorAt(const Lfr& lfr, const SamplePoint& point) {
+std::pair<double, double> errorAt(const Evaluator& evaluator, bool dynamic, const SamplePoint& point) {
     try {
-        return errors(point.model, evaluateAtSample(lfr, point));
+        return errors(point.model, evaluateAtSample(evaluator, dynamic, point));
     } catch (const NumericalError&) {
         return {INFINITY, INFINITY};
     }
@@ -143,9 +147,11 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
     const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
                              : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples
                                                               : 0;
+    const Evaluator evaluator(lfr);
+    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
     for (const auto& point : check.set.points) {
         ++result.samples;
-        const auto [absolute, relative] = errorAt(lfr, point);
+        const auto [absolute, relative] = errorAt(evaluator, dynamic, point);
         check.relativeErrors.push_back(relative);
         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
         result.maxRelativeError = std::max(result.maxRelativeError, relative);
@@ -197,6 +203,8 @@ Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference
     for (std::size_t k = 0; k < set.points.size(); ++k) ranked.push_back({check.relativeErrors[k], k});
     std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     const auto maps = coordinateMaps(model, normalized);
+    const Evaluator evaluator(lfr);
+    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
     for (int start = 0; start < std::min<int>(starts, static_cast<int>(ranked.size())); ++start) {
         SamplePoint point = set.points[ranked[start].second];
         std::vector<double> t = boxCoordinatesOf(model, point);
@@ -215,7 +223,7 @@ Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference
                         candidate.model = reference(candidate.values, candidate.inverseS);
                         ++result.localEvaluations;
                         if (!candidate.model.allFinite()) continue;
-                        const auto [absolute, relative] = errorAt(lfr, candidate);
+                        const auto [absolute, relative] = errorAt(evaluator, dynamic, candidate);
                         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
                         if (relative > best) {
                             best = relative;

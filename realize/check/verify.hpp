@@ -74,8 +74,9 @@ struct SampleSet {
 SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool normalized, bool dynamic, int count,
                        std::uint64_t seed);
 
-// The LFR at one sample point (complex only through s).
+// The LFR at one sample point (complex only through s); `dynamic`: the LFR has an integrator block.
 Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point);
+Eigen::MatrixXcd evaluateAtSample(const Evaluator& lfr, bool dynamic, const SamplePoint& point);
 // The LFR at physical parameter values (normalized by `maps`, one per parameter: at t = map^-1(delta);
 // none: the LFR holds the parameters themselves) and, with an integrator block, at 1/s; lfrc::Error
 // when I - A Delta is singular there.

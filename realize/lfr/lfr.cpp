@@ -334,40 +334,56 @@ Equilibrated<Matrix> equilibrate(const Matrix& S) {
     return e;
 }
 
+}  // namespace
+
+// What evaluation at a point needs of the LFR, made once: A sparse (realizations mostly are; beyond
+// small sizes a sparse LU is far cheaper than a dense one) or dense, B, C, D as matrices of their own.
+struct Evaluator::Prepared {
+    bool sparse = false;
+    Eigen::SparseMatrix<double> A;
+    MatrixXd B, C, D;
+};
+
+Evaluator::Evaluator(const Lfr& a) : lfr_(a), prepared_(std::make_unique<Prepared>()) {
+    prepared_->sparse = worthSparse(a.A());
+    if (prepared_->sparse) prepared_->A = MatrixXd(a.A()).sparseView();
+    prepared_->B = a.B();
+    prepared_->C = a.C();
+    prepared_->D = a.D();
+}
+
+Evaluator::~Evaluator() = default;
+
 // Fu(M, Delta) for the diagonal d of Delta, real or complex (the integrator block at complex s).
 template <class Scalar>
-Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> evaluateAtDiagonal(
-    const Lfr& a, const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d, Conditioning conditioning) {
+Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Evaluator::atDiagonal(
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d, Conditioning conditioning) const {
     using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-    if (a.n() == 0) return a.D().template cast<Scalar>();
+    const Prepared& p = *prepared_;
+    if (lfr_.n() == 0) return p.D.template cast<Scalar>();
     const char* singular = "the LFR is singular at this point (I - A Delta is not invertible)";
-    const Matrix B = a.B().template cast<Scalar>();
+    const Matrix B = p.B.template cast<Scalar>();
     Matrix X;
-    // Realizations are mostly sparse: beyond small sizes a sparse LU is far cheaper than a dense one.
-    const Index n = a.n();
-    if (worthSparse(a.A())) {
-        Eigen::SparseLU<Eigen::SparseMatrix<Scalar>> lu;
-        lu.compute(identityMinus(a.A(), d));
-        if (lu.info() != Eigen::Success) throw NumericalError(singular);
+    const Index n = lfr_.n();
+    Eigen::SparseLU<Eigen::SparseMatrix<Scalar>> lu;
+    if (p.sparse) lu.compute(identityMinus<Scalar>(p.A, d));
+    if (p.sparse && lu.info() == Eigen::Success) {
         X = lu.solve(B);
     } else {
+        // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
+        // column ordering chosen for sparsity: a nonsingular S can fail it).
         // Rows and columns equilibrated first, so the singularity test does not depend on the
         // parameters' units.
         const Equilibrated<Matrix> S =
-            equilibrate<Matrix>(Matrix::Identity(n, n) - a.A().template cast<Scalar>() * d.asDiagonal());
+            equilibrate<Matrix>(Matrix::Identity(n, n) - lfr_.A().template cast<Scalar>() * d.asDiagonal());
         Eigen::PartialPivLU<Matrix> lu(S.scaled);
         if (conditioning == Conditioning::Checked && !(lu.rcond() > kSingularRcond)) throw NumericalError(singular);
         X = S.colScale.template cast<Scalar>().asDiagonal() *
             lu.solve(S.rowScale.template cast<Scalar>().asDiagonal() * B);
     }
-    Matrix G = a.D().template cast<Scalar>() + a.C().template cast<Scalar>() * (d.asDiagonal() * X);
+    Matrix G = p.D.template cast<Scalar>() + p.C.template cast<Scalar>() * (d.asDiagonal() * X);
     if (!G.allFinite()) throw NumericalError(singular);
     return G;
-}
-}  // namespace
-
-MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Conditioning conditioning) {
-    return evaluateAtDiagonal<double>(a, a.deltaDiagonal(valueOf), conditioning);
 }
 
 namespace {
@@ -386,9 +402,22 @@ Eigen::VectorXcd complexDeltaDiagonal(const Lfr& a, const std::function<double(i
 }
 }  // namespace
 
+MatrixXd Evaluator::at(const std::function<double(int)>& valueOf, Conditioning conditioning) const {
+    return atDiagonal<double>(lfr_.deltaDiagonal(valueOf), conditioning);
+}
+
+Eigen::MatrixXcd Evaluator::at(const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+                               Conditioning conditioning) const {
+    return atDiagonal<std::complex<double>>(complexDeltaDiagonal(lfr_, parameterValue, inverseS), conditioning);
+}
+
+MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Conditioning conditioning) {
+    return Evaluator(a).at(valueOf, conditioning);
+}
+
 Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning) {
-    return evaluateAtDiagonal<std::complex<double>>(a, complexDeltaDiagonal(a, parameterValue, inverseS), conditioning);
+    return Evaluator(a).at(parameterValue, inverseS, conditioning);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <Eigen/Sparse>
 #include <complex>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,6 +100,27 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
 // At complex s (the integrator block 1/s given as inverseS), the parameters real.
 Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning = Conditioning::Checked);
+// The same evaluations of one LFR at many points (the accuracy check's samples): what does not
+// depend on the point (A as a sparse matrix and its LU's pattern, B, C, D) is made once. The LFR
+// must outlive it.
+class Evaluator {
+public:
+    explicit Evaluator(const Lfr& a);
+    ~Evaluator();
+    Evaluator(const Evaluator&) = delete;
+    Evaluator& operator=(const Evaluator&) = delete;
+    MatrixXd at(const std::function<double(int)>& valueOf, Conditioning conditioning = Conditioning::Checked) const;
+    Eigen::MatrixXcd at(const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+                        Conditioning conditioning = Conditioning::Checked) const;
+
+private:
+    template <class Scalar>
+    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> atDiagonal(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d,
+                                                                     Conditioning conditioning) const;
+    struct Prepared;
+    const Lfr& lfr_;
+    std::unique_ptr<Prepared> prepared_;
+};
 // G as a user's code computes it: D + C Delta X with X from LAPACK's dense LU with partial pivoting
 // (gesv) of I - A Delta, neither equilibrated nor sparse (NumPy's solve, Octave's backslash), and
 // the condition number of I - A Delta with rows and columns equilibrated (1-norm, Eigen's estimate;
@@ -115,13 +137,17 @@ DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& 
 // sizes, mostly zeros, as realizations are), and that matrix for the diagonal d of Delta.
 bool worthSparse(const MatrixXd& A);
 template <class Scalar>
-Eigen::SparseMatrix<Scalar> identityMinus(const MatrixXd& A, const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d) {
-    Eigen::SparseMatrix<Scalar> S =
-        (Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>(A * d.asDiagonal())).sparseView();
-    S = -S;
-    for (Index i = 0; i < A.rows(); ++i) S.coeffRef(i, i) += Scalar(1);
+Eigen::SparseMatrix<Scalar> identityMinus(const Eigen::SparseMatrix<double>& A,
+                                          const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d) {
+    Eigen::SparseMatrix<Scalar> identity(A.rows(), A.cols());
+    identity.setIdentity();
+    Eigen::SparseMatrix<Scalar> S = identity - Eigen::SparseMatrix<Scalar>(A.cast<Scalar>() * d.asDiagonal());
     S.makeCompressed();
     return S;
+}
+template <class Scalar>
+Eigen::SparseMatrix<Scalar> identityMinus(const MatrixXd& A, const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d) {
+    return identityMinus<Scalar>(Eigen::SparseMatrix<double>(A.sparseView()), d);
 }
 
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.

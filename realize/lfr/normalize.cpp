@@ -51,16 +51,17 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     const char* pole = "pole at the nominal point: E - A Delta_nom is singular, so the LFR cannot be normalized";
     Eigen::SparseMatrix<double> XA;
     MatrixXd XB;
-    if (worthSparse(a.A())) {
-        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-        lu.compute(identityMinus(a.A(), dN));
-        if (lu.info() != Eigen::Success) throw NumericalError(pole);
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    if (worthSparse(a.A())) lu.compute(identityMinus(a.A(), dN));
+    if (worthSparse(a.A()) && lu.info() == Eigen::Success) {
         XA = lu.solve(Eigen::SparseMatrix<double>(MatrixXd(a.A()).sparseView()));
         XB = lu.solve(MatrixXd(a.B()));
     } else {
-        Eigen::PartialPivLU<MatrixXd> lu(MatrixXd::Identity(n, n) - a.A() * dN.asDiagonal());
-        XA = MatrixXd(lu.solve(MatrixXd(a.A()))).sparseView();
-        XB = lu.solve(MatrixXd(a.B()));
+        // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
+        // column ordering chosen for sparsity, so a nonsingular S can fail it).
+        Eigen::PartialPivLU<MatrixXd> dense(MatrixXd::Identity(n, n) - a.A() * dN.asDiagonal());
+        XA = MatrixXd(dense.solve(MatrixXd(a.A()))).sparseView();
+        XB = dense.solve(MatrixXd(a.B()));
     }
     // (2.32) assembled straight into M; (2.35): rows and columns of the constant block drop out.
     const Index r = kept.size();
