@@ -401,7 +401,7 @@ Form lhtForm(const matrix& m, const std::vector<symbol>& parameters, const LhtTi
 LhtTies tiesOf(long k, const std::vector<symbol>& parameters) {
     const std::size_t permuted = std::min(parameters.size(), kMaxPermutedParameters);
     Ordering first(parameters.begin(), parameters.begin() + static_cast<long>(permuted));
-    const Ordering order = nthPermutation(first, k / 4);
+    const Ordering order = nthPermutationLeadingFirst(first, k / 4);
     LhtTies ties;
     ties.variableRank.assign(2 * parameters.size(), 0);
     for (std::size_t p = 0; p < parameters.size(); ++p) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 
 #include "cas/error.hpp"
 
@@ -33,7 +34,43 @@ void Winners::record(const SearchSpace& space, long candidate, long score, const
     }
 }
 
-Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::time_point deadline) {
+SearchSpace budgeted(const SearchSpace& space, long perGroup) {
+    if (perGroup <= 0 || space.candidates <= space.mandatory + perGroup) return space;
+    if (space.groups == 1) {
+        SearchSpace cut = space;
+        cut.candidates = space.mandatory + perGroup;
+        return cut;
+    }
+    // Groups are runs of indices in group order: each run's start found by bisection.
+    auto kept = std::make_shared<std::vector<long>>();
+    for (long start = 0; start < space.candidates;) {
+        const std::size_t group = space.groupOf(start);
+        long low = start, high = space.candidates;  // the run ends at the first index of a later group
+        while (high - low > 1) {
+            const long middle = low + (high - low) / 2;
+            (space.groupOf(middle) == group ? low : high) = middle;
+        }
+        const long mandatoryHere = std::clamp(space.mandatory - start, 0L, high - start);
+        for (long t = start; t < std::min(high, start + mandatoryHere + perGroup); ++t) kept->push_back(t);
+        start = high;
+    }
+    SearchSpace cut = space;
+    cut.candidates = static_cast<long>(kept->size());
+    cut.mandatory = static_cast<long>(std::lower_bound(kept->begin(), kept->end(), space.mandatory) - kept->begin());
+    cut.groupOf = [groupOf = space.groupOf, kept](long k) { return groupOf((*kept)[k]); };
+    cut.score = [score = space.score, kept](long k) { return score((*kept)[k]); };
+    cut.assemble = [assemble = space.assemble, kept](const Winners& won) {
+        Winners whole = won;
+        for (long& b : whole.best)
+            if (b >= 0) b = (*kept)[b];
+        if (whole.firstFailed >= 0) whole.firstFailed = (*kept)[whole.firstFailed];
+        return assemble(whole);
+    };
+    return cut;
+}
+
+Rewritten searchInProcess(const SearchSpace& whole, std::chrono::steady_clock::time_point deadline, long budget) {
+    const SearchSpace space = budgeted(whole, budget);
     Winners winners(space.groups);
     long k = 0;
     for (; k < space.candidates; ++k) {
@@ -43,8 +80,8 @@ Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::t
         winners.record(space, k, score, why);
     }
     Rewritten out = space.assemble(winners);
-    if (k < space.candidates) {
-        out.choices.stopped = "time limit";
+    if (k < whole.candidates) {
+        out.choices.stopped = k < space.candidates ? "time limit" : "budget";
         out.choices.splitsSearched = std::min(out.choices.splitsSearched, k);
     }
     return out;

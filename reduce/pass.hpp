@@ -40,6 +40,7 @@ struct PassOptions {
     // When a search the pass runs itself (vs_etd's splits, best's starts) stops with the best so far:
     // the command's deadline, shared by every search under it.
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    long searchBudget = 0;    // --budget: of a search the pass runs itself beyond its own (best's deep starts)
     int beam = 1;             // --beam: the ETD's steps tried at each of its first decisions
     bool exhaustive = false;  // --exhaustive: the ETD tries every step, cut by a lower bound
 };
@@ -64,7 +65,7 @@ struct PassChoices {
     unsigned long long splitsSkipped = 0;  // splits that differ only in variables that do not occur
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
     Ordering parameterOrder;               // a method that orders the parameters of the whole matrix (nasa)
-    std::string stopped;                   // a search that stopped early: "time limit" (the best so far)
+    std::string stopped;                   // a search that stopped early: "time limit" or "budget" (the best so far)
     std::string start;                     // method best: the starting point that won, "vs_etd, split m,V/Xcg,Zcg"
     long startsSearched = 0;               // of how many
     ExhaustiveSummary exhaustive;          // --exhaustive: what the ETD's search tried
@@ -80,7 +81,8 @@ using MatrixPass = Rewritten (*)(const GiNaC::matrix& m, const PassOptions& opti
 
 // The candidates of a try-hard search, in independent groups (the entries of a scalar pass, or one
 // group of splits): per group the candidate of the lowest score wins, ties to the lower index, so
-// the result does not depend on the order in which candidates are scored.
+// the result does not depend on the order in which candidates are scored. A group's candidates are
+// one run of indices, groups in order, the most promising candidate of a group first.
 struct SearchSpace {
     long candidates = 0;
     std::size_t groups = 1;
@@ -106,6 +108,12 @@ using SearchSpaceOf = SearchSpace (*)(const GiNaC::matrix& m, const PassOptions&
 // error is a bug and propagates.
 long scoreOrFailed(const SearchSpace& space, long candidate, std::string* why = nullptr);
 
+// The space cut to a budget counted in candidates: in each group its mandatory candidates and the
+// next `perGroup` (a budget in candidates, unlike one in seconds, gives the same result every run).
+// Its winners are assembled as the whole space's (candidate numbers mapped back); `perGroup` <= 0:
+// the space itself.
+SearchSpace budgeted(const SearchSpace& space, long perGroup);
+
 // Winners of a search, group by group (kept by the in-process and the parallel search alike).
 struct Winners {
     explicit Winners(std::size_t groups) : best(groups, -1), bestScore(groups, -1) {}
@@ -121,7 +129,8 @@ struct Winners {
 };
 
 // The whole search in this process, candidate after candidate, until the deadline.
-Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::time_point deadline);
+// `budget`: candidates per group (budgeted); 0: all.
+Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::time_point deadline, long budget = 0);
 
 // A method's own search (its result without --tryhard: vs_etd's splits, best's starts) of at most
 // kOwnSearchCandidates candidates is scored whole whatever the deadline: on such models the method's

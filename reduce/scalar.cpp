@@ -103,6 +103,17 @@ Ordering nthPermutation(Ordering items, long rank) {
     return out;
 }
 
+Ordering nthPermutationLeadingFirst(Ordering items, long rank) {
+    Ordering out;
+    for (std::size_t k = items.size(); k > 0; --k) {
+        const long pick = rank % static_cast<long>(k);
+        out.push_back(items[pick]);
+        items.erase(items.begin() + pick);
+        rank /= static_cast<long>(k);
+    }
+    return out;
+}
+
 namespace {
 
 std::vector<SearchedEntry> searchedEntries(const matrix& m, const std::vector<symbol>& parameters) {

@@ -17,6 +17,10 @@ constexpr std::size_t kMaxPermutedParameters = 8;
 // k! and the rank-th permutation of `items` in lexicographic order of their positions (rank < k!).
 long factorial(std::size_t k);
 Ordering nthPermutation(Ordering items, long rank);
+// The rank-th permutation in an order whose first position changes fastest: ranks 0..k-1 put each
+// item first once (rank 0 is `items` itself). For one-group searches cut by a budget: the first
+// candidates lead with every item, rather than all leading with the first one.
+Ordering nthPermutationLeadingFirst(Ordering items, long rank);
 
 // The parameters that occur in an entry, in model order.
 Ordering entryParameters(const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);

@@ -75,3 +75,52 @@ TEST_CASE("a split search stops at the lower bound with the split the whole sear
         CHECK(early.summary.stopped.empty());
     }
 }
+
+TEST_CASE("a budget in candidates: the first of each group scored, counted, the same result on every run",
+          "[realize][tryhard]") {
+    const cas::Model a29 = example("hecker_rcam_a29");
+    RealizeOptions o;
+    o.tryHard = true;
+    o.search.progress = false;
+    o.search.budget = 3;
+    o.method = "vs_etd";  // one group of splits: its first and 3 more
+    const RealizeResult splits = realizeModel(a29, o);
+    REQUIRE(splits.search);
+    CHECK(splits.search->evaluated == 4);
+    CHECK(splits.search->beyondBudget == splits.search->candidates - 4);
+    CHECK(splits.search->stopped == "budget");
+    CHECK(splits.lfr.order() <= realizeModel(a29,
+                                             [&] {
+                                                 RealizeOptions plain = o;
+                                                 plain.tryHard = false;
+                                                 return plain;
+                                             }())
+                                    .lfr.order());  // never worse than the method's own result
+    o.method = "horner";  // per entry: at most 1 + 3 orderings of each of its 4! (a29 has one entry)
+    o.search.workers = 2;
+    const RealizeResult orderings = realizeModel(a29, o);
+    REQUIRE(orderings.search);
+    CHECK(orderings.search->candidates == 24);
+    CHECK(orderings.search->evaluated == 3);
+    o.search.workers = 1;
+    CHECK(realizeModel(a29, o).lfr.M() == orderings.lfr.M());
+}
+
+TEST_CASE("a search that scores after n-D reduction stops when the reduced order reaches the lower bound",
+          "[realize][tryhard]") {
+    // Roll dynamics: the LHT's tie-breaks write 14 or more, the n-D reduction gives 11 = the bound;
+    // without the reduction in the score all 20160 tie-breaks were scored (88 s).
+    RealizeOptions o;
+    o.method = "lht";
+    o.tryHard = true;
+    o.normalize = true;
+    o.minimize = "nd";
+    o.search.progress = false;
+    const RealizeResult r = realizeModel(example("hecker_roll_descriptor"), o);
+    REQUIRE(r.search);
+    CHECK(r.lfr.order() == 11);
+    CHECK(r.search->candidates == 20160);
+    CHECK(r.search->evaluated == 1);
+    CHECK(r.search->skipped == 20159);
+    CHECK(r.check.passed);
+}

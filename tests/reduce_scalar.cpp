@@ -2,7 +2,9 @@
 // original (GiNaC, not sampling), and the published orders.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <numeric>
+#include <set>
 #include "tests/support.hpp"
 
 #include "cas/model.hpp"
@@ -138,4 +140,55 @@ TEST_CASE("confrac: a Euclid step whose remainder vanishes in the box is not tak
     CHECK(checked.subs(x == 2) == 2);
     // In a box without the zero the continued fraction stays.
     CHECK(reduce::continuedFractionEntry(g, {x}, cas::Box{{x}, {-1}, {1}}) == unchecked);
+}
+
+TEST_CASE("permutations that lead with every item first: each once, rank 0 the items themselves",
+          "[reduce][scalar][search]") {
+    const symbol a("a"), b("b"), c("c"), d("d");
+    const reduce::Ordering items{a, b, c, d};
+    std::set<std::string> seen;
+    for (long rank = 0; rank < reduce::factorial(items.size()); ++rank) {
+        const reduce::Ordering p = reduce::nthPermutationLeadingFirst(items, rank);
+        std::string word;
+        for (const auto& s : p) word += s.get_name();
+        seen.insert(word);
+        if (rank < 4) CHECK(p.front() == items[rank]);  // the first k ranks lead with each item
+    }
+    CHECK(seen.size() == 24);
+    CHECK(reduce::nthPermutationLeadingFirst(items, 0) == items);
+}
+
+TEST_CASE("a search space cut to a budget: per group its mandatory candidates and the next N, winners mapped back",
+          "[reduce][search]") {
+    // Three groups of 5, 1 and 4 candidates; the score of candidate t is 100 - t (the last one wins).
+    const std::vector<long> start{0, 5, 6, 10};
+    reduce::SearchSpace space;
+    space.candidates = 10;
+    space.groups = 3;
+    space.mandatory = 0;
+    space.groupOf = [start](long t) {
+        return static_cast<std::size_t>(std::upper_bound(start.begin(), start.end(), t) - start.begin() - 1);
+    };
+    space.score = [](long t) { return 100 - t; };
+    std::vector<long> assembled;
+    space.assemble = [&assembled](const reduce::Winners& won) {
+        assembled = won.best;
+        return reduce::Rewritten{};
+    };
+    const reduce::SearchSpace cut = reduce::budgeted(space, 2);
+    CHECK(cut.candidates == 5);  // 0, 1 | 5 | 6, 7
+    std::vector<long> scores;
+    for (long k = 0; k < cut.candidates; ++k) scores.push_back(cut.score(k));
+    CHECK(scores == std::vector<long>{100, 99, 95, 94, 93});
+    CHECK(cut.groupOf(2) == 1);
+    CHECK(cut.groupOf(4) == 2);
+    reduce::searchInProcess(space, std::chrono::steady_clock::time_point::max(), 2);
+    CHECK(assembled == std::vector<long>{1, 5, 7});  // the budget's winners, as whole-space candidates
+    // One group: its mandatory candidates, then N more; no budget: the space itself.
+    space.groups = 1;
+    space.groupOf = [](long) { return std::size_t{0}; };
+    space.mandatory = 3;
+    CHECK(reduce::budgeted(space, 2).candidates == 5);
+    CHECK(reduce::budgeted(space, 0).candidates == 10);
+    CHECK(reduce::budgeted(space, 7).candidates == 10);
 }

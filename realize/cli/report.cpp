@@ -121,14 +121,19 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
             for (const auto& s : e.ordering) names.push_back(s.get_name());
             orderings.push_back(Json{{"row", e.row + 1}, {"col", e.col + 1}, {"ordering", names}, {"order", e.order}});
         }
-        out["tryhard"] =
-            Json{{"candidates", result.search->candidates},
-                 {"evaluated", result.search->evaluated},
-                 {"skipped", result.search->skipped},
-                 {"what", result.search->what},
-                 {"interrupted", result.search->stopped.empty() ? Json(false) : Json(result.search->stopped)},
-                 {"own_result_kept", result.search->ownResultKept},
-                 {"orderings", orderings}};
+        out["tryhard"] = Json{{"candidates", result.search->candidates},
+                              {"evaluated", result.search->evaluated},
+                              {"skipped", result.search->skipped},
+                              {"what", result.search->what},
+                              {"beyond_budget", result.search->beyondBudget},
+                              {"interrupted", result.search->stopped.empty() || result.search->stopped == "budget"
+                                                  ? Json(false)
+                                                  : Json(result.search->stopped)},
+                              {"stopped_by", result.search->skipped           ? std::string("lower bound")
+                                             : result.search->stopped.empty() ? std::string("complete")
+                                                                              : result.search->stopped},
+                              {"own_result_kept", result.search->ownResultKept},
+                              {"orderings", orderings}};
     }
     if (options.showForm && result.form) out["form"] = reduce::describe(*result.form);
     return out;
@@ -202,6 +207,10 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
            << (result.search->skipped ? " (the other " + std::to_string(result.search->skipped) +
                                             " not needed: the best reached the lower bound)"
                                       : "")
+           << (result.search->beyondBudget ? "; " + std::to_string(result.search->beyondBudget) +
+                                                 " beyond the budget not scored (a larger --budget, or compare "
+                                                 "--deep, may find lower)"
+                                           : "")
            << "\n";
         if (!choices.parameterOrder.empty()) {
             os << "  parameter order ";

@@ -39,30 +39,41 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
     for (const auto& method : methods())
         if (method.rewrite && !isBest(method)) points.push_back({method.name});
     if (!deep) return points;
+    // The deep search's sources, each a list of starts; taken in turns (the first of each list, then
+    // the second, ...), so that a search cut by a budget has tried every kind of start.
+    std::vector<std::vector<StartingPoint>> sources;
     for (const auto& method : methods()) {
         if (!method.rewrite || !method.search || isBest(method)) continue;
         const reduce::SearchSpace space = method.search(m, options);
-        if (space.groups != 1) {
-            points.push_back({method.name, -1, true});
-            continue;
-        }
-        for (long k = 0; k < space.candidates; ++k) points.push_back({method.name, k});
+        sources.emplace_back();
+        if (space.groups != 1) sources.back().push_back({method.name, -1, true});
+        else
+            for (long k = 0; k < space.candidates; ++k) sources.back().push_back({method.name, k});
     }
     // The ETD's choices: its beams, on the methods whose search is not already over their splits.
-    for (const auto& method : methods())
-        if (method.rewrite && method.accepts(kTakesBeam) && !method.search)
-            for (int beam = 2; beam <= kDeepBeam; ++beam) points.push_back({method.name, -1, false, beam});
-    for (const auto& method : methods())
+    for (const auto& method : methods()) {
+        if (method.rewrite && method.accepts(kTakesBeam) && !method.search) {
+            sources.emplace_back();
+            for (int beam = 2; beam <= kDeepBeam; ++beam) sources.back().push_back({method.name, -1, false, beam});
+        }
         if (method.rewrite && method.accepts(kTakesExhaustive))
-            points.push_back({method.name, -1, false, 0, StartingPoint::Blocks::Whole, true});
+            sources.push_back({{method.name, -1, false, 0, StartingPoint::Blocks::Whole, true}});
+    }
     // Row and column blocks, each by the method's own pass.
     for (auto blocks : {StartingPoint::Blocks::Rows, StartingPoint::Blocks::Columns}) {
         if ((blocks == StartingPoint::Blocks::Rows ? m.rows() : m.cols()) < 2) continue;
         for (const auto& method : methods())
-            if (method.rewrite && !method.entrywise && !isBest(method))
+            if (method.rewrite && !method.entrywise && !isBest(method)) {
+                sources.emplace_back();
                 for (bool reduceNodes : {false, true})
-                    points.push_back({method.name, -1, false, 0, blocks, false, reduceNodes});
+                    sources.back().push_back({method.name, -1, false, 0, blocks, false, reduceNodes});
+            }
     }
+    std::size_t longest = 0;
+    for (const auto& source : sources) longest = std::max(longest, source.size());
+    for (std::size_t turn = 0; turn < longest; ++turn)
+        for (const auto& source : sources)
+            if (turn < source.size()) points.push_back(source[turn]);
     return points;
 }
 
@@ -80,7 +91,7 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
         chosen.best[0] = start.choice;
         out = method.search(m, own).assemble(chosen);
     } else if (start.tryHard) {
-        out = reduce::searchInProcess(method.search(m, own), own.deadline);
+        out = reduce::searchInProcess(method.search(m, own), own.deadline, own.searchBudget);
     } else if (start.blocks != StartingPoint::Blocks::Whole) {
         const bool rows = start.blocks == StartingPoint::Blocks::Rows;
         std::vector<reduce::Form> parts;
@@ -114,6 +125,12 @@ long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, 
 namespace {
 constexpr long kWrittenOrderTieBreak = 1L << 24;
 
+// The reduced order, then the written order below it.
+long reducedScore(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes) {
+    const long written = std::min(reduce::totalWrittenOrder(form, options.parameters), kWrittenOrderTieBreak - 1);
+    return reducedOrder(form, options, reduceNodes) * kWrittenOrderTieBreak + written;
+}
+
 reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep) {
     auto points = std::make_shared<std::vector<StartingPoint>>(startingPoints(m, options, deep));
     reduce::SearchSpace space;
@@ -123,9 +140,7 @@ reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions
     // Equal orders after the reduction go to the smaller realization before it.
     space.orderUnit = kWrittenOrderTieBreak;
     space.score = [m, options, points](long k) {
-        const reduce::Form form = startingForm(m, options, (*points)[k]).form;
-        const long written = std::min(reduce::totalWrittenOrder(form, options.parameters), kWrittenOrderTieBreak - 1);
-        return reducedOrder(form, options, (*points)[k].reduceNodes) * kWrittenOrderTieBreak + written;
+        return reducedScore(startingForm(m, options, (*points)[k]).form, options, (*points)[k].reduceNodes);
     };
     // The starts of best without --tryhard come first in the deep search: both score them all.
     space.mandatory = deep ? static_cast<long>(startingPoints(m, options, false).size()) : space.candidates;
@@ -138,6 +153,18 @@ reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions
     return space;
 }
 }  // namespace
+
+reduce::SearchSpace scoredByReducedOrder(reduce::SearchSpace space, const reduce::PassOptions& options,
+                                         std::function<reduce::Form(reduce::Form)> finish) {
+    LFRC_ASSERT(space.groups == 1 && space.orderUnit == 1, "a one-group search of written orders");
+    space.orderUnit = kWrittenOrderTieBreak;
+    space.score = [assemble = space.assemble, options, finish](long k) {
+        reduce::Winners one(1);
+        one.best[0] = k;
+        return reducedScore(finish(assemble(one).form), options, false);
+    };
+    return space;
+}
 
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options) {
     return reduce::ownSearch(startSpace(m, options, false), options.deadline);

@@ -9,6 +9,8 @@
 // 2..kDeepBeam and those that take --exhaustive with it (the ETD's own choices), and every method's forms of the rows
 // and of the columns stacked. The search stops at the lower bound.
 #pragma once
+#include <functional>
+
 #include "reduce/pass.hpp"
 
 namespace lfrc::realize {
@@ -41,6 +43,13 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
 // order before it.
 // With reduceNodes the realization reduces every node as it is built (realizeReducingNodes).
 long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes = false);
+
+// A one-group search space whose candidates are scored as best scores its starts: by reducedOrder
+// of the form `finish` makes of each candidate's (ties to the smaller written order), so that the
+// search stops when the reduced order reaches the lower bound. For a command that minimizes by n-D
+// reduction: the search then optimizes the order the command gives.
+reduce::SearchSpace scoredByReducedOrder(reduce::SearchSpace space, const reduce::PassOptions& options,
+                                         std::function<reduce::Form(reduce::Form)> finish);
 
 // The method's pass (every other method's form, in this process) and its --tryhard search space.
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options);

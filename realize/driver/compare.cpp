@@ -156,6 +156,7 @@ std::string rowText(const ComparisonRow& row) {
         w.integer(r.search->evaluated);
         w.text(r.search->stopped);
         w.integer(r.search->skipped);
+        w.integer(r.search->beyondBudget);
         w.text(r.search->what);
         w.integer(r.search->ownResultKept);
     }
@@ -191,6 +192,7 @@ void readRow(const std::string& text, const cas::Model& model, ComparisonRow& ro
         summary.evaluated = in.integer();
         summary.stopped = in.text();
         summary.skipped = in.integer();
+        summary.beyondBudget = in.integer();
         summary.what = in.text();
         summary.ownResultKept = in.integer() != 0;
         r.search = summary;
@@ -250,6 +252,7 @@ Objective parseObjective(const std::string& text, const cas::Model& model) {
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
     model.checkComplete();
     checkSearchOptions(options.search);
+    if (options.quick && options.deep) throw InputError("choose one of --quick and --deep");
     Comparison out;
     if (options.linearize) out.linearization = cas::linearization(model);
     const cas::Model& compared = out.compared(model);
@@ -298,6 +301,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     // The methods in worker processes, one per core; a method's own search runs in its worker.
     CompareOptions inner = options;
     inner.search.workers = 1;
+    if (options.deep) inner.search.budget = 0;
     inner.search = withDeadline(inner.search);  // one budget for the table: the rows run side by side
     inner.search.progress = false;
     const std::optional<long> floor = out.bound ? std::optional<long>(out.bound->lowerBound) : std::nullopt;

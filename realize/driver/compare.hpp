@@ -47,8 +47,15 @@ struct Objective {
 // "order", "max-block" or "weights:V=2,gamma=1" (InputError otherwise).
 Objective parseObjective(const std::string& text, const cas::Model& model);
 
+// compare's default --budget: each try-hard search of a row scores its first kCompareBudget candidates
+// per group (the deep search of best: its plain starts and as many more), so the table stays quick;
+// --deep runs them whole.
+constexpr long kCompareBudget = 16;
+
 struct CompareOptions {
+    CompareOptions() { search.budget = kCompareBudget; }
     bool quick = false;              // no try-hard searches
+    bool deep = false;               // the whole searches (search.budget ignored)
     std::string minimize = "nd";     // the minimized column: nd, 1d, approx:TOL, approx or none
     double approximationBudget = 0;  // --max-error of the approximations
     VerifyOptions verify;

@@ -7,6 +7,7 @@
 
 #include "cas/error.hpp"
 #include "realize/check/bound.hpp"
+#include "realize/driver/best.hpp"
 #include "realize/lfr/descriptor.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
@@ -58,7 +59,7 @@ Lfr numericalLfr(const Method& method, const GiNaC::matrix& m, const cas::Model&
         SearchOutcome outcome = runSearch(method.search(m, pass), options.search);
         result.search = outcome.summary;
         result.choices = std::move(outcome.rewritten.choices);
-        if (outcome.summary.stopped == "time limit") {
+        if (outcome.summary.cutShort()) {
             // Cut short: the order found so far against the method's own (no worse than no search).
             NumericalRealization own = method.numerical(m, pass);
             reduce::PassOptions searched = pass;
@@ -85,21 +86,38 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
               RealizeResult& result) {
     if (method.numerical) return numericalLfr(method, m, model, options, result);
     const reduce::PassOptions pass = passOptions(model, options);
+    // The form realized from the method's: a descriptor system's [N D] as diag(E, I)^-1 [A B; C D]
+    // [Hecker, Corollary 2.3].
+    const bool leftFraction =
+        !model.hasMatrix() && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible;
+    auto realized = [leftFraction, rows = m.rows()](reduce::Form form) {
+        return leftFraction ? reduce::Form::fraction(reduce::Form::Kind::LeftFraction, form, rows) : form;
+    };
     reduce::Rewritten rewritten;
     if (options.tryHard) {
-        const reduce::SearchSpace space = withFloor(method.search(m, pass), model, options.knownLowerBound);
+        reduce::SearchSpace space = method.search(m, pass);
+        // A one-group search of a command that minimizes by n-D reduction optimizes that order (its
+        // floor, the lower bound, is then reached by the reduced order).
+        const bool byReducedOrder = space.groups == 1 && space.orderUnit == 1 && space.scoresAreOrders &&
+                                    space.candidates > 1 && !options.reduceNodes &&
+                                    parseMinimization(options.minimize).kind == Minimization::Kind::Nd;
+        if (byReducedOrder) space = scoredByReducedOrder(std::move(space), pass, realized);
+        space = withFloor(std::move(space), model, options.knownLowerBound);
         SearchOutcome outcome = runSearch(space, options.search);
         rewritten = std::move(outcome.rewritten);
         if (!rewritten.choices.split.empty()) rewritten.choices.splitsSearched = outcome.summary.evaluated;
         result.search = outcome.summary;
-        if (outcome.summary.stopped == "time limit" && space.groups == 1 && space.orderUnit == 1) {
-            // Cut short by the time limit: no worse than the method without the search (its own
-            // searches score their first candidates whatever the budget: reduce::ownSearch; best's
-            // starts are among its mandatory candidates; an entry-wise search keeps the pass's own
-            // ordering for each entry it did not reach).
+        if (outcome.summary.cutShort() && space.groups == 1 && (space.orderUnit == 1 || byReducedOrder)) {
+            // Cut short by the time limit or the budget: no worse than the method without the search
+            // (its own searches score their first candidates whatever the budget: reduce::ownSearch;
+            // best's starts are among its mandatory candidates; an entry-wise search keeps the pass's
+            // own ordering for each entry it did not reach).
             reduce::Rewritten own = method.rewrite(m, pass);
-            if (reduce::totalWrittenOrder(own.form, pass.parameters) <
-                reduce::totalWrittenOrder(rewritten.form, pass.parameters)) {
+            auto score = [&](const reduce::Form& form) {
+                return byReducedOrder ? reducedOrder(realized(form), pass)
+                                      : reduce::totalWrittenOrder(form, pass.parameters);
+            };
+            if (score(own.form) < score(rewritten.form)) {
                 rewritten = std::move(own);
                 result.search->ownResultKept = true;
             }
@@ -108,10 +126,7 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
         rewritten = method.rewrite(m, pass);
     }
     result.choices = std::move(rewritten.choices);
-    const bool descriptor = !model.hasMatrix();
-    if (descriptor && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible)
-        // [Hecker, Corollary 2.3]: diag(E, I)^-1 [A B; C D] from the rewritten [N D].
-        rewritten.form = reduce::Form::fraction(reduce::Form::Kind::LeftFraction, rewritten.form, m.rows());
+    rewritten.form = realized(rewritten.form);
     result.form = rewritten.form;
     if (!options.reduceNodes && !result.choices.reduceNodes)
         return realizeForm(*result.form, pass.parameters, options.maxOrder);
@@ -179,6 +194,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
         out.box = box;
     }
     out.deadline = deadlineOf(options.search);
+    out.searchBudget = options.search.budget;
     out.beam = options.beam;
     out.exhaustive = options.exhaustive;
     return out;

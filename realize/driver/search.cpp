@@ -295,6 +295,9 @@ void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, c
 
 void checkSearchOptions(const SearchOptions& options) {
     const int most = kMaxWorkersPerCore * cas::cores();
+    if (options.budget < 0)
+        throw InputError("--budget must be a number of candidates >= 0 (0: all), not " +
+                         std::to_string(options.budget));
     if (options.workers < 0 || options.workers > most)
         throw InputError("--workers must be 0 (one per core) to " + std::to_string(most) + " (" +
                          std::to_string(kMaxWorkersPerCore) + " per core), not " + std::to_string(options.workers));
@@ -320,11 +323,13 @@ std::string stopReason(bool interrupted, bool complete) {
 }
 }  // namespace
 
-SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& options) {
+SearchOutcome runSearch(const reduce::SearchSpace& whole, const SearchOptions& options) {
     checkSearchOptions(options);
+    const reduce::SearchSpace space = reduce::budgeted(whole, options.budget);
     const int workers = static_cast<int>(std::min<long>(workerCount(options.workers), space.candidates));
     SearchSummary summary;
-    summary.candidates = space.candidates;
+    summary.candidates = whole.candidates;
+    summary.beyondBudget = whole.candidates - space.candidates;
     summary.what = space.what;
     reduce::Winners winners(space.groups);
     const Clock::time_point deadline = deadlineOf(options);
@@ -340,6 +345,10 @@ SearchOutcome runSearch(const reduce::SearchSpace& space, const SearchOptions& o
             summary.stopped =
                 stopReason(interrupt.requested(), summary.evaluated + summary.skipped == space.candidates);
         }
+        if (summary.skipped > 0) {  // stopped at the floor: no candidate beyond the budget could win either
+            summary.skipped += summary.beyondBudget;
+            summary.beyondBudget = 0;
+        } else if (summary.stopped.empty() && summary.beyondBudget > 0) summary.stopped = "budget";
     }
     return {space.assemble(winners), summary};
 }

@@ -34,6 +34,9 @@ struct SearchOptions {
     // The command's budget: timeLimit from its start, set once (withDeadline) and shared by every
     // search under it (the pieces of a substituted model, the rows of compare, best's starts).
     std::optional<std::chrono::steady_clock::time_point> deadline;
+    // --budget: the candidates each search scores per group, its most promising first (0: all). Unlike
+    // the time limit it gives the same result every run; compare's default keeps its table quick.
+    long budget = 0;
     // Shared with other processes (no forked workers then); nullptr: this process alone.
     std::shared_ptr<const Distribution> distribution;
 };
@@ -48,10 +51,14 @@ std::chrono::steady_clock::time_point deadlineOf(const SearchOptions& options);
 struct SearchSummary {
     long candidates = 0;
     long evaluated = 0;
-    std::string stopped;         // a search that stopped early, with the best so far: "Ctrl-C" or "time limit"
+    std::string stopped;    // a search that stopped early, with the best so far: "Ctrl-C", "time limit" or "budget"
+    long beyondBudget = 0;  // candidates not scored because of the budget (--budget; compare without --deep)
     bool ownResultKept = false;  // stopped by the time limit above the method's own result, which is kept
     long skipped = 0;            // candidates left out because the best reached the lower bound (SearchSpace::floor)
     std::string what;            // what a candidate is: "orderings", "splits", "starting points", ...
+    // Cut short by the time limit or the budget (not Ctrl-C): the caller keeps the method's own
+    // result where it is better.
+    bool cutShort() const { return stopped == "time limit" || stopped == "budget"; }
 };
 
 struct SearchOutcome {

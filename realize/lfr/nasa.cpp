@@ -524,7 +524,7 @@ namespace {
 
 // The rank-th permutation of `permuted`, followed by `fixed`.
 reduce::Ordering orderOf(const reduce::Ordering& permuted, const reduce::Ordering& fixed, long rank) {
-    reduce::Ordering out = reduce::nthPermutation(permuted, rank);
+    reduce::Ordering out = reduce::nthPermutationLeadingFirst(permuted, rank);
     out.insert(out.end(), fixed.begin(), fixed.end());
     return out;
 }
