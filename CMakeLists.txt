@@ -89,7 +89,8 @@ endif()
 add_executable(lfrc-bench tests/benchmark.cpp tests/benchmark_scaling.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)
 target_compile_options(lfrc-bench PRIVATE ${LFRC_WARNINGS})
-target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples")
+target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples"
+                                              LFRC_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/tests/models")
 target_include_directories(lfrc-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The Python module `lfrc` (pybind11), when pybind11 is found; run.sh passes Debian's python3.

@@ -13,6 +13,7 @@
 #include "realize/check/bound.hpp"
 #include "realize/driver/compare.hpp"
 #include "realize/driver/linearize.hpp"
+#include "realize/driver/methods.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
@@ -81,6 +82,50 @@ int main(int argc, char** argv) {
                         method, order, best[0], best[1], best[2], error);
         }
     }
+    // compare as a user runs it (its default budget; issue 24: every example under 2 s, a29 and the roll
+    // dynamics under 1 s, the thesis' RCAM S under 20 s): the time, the best row and its order against
+    // the lower bound, and each try-hard row's candidates scored of those in its space (counted, not
+    // timed: the same on every run); then the default method of realize on every model.
+    std::vector<std::string> compared = files;
+    compared.push_back(LFRC_MODELS "/hecker_rcam_s.json");
+    std::printf("\n%-32s %8s %-26s %6s %6s  %s\n", "compare (default budget)", "seconds", "best row", "order", "bound",
+                "try-hard rows: scored/candidates");
+    for (const auto& file : compared) {
+        const lfrc::cas::Model model = lfrc::cas::readModelFile(file);
+        lfrc::realize::CompareOptions options;
+        options.search.progress = false;
+        const auto t0 = Clock::now();
+        const auto table = lfrc::realize::compareMethods(model, options);
+        const double time = seconds(t0);
+        std::string counts;
+        for (const auto& row : table.rows)
+            if (row.result && row.result->search)
+                counts += " " + row.method + " " + std::to_string(row.result->search->evaluated) + "/" +
+                          std::to_string(row.result->search->candidates);
+        const auto& best = table.best >= 0 ? table.rows[table.best] : table.rows.front();
+        std::printf("%-32s %8.3f %-26s %6ld %6s %s\n", std::filesystem::path(file).stem().c_str(), time,
+                    table.best >= 0 ? best.label().c_str() : "(none verified)",
+                    table.best >= 0 ? static_cast<long>(best.result->lfr.order()) : -1L,
+                    table.bound ? std::to_string(table.bound->lowerBound).c_str() : "-", counts.c_str());
+    }
+    std::printf("\n%-32s %-8s %6s %10s %10s\n", "default method", "method", "order", "nd order", "seconds");
+    for (const auto& file : compared) try {
+            const lfrc::cas::Model model = lfrc::cas::readModelFile(file);
+            lfrc::realize::RealizeOptions options;
+            options.search.progress = false;
+            const auto t0 = Clock::now();
+            const auto plain = lfrc::realize::realizeModel(model, options);
+            const double time = seconds(t0);
+            options.minimize = "nd";
+            const auto reduced = lfrc::realize::realizeModel(model, options);
+            std::printf("%-32s %-8s %6ld %10ld %10.3f%s\n", std::filesystem::path(file).stem().c_str(),
+                        lfrc::realize::kDefaultMethod, static_cast<long>(plain.lfr.order()),
+                        static_cast<long>(reduced.lfr.order()), time,
+                        plain.check.passed && reduced.check.passed ? "" : " FAILED");
+        } catch (const lfrc::Error& e) {
+            std::printf("%-32s failed: %s\n", std::filesystem::path(file).stem().c_str(), e.what());
+        }
+
     // Scalar passes on a29 (issue targets: Horner try-hard, 24 orderings, under 1 s).
     const std::string a29 = dir + "/hecker_rcam_a29.json";
     std::printf("\n%-10s %-9s %6s %12s\n", "pass(a29)", "search", "order", "seconds");

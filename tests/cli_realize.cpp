@@ -138,13 +138,13 @@ TEST_CASE("the same input gives the same output, byte for byte", "[cli]") {
 }
 
 TEST_CASE("JSON output carries the documented keys", "[cli]") {
-    Run r = program("realize --json --normalize " + example("hecker_ex2_3"));
+    Run r = program("realize --json --normalize --method none " + example("hecker_ex2_3"));
     REQUIRE(r.status == 0);
     for (const char* key :
          {"\"model\"", "\"method\"", "\"normalized\": true", "\"order\": 5", "\"blocks\"", "\"rows\": 1", "\"cols\": 2",
           "\"M\"", "\"max_error\"", "\"seconds\"", "\"gamma\"", "\"alpha\"", "\"beta\""})
         CHECK_THAT(r.output, Catch::Contains(key));
-    Run raw = program("realize --json " + example("hecker_ex2_3"));
+    Run raw = program("realize --json --method none " + example("hecker_ex2_3"));
     CHECK_THAT(raw.output, Catch::Contains("\"name\": \"1\""));
 }
 

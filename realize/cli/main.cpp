@@ -147,6 +147,12 @@ void addSearchOptions(CLI::App& app, realize::SearchOptions& s) {
     app.add_option("--time-limit", s.timeLimit,
                    "seconds a search (try-hard, splits) may take; then it stops with the best so far")
         ->capture_default_str();
+    app.add_option("--budget", s.budget,
+                   "candidates each try-hard search scores per group (per entry of the entry-wise searches), the "
+                   "most promising first, beyond those it always scores (a one-group search's first, best's plain "
+                   "starts); 0: all. Unlike --time-limit, the same result on every run")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
 }
 
 void addOutputOptions(CLI::App& app, OutputOptions& o, const std::string& what) {
@@ -159,7 +165,7 @@ void addOutputOptions(CLI::App& app, OutputOptions& o, const std::string& what) 
 
 void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     auto& o = c.options;
-    o.method = realize::methods().front().name;
+    o.method = realize::kDefaultMethod;
     app.add_option("model", c.modelPath, "model file (JSON model format, see README)");
     app.add_option("--expression,-e", c.expression, "realize one expression instead of a model file");
     app.add_option("--parameters,-p", c.parameterList,
@@ -598,7 +604,13 @@ int main(int argc, char** argv) {
     compareApp
         ->add_option("--descriptor", compareCommand.options.descriptor, "descriptor models: general or invertible")
         ->capture_default_str();
+    compareCommand.options.search.budget = realize::kCompareBudget;  // a quick table unless --deep
     addSearchOptions(*compareApp, compareCommand.options.search);
+    compareApp
+        ->add_flag("--deep", compareCommand.options.deep,
+                   "the whole try-hard searches (--budget 0): the deep search of best, every tie-break, split "
+                   "and ordering; can take minutes")
+        ->excludes(compareApp->get_option("--budget"));
     compareApp->add_flag("--no-timing", compareCommand.noTiming, "omit the times, so output is identical on every run");
     addOutputOptions(*compareApp, compareCommand.output, "the best row's LFR (normalized, minimized)");
     compareApp->add_option(

@@ -77,7 +77,7 @@ std::string methodNames(const std::string& separator) {
 }
 
 const Method& findMethod(const std::string& name) {
-    if (name.empty()) return methods().front();
+    if (name.empty()) return findMethod(kDefaultMethod);
     for (const auto& m : methods())
         if (name == m.name) return m;
     throw InputError("unknown method '" + name + "' (known: " + methodNames(", ") + ")");

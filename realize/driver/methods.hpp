@@ -42,7 +42,12 @@ struct Method {
 };
 
 const std::vector<Method>& methods();
-// The method of that name (the first for an empty name); InputError listing the known ones otherwise.
+// The method realize, linearize, eval and Python use when none is named: variable splitting with the
+// ETD gives the lowest order after n-D reduction of the methods that take well under a second on
+// every example (a29 11, the generic model 42, F-16 56, roll dynamics 11; lfrc-bench prints them
+// beside the others).
+constexpr const char* kDefaultMethod = "vs_etd";
+// The method of that name (kDefaultMethod for an empty name); InputError listing the known ones otherwise.
 const Method& findMethod(const std::string& name);
 // "horner, parfrac, confrac": the methods that take an option, for messages.
 std::string methodsTaking(MethodOption option);

@@ -21,7 +21,7 @@ namespace lfrc::realize {
 constexpr int kMaxBeam = 8;  // the beam's cost grows like beam^kBeamDepth
 
 struct RealizeOptions {
-    std::string method;           // a name of methods(); empty: the first (the direct method)
+    std::string method;           // a name of methods(); empty: kDefaultMethod
     bool normalize = false;       // [Hecker, Lemma 2.8] as the last step
     bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
     VerifyOptions verify;         // --samples, --seed, --tolerance of the accuracy check

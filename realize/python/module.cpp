@@ -226,20 +226,22 @@ PYBIND11_MODULE(lfrc, m) {
     m.def(
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
-           int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes) {
-            return interruptible([&] {
-                return Realization{model, realize::realizeModel(
-                                              model, realizeOptions(method, normalize, reduce, tryhard, samples, seed,
-                                                                    workers, maxError, beam, exhaustive, reduceNodes))};
-            });
+           int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes,
+           long budget) {
+            realize::RealizeOptions o = realizeOptions(method, normalize, reduce, tryhard, samples, seed, workers,
+                                                       maxError, beam, exhaustive, reduceNodes);
+            o.search.budget = budget;
+            return interruptible([&] { return Realization{model, realize::realizeModel(model, o)}; });
         },
-        py::arg("model"), py::arg("method") = "none", py::arg("normalize") = false, py::arg("reduce") = "none",
-        py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1, py::arg("workers") = 0,
-        py::arg("max_error") = 0.0, py::arg("beam") = 1, py::arg("exhaustive") = false, py::arg("reduce_nodes") = false,
+        py::arg("model"), py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false,
+        py::arg("reduce") = "none", py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1,
+        py::arg("workers") = 0, py::arg("max_error") = 0.0, py::arg("beam") = 1, py::arg("exhaustive") = false,
+        py::arg("reduce_nodes") = false, py::arg("budget") = 0,
         "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
         "nasa1d, approx:TOL, approx with max_error: the lowest order within it), verified at `samples` random "
         "points; try-hard searches in worker processes; beam, exhaustive: the ETD's search (--beam, --exhaustive); "
-        "reduce_nodes: n-D reduction at every node of the form (--reduce-nodes)");
+        "reduce_nodes: n-D reduction at every node of the form (--reduce-nodes); budget: candidates per group of "
+        "a try-hard search (--budget; 0: all)");
     m.def(
         "linearize",
         [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,
@@ -254,15 +256,18 @@ PYBIND11_MODULE(lfrc, m) {
             });
         },
         py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, std::string>{},
-        py::arg("method") = "lht", py::arg("normalize") = false, py::arg("reduce") = "none", py::arg("samples") = 200,
-        py::arg("seed") = 1,
+        py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false, py::arg("reduce") = "none",
+        py::arg("samples") = 200, py::arg("seed") = 1,
         "an LFR of the Jacobian of a nonlinear model at a general equilibrium (route symbolic or lft [Marcos et al., "
         "Lemma 1]); at: states or inputs fixed, as exact strings; the result's parameters include x_eq, u_eq");
     m.def(
         "compare",
-        [](const cas::Model& model, bool quick, const std::string& reduce, int workers, bool linearize) {
+        [](const cas::Model& model, bool quick, const std::string& reduce, int workers, bool linearize, bool deep,
+           long budget) {
             realize::CompareOptions o;
             o.quick = quick;
+            o.deep = deep;
+            o.search.budget = budget;
             o.linearize = linearize;
             o.minimize = reduce;
             o.search.workers = workers;
@@ -271,9 +276,10 @@ PYBIND11_MODULE(lfrc, m) {
                 cli::comparisonJson(model, interruptible([&] { return realize::compareMethods(model, o); }), true));
         },
         py::arg("model"), py::arg("quick") = false, py::arg("reduce") = "nd", py::arg("workers") = 0,
-        py::arg("linearize") = false,
+        py::arg("linearize") = false, py::arg("deep") = false, py::arg("budget") = realize::kCompareBudget,
         "every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); linearize: a "
-        "nonlinear model's Jacobian, every method by both routes (rows carry `route`)");
+        "nonlinear model's Jacobian, every method by both routes (rows carry `route`); each search scores `budget` "
+        "candidates per group beyond its first (--budget), deep: the whole searches (--deep)");
     m.def(
         "bound",
         [](const cas::Model& model) {
