@@ -393,13 +393,18 @@ void Model::checkNominalPoint() const {
     forEachMatrix(check);
 }
 
-std::string Model::checkPolesInBox() const {
-    Box box;
+Box Model::box() const {
+    Box out;
     for (const auto& p : parameters_) {
-        box.parameters.push_back(p.symbol);
-        box.min.push_back(p.min);
-        box.max.push_back(p.max);
+        out.parameters.push_back(p.symbol);
+        out.min.push_back(p.min);
+        out.max.push_back(p.max);
     }
+    return out;
+}
+
+std::string Model::checkPolesInBox() const {
+    const Box box = this->box();
     std::vector<std::string> sampled;
     auto check = [&](const GiNaC::matrix& m, const std::string& label) {
         for (unsigned i = 0; i < m.rows(); ++i)

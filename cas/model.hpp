@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cas/parser.hpp"
+#include "cas/poles.hpp"
 
 namespace lfrc::cas {
 
@@ -142,6 +143,8 @@ public:
     // a parameter point when a denominator vanishes in the (closed) box. Returns how it was decided:
     // "proven" (Sturm sequences, interval bounds) or what rests on samples.
     std::string checkPolesInBox() const;
+    // The parameter box exactly, in model order.
+    Box box() const;
 
 private:
     // A model is one kind (matrix, descriptor system, nonlinear): InputError naming the kind it has

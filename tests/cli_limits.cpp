@@ -196,7 +196,9 @@ TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
     REQUIRE(std::system(command.c_str()) == 0);
     std::ifstream in(out);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains(" none ") && Catch::Contains("status=0"));
+    // The rows run last to first (the searching methods first): those done are kept, one is starred.
+    CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains("\n* ") && Catch::Contains("not run") &&
+                         Catch::Contains("status=0"));
 }
 
 TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli][limits]") {

@@ -383,7 +383,7 @@ int runCompare(const CompareCommand& c) {
         for (const auto& w : written) std::cout << "written " << w << "\n";
     }
     if (comparison.interrupted) {
-        std::cerr << "lfrc: interrupted: the rows after the interrupted one were not run\n";
+        std::cerr << "lfrc: interrupted: the rows not started were not run\n";
         const bool anyRow = std::any_of(comparison.rows.begin(), comparison.rows.end(),
                                         [](const auto& row) { return row.result.has_value(); });
         if (!anyRow) return kExitInterrupted;

@@ -399,7 +399,7 @@ std::string comparisonText(const cas::Model& given, const Comparison& c, bool ti
     if (given.nonlinear() && !c.linearization)
         os << "(a nonlinear model: these are LFRs of its matrix of Eq. (11); compare --linearize compares its "
               "Jacobian by both routes)\n";
-    if (c.interrupted) os << "interrupted (Ctrl-C): the rows after the interrupted one were not run\n";
+    if (c.interrupted) os << "interrupted (Ctrl-C): the rows not started were not run\n";
     if (c.best < 0) os << "no method gave a verified LFR\n";
     return os.str();
 }

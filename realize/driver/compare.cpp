@@ -331,7 +331,13 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
             collect(k, runRow(k));
         }
     } else {
-        runForked(tasks, workers, runRow, collect, started);
+        // In reverse list order: the methods late in the list search (best's deep search last of all),
+        // so the long rows start first and the short ones fill the other cores meanwhile.
+        auto row = [tasks](long t) { return tasks - 1 - t; };
+        runForked(
+            tasks, workers, [&](long t) { return runRow(row(t)); },
+            [&](long t, std::optional<std::string> text) { collect(row(t), std::move(text)); },
+            [&](long t) { started(row(t)); });
     }
     for (std::size_t k = 0; k < out.rows.size(); ++k)
         if (!done[k]) out.rows[k].failure = "not run (interrupted)";

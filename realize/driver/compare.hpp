@@ -30,7 +30,7 @@ struct Comparison {
     std::optional<OrderBound> bound;  // matrix models
     std::string boundNote;
     std::string wellPosedness;  // checked once for all rows
-    bool interrupted = false;   // Ctrl-C: the rows after the interrupted one were not run
+    bool interrupted = false;   // Ctrl-C: the rows not started were not run
     std::string objective = "order";
     // --linearize: the rows realize this Jacobian model (their blocks are its parameters).
     std::optional<cas::Linearization> linearization;

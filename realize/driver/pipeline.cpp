@@ -185,11 +185,10 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     }
     if (!options.allowPoles) {
         // The box of the matrix the method sees: normalized first, its parameters range over [-1, 1].
-        cas::Box box;
-        for (const auto& p : model.parameters()) {
-            box.parameters.push_back(p.symbol);
-            box.min.push_back(options.normalizeFirst ? GiNaC::numeric(-1) : p.min);
-            box.max.push_back(options.normalizeFirst ? GiNaC::numeric(1) : p.max);
+        cas::Box box = model.box();
+        if (options.normalizeFirst) {
+            std::fill(box.min.begin(), box.min.end(), GiNaC::numeric(-1));
+            std::fill(box.max.begin(), box.max.end(), GiNaC::numeric(1));
         }
         out.box = box;
     }
