@@ -76,23 +76,50 @@ void possibleReduction(const TermMatrix& m, unsigned variable, const std::vector
             .push_back(i);
 }
 
-// METRICS of one variable along one line; sigma 0 when the variable does not occur there.
-LineMetrics metricsOfLine(const TermMatrix& m, unsigned variable, bool row, unsigned index) {
+// sigma, fac, red, facPossible and redPossible of one variable along one line, without its term
+// lists: what the direction totals and AFF-FACTOR need, read in place (no allocation: they run for
+// every line at every step). red_pos as possibleReduction computes it: the largest (kept - 1) f
+// over the line's positive exponents f, ties to the smaller f.
+LineMetrics lineReductions(const TermMatrix& m, unsigned variable, bool row, unsigned index) {
     LineMetrics out;
     out.variable = variable;
     out.row = row;
     out.index = index;
-    const auto terms = lineTerms(m, row, index);
-    int lowest = terms.empty() ? 0 : std::numeric_limits<int>::max();
-    for (const auto& i : terms) {
-        const int e = exponentOf(termAt(m, i), variable);
-        out.sigma += e;
-        lowest = std::min(lowest, e);
-    }
+    const unsigned length = row ? m.cols : m.rows;
+    auto entryOf = [&](unsigned k) -> const Terms& { return m.entries[row ? index * m.cols + k : k * m.cols + index]; };
+    long terms = 0;
+    int lowest = std::numeric_limits<int>::max();
+    for (unsigned k = 0; k < length; ++k)
+        for (const auto& t : entryOf(k)) {
+            const int e = exponentOf(t, variable);
+            out.sigma += e;
+            lowest = std::min(lowest, e);
+            ++terms;
+        }
     if (out.sigma == 0) return out;
     out.fac = lowest;
-    out.red = (static_cast<long>(terms.size()) - 1) * lowest;
-    possibleReduction(m, variable, terms, {}, out);
+    out.red = (terms - 1) * lowest;
+    for (unsigned k = 0; k < length; ++k)
+        for (const auto& candidate : entryOf(k)) {
+            const int f = exponentOf(candidate, variable);
+            if (f <= 0) continue;
+            long kept = 0;
+            for (unsigned l = 0; l < length; ++l)
+                for (const auto& t : entryOf(l)) kept += exponentOf(t, variable) >= f;
+            const long value = (kept - 1) * f;
+            if (value > out.redPossible || (value == out.redPossible && value > 0 && f < out.facPossible)) {
+                out.redPossible = value;
+                out.facPossible = f;
+            }
+        }
+    return out;
+}
+
+// METRICS of one variable along one line, with the terms of red_pos; sigma 0 when the variable does
+// not occur there.
+LineMetrics metricsOfLine(const TermMatrix& m, unsigned variable, bool row, unsigned index) {
+    LineMetrics out = lineReductions(m, variable, row, index);
+    if (out.sigma > 0) possibleReduction(m, variable, lineTerms(m, row, index), {}, out);
     return out;
 }
 
@@ -102,7 +129,7 @@ struct DirectionTotals {
 DirectionTotals totals(const TermMatrix& m, unsigned variable, bool rows) {
     DirectionTotals t;
     for (unsigned k = 0; k < (rows ? m.rows : m.cols); ++k) {
-        const LineMetrics l = metricsOfLine(m, variable, rows, k);
+        const LineMetrics l = lineReductions(m, variable, rows, k);
         t.red += l.red;
         t.redPossible += l.redPossible;
     }
@@ -117,7 +144,7 @@ TermMatrix affineFactor(const TermMatrix& m, unsigned variable, Direction direct
     const bool rows = direction == Direction::Rows;
     const int sign = variable % 2 == 0 ? 1 : -1;
     for (unsigned k = 0; k < (rows ? m.rows : m.cols); ++k) {
-        const LineMetrics l = metricsOfLine(m, variable, rows, k);
+        const LineMetrics l = lineReductions(m, variable, rows, k);
         if (l.red <= 0) continue;
         for (const auto& i : lineTerms(m, rows, k))
             out.entries[i.entry][i.term].exponents[variable / 2] -= sign * l.fac;

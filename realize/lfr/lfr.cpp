@@ -365,10 +365,10 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Evaluator::atDiagonal(
     const Matrix B = p.B.template cast<Scalar>();
     Matrix X;
     const Index n = lfr_.n();
-    Eigen::SparseLU<Eigen::SparseMatrix<Scalar>> lu;
-    if (p.sparse) lu.compute(identityMinus<Scalar>(p.A, d));
-    if (p.sparse && lu.info() == Eigen::Success) {
-        X = lu.solve(B);
+    Eigen::SparseLU<Eigen::SparseMatrix<Scalar>> sparse;
+    if (p.sparse) sparse.compute(identityMinus<Scalar>(p.A, d));
+    if (p.sparse && sparse.info() == Eigen::Success) {
+        X = sparse.solve(B);
     } else {
         // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
         // column ordering chosen for sparsity: a nonsingular S can fail it).

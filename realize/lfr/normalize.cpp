@@ -51,11 +51,11 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     const char* pole = "pole at the nominal point: E - A Delta_nom is singular, so the LFR cannot be normalized";
     Eigen::SparseMatrix<double> XA;
     MatrixXd XB;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    if (worthSparse(a.A())) lu.compute(identityMinus(a.A(), dN));
-    if (worthSparse(a.A()) && lu.info() == Eigen::Success) {
-        XA = lu.solve(Eigen::SparseMatrix<double>(MatrixXd(a.A()).sparseView()));
-        XB = lu.solve(MatrixXd(a.B()));
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> sparse;
+    if (worthSparse(a.A())) sparse.compute(identityMinus(a.A(), dN));
+    if (worthSparse(a.A()) && sparse.info() == Eigen::Success) {
+        XA = sparse.solve(Eigen::SparseMatrix<double>(MatrixXd(a.A()).sparseView()));
+        XB = sparse.solve(MatrixXd(a.B()));
     } else {
         // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
         // column ordering chosen for sparsity, so a nonsingular S can fail it).
