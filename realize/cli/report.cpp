@@ -45,6 +45,23 @@ Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
     return blocks;
 }
 
+namespace {
+// A try-hard search: candidates, how many were scored, why it stopped.
+Json searchJson(const realize::SearchSummary& search) {
+    return Json{
+        {"candidates", search.candidates},
+        {"evaluated", search.evaluated},
+        {"skipped", search.skipped},
+        {"what", search.what},
+        {"beyond_budget", search.beyondBudget},
+        {"interrupted", search.stopped.empty() || search.stopped == "budget" ? Json(false) : Json(search.stopped)},
+        {"stopped_by", search.skipped           ? std::string("lower bound")
+                       : search.stopped.empty() ? std::string("complete")
+                                                : search.stopped},
+        {"own_result_kept", search.ownResultKept}};
+}
+}  // namespace
+
 Json resultJson(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
     const Lfr& lfr = result.lfr;
     Json M = Json::array();
@@ -121,19 +138,8 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
             for (const auto& s : e.ordering) names.push_back(s.get_name());
             orderings.push_back(Json{{"row", e.row + 1}, {"col", e.col + 1}, {"ordering", names}, {"order", e.order}});
         }
-        out["tryhard"] = Json{{"candidates", result.search->candidates},
-                              {"evaluated", result.search->evaluated},
-                              {"skipped", result.search->skipped},
-                              {"what", result.search->what},
-                              {"beyond_budget", result.search->beyondBudget},
-                              {"interrupted", result.search->stopped.empty() || result.search->stopped == "budget"
-                                                  ? Json(false)
-                                                  : Json(result.search->stopped)},
-                              {"stopped_by", result.search->skipped           ? std::string("lower bound")
-                                             : result.search->stopped.empty() ? std::string("complete")
-                                                                              : result.search->stopped},
-                              {"own_result_kept", result.search->ownResultKept},
-                              {"orderings", orderings}};
+        out["tryhard"] = searchJson(*result.search);
+        out["tryhard"]["orderings"] = orderings;
     }
     if (options.showForm && result.form) out["form"] = reduce::describe(*result.form);
     return out;
@@ -399,6 +405,13 @@ std::string comparisonText(const cas::Model& given, const Comparison& c, bool ti
     if (given.nonlinear() && !c.linearization)
         os << "(a nonlinear model: these are LFRs of its matrix of Eq. (11); compare --linearize compares its "
               "Jacobian by both routes)\n";
+    std::string cut;
+    for (const auto& row : c.rows)
+        if (row.result && row.result->search && row.result->search->beyondBudget > 0)
+            cut += (cut.empty() ? "" : ", ") + row.label("") + " " + std::to_string(row.result->search->evaluated) +
+                   " of " + std::to_string(row.result->search->candidates);
+    if (!cut.empty())
+        os << "searches cut by the budget (scored of all): " << cut << "; --deep or a larger --budget may find lower\n";
     if (c.interrupted) os << "interrupted (Ctrl-C): the rows not started were not run\n";
     if (c.best < 0) os << "no method gave a verified LFR\n";
     return os.str();
@@ -425,6 +438,7 @@ Json comparisonJson(const cas::Model& given, const Comparison& c, bool timing) {
                 j["failure"] = r.check.failure;
             }
             j["max_error"] = std::max(r.check.maxRelativeError, r.unminimizedCheck.maxRelativeError);
+            if (r.search) j["search"] = searchJson(*r.search);
             j["seconds"] = timing ? Json(r.seconds) : Json(nullptr);
         }
         rows.push_back(j);

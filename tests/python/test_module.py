@@ -185,6 +185,18 @@ class CompareTest(unittest.TestCase):
         self.assertEqual(rows["lower_bound"], cli["lower_bound"])
         self.assertEqual(lfrc.methods(), [row["method"] for row in cli["rows"]])
 
+    def test_budget_as_the_command_line(self):
+        # The default budget (16 per search), a smaller one, and the default method.
+        model = lfrc.read_model(example("hecker_rcam_a29"))
+        strip = lambda table: [{k: v for k, v in row.items() if k != "seconds"} for row in table["rows"]]
+        self.assertEqual(strip(lfrc.compare(model, budget=2)),
+                         strip(command_line("compare", example("hecker_rcam_a29"), "--budget", "2")))
+        lht = [row for row in lfrc.compare(model, budget=2)["rows"] if row["method"] == "lht"][0]
+        self.assertEqual(lht["search"]["evaluated"], 3)
+        self.assertEqual(lht["search"]["stopped_by"], "budget")
+        self.assertEqual(lfrc.realize(model).method, "vs_etd")
+        self.assertEqual(lfrc.realize(model).order, 11)
+
     def test_bound(self):
         bound = lfrc.bound(lfrc.read_model(example("hecker_rcam_a29")))
         self.assertEqual(bound["lower_bound"], 9)
