@@ -13,6 +13,7 @@ stderr, so a crash names its case too. test_fuzz.py runs this under a memory and
 import math
 import os
 import random
+import signal
 import sys
 import subprocess
 import tempfile
@@ -208,10 +209,13 @@ def main():
         if interrupt:
             # From another process: a thread of this one could not run while a call holds the GIL.
             delay = r.uniform(0.0, 0.4)
+            # Blocked while the timer starts: a signal sent before Popen returns is taken inside the try.
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
             timer = subprocess.Popen(["/bin/sh", "-c", "sleep %.3f; kill -INT %d" % (delay, os.getpid())])
         started = time.monotonic()
         outcome = "returned"
         try:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
             try:
                 if interrupt and r.random() < 0.7:
                     long_call(r)
@@ -227,6 +231,8 @@ def main():
             if not interrupt:
                 raise AssertionError("case %d: KeyboardInterrupt without an interruption" % case)
             outcome = "interrupted"
+            if timer:
+                timer.wait()  # the signal may have come before the inner try (at the unblock)
             # Prompt: the searches stop at once, a worker without one is ended after 2 s.
             if time.monotonic() - started > delay + 10:
                 raise AssertionError("case %d: KeyboardInterrupt %.1f s after SIGINT" %
