@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
     std::printf("\n%-34s %6s %8s %12s\n", "reduction", "from", "to", "seconds");
     {
         lfrc::realize::RealizeOptions options;
+        options.method = "none";
         options.verify.samples = 1;
         options.normalize = true;
         lfrc::realize::Lfr none = lfrc::realize::realizeModel(model, options).lfr;
@@ -380,6 +381,7 @@ int main(int argc, char** argv) {
     {
         const lfrc::cas::Model generic = lfrc::cas::readModelFile(dir + "/belcastro_generic.json");
         lfrc::realize::RealizeOptions options;
+        options.method = "none";
         options.verify.samples = 1;
         const lfrc::realize::Lfr none = lfrc::realize::realizeModel(generic, options).lfr;
         const auto maps = lfrc::realize::normalizationMaps(generic);
@@ -407,6 +409,7 @@ int main(int argc, char** argv) {
         chain.setMatrix({{"x^1000"}});
         auto t0 = Clock::now();
         lfrc::realize::RealizeOptions options;
+        options.method = "none";
         const long order = lfrc::realize::realizeModel(chain, options).lfr.order();
         std::printf("%-34s %6ld %12.4f\n", "realize x^1000 (verified)", order, seconds(t0));
         lfrc::cas::Model power("power");
