@@ -198,7 +198,7 @@ Form leaf(const TermMatrix& m, const std::vector<symbol>& parameters) {
     for (unsigned k = 0; k < form.entries.nops(); ++k) {
         const ex& e = form.entries.op(k);
         if (m.entries[k].size() < 2) continue;
-        form.entries.let_op(k) = smallestForm(e, hornerEntry(e, ordering), parameters);
+        form.entries.let_op(k) = smallestRewrite(e, hornerEntry, ordering, parameters);
     }
     return form;
 }

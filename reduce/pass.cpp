@@ -78,6 +78,14 @@ Rewritten searchInProcess(const SearchSpace& whole, std::chrono::steady_clock::t
         std::string why;
         const long score = scoreOrFailed(space, k, &why);
         winners.record(space, k, score, why);
+        // At the lowest score the floor allows nothing later can win (ties go to the lower index):
+        // the same winner, sooner.
+        if (space.floor >= 0 && space.groups == 1 && score >= 0 && score <= space.lowestScore()) {
+            Rewritten out = space.assemble(winners);
+            out.choices.startsSearched = std::min(out.choices.startsSearched, k + 1);
+            out.choices.splitsSearched = std::min(out.choices.splitsSearched, k + 1);
+            return out;
+        }
     }
     Rewritten out = space.assemble(winners);
     if (k < whole.candidates) {

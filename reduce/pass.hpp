@@ -95,8 +95,10 @@ struct SearchSpace {
     // and every candidate before that one is scored (no later one could win, ties go to the lower).
     bool scoresAreOrders = true;
     long floor = -1;
-    // Scores may carry a tie-break below the order: order = score / orderUnit.
+    // Scores may carry a tie-break below the order: order = score / orderUnit. The tie-break is a
+    // written order (of the candidate before its reduction), so the floor bounds it too.
     long orderUnit = 1;
+    long lowestScore() const { return floor * orderUnit + (orderUnit > 1 ? floor : 0); }
     // Candidates 0..mandatory-1 are scored whatever the deadline: a search cut short still has a
     // result, and where they hold the method's own choice (best's starts), one no worse than it.
     long mandatory = 1;
@@ -128,7 +130,8 @@ struct Winners {
     }
 };
 
-// The whole search in this process, candidate after candidate, until the deadline.
+// The whole search in this process, candidate after candidate, until the deadline, or (one group)
+// until a candidate reaches the space's floor.
 // `budget`: candidates per group (budgeted); 0: all.
 Rewritten searchInProcess(const SearchSpace& space, std::chrono::steady_clock::time_point deadline, long budget = 0);
 

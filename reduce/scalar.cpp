@@ -54,6 +54,44 @@ ex smallestForm(const ex& entry, const ex& rewritten, const std::vector<symbol>&
     return best;
 }
 
+std::vector<long> entryOrderFloors(const ex& entry, const std::vector<symbol>& parameters) {
+    const cas::Fraction f = cas::laurentOrFraction(entry, parameters);
+    std::vector<long> floors;
+    for (const auto& p : parameters) {
+        if (f.denominator == 1)
+            floors.push_back(std::max(f.numerator.degree(p), 0) + std::max(-f.numerator.ldegree(p), 0));
+        else floors.push_back(std::max(f.numerator.degree(p), f.denominator.degree(p)));
+    }
+    return floors;
+}
+
+long entryOrderFloor(const ex& entry, const std::vector<symbol>& parameters) {
+    const std::vector<long> floors = entryOrderFloors(entry, parameters);
+    return std::accumulate(floors.begin(), floors.end(), 0L);
+}
+
+long matrixOrderFloor(const matrix& m, const std::vector<symbol>& parameters) {
+    std::vector<long> largest(parameters.size(), 0);
+    for (unsigned k = 0; k < m.nops(); ++k) {
+        const std::vector<long> floors = entryOrderFloors(m.op(k), parameters);
+        std::transform(largest.begin(), largest.end(), floors.begin(), largest.begin(),
+                       [](long a, long b) { return std::max(a, b); });
+    }
+    return std::accumulate(largest.begin(), largest.end(), 0L);
+}
+
+namespace {
+bool atOrderFloor(const ex& entry, const std::vector<symbol>& parameters) {
+    return totalWrittenOrder(entry, parameters) <= entryOrderFloor(entry, parameters);
+}
+}  // namespace
+
+ex smallestRewrite(const ex& entry, const EntryRewrite& rewrite, const Ordering& order,
+                   const std::vector<symbol>& parameters) {
+    if (atOrderFloor(entry, parameters)) return entry;
+    return smallestForm(entry, rewrite(entry, order), parameters);
+}
+
 Rewritten scalarPass(const matrix& m, const EntryRewrite& rewrite, const PassOptions& options) {
     const auto& parameters = options.parameters;
     matrix out(m.rows(), m.cols());
@@ -61,7 +99,7 @@ Rewritten scalarPass(const matrix& m, const EntryRewrite& rewrite, const PassOpt
         for (unsigned j = 0; j < m.cols(); ++j) {
             const Ordering order = options.ordering.empty() ? defaultOrdering(m(i, j), parameters)
                                                             : restrictOrdering(options.ordering, m(i, j), parameters);
-            out(i, j) = smallestForm(m(i, j), rewrite(m(i, j), order), parameters);
+            out(i, j) = smallestRewrite(m(i, j), rewrite, order, parameters);
         }
     return {Form::ofEntries(out), {}};
 }
@@ -73,7 +111,8 @@ namespace {
 struct SearchedEntry {
     unsigned row, col;
     Ordering permuted, fixed;
-    long count;  // permuted.size()!
+    long count;    // permuted.size()!
+    bool atFloor;  // written at entryOrderFloor: no ordering can do better
 };
 
 // The rank-th permutation (lexicographic in model order) of the entry's searched parameters.
@@ -121,7 +160,11 @@ std::vector<SearchedEntry> searchedEntries(const matrix& m, const std::vector<sy
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j) {
             const Ordering used = defaultOrdering(m(i, j), parameters);  // highest power first
-            SearchedEntry e{i, j, {}, {}, 1};
+            SearchedEntry e{i, j, {}, {}, 1, atOrderFloor(m(i, j), parameters)};
+            if (e.atFloor) {  // as written already: one candidate, never rewritten
+                entries.push_back(e);
+                continue;
+            }
             e.permuted.assign(used.begin(), used.begin() + std::min(used.size(), kMaxPermutedParameters));
             if (used.size() > kMaxPermutedParameters)
                 for (const auto& p : parameters)
@@ -154,7 +197,9 @@ SearchSpace orderingSearch(const matrix& m, const EntryRewrite& rewrite, const P
     space.score = [=](long t) {
         auto [e, rank] = locate(t);
         const SearchedEntry& entry = (*entries)[e];
-        return totalWrittenOrder(rewrite(m(entry.row, entry.col), orderingOf(entry, rank, parameters)), parameters);
+        const ex& original = m(entry.row, entry.col);
+        if (entry.atFloor) return totalWrittenOrder(original, parameters);
+        return totalWrittenOrder(rewrite(original, orderingOf(entry, rank, parameters)), parameters);
     };
     space.assemble = [=](const Winners& won) {
         const std::vector<long>& winners = won.best;
@@ -165,6 +210,12 @@ SearchSpace orderingSearch(const matrix& m, const EntryRewrite& rewrite, const P
             const ex& original = m(entry.row, entry.col);
             Ordering ordering;
             ex form = original;
+            if (entry.atFloor) {
+                chosen(entry.row, entry.col) = original;
+                out.choices.orderings.push_back({entry.row, entry.col, defaultOrdering(original, parameters),
+                                                 totalWrittenOrder(original, parameters)});
+                continue;
+            }
             if (winners[e] >= 0) {
                 ordering = orderingOf(entry, locate(winners[e]).second, parameters);
                 form = rewrite(original, ordering);

@@ -30,9 +30,23 @@ Ordering defaultOrdering(const GiNaC::ex& entry, const std::vector<GiNaC::symbol
 Ordering restrictOrdering(const Ordering& preferred, const GiNaC::ex& entry,
                           const std::vector<GiNaC::symbol>& parameters);
 
+// No LFR of the entry is of lower order: per parameter, the degree of the entry as a rational
+// function of it (max of numerator and denominator degree; of a Laurent polynomial, its highest
+// power plus its lowest reciprocal power). An entry written at this floor is kept as written.
+std::vector<long> entryOrderFloors(const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);
+long entryOrderFloor(const GiNaC::ex& entry, const std::vector<GiNaC::symbol>& parameters);
+// No LFR of the matrix is of lower order: per parameter, the largest of its entries' floors (the
+// simple bound of [Hecker, §3.6], without fixing the other parameters).
+long matrixOrderFloor(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters);
+
 // The smallest of: the entry as written, its expanded form, the rewritten form (ties: earlier).
 GiNaC::ex smallestForm(const GiNaC::ex& entry, const GiNaC::ex& rewritten,
                        const std::vector<GiNaC::symbol>& parameters);
+
+// The entry as written when it is at its floor (the rewrite is not tried: GiNaC's factor() alone
+// can take a minute on (x + y)^30 + 1), else smallestForm of it and its rewrite by `order`.
+GiNaC::ex smallestRewrite(const GiNaC::ex& entry, const EntryRewrite& rewrite, const Ordering& order,
+                          const std::vector<GiNaC::symbol>& parameters);
 
 // The pass on a whole matrix, each entry with options.ordering (restricted to the entry) or,
 // without one, its default ordering.

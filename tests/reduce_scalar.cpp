@@ -192,3 +192,33 @@ TEST_CASE("a search space cut to a budget: per group its mandatory candidates an
     CHECK(reduce::budgeted(space, 0).candidates == 10);
     CHECK(reduce::budgeted(space, 7).candidates == 10);
 }
+
+TEST_CASE("the order floor of an entry and of a matrix: no LFR is smaller, and an entry at it is kept as written",
+          "[reduce][scalar]") {
+    Vars v;
+    // Per parameter: the degree of a polynomial, the highest plus the lowest reciprocal power of a
+    // Laurent polynomial, the larger of numerator and denominator degree of a fraction.
+    CHECK(reduce::entryOrderFloors(pow(v.d1, 3) * v.d2 + v.d2, v.all) == std::vector<long>{3, 1, 0});
+    CHECK(reduce::entryOrderFloors(v.d1 + 1 / pow(v.d1, 2), v.all) == std::vector<long>{3, 0, 0});
+    CHECK(reduce::entryOrderFloors(v.d1 / (pow(v.d1, 2) + v.d2 + 1), v.all) == std::vector<long>{2, 1, 0});
+    // A fraction is judged in lowest terms: (d1^2 - 1)/(d1 - 1) is d1 + 1.
+    CHECK(reduce::entryOrderFloor((pow(v.d1, 2) - 1) / (v.d1 - 1), v.all) == 1);
+    matrix m{{pow(v.d1, 2), v.d2}, {v.d1 * v.d2, pow(v.d2, 3)}};
+    CHECK(reduce::matrixOrderFloor(m, v.all) == 2 + 3);
+    // (d1 + d2)^30 + 1 is at its floor as written (60): every pass keeps it (GiNaC's factor() of its
+    // expansion took 41 s), and so does a try-hard search, with one candidate for it.
+    const ex written = pow(v.d1 + v.d2, 30) + 1;
+    for (const auto& [name, rewrite] : entryRewrites()) {
+        INFO(name);
+        reduce::PassOptions options;
+        options.parameters = v.all;
+        const reduce::Rewritten out = reduce::scalarPass(matrix{{written}}, rewrite, options);
+        CHECK(out.form.entries.op(0).is_equal(written));
+        CHECK(reduce::orderingSearch(matrix{{written}}, rewrite, options).candidates == 1);
+    }
+    // Below the floor's reach the rewrite still runs: x^3 + x^2 + x (written 6) becomes 3.
+    reduce::PassOptions options;
+    options.parameters = v.all;
+    const ex cubic = pow(v.d1, 3) + pow(v.d1, 2) + v.d1;
+    CHECK(order(reduce::scalarPass(matrix{{cubic}}, reduce::hornerEntry, options).form.entries.op(0), v.all) == 3);
+}
