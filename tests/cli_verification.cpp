@@ -88,9 +88,10 @@ TEST_CASE("high degrees: verified or refused, never a small order with a large e
     CHECK(normalized.status == 3);
     CHECK_THAT(normalized.output, Catch::Contains("\"verified\": false") && !Catch::Contains("\"order\": 1,"));
     // A minimization that loses accuracy is undone, not printed as a result.
-    const auto undone = runProgram("realize -e x^30 -p x:1:10 --minimize nd --rank-tol 0.5 --json");
+    // (x^30 + x^29 as written, order 59: above the floor 30, where the minimization is not tried.)
+    const auto undone = runProgram("realize -e x^30+x^29 -p x:1:10 -m none --minimize nd --rank-tol 0.5 --json");
     CHECK(undone.status == 0);
-    CHECK_THAT(undone.output, Catch::Contains("\"order\": 30") && Catch::Contains("the minimization lost accuracy"));
+    CHECK_THAT(undone.output, Catch::Contains("\"order\": 59") && Catch::Contains("the minimization lost accuracy"));
 }
 
 TEST_CASE("numbers near the ends of the double range: verified or a true message, never a signal",

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
+#include <optional>
 
 #include "cas/error.hpp"
 #include "realize/driver/methods.hpp"
 #include "realize/driver/pipeline.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/realize_form.hpp"
+#include "reduce/scalar.hpp"
 
 namespace lfrc::realize {
 
@@ -115,7 +118,9 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
     return out;
 }
 
-long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes) {
+long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes, long floor) {
+    const long written = reduce::totalWrittenOrder(form, options.parameters);
+    if (written <= floor) return written;
     NodeReductionSummary unused;
     const Lfr lfr = reduceNodes ? realizeReducingNodes(form, options, kDefaultMaxOrder, unused)
                                 : realizeForm(form, options.parameters);
@@ -126,52 +131,91 @@ namespace {
 constexpr long kWrittenOrderTieBreak = 1L << 24;
 
 // The reduced order, then the written order below it.
-long reducedScore(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes) {
+long reducedScore(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes, long floor) {
     const long written = std::min(reduce::totalWrittenOrder(form, options.parameters), kWrittenOrderTieBreak - 1);
-    return reducedOrder(form, options, reduceNodes) * kWrittenOrderTieBreak + written;
+    return reducedOrder(form, options, reduceNodes, floor) * kWrittenOrderTieBreak + written;
 }
 
-reduce::SearchSpace startSpace(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep) {
-    auto points = std::make_shared<std::vector<StartingPoint>>(startingPoints(m, options, deep));
+// The starts' forms, each computed once (best without --tryhard: a handful, held by both phases).
+struct StartForms {
+    GiNaC::matrix m;
+    reduce::PassOptions options;
+    std::vector<StartingPoint> points;
+    bool cached;
+    std::vector<std::optional<reduce::Rewritten>> forms;
+    reduce::Rewritten form(long k) {
+        if (!cached) return startingForm(m, options, points[k]);
+        if (!forms[k]) forms[k] = startingForm(m, options, points[k]);
+        return *forms[k];
+    }
+};
+
+reduce::SearchSpace startSpace(const std::shared_ptr<StartForms>& starts, bool deep) {
     reduce::SearchSpace space;
-    space.candidates = static_cast<long>(points->size());
+    space.candidates = static_cast<long>(starts->points.size());
     space.what = "starting points";
     space.groupOf = [](long) { return std::size_t{0}; };
     // Equal orders after the reduction go to the smaller realization before it.
     space.orderUnit = kWrittenOrderTieBreak;
-    space.score = [m, options, points](long k) {
-        return reducedScore(startingForm(m, options, (*points)[k]).form, options, (*points)[k].reduceNodes);
+    // The starts stop at the matrix's floor; a try-hard search's driver puts the lower bound instead.
+    space.floor = reduce::matrixOrderFloor(starts->m, starts->options.parameters);
+    space.score = [starts, floor = space.floor](long k) {
+        return reducedScore(starts->form(k).form, starts->options, starts->points[k].reduceNodes, floor);
     };
     // The starts of best without --tryhard come first in the deep search: both score them all.
-    space.mandatory = deep ? static_cast<long>(startingPoints(m, options, false).size()) : space.candidates;
-    space.assemble = [m, options, points](const reduce::Winners& won) {
+    space.mandatory =
+        deep ? static_cast<long>(startingPoints(starts->m, starts->options, false).size()) : space.candidates;
+    space.assemble = [starts](const reduce::Winners& won) {
         if (won.best[0] < 0) throw InputError("best: no starting point could be realized: " + won.failureReason());
-        reduce::Rewritten out = startingForm(m, options, (*points)[won.best[0]]);
-        out.choices.startsSearched = static_cast<long>(points->size());
+        reduce::Rewritten out = starts->form(won.best[0]);
+        out.choices.startsSearched = static_cast<long>(starts->points.size());
         return out;
     };
     return space;
 }
+
+std::shared_ptr<StartForms> startForms(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep) {
+    return std::make_shared<StartForms>(StartForms{m, options, startingPoints(m, options, deep), !deep, {}});
+}
+
 }  // namespace
 
 reduce::SearchSpace scoredByReducedOrder(reduce::SearchSpace space, const reduce::PassOptions& options,
-                                         std::function<reduce::Form(reduce::Form)> finish) {
+                                         std::function<reduce::Form(reduce::Form)> finish, long floor) {
     LFRC_ASSERT(space.groups == 1 && space.orderUnit == 1, "a one-group search of written orders");
     space.orderUnit = kWrittenOrderTieBreak;
-    space.score = [assemble = space.assemble, options, finish](long k) {
+    space.score = [assemble = space.assemble, options, finish, floor](long k) {
         reduce::Winners one(1);
         one.best[0] = k;
-        return reducedScore(finish(assemble(one).form), options, false);
+        return reducedScore(finish(assemble(one).form), options, false, floor);
     };
     return space;
 }
 
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options) {
-    return reduce::ownSearch(startSpace(m, options, false), options.deadline);
+    const auto starts = startForms(m, options, false);
+    starts->forms.resize(starts->points.size());
+    const reduce::SearchSpace space = startSpace(starts, false);
+    // First by written order alone: the first start written at the floor has the lowest score there
+    // is (no earlier one does), and wins without any n-D reduction (at order 1500 one takes seconds).
+    reduce::SearchSpace written = space;
+    written.orderUnit = 1;
+    written.score = [starts](long k) {
+        return reduce::totalWrittenOrder(starts->form(k).form, starts->options.parameters);
+    };
+    for (long k = 0; k < written.candidates; ++k)
+        if (const long order = reduce::scoreOrFailed(written, k); order >= 0 && order <= written.floor) {
+            reduce::Winners won(1);
+            won.best[0] = k;
+            reduce::Rewritten out = space.assemble(won);
+            out.choices.startsSearched = k + 1;
+            return out;
+        }
+    return reduce::ownSearch(space, options.deadline);
 }
 
 reduce::SearchSpace bestSearch(const GiNaC::matrix& m, const reduce::PassOptions& options) {
-    return startSpace(m, options, true);
+    return startSpace(startForms(m, options, true), true);
 }
 
 }  // namespace lfrc::realize

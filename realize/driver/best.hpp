@@ -42,14 +42,17 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
 // agrees with the realization at kAgreementSamples points of the box (minimizeNdChecked); else the
 // order before it.
 // With reduceNodes the realization reduces every node as it is built (realizeReducingNodes).
-long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes = false);
+// `floor`: a lower bound of the order of every LFR of what the form realizes; a form written at it
+// is its own reduced order and is not realized (at order 1500 a reduction takes seconds).
+long reducedOrder(const reduce::Form& form, const reduce::PassOptions& options, bool reduceNodes = false,
+                  long floor = 0);
 
 // A one-group search space whose candidates are scored as best scores its starts: by reducedOrder
 // of the form `finish` makes of each candidate's (ties to the smaller written order), so that the
 // search stops when the reduced order reaches the lower bound. For a command that minimizes by n-D
 // reduction: the search then optimizes the order the command gives.
 reduce::SearchSpace scoredByReducedOrder(reduce::SearchSpace space, const reduce::PassOptions& options,
-                                         std::function<reduce::Form(reduce::Form)> finish);
+                                         std::function<reduce::Form(reduce::Form)> finish, long floor);
 
 // The method's pass (every other method's form, in this process) and its --tryhard search space.
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options);

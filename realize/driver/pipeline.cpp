@@ -6,11 +6,13 @@
 #include <cstdio>
 
 #include "cas/error.hpp"
+#include "cas/format.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/driver/best.hpp"
 #include "realize/lfr/descriptor.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
+#include "reduce/scalar.hpp"
 
 namespace lfrc::realize {
 
@@ -101,7 +103,9 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
         const bool byReducedOrder = space.groups == 1 && space.orderUnit == 1 && space.scoresAreOrders &&
                                     space.candidates > 1 && !options.reduceNodes &&
                                     parseMinimization(options.minimize).kind == Minimization::Kind::Nd;
-        if (byReducedOrder) space = scoredByReducedOrder(std::move(space), pass, realized);
+        // The floor of m bounds the LFRs of m, not of the fraction a descriptor system realizes.
+        const long floor = leftFraction ? 0 : reduce::matrixOrderFloor(m, pass.parameters);
+        if (byReducedOrder) space = scoredByReducedOrder(std::move(space), pass, realized, floor);
         space = withFloor(std::move(space), model, options.knownLowerBound);
         SearchOutcome outcome = runSearch(space, options.search);
         rewritten = std::move(outcome.rewritten);
@@ -114,7 +118,7 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
             // own ordering for each entry it did not reach).
             reduce::Rewritten own = method.rewrite(m, pass);
             auto score = [&](const reduce::Form& form) {
-                return byReducedOrder ? reducedOrder(realized(form), pass)
+                return byReducedOrder ? reducedOrder(realized(form), pass, false, floor)
                                       : reduce::totalWrittenOrder(form, pass.parameters);
             };
             if (score(own.form) < score(rewritten.form)) {
@@ -174,6 +178,8 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     for (const auto& name : options.ordering) {
         const int p = model.parameterIndex(name);
         if (p < 0) throw InputError("--order: '" + name + "' is not a parameter of the model");
+        if (std::count(options.ordering.begin(), options.ordering.end(), name) > 1)
+            throw InputError("--order: '" + name + "' is given more than once");
         out.ordering.push_back(out.parameters[p]);
     }
     for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
@@ -232,6 +238,12 @@ Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, co
     ParameterScale scale = unitScale;
     if (!normalized) scale = [&model](int p) { return model.parameters().at(p).magnitude(); };
     const Minimization m = parseMinimization(how);
+    // An exact minimization cannot go below the matrix's floor: at it, nothing to do (and at order
+    // 1500 nothing is seconds saved).
+    const bool exact = m.kind != Minimization::Kind::Approximate || m.tolerance == 0;
+    if (exact && model.hasMatrix() && !model.hasSubstitutions() &&
+        lfr.order() <= reduce::matrixOrderFloor(model.matrix(), model.symbols()))
+        return lfr;
     switch (m.kind) {
         case Minimization::Kind::None: return lfr;
         case Minimization::Kind::Nd: return minimizeNd(lfr, rankTolerance, scale);
@@ -257,19 +269,20 @@ void checkRealizeOptions(const RealizeOptions& options) {
     if (how.kind == Minimization::Kind::Approximate && how.tolerance == 0 && options.approximationBudget == 0)
         throw InputError("--minimize approx: give the error budget with --max-error (e.g. --max-error 1e-3)");
     if (options.approximationBudget != 0 && !(options.approximationBudget > 0 && options.approximationBudget < 1))
-        throw InputError("--max-error must be a number in (0, 1), not " + std::to_string(options.approximationBudget));
+        throw InputError("--max-error must be a number in (0, 1), not " + cas::shortest(options.approximationBudget));
     if (!(options.rankTolerance > 0 && options.rankTolerance < 1))
-        throw InputError("--rank-tol must be a number in (0, 1), not " + std::to_string(options.rankTolerance));
+        throw InputError("--rank-tol must be a number in (0, 1), not " + cas::shortest(options.rankTolerance));
     if (options.exhaustive && options.beam != 1) throw InputError("choose one of --beam and --exhaustive");
     if (options.beam < 1 || options.beam > kMaxBeam)
         throw InputError("--beam must be 1 (the greedy ETD) to " + std::to_string(kMaxBeam) + ", not " +
                          std::to_string(options.beam));
     if (!(options.svdTolerance > 0 && options.svdTolerance < 1))
-        throw InputError("--svd-tol must be a number in (0, 1), not " + std::to_string(options.svdTolerance));
+        throw InputError("--svd-tol must be a number in (0, 1), not " + cas::shortest(options.svdTolerance));
 }
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given) {
     model.checkComplete();
+    model.checkRepresentable();
     RealizeOptions options = given;
     options.search = withDeadline(given.search);  // one budget for every search of this realization
     const Method& method = findMethod(options.method);
