@@ -69,15 +69,10 @@ OneParameter fixOthers(const matrix& G, const std::vector<cas::Parameter>& param
     }
 }
 
-// Step 2: how many block rows the Hankel matrix needs: at least the McMillan degree. A polynomial
-// matrix of degree d: exactly d (its Taylor coefficients c_1..c_d at any point hold everything). A
-// rational one: at most, per row, the degree of the row's common denominator plus its excess of
-// numerator degree (a row realizes in that many states), summed over the rows; the same by
-// columns; the smaller of the two.
-long hankelSize(const OneParameter& g, unsigned rows, unsigned cols, const symbol& x) {
-    bool polynomial = true;
-    for (const auto& [n, d] : g.entries) polynomial &= d.degree(x) == 0;
-    if (polynomial) return std::max(1L, g.degreeMax);
+// Step 2: an upper bound of the McMillan degree: per row, the degree of the row's common denominator
+// plus its excess of numerator degree (a row realizes in that many states), summed over the rows;
+// the same by columns; the sum of the entries' degrees; the smallest of the three.
+long mcMillanUpperBound(const OneParameter& g, unsigned rows, unsigned cols, const symbol& x) {
     auto lineBound = [&](unsigned lines, unsigned length, bool byRows) {
         long total = 0;
         for (unsigned a = 0; a < lines; ++a) {
@@ -93,7 +88,17 @@ long hankelSize(const OneParameter& g, unsigned rows, unsigned cols, const symbo
         }
         return total;
     };
-    return std::max(1L, std::min({lineBound(rows, cols, true), lineBound(cols, rows, false), g.degreeSum}));
+    return std::min({lineBound(rows, cols, true), lineBound(cols, rows, false), g.degreeSum});
+}
+
+// How many block rows the Hankel matrix needs: at least the McMillan degree. A polynomial matrix of
+// degree d: exactly d (its Taylor coefficients c_1..c_d at any point hold everything); a rational
+// one: the upper bound of step 2.
+long hankelSize(const OneParameter& g, unsigned rows, unsigned cols, const symbol& x) {
+    bool polynomial = true;
+    for (const auto& [n, d] : g.entries) polynomial &= d.degree(x) == 0;
+    if (polynomial) return std::max(1L, g.degreeMax);
+    return std::max(1L, mcMillanUpperBound(g, rows, cols, x));
 }
 
 // Step 3: a rational expansion point where no denominator vanishes.
@@ -217,6 +222,13 @@ OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmet
         const OneParameter g = fixOthers(G, parameters, i, gen);
         bound.simpleBlocks.push_back(g.degreeMax);
         bound.simpleBound += g.degreeMax;
+        // Where the largest degree (a lower bound) meets the upper bound, that is the rank: no Hankel
+        // matrix (x^1000 + 1: 14 s of modular ranks for the 1000 known at once).
+        if (mcMillanUpperBound(g, G.rows(), G.cols(), parameters[i].symbol) <= g.degreeMax) {
+            bound.blocks.push_back(g.degreeMax);
+            bound.lowerBound += g.degreeMax;
+            continue;
+        }
         const numeric x0 = expansionPoint(g, parameters[i], gen);
         const int N = static_cast<int>(hankelSize(g, G.rows(), G.cols(), parameters[i].symbol));
         long rank = 0;
