@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "cas/error.hpp"
+#include "cas/expression.hpp"
 #include "realize/lfr/jacobian.hpp"
 
 namespace lfrc::realize {
@@ -27,6 +28,24 @@ RealizeOptions stepOptions(const RealizeOptions& options) {
 
 void requireVerified(const RealizeResult& step, const std::string& what) {
     if (!step.check.passed) throw NumericalError(what + " failed its check: " + step.check.failure);
+}
+
+// L has one row per Delta coordinate of the nonlinear LFT, each entry a polynomial in the equilibrium
+// values: its decomposition costs about rows x terms (measured, vs_etd on a CSTR with (cA+cB+q)^k:
+// 72 x 1002 in 6 s, 114 x 2134 in 22 s, 147 x 3177 in 75 s and 1.3 GB; x^1000 + u: 999 x 1998, over
+// 300 s). Above kLftRouteWork the route is refused before that work, naming the symbolic route,
+// which realizes the same Jacobian directly (those models: under 1 s).
+constexpr double kLftRouteWork = 250000;
+void checkDeltaPartSize(const GiNaC::matrix& L) {
+    double terms = 0;
+    for (unsigned k = 0; k < L.nops(); ++k) terms += cas::expandedTermBound(L.op(k));
+    const double work = terms * L.rows();
+    if (work <= kLftRouteWork) return;
+    throw InputError("--route lft: L = dw/dv of the nonlinear LFT's Delta part has " + std::to_string(L.rows()) +
+                     " rows and about " + std::to_string(static_cast<long>(terms)) +
+                     " terms, above the route's limit of " + std::to_string(static_cast<long>(kLftRouteWork)) +
+                     " rows x terms (its realization would take minutes and gigabytes); --route symbolic "
+                     "realizes the same Jacobian directly");
 }
 
 // The lft route [Marcos et al., Lemma 1, Appendix B].
@@ -56,6 +75,7 @@ LinearizeResult lftRoute(const cas::Model& model, LinearizeResult out, const Rea
     for (unsigned i = 0; i < L.rows(); ++i)
         for (unsigned j = 0; j < L.cols(); ++j) atEquilibrium(i, j) = out.linearization.atEquilibrium(L(i, j));
     Lfr lLfr = constantLfr(MatrixXd::Zero(0, static_cast<Index>(variables.size())));
+    checkDeltaPartSize(atEquilibrium);
     if (nonlinear.n() > 0) {
         cas::Model lModel = out.linearization.model;
         lModel.setMatrix(atEquilibrium);
