@@ -1,5 +1,6 @@
 // Numbers in messages and reports, written one way: errors and ratios as 1.23e-04.
 #pragma once
+#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -9,6 +10,14 @@ inline std::string scientific(double x, int digits = 2) {
     char buffer[40];
     std::snprintf(buffer, sizeof buffer, "%.*e", digits, x);
     return buffer;
+}
+
+// The shortest decimal that reads back as the same double (what Python's repr gives): 0.1, 1e+300,
+// never 300 digits. For values the user gave, in messages, and where a double becomes exact.
+inline std::string shortest(double x) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+    return std::string(buffer, end);
 }
 
 }  // namespace lfrc::cas

@@ -1,7 +1,7 @@
 #include "cas/model.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +10,7 @@
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
+#include "cas/format.hpp"
 #include "cas/nonlinear.hpp"
 #include "cas/poles.hpp"
 #include "cas/tolerances.hpp"
@@ -115,6 +116,25 @@ void Model::addSubstitution(const std::string& name, const std::string& value) {
     addSubstitution(name, parse(value, "substitution '" + name + "'"));
 }
 
+std::vector<exmap> samplePoints(const std::vector<const Parameter*>& used) {
+    std::vector<exmap> points;
+    auto add = [&](const std::function<numeric(const Parameter&, std::size_t)>& coordinate) {
+        exmap point;
+        for (std::size_t k = 0; k < used.size(); ++k) point[used[k]->symbol] = coordinate(*used[k], k);
+        points.push_back(point);
+    };
+    add([](const Parameter& p, std::size_t) { return p.nominal; });
+    if (used.size() <= 8)
+        for (unsigned corner = 0; corner < (1u << used.size()); ++corner)
+            add([&](const Parameter& p, std::size_t k) { return (corner >> k) & 1 ? p.max : p.min; });
+    for (unsigned sample = 1; sample <= 64; ++sample)
+        add([&](const Parameter& p, std::size_t k) {
+            const numeric t = numeric((sample * (2 * k + 3) * 37) % 101, 100);  // in [0, 1]
+            return p.min + t * (p.max - p.min);
+        });
+    return points;
+}
+
 void Model::addSubstitution(const std::string& name, const ex& value) {
     const std::string prefix = (origin.empty() ? "" : origin + ": ") + "substitution '" + name + "'";
     if (system_ || matrix_) throw InputError(prefix + ": declare substitutions before the matrix or the equations");
@@ -128,29 +148,19 @@ void Model::addSubstitution(const std::string& name, const ex& value) {
     for (const auto& p : parameters_)
         if (p.role != Role::Substituted && expanded.has(p.symbol)) used.push_back(&p);
     if (used.empty()) throw InputError(prefix + " = " + toText(value) + " has no parameter: give it as a constant");
-    // The range: exact values at the corners of the parameters it uses (up to 2^8 of them) and at
-    // 64 points of a fixed grid walk; points at a pole of the definition are passed over.
+    // The range: exact values at the sample points (the nominal first); points at a pole of the
+    // definition are passed over.
+    const std::vector<exmap> points = samplePoints(used);
     std::vector<numeric> values;
-    auto valueAt = [&](const std::function<numeric(const Parameter&, std::size_t)>& coordinate) {
-        exmap point;
-        for (std::size_t k = 0; k < used.size(); ++k) point[used[k]->symbol] = coordinate(*used[k], k);
+    for (std::size_t k = 0; k < points.size(); ++k) {
         try {
-            const ex v = expanded.subs(point);
+            const ex v = expanded.subs(points[k]);
             if (is_a<numeric>(v)) values.push_back(ex_to<numeric>(v));
         } catch (const std::domain_error&) {
         }
-    };
-    valueAt([](const Parameter& p, std::size_t) { return p.nominal; });
-    if (values.empty()) throw InputError(prefix + " has a pole at the nominal point of its parameters");
+        if (k == 0 && values.empty()) throw InputError(prefix + " has a pole at the nominal point of its parameters");
+    }
     const numeric nominal = values.front();
-    if (used.size() <= 8)
-        for (unsigned corner = 0; corner < (1u << used.size()); ++corner)
-            valueAt([&](const Parameter& p, std::size_t k) { return (corner >> k) & 1 ? p.max : p.min; });
-    for (unsigned sample = 1; sample <= 64; ++sample)
-        valueAt([&](const Parameter& p, std::size_t k) {
-            const numeric t = numeric((sample * (2 * k + 3) * 37) % 101, 100);  // in [0, 1]
-            return p.min + t * (p.max - p.min);
-        });
     numeric min = *std::min_element(values.begin(), values.end()),
             max = *std::max_element(values.begin(), values.end());
     if (min == max) {
@@ -393,6 +403,31 @@ void Model::checkNominalPoint() const {
     forEachMatrix(check);
 }
 
+void Model::checkRepresentable() const {
+    exmap nominal;
+    for (const auto& p : parameters_) nominal[p.symbol] = p.nominal;
+    const numeric beyondDouble = numeric(2).power(1024);
+    auto check = [&](const GiNaC::matrix& m, const std::string& label) {
+        for (unsigned i = 0; i < m.rows(); ++i)
+            for (unsigned j = 0; j < m.cols(); ++j) {
+                ex value;
+                try {
+                    value = m(i, j).subs(nominal);
+                } catch (const std::domain_error&) {
+                    continue;  // a pole: the pole checks name it
+                }
+                if (!is_a<numeric>(value) || abs(ex_to<numeric>(value)) < beyondDouble) continue;
+                const numeric v = abs(ex_to<numeric>(value));
+                const long decimals = std::lround((v.numer().int_length() - v.denom().int_length()) * 0.30103);
+                throw InputError((origin.empty() ? "" : origin + ": ") + entryLabel(label, i, j) + " is about 10^" +
+                                 std::to_string(decimals) +
+                                 " at the nominal point, beyond the range of a double (1.8e308): scale the "
+                                 "parameters or the matrix");
+            }
+    };
+    forEachMatrix(check);
+}
+
 Box Model::box() const {
     Box out;
     for (const auto& p : parameters_) {
@@ -470,15 +505,11 @@ numeric exactNumber(const Json& value, const std::string& where, const Model& mo
     if (value.is_number_integer()) return numeric(std::to_string(value.get<long long>()).c_str());
     if (value.is_number_unsigned()) return numeric(std::to_string(value.get<unsigned long long>()).c_str());
     if (value.is_number_float()) {
-        char buf[64];
-        double d = value.get<double>();
-        auto res = std::to_chars(buf, buf + sizeof buf, d);
-        std::string text(buf, res.ptr);
-        ex v = model.parse(text, where);
-        return ex_to<numeric>(v);
+        return ex_to<numeric>(model.parse(shortest(value.get<double>()), where));
     }
     if (value.is_string()) return model.parseNumber(value.get<std::string>(), where);
-    throw InputError(where + " must be a number, not " + std::string(value.type_name()) + " " + value.dump());
+    throw InputError(where + " must be a number, not " +
+                     (value.is_null() ? std::string("null") : std::string(value.type_name()) + " " + value.dump()));
 }
 
 std::vector<std::vector<std::string>> stringMatrix(const Json& j, const std::string& label) {

@@ -47,6 +47,11 @@ struct Parameter {
 // an end (or within kNominalMargin of the width from one).
 void checkNominalInside(const Parameter& p);
 
+// Where a value over the box is judged (a substitution's range, a trim against its variable's): the
+// nominal point first, then the corners of `used` (up to 2^8 of them) and 64 points of a fixed grid
+// walk, exact rational points each.
+std::vector<GiNaC::exmap> samplePoints(const std::vector<const Parameter*>& used);
+
 // [Hecker, §3.2]: the classes of matrices the passes distinguish.
 enum class EntryKind { Constant, Polynomial, Laurent, Rational };
 const char* toString(EntryKind kind);
@@ -138,6 +143,9 @@ public:
     // (checkNominalInside) and every entry defined at the nominal point (exact); throws InputError
     // naming the first parameter or entry that fails.
     void checkNominalPoint() const;
+    // Every entry's value at the nominal point within the range of a double (below 2^1024, exactly):
+    // beyond it every realization and every check overflows. InputError naming the entry.
+    void checkRepresentable() const;
 
     // Well-posedness over the box: InputError naming the entry, the factor of its denominator and
     // a parameter point when a denominator vanishes in the (closed) box. Returns how it was decided:

@@ -86,12 +86,44 @@ GiNaC::ex Linearization::atEquilibrium(const ex& e) const {
     return out.subs(fixed).subs(renamed).normal();
 }
 
+namespace {
+// A trimmed state or input against its declared range, at the sample points of the variables its
+// trim uses (exactly): a constant trim outside it is an error, a family that leaves it a note.
+void checkTrimRanges(Linearization& out, const Model& nonlinear) {
+    for (const auto& [k, value] : nonlinear.nonlinear()->trim) {
+        const Parameter& trimmed = nonlinear.parameters()[k];
+        const ex family = out.model.expandSubstitutions(out.atEquilibrium(trimmed.symbol));
+        const std::string range = "its range [" + toText(trimmed.min) + ", " + toText(trimmed.max) + "]";
+        std::vector<const Parameter*> used;
+        for (const auto& p : out.model.parameters())
+            if (p.role != Role::Substituted && family.has(p.symbol)) used.push_back(&p);
+        for (const exmap& point : samplePoints(used)) {
+            ex v;
+            try {
+                v = family.subs(point);
+            } catch (const std::domain_error&) {
+                continue;  // a pole of the trim is reported with the Jacobian's
+            }
+            if (!is_a<numeric>(v)) continue;
+            if (const numeric n = ex_to<numeric>(v); !n.is_real() || (n >= trimmed.min && n <= trimmed.max)) continue;
+            if (used.empty()) throw InputError("trim: " + trimmed.name + " = " + toText(v) + " lies outside " + range);
+            std::string at;
+            for (const Parameter* p : used)
+                at += (at.empty() ? "" : ", ") + p->name + " = " + toText(point.at(p->symbol));
+            out.notes.push_back("trim " + trimmed.name + " = " + toText(v) + " at " + at + " lies outside " + range +
+                                ": the equilibrium family leaves the model's declared domain there");
+            break;
+        }
+    }
+}
+}  // namespace
+
 Linearization linearization(const Model& nonlinear, const std::vector<std::pair<std::string, numeric>>& fixed) {
     if (!nonlinear.nonlinear())
         throw InputError("model '" + nonlinear.name() + "' has no 'dynamics': only a nonlinear model is linearized");
     const NonlinearSystem& system = *nonlinear.nonlinear();
     const auto& parameters = nonlinear.parameters();
-    Linearization out{Model(nonlinear.name() + "_linearized"), {}, {}, {}};
+    Linearization out{Model(nonlinear.name() + "_linearized"), {}, {}, {}, {}};
     Model& model = out.model;
     model.origin = nonlinear.origin;
     model.source = "the Jacobian of " + nonlinear.name() + " at a general equilibrium";
@@ -121,6 +153,7 @@ Linearization linearization(const Model& nonlinear, const std::vector<std::pair<
         }
         out.renamed[p.symbol] = model.parameters().back().symbol;
     }
+    checkTrimRanges(out, nonlinear);
     exvector equations = system.dynamics;
     equations.insert(equations.end(), system.outputs.begin(), system.outputs.end());
     std::vector<int> variables = system.states;

@@ -32,6 +32,9 @@ struct Linearization {
     // An expression of the nonlinear model at the equilibrium, in `model`'s symbols.
     GiNaC::ex atEquilibrium(const GiNaC::ex& e) const;
     GiNaC::exmap trimmed, fixed, renamed;
+    // Where a trimmed state or input leaves its declared range (the equilibrium family is still
+    // linearized: the range is the user's statement, the trim the model's).
+    std::vector<std::string> notes;
 };
 Linearization linearization(const Model& nonlinear,
                             const std::vector<std::pair<std::string, GiNaC::numeric>>& fixed = {});

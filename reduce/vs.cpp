@@ -114,6 +114,12 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
     for (std::string group; std::getline(parts, group, '/');) groups.push_back(group);
     if (text.find('/') == std::string::npos || text.back() == '/')
         throw InputError("--split '" + text + "': write the factors' variables as a,b/c,d (or a chain a/b/c,d)");
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+        if (groups[k].find_first_not_of(',') == std::string::npos)
+            throw InputError("--split '" + text + "': factor " + std::to_string(k + 1) + " is empty");
+        if (groups[k].find(",,") != std::string::npos || groups[k].front() == ',' || groups[k].back() == ',')
+            throw InputError("--split '" + text + "': an empty name in factor " + std::to_string(k + 1));
+    }
     Split split{std::vector<unsigned>(2 * parameters.size(), 0)};
     std::vector<bool> seen(parameters.size(), false);
     std::vector<int> placedOn(2 * parameters.size(), -1);  // per variable: the factor a name put it in
@@ -123,7 +129,6 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
             std::stringstream list(groups[factor]);
             std::string name;
             while (std::getline(list, name, ',')) {
-                if (name.empty()) continue;
                 const bool reciprocal = name.size() > 2 && name.compare(name.size() - 2, 2, "^-") == 0;
                 if (reciprocal != reciprocals) continue;
                 std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "cas/error.hpp"
+#include "cas/format.hpp"
 #include "cas/model.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/cli/distributed.hpp"
@@ -402,6 +403,8 @@ std::vector<std::pair<std::string, GiNaC::numeric>> assignments(const cas::Model
         const auto equals = item.find('=');
         if (equals == std::string::npos) throw InputError("--at: '" + item + "' is not name=value");
         const std::string name = item.substr(0, equals);
+        if (std::any_of(out.begin(), out.end(), [&](const auto& given) { return given.first == name; }))
+            throw InputError("--at: '" + name + "' is given more than once in '" + at + "'");
         out.emplace_back(name, model.parseNumber(item.substr(equals + 1), "--at value of " + name));
     }
     return out;
@@ -477,9 +480,9 @@ int runEval(EvalCommand& c) {
         for (std::size_t p = 0; p < values.size(); ++p)
             if (const auto& range = loaded.ranges[p];
                 range && !(range->first <= values[p] && values[p] <= range->second))
-                notes.push_back(model.parameters()[p].name + " = " + std::to_string(static_cast<double>(values[p])) +
-                                " lies outside the range [" + std::to_string(range->first) + ", " +
-                                std::to_string(range->second) + "] the LFR was made for");
+                notes.push_back(model.parameters()[p].name + " = " + cas::shortest(static_cast<double>(values[p])) +
+                                " lies outside the range [" + cas::shortest(range->first) + ", " +
+                                cas::shortest(range->second) + "] the LFR was made for");
     } else {
         const auto result = realize::realizeModel(model, c.realize.options);
         loaded = {result.lfr, result.normalized, result.method, realize::coordinateMaps(model, result.normalized), {}};

@@ -273,6 +273,7 @@ std::string variablesText(const cas::Model& nonlinear, const realize::LinearizeR
 std::string linearizationText(const cas::Model& nonlinear, const realize::LinearizeResult& r, bool showJacobian) {
     std::ostringstream os;
     os << "linearize " << nonlinear.name() << ": " << variablesText(nonlinear, r) << "\n";
+    for (const auto& note : r.linearization.notes) os << "warning   " << note << "\n";
     if (r.route == realize::LinearizationRoute::Symbolic) {
         os << "route     symbolic: the exact Jacobian, realized by " << r.result.method << "\n";
     } else {
@@ -297,6 +298,7 @@ Json linearizationJson(const cas::Model& nonlinear, const realize::LinearizeResu
     Json out = resultJson(r.linearization.model, r.result, options);
     out["route"] = realize::routeName(r.route);
     out["linearized"] = variablesText(nonlinear, r);
+    if (!r.linearization.notes.empty()) out["linearization_notes"] = r.linearization.notes;
     Json jacobian = Json::array();
     const auto& J = r.linearization.model.matrix();
     for (unsigned i = 0; i < J.rows(); ++i) {
@@ -523,6 +525,12 @@ LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
         throw InputError("--lfr '" + path + "': not JSON (" + std::string(e.what()) + ")");
     }
     const auto where = [&](const std::string& what) { return "--lfr '" + path + "': " + what; };
+    // Sizes are whole numbers, never a 2.5 read as 2.
+    const auto count = [&](const Json& value, const std::string& what) {
+        if (!value.is_number_integer() || value.get<long>() < 0)
+            throw InputError(where(what + " must be a whole number >= 0, not " + value.dump()));
+        return value.get<long>();
+    };
     try {
         LoadedLfr out;
         out.normalized = j.at("normalized").get<bool>();
@@ -538,13 +546,12 @@ LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
         std::vector<bool> mapRead(parameters, false);
         for (const auto& b : j.at("blocks")) {
             const auto name = b.at("name").get<std::string>();
-            const long size = b.at("size").get<long>();
+            const long size = count(b.at("size"), "the size of block '" + name + "'");
             const int param = name == "1"     ? kConstantBlock
                               : name == "1/s" ? kIntegratorBlock
                                               : model.parameterIndex(name);
             if (param == -1 && name != "1")
                 throw InputError(where("block '" + name + "' is not a parameter of the model"));
-            if (size < 0) throw InputError(where("block '" + name + "' has a negative size"));
             blocks.push_back({param, size});
             n += size;
             if (param < 0) continue;
@@ -558,9 +565,9 @@ LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
             out.maps[param] = map;
             mapRead[param] = true;
         }
-        const Index rows = j.at("rows").get<long>(), cols = j.at("cols").get<long>();
+        const Index rows = count(j.at("rows"), "rows"), cols = count(j.at("cols"), "cols");
         const auto& M = j.at("M");
-        if (rows < 0 || cols < 0 || static_cast<Index>(M.size()) != n + rows)
+        if (static_cast<Index>(M.size()) != n + rows)
             throw InputError(where("M has " + std::to_string(M.size()) + " rows, the blocks and rows say " +
                                    std::to_string(n + rows)));
         MatrixXd matrix(n + rows, n + cols);

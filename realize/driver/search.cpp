@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cas/error.hpp"
+#include "cas/format.hpp"
 #include "cas/interrupt.hpp"
 #include "cas/workers.hpp"
 
@@ -303,7 +304,7 @@ void checkSearchOptions(const SearchOptions& options) {
                          std::to_string(kMaxWorkersPerCore) + " per core), not " + std::to_string(options.workers));
     if (!(options.timeLimit > 0 && options.timeLimit <= 1e7))
         throw InputError("--time-limit must be a number of seconds in (0, 1e7], not " +
-                         std::to_string(options.timeLimit));
+                         cas::shortest(options.timeLimit));
 }
 
 SearchOptions withDeadline(SearchOptions options) {

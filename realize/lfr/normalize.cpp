@@ -48,7 +48,9 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     // Exact poles are caught on the model (cas::Model::nominalPole); here a singular S shows as
     // non-finite numbers (an rcond threshold would depend on the scaling of the parameters).
     // Large realizations are sparse: a sparse LU of S and a sparse S^-1 A instead of O(n^3).
-    const char* pole = "pole at the nominal point: E - A Delta_nom is singular, so the LFR cannot be normalized";
+    const char* pole =
+        "the normalized LFR is not finite: E - A Delta_nom is singular at the nominal point, or its solve "
+        "overflows, so the LFR cannot be normalized";
     Eigen::SparseMatrix<double> XA;
     MatrixXd XB;
     Eigen::SparseLU<Eigen::SparseMatrix<double>> sparse;
