@@ -4,6 +4,9 @@
 #pragma once
 #include <signal.h>
 
+#include <utility>
+#include <vector>
+
 namespace lfrc::cas {
 
 class InterruptGuard {
@@ -13,9 +16,13 @@ public:
     InterruptGuard(const InterruptGuard&) = delete;
     InterruptGuard& operator=(const InterruptGuard&) = delete;
     static bool requested();
+    // A signal taken as Ctrl-C by every guard made after this call (under mpirun, whose own Ctrl-C
+    // ends the ranks: SIGUSR1, which it forwards to them).
+    static void alsoOn(int signal);
 
 private:
     struct sigaction previous_ {};
+    std::vector<std::pair<int, struct sigaction>> alsoPrevious_;
 };
 
 }  // namespace lfrc::cas

@@ -2,6 +2,7 @@
 // give the same bytes as one process. With LFRC_REQUIRE_INTEROP=1 (run.sh test) a missing mpirun or
 // a build without MPI fails the test instead of skipping it.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstdlib>
 
 #include "tests/support.hpp"
@@ -56,4 +57,21 @@ TEST_CASE("mpirun -np 2: the deep search and the try-hard searches give the byte
     const auto bound = underMpirun(2, "bound " + examplePath("hecker_ex3_4"));
     CHECK(bound.status == 0);
     CHECK(bound.output == runProgram("bound " + examplePath("hecker_ex3_4")).output);
+}
+
+TEST_CASE("under mpirun, kill -USR1 is Ctrl-C: the ranks stop, rank 0 prints the best so far", "[cli][mpi]") {
+    if (!mpiAvailable()) return;
+    // mpirun's own Ctrl-C ends the job and its output (exit 1, nothing printed); SIGUSR1 it forwards.
+    const std::string out = "/tmp/lfrc-mpi-usr1.txt";
+    const std::string command =
+        "sh -c 'env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "
+        "--oversubscribe " +
+        std::string(LFRC_BINARY) + " realize " + examplePath("belcastro_generic") + " -m best --tryhard > " + out +
+        " 2>&1 & p=$!; sleep 3; kill -USR1 $p; wait $p; " + "echo status=$? >> " + out + "'";
+    const auto start = std::chrono::steady_clock::now();
+    REQUIRE(std::system(command.c_str()) == 0);
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
+    const std::string text = lfrc::test::readFile(out);
+    CHECK_THAT(text,
+               Catch::Contains("stopped by Ctrl-C") && Catch::Contains("verified") && Catch::Contains("status=0"));
 }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "cas/error.hpp"
+#include "cas/interrupt.hpp"
 
 #ifdef LFRC_WITH_MPI
 #include <mpi.h>
@@ -37,6 +38,10 @@ MPI_Op operationOf(realize::Distribution::Operation op) {
 MpiSession::MpiSession(int& argc, char**& argv) {
     if (!startedByMpirun()) return;
     MPI_Init(&argc, &argv);
+    // mpirun's Ctrl-C ends the ranks (SIGTERM, SIGKILL a second later) and their output with them;
+    // `kill -USR1` of mpirun is forwarded to them: each stops its share as at Ctrl-C, and rank 0
+    // prints the best so far.
+    cas::InterruptGuard::alsoOn(SIGUSR1);
     distribution_ = std::make_shared<realize::Distribution>();
     MPI_Comm_rank(MPI_COMM_WORLD, &distribution_->rank);
     MPI_Comm_size(MPI_COMM_WORLD, &distribution_->size);

@@ -111,29 +111,42 @@ realize::RealizeOptions realizeOptions(const std::string& method, bool normalize
 
 }  // namespace
 
+// lfrc.Interrupted, a KeyboardInterrupt that carries what the interrupted call had (set at import).
+py::handle interruptedType;
+
+[[noreturn]] void raiseInterrupted(const py::object& result) {
+    py::object error = py::reinterpret_borrow<py::object>(interruptedType)(
+        result.is_none() ? "interrupted (Ctrl-C)"
+                         : "interrupted (Ctrl-C): the search stopped, its best so far is this exception's .result");
+    error.attr("result") = result;
+    PyErr_SetObject(interruptedType.ptr(), error.ptr());
+    throw py::error_already_set();
+}
+
 // Ctrl-C during a call: lfrc's searches stop at the request (their workers end with them), and the
-// call raises KeyboardInterrupt instead of returning what the search had, as Python code expects.
-template <class Call>
-auto interruptible(Call&& call) {
+// call raises lfrc.Interrupted, a KeyboardInterrupt as Python code expects, whose .result holds what
+// the search had (verified like any result), or None when the interruption ended the call.
+template <class Call, class Convert>
+py::object interruptible(Call&& call, Convert&& convert) {
     // A Ctrl-C that came before (in Python, or in a call that does not watch for it, as read_model)
     // is Python's pending signal, which the guard below would hide until the call returned.
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     const cas::InterruptGuard guard;  // the outermost: the request stays set until it is read here
-    auto raiseIfInterrupted = [] {
-        if (!cas::InterruptGuard::requested()) return;
-        PyErr_SetNone(PyExc_KeyboardInterrupt);
-        throw py::error_already_set();
-    };
     try {
-        auto result = call();
-        raiseIfInterrupted();
+        py::object result = convert(call());
+        if (cas::InterruptGuard::requested()) raiseInterrupted(result);
         return result;
     } catch (const py::error_already_set&) {
         throw;
     } catch (...) {
-        raiseIfInterrupted();  // a failure caused by the interruption is the interruption
+        if (cas::InterruptGuard::requested()) raiseInterrupted(py::none());  // a failure caused by it is it
         throw;
     }
+}
+
+template <class Call>
+py::object interruptible(Call&& call) {
+    return interruptible(std::forward<Call>(call), [](auto&& result) { return py::cast(std::move(result)); });
 }
 
 PYBIND11_MODULE(lfrc, m) {
@@ -142,6 +155,10 @@ PYBIND11_MODULE(lfrc, m) {
     static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
     static py::exception<NumericalError> numericalError(m, "NumericalError", PyExc_ArithmeticError);
     static py::exception<InternalError> internalError(m, "InternalError", PyExc_RuntimeError);
+    interruptedType = PyErr_NewExceptionWithDoc(
+        "lfrc.Interrupted", "Ctrl-C during a call (a KeyboardInterrupt); .result: what the call had, or None",
+        PyExc_KeyboardInterrupt, nullptr);  // kept for the interpreter's life
+    m.attr("Interrupted") = interruptedType;
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
@@ -272,8 +289,9 @@ PYBIND11_MODULE(lfrc, m) {
             o.minimize = reduce;
             o.search.workers = workers;
             o.search.progress = false;
-            return toPython(
-                cli::comparisonJson(model, interruptible([&] { return realize::compareMethods(model, o); }), true));
+            return interruptible(
+                [&] { return realize::compareMethods(model, o); },
+                [&](const realize::Comparison& c) { return toPython(cli::comparisonJson(model, c, true)); });
         },
         py::arg("model"), py::arg("quick") = false, py::arg("reduce") = "nd", py::arg("workers") = 0,
         py::arg("linearize") = false, py::arg("deep") = false, py::arg("budget") = realize::kCompareBudget,
@@ -283,7 +301,8 @@ PYBIND11_MODULE(lfrc, m) {
     m.def(
         "bound",
         [](const cas::Model& model) {
-            return toPython(cli::boundJson(model, interruptible([&] { return realize::orderBound(model); })));
+            return interruptible([&] { return realize::orderBound(model); },
+                                 [&](const realize::OrderBound& b) { return toPython(cli::boundJson(model, b)); });
         },
         py::arg("model"), "the lower bound of the LFR order, as `lfrc bound --json` prints it");
     m.def("methods", [] {

@@ -151,7 +151,8 @@ class RealizeTest(unittest.TestCase):
 
     def test_ctrl_c_raises_keyboard_interrupt_and_leaves_no_worker(self):
         # A try-hard search in a child Python, sent SIGINT after a second: KeyboardInterrupt, promptly,
-        # and no process of its tree left (the search's workers end with it).
+        # with the best so far (lfrc.Interrupted's .result, a verified Realization), and no process of
+        # its tree left (the search's workers end with it).
         script = (
             "import lfrc, sys\n"
             "m = lfrc.read_model(sys.argv[1])\n"
@@ -159,8 +160,9 @@ class RealizeTest(unittest.TestCase):
             "try:\n"
             "    lfrc.realize(m, method='best', tryhard=True)\n"
             "    print('returned')\n"
-            "except KeyboardInterrupt:\n"
-            "    print('KeyboardInterrupt')\n")
+            "except KeyboardInterrupt as e:\n"
+            "    r = e.result\n"
+            "    print('KeyboardInterrupt', type(e).__name__, r.order if r is not None and r.verified else None)\n")
         child = subprocess.Popen([sys.executable, "-c", script, example("belcastro_generic")],
                                  stdout=subprocess.PIPE, text=True, start_new_session=True)
         self.assertEqual(child.stdout.readline().strip(), "started")
@@ -168,7 +170,9 @@ class RealizeTest(unittest.TestCase):
         os.killpg(child.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
         started = time.time()
         out, _ = child.communicate(timeout=60)
-        self.assertEqual(out.strip(), "KeyboardInterrupt")
+        words = out.split()
+        self.assertEqual(words[:2], ["KeyboardInterrupt", "Interrupted"])
+        self.assertGreaterEqual(int(words[2]), 21)  # an order of belcastro_generic (lower bound 21)
         self.assertLess(time.time() - started, 10)
         time.sleep(0.5)
         left = subprocess.run(["pgrep", "-g", str(child.pid)], capture_output=True, text=True).stdout.split()
