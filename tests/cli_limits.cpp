@@ -173,11 +173,16 @@ TEST_CASE("a search cut by its budget is no worse than no search, and every erro
     // One budget for the command: the pieces of a substituted model share it (it was one per piece).
     const auto start = std::chrono::steady_clock::now();
     const auto aoa = runProgram("realize " + lfrc::test::examplePath("marcos_aoa") +
-                                " -m best --tryhard --time-limit 2 --json --no-timing");
+                                " -m lht --tryhard --time-limit 2 --json --no-timing");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(aoa.status == 0);
     CHECK_THAT(aoa.output, Catch::Contains("\"interrupted\": \"time limit\""));
     CHECK(seconds < 30);  // 2 s of search and the realization; without a shared budget 15 s at 5 s, 223 s at none
+    // best's deep search there stops at the floor of the matrix it sees (the model's bound does not
+    // count the substituted parameters): its third start reaches it.
+    const auto best = runProgram("realize " + lfrc::test::examplePath("marcos_aoa") +
+                                 " -m best --tryhard --time-limit 2 --json --no-timing");
+    CHECK_THAT(best.output, Catch::Contains("\"stopped_by\": \"lower bound\"") && Catch::Contains("\"evaluated\": 3,"));
 }
 
 TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
@@ -202,11 +207,13 @@ TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
 }
 
 TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli][limits]") {
-    // Horner's and the LHT's rows of x^60 + y^60 take over a minute outside any search: their workers
-    // are ended kInterruptGrace (2 s) after Ctrl-C (they were waited for, over 200 s).
+    // The rows of none, written and morton on x^1000 + x y^500 + 1 spend 10 s in the n-D reduction of
+    // their order 1501 outside any search: their workers are ended kInterruptGrace (2 s) after Ctrl-C
+    // (such rows were waited for, over 200 s; x^60 + y^60 was one until factor() was no longer called
+    // on forms at their floor).
     const std::string out = "/tmp/lfrc-limits-interrupt-rows.txt";
     const std::string model =
-        writeFile("x60.json", "{\"parameters\": [\"x\", \"y\"], \"matrix\": [[\"x^60 + y^60\"]]}");
+        writeFile("x1000y500.json", "{\"parameters\": [\"x\", \"y\"], \"matrix\": [[\"x^1000 + y^500*x + 1\"]]}");
     const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --workers 2 " + model + " > " + out +
                                 " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
     const auto start = std::chrono::steady_clock::now();
@@ -258,4 +265,95 @@ TEST_CASE("a worker never outlives its parent: compare killed by SIGTERM or SIGK
         }
         CHECK(left == 0);
     }
+}
+
+TEST_CASE("sparse high powers cost what their terms do, and the lft route is refused before its work",
+          "[cli][limits]") {
+    // x^60 + y^60: horner and lht took 75 s in GiNaC's factor(), best over 60 s; an entry written at
+    // its floor is not rewritten.
+    for (const char* method : {"horner", "lht", "best", "confrac"}) {
+        INFO(method);
+        const auto r = runProgram(std::string("realize -e \"x^60 + y^60\" -p x,y --json --no-timing -m ") + method);
+        CHECK(r.status == 0);
+        CHECK(orderIn(r.output) == 120);
+    }
+    // best's starts: the first written at the floor wins without an n-D reduction of order 1500 (77 s).
+    const auto high = runProgram("realize -e \"x^1000 + y^500*x + 1\" -p x,y -m best");
+    CHECK(high.status == 0);
+    CHECK_THAT(high.output, Catch::Contains("order     1500") && Catch::Contains("start     horner (") &&
+                                Catch::Contains("of 3 starting points"));
+    // The lower bound of one entry, or a row, is its degree: no Hankel ranks (14 s for this one).
+    const std::string x1000 = writeFile("x1000y500-bound.json",
+                                        "{\"parameters\": [\"x\", \"y\"], \"matrix\": "
+                                        "[[\"x^1000 + y^500*x + 1\"]]}");
+    CHECK_THAT(runProgram("bound " + x1000).output, Catch::Contains("lower bound  1500"));
+    // The lft route of a CSTR with (cA + cB + q)^30: 61 s and 4.3 GB, then refused; x^1000 + u: 300 s.
+    const std::string cstr = writeFile(
+        "cstr30.json",
+        "{\"states\": [{\"name\": \"cA\", \"min\": 0, \"max\": 10, \"nominal\": 4}, {\"name\": \"cB\", \"min\": 0, "
+        "\"max\": 5, \"nominal\": 1}], \"inputs\": [{\"name\": \"q\", \"min\": \"0.1\", \"max\": 2, \"nominal\": 1}], "
+        "\"dynamics\": {\"cA\": \"10*q - cA*q - cA - (cA + cB + q)^30/10^33\", \"cB\": \"-cB*q + cA - 2*cB\"}}");
+    const std::string power = writeFile(
+        "x1000u.json",
+        "{\"states\": [{\"name\": \"x\", \"min\": 0, \"max\": 1, \"nominal\": \"1/2\"}], \"inputs\": "
+        "[{\"name\": \"u\", \"min\": -1, \"max\": 1, \"nominal\": 0}], \"dynamics\": {\"x\": \"x^1000 + u\"}}");
+    for (const std::string& model : {cstr, power}) {
+        INFO(model);
+        const auto lft = runProgram("linearize " + model + " --route lft");
+        CHECK(lft.status == 1);
+        CHECK_THAT(lft.output, Catch::Contains("above the route's limit") && Catch::Contains("--route symbolic"));
+        CHECK(runProgram("linearize " + model).status == 0);
+    }
+}
+
+TEST_CASE("the validation gaps: each input named, one exit status per kind", "[cli][limits]") {
+    const std::string missile = lfrc::test::examplePath("short_period_missile");
+    struct Refused {
+        std::string args, says;
+    };
+    for (const auto& [args, says] : std::vector<Refused>{
+             {"linearize " + missile + " --at alpha=5,alpha=6", "'alpha' is given more than once"},
+             {"realize -e \"x*y + x^2\" -p x,y -m vs_etd --split x//y", "factor 2 is empty"},
+             {"realize -e \"x*y + x^2\" -p x,y -m vs_etd --split x,,/y", "an empty name in factor 1"},
+             {"realize -e \"x*y + x^2\" -p x,y -m horner --order x,x", "'x' is given more than once"},
+             {"realize -e x -p x --tryhard --time-limit 1e300", "not 1e+300"},
+             {"realize -e \"1e300*x^3\" -p x:1e100:1e101", "beyond the range of a double"},
+             {"realize -e \"1e300*x^3\" -p x:1e100:1e101 --normalize", "beyond the range of a double"},
+         }) {
+        INFO(args);
+        const auto r = runProgram(args);
+        CHECK(r.status == 1);
+        CHECK_THAT(r.output, Catch::Contains(says));
+        CHECK(r.output.size() < 400);  // no 300-digit numbers
+    }
+    const auto nullNumber = runProgram("realize " + writeFile("null.json",
+                                                              "{\"parameters\": [{\"name\": \"x\", "
+                                                              "\"min\": null, \"max\": 1}], "
+                                                              "\"matrix\": [[\"x\"]]}"));
+    CHECK(nullNumber.status == 1);
+    CHECK_THAT(nullNumber.output, Catch::Contains("not null") && !Catch::Contains("null null"));
+    // An --lfr file's sizes are whole numbers (2.5 was read as 2).
+    const std::string model = writeFile("lfr-model.json", modelWithEntry("x^2"));
+    const auto saved = runProgram("realize " + model + " --json --no-timing");
+    REQUIRE(saved.status == 0);
+    std::string text = saved.output;
+    const auto size = text.find("\"size\": 2");
+    REQUIRE(size != std::string::npos);
+    text.replace(size, 9, "\"size\": 2.5");
+    const auto halves = runProgram("eval " + model + " --lfr " + writeFile("half.json", text) + " --at x=0.5");
+    CHECK(halves.status == 1);
+    CHECK_THAT(halves.output, Catch::Contains("must be a whole number >= 0, not 2.5"));
+    // A trim family that leaves its variable's range is said (the missile's elevator reaches -37.8
+    // degrees at Mach 2, alpha 20, beyond +-25); a constant trim outside it is refused.
+    const auto family = runProgram("linearize " + missile);
+    CHECK(family.status == 0);
+    CHECK_THAT(family.output, Catch::Contains("warning   trim delta = -(3890/103) at Mach = 2, alpha_eq = 20 lies "
+                                              "outside its range [-25, 25]"));
+    const auto constant =
+        runProgram("linearize " + writeFile("trim.json",
+                                            "{\"states\": [{\"name\": \"x\", \"min\": 0, \"max\": 1, \"nominal\": 0}], "
+                                            "\"inputs\": [{\"name\": \"u\", \"min\": -1, \"max\": 1, \"nominal\": 0}], "
+                                            "\"dynamics\": {\"x\": \"-x + u\"}, \"trim\": {\"u\": \"3\"}}"));
+    CHECK(constant.status == 1);
+    CHECK_THAT(constant.output, Catch::Contains("trim: u = 3 lies outside its range [-1, 1]"));
 }
