@@ -66,20 +66,35 @@ void Model::declare(const std::string& name, const ex& value, const char* what) 
     names_[name] = value;
 }
 
-void Model::addParameter(const std::string& name, const numeric& min, const numeric& max) {
-    addParameter(name, min, max, (min + max) / 2);
+Number::Number(double value) : text_(shortest(value)), finite_(std::isfinite(value)) {}
+
+numeric Number::in(const Model& model, const std::string& where) const {
+    if (!finite_) throw InputError(where + " \"" + text_ + "\" is not a number");
+    return value_ ? *value_ : model.parseNumber(text_, where);
 }
 
-void Model::addParameter(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
-    addVariable(name, min, max, nominal, Role::Parameter);
+void Model::addParameter(const std::string& name, const Number& min, const Number& max) {
+    const numeric lo = min.in(*this, "parameter '" + name + "' min"),
+                  hi = max.in(*this, "parameter '" + name + "' max");
+    addVariable(name, lo, hi, (lo + hi) / 2, Role::Parameter);
 }
 
-void Model::addState(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
-    addVariable(name, min, max, nominal, Role::State);
+void Model::addParameter(const std::string& name, const Number& min, const Number& max, const Number& nominal) {
+    const std::string where = "parameter '" + name + "' ";
+    addVariable(name, min.in(*this, where + "min"), max.in(*this, where + "max"), nominal.in(*this, where + "nominal"),
+                Role::Parameter);
 }
 
-void Model::addInput(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
-    addVariable(name, min, max, nominal, Role::Input);
+void Model::addState(const std::string& name, const Number& min, const Number& max, const Number& nominal) {
+    const std::string where = "state '" + name + "' ";
+    addVariable(name, min.in(*this, where + "min"), max.in(*this, where + "max"), nominal.in(*this, where + "nominal"),
+                Role::State);
+}
+
+void Model::addInput(const std::string& name, const Number& min, const Number& max, const Number& nominal) {
+    const std::string where = "input '" + name + "' ";
+    addVariable(name, min.in(*this, where + "min"), max.in(*this, where + "max"), nominal.in(*this, where + "nominal"),
+                Role::Input);
 }
 
 void Model::addEquilibrium(const std::string& name, const numeric& min, const numeric& max, const numeric& nominal) {
@@ -244,8 +259,8 @@ std::string Model::entryLabel(const std::string& label, unsigned row, unsigned c
     return equation + " (" + column + ", entry " + position + " of the matrix of Eq. (11))";
 }
 
-void Model::addConstant(const std::string& name, const std::string& value) {
-    declare(name, parseNumber(value, "constant '" + name + "' ="), "constant");
+void Model::addConstant(const std::string& name, const Number& value) {
+    declare(name, value.in(*this, "constant '" + name + "' ="), "constant");
 }
 
 numeric Model::parseNumber(const std::string& text, const std::string& where) const {
@@ -254,8 +269,6 @@ numeric Model::parseNumber(const std::string& text, const std::string& where) co
         throw InputError(where + " \"" + text + "\" is not a number");
     return ex_to<numeric>(v);
 }
-
-void Model::addConstant(const std::string& name, const numeric& value) { declare(name, value, "constant"); }
 
 void Model::addDefinition(const std::string& name, const std::string& value) {
     declare(name, parse(value, "definition '" + name + "'"), "definition");
@@ -585,7 +598,7 @@ Json parseJson(const std::string& text, const std::string& origin) {
 
 // Names first, so ranges given as strings cannot refer to parameters. States and inputs are read
 // the same way (`key` says which list, `add` declares one).
-using AddVariable = void (Model::*)(const std::string&, const numeric&, const numeric&, const numeric&);
+using AddVariable = void (Model::*)(const std::string&, const Number&, const Number&, const Number&);
 void readParameters(const Json& list, Model& model, const std::string& key = "parameters",
                     AddVariable add = &Model::addParameter) {
     if (!list.is_array()) throw InputError("'" + key + "' must be a list");

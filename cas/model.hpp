@@ -70,17 +70,37 @@ struct NonlinearSystem {
     bool fictitiousInput = false;                 // Eq. (11) has the column u_f = 1
 };
 
+class Model;
+
+// A number given to the C++ API, exact whatever its type: text by the reader of the model files
+// ("0.1" is 1/10; constants declared so far may be named), a double by its shortest round-trip
+// decimal (0.1 is 1/10, as Python's repr writes it, not 0.1000000000000000055...), integers and
+// GiNaC numerics as they are.
+class Number {
+public:
+    Number(int value) : value_(GiNaC::numeric(value)) {}
+    Number(long value) : value_(GiNaC::numeric(value)) {}
+    Number(double value);
+    Number(const char* text) : text_(text) {}
+    Number(std::string text) : text_(std::move(text)) {}
+    Number(const GiNaC::numeric& value) : value_(value) {}
+    // InputError "WHERE \"TEXT\" is not a number" for text that is not one; a double nan or inf too.
+    GiNaC::numeric in(const Model& model, const std::string& where) const;
+
+private:
+    std::optional<GiNaC::numeric> value_;
+    std::string text_;
+    bool finite_ = true;  // a double that is nan or infinite is no number
+};
+
 class Model {
 public:
     explicit Model(std::string name = "model");
 
-    void addParameter(const std::string& name, const GiNaC::numeric& min = -1, const GiNaC::numeric& max = 1);
-    void addParameter(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
-                      const GiNaC::numeric& nominal);
+    void addParameter(const std::string& name, const Number& min = -1, const Number& max = 1);
+    void addParameter(const std::string& name, const Number& min, const Number& max, const Number& nominal);
     // A constant from its exact text ("9.81" is 981/100) or from a number.
-    void addConstant(const std::string& name, const std::string& value);
-    void addConstant(const std::string& name, const char* value) { addConstant(name, std::string(value)); }
-    void addConstant(const std::string& name, const GiNaC::numeric& value);
+    void addConstant(const std::string& name, const Number& value);
     void addDefinition(const std::string& name, const std::string& value);
     // A parameter standing for `value` (in the parameters and substitutions declared so far, no
     // state or input), realized separately and substituted [Marcos et al., Lemma 2]. Its range is
@@ -88,10 +108,8 @@ public:
     void addSubstitution(const std::string& name, const std::string& value);
     void addSubstitution(const std::string& name, const GiNaC::ex& value);
     // Signals of a nonlinear model: declared like parameters (the nominal is the equilibrium's).
-    void addState(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
-                  const GiNaC::numeric& nominal);
-    void addInput(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
-                  const GiNaC::numeric& nominal);
+    void addState(const std::string& name, const Number& min, const Number& max, const Number& nominal);
+    void addInput(const std::string& name, const Number& min, const Number& max, const Number& nominal);
     // x_eq or u_eq of a linearization: a parameter whose role says where it came from.
     void addEquilibrium(const std::string& name, const GiNaC::numeric& min, const GiNaC::numeric& max,
                         const GiNaC::numeric& nominal);

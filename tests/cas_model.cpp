@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "cas/error.hpp"
 #include "cas/laurent.hpp"
@@ -126,4 +127,27 @@ TEST_CASE("errors are typed, each with its exit status", "[cas][error]") {
     m.addParameter("d");
     m.setMatrix({{"g*d"}});
     CHECK(m.matrix()(0, 0) == GiNaC::numeric(981, 100) * m.parameters()[0].symbol);
+}
+
+TEST_CASE("numbers from C++ are exact: text by the model files' reader, a double by its shortest decimal",
+          "[cas][model]") {
+    Model m("t");
+    m.addParameter("c", "0.1", "0.3");  // was GiNaC's float 0.1 (not rational)
+    m.addParameter("d", 0.1, 0.3);      // was 0.1000000000000000055511151231257827...
+    m.addParameter("e", 1, 2, "3/2");
+    m.addConstant("k", 0.061601);
+    m.addConstant("g", "9.81");
+    m.addParameter("f", "-g", "g");  // text may name the constants declared so far
+    for (int p : {0, 1}) {
+        CHECK(m.parameters()[p].min == GiNaC::numeric(1, 10));
+        CHECK(m.parameters()[p].max == GiNaC::numeric(3, 10));
+        CHECK(m.parameters()[p].nominal == GiNaC::numeric(1, 5));
+    }
+    CHECK(m.parameters()[2].nominal == GiNaC::numeric(3, 2));
+    CHECK(m.parameters()[3].max == GiNaC::numeric(981, 100));
+    m.setMatrix({{"k*c"}});
+    CHECK(m.matrix()(0, 0) == GiNaC::numeric(61601, 1000000) * m.parameters()[0].symbol);
+    CHECK_THROWS_WITH(m.addParameter("h", std::nan(""), 1.0),
+                      Catch::Contains("parameter 'h' min") && Catch::Contains("is not a number"));
+    CHECK_THROWS_AS(m.addConstant("q", "0.1x"), lfrc::InputError);
 }

@@ -33,9 +33,9 @@ TEST_CASE("outputs that cannot be written are errors, and an old file is kept", 
         CHECK_THAT(full.output, Catch::Contains("cannot write") && !Catch::Contains("written   /dev/full"));
         CHECK_THAT(full.output, !Catch::Contains("HDF5: infinite loop") && !Catch::Contains("#001:"));
     }
-    // A failed run (exit 3) leaves an existing file as it was.
+    // A failed run (exit 3: round-off above a tolerance of 1e-300) leaves an existing file as it was.
     const std::string keep = lfrc::test::writeTestFile("outputs-keep.m", "% keep me\n");
-    const auto failed = runProgram("realize -e 1e400*x -p x:1:2 -o " + keep);
+    const auto failed = runProgram("realize -e \"x/3 + x^2/7 + 1/(x+5)\" -p x:1:2 --tolerance 1e-300 -o " + keep);
     CHECK(failed.status == 3);
     CHECK_THAT(failed.output, Catch::Contains("no file was written"));
     CHECK(readFile(keep) == "% keep me\n");

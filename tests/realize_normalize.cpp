@@ -42,7 +42,7 @@ TEST_CASE("an integrator block is kept by normalization", "[realize][normalize]"
 TEST_CASE("normalizing an LFR with a pole at the nominal point is an error", "[realize][normalize]") {
     Lfr pole = inverse(add(elementary(0), constantLfr(MatrixXd::Constant(1, 1, -1.5))));
     std::vector<NormalizationMap> maps{{1.5, 0.5, 0.0}};
-    CHECK_THROWS_WITH(normalize(pole, maps), Catch::Contains("pole at the nominal point"));
+    CHECK_THROWS_WITH(normalize(pole, maps), Catch::Contains("singular at the nominal point"));
 }
 
 TEST_CASE("a nominal value at an end of its range is refused: the map (2.31) would be constant",

@@ -121,7 +121,9 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
                 return byReducedOrder ? reducedOrder(realized(form), pass, false, floor)
                                       : reduce::totalWrittenOrder(form, pass.parameters);
             };
-            if (score(own.form) < score(rewritten.form)) {
+            // The winner's score is its order already (its form realized once, not twice).
+            const long found = outcome.bestScore >= 0 ? outcome.bestScore / space.orderUnit : score(rewritten.form);
+            if (score(own.form) < found) {
                 rewritten = std::move(own);
                 result.search->ownResultKept = true;
             }

@@ -351,7 +351,7 @@ SearchOutcome runSearch(const reduce::SearchSpace& whole, const SearchOptions& o
             summary.beyondBudget = 0;
         } else if (summary.stopped.empty() && summary.beyondBudget > 0) summary.stopped = "budget";
     }
-    return {space.assemble(winners), summary};
+    return {space.assemble(winners), summary, space.groups == 1 ? winners.bestScore[0] : -1};
 }
 
 }  // namespace lfrc::realize

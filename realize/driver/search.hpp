@@ -64,6 +64,7 @@ struct SearchSummary {
 struct SearchOutcome {
     reduce::Rewritten rewritten;
     SearchSummary summary;
+    long bestScore = -1;  // a one-group search: its winner's score (-1: none, or several groups)
 };
 
 // One line of progress on standard error, rewritten in place, when it is a terminal (and `enabled`)
