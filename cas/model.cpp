@@ -417,25 +417,37 @@ void Model::checkNominalPoint() const {
 }
 
 void Model::checkRepresentable() const {
+    const numeric beyondDouble = numeric(2).power(1024);
+    // Beyond a double at the point (a pole counts as not beyond: the pole checks name it).
+    auto beyond = [&](const ex& entry, const exmap& point) {
+        try {
+            const ex value = entry.subs(point);
+            return is_a<numeric>(value) && abs(ex_to<numeric>(value)) >= beyondDouble;
+        } catch (const std::domain_error&) {
+            return false;
+        }
+    };
     exmap nominal;
     for (const auto& p : parameters_) nominal[p.symbol] = p.nominal;
-    const numeric beyondDouble = numeric(2).power(1024);
     auto check = [&](const GiNaC::matrix& m, const std::string& label) {
         for (unsigned i = 0; i < m.rows(); ++i)
             for (unsigned j = 0; j < m.cols(); ++j) {
-                ex value;
-                try {
-                    value = m(i, j).subs(nominal);
-                } catch (const std::domain_error&) {
-                    continue;  // a pole: the pole checks name it
-                }
-                if (!is_a<numeric>(value) || abs(ex_to<numeric>(value)) < beyondDouble) continue;
-                const numeric v = abs(ex_to<numeric>(value));
+                const ex& entry = m(i, j);
+                if (!beyond(entry, nominal)) continue;
+                // x^1000 on [1, 10] overflows at its nominal point but is checked where x < 2.03: only
+                // an entry beyond a double at every sample point of the box is refused.
+                std::vector<const Parameter*> used;
+                for (const auto& p : parameters_)
+                    if (entry.has(p.symbol)) used.push_back(&p);
+                const auto points = samplePoints(used);
+                if (!std::all_of(points.begin(), points.end(), [&](const exmap& p) { return beyond(entry, p); }))
+                    continue;
+                const numeric v = abs(ex_to<numeric>(entry.subs(nominal)));
                 const long decimals = std::lround((v.numer().int_length() - v.denom().int_length()) * 0.30103);
                 throw InputError((origin.empty() ? "" : origin + ": ") + entryLabel(label, i, j) + " is about 10^" +
                                  std::to_string(decimals) +
-                                 " at the nominal point, beyond the range of a double (1.8e308): scale the "
-                                 "parameters or the matrix");
+                                 " at the nominal point and beyond the range of a double (1.8e308) at every "
+                                 "sample point of the box: scale the parameters or the matrix");
             }
     };
     forEachMatrix(check);

@@ -161,8 +161,8 @@ public:
     // (checkNominalInside) and every entry defined at the nominal point (exact); throws InputError
     // naming the first parameter or entry that fails.
     void checkNominalPoint() const;
-    // Every entry's value at the nominal point within the range of a double (below 2^1024, exactly):
-    // beyond it every realization and every check overflows. InputError naming the entry.
+    // No entry beyond the range of a double (2^1024, exactly) at the nominal point and every sample
+    // point of the box: every realization and every check of it would overflow. InputError naming it.
     void checkRepresentable() const;
 
     // Well-posedness over the box: InputError naming the entry, the factor of its denominator and
