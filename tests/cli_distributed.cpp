@@ -59,7 +59,9 @@ TEST_CASE("mpirun -np 2: the deep search and the try-hard searches give the byte
     CHECK(bound.output == runProgram("bound " + examplePath("hecker_ex3_4")).output);
 }
 
-TEST_CASE("under mpirun, kill -USR1 is Ctrl-C: the ranks stop, rank 0 prints the best so far", "[cli][mpi]") {
+// (Named "mpirun -np 2: ..." as the test above: the sanitizer run leaves both out, since under the
+// sanitizers they would check Open MPI's runtime, whose leaks LeakSanitizer reports.)
+TEST_CASE("mpirun -np 2: kill -USR1 is Ctrl-C, the ranks stop and rank 0 prints the best so far", "[cli][mpi]") {
     if (!mpiAvailable()) return;
     // mpirun's own Ctrl-C ends the job and its output (exit 1, nothing printed); SIGUSR1 it forwards.
     const std::string out = "/tmp/lfrc-mpi-usr1.txt";

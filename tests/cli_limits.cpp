@@ -219,8 +219,11 @@ TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli]
     const auto start = std::chrono::steady_clock::now();
     REQUIRE(std::system(command.c_str()) == 0);
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+    // Exit 0 with the rows done; 130 only where none was done in those 2 s (the sanitizer build).
     CHECK_THAT(lfrc::test::readFile(out),
-               Catch::Contains("its worker did not stop within 2 s") && Catch::Contains("status=0"));
+               Catch::Contains("its worker did not stop within 2 s") &&
+                   (Catch::Contains("status=0") ||
+                    (Catch::Contains("status=130") && Catch::Contains("no method gave a verified LFR"))));
 }
 
 namespace {
@@ -277,6 +280,10 @@ TEST_CASE("sparse high powers cost what their terms do, and the lft route is ref
         CHECK(r.status == 0);
         CHECK(orderIn(r.output) == 120);
     }
+    // y^60 + 1e-300 x^15 on a box far from the origin: over 20 s (best), now at its floor as written.
+    const auto tiny = runProgram("realize -e \"y^60 + 1e-300*x^15\" -p x:0.5:20,y:-1:0 -m best --json --no-timing");
+    CHECK(tiny.status == 0);
+    CHECK(orderIn(tiny.output) == 75);
     // best's starts: the first written at the floor wins without an n-D reduction of order 1500 (77 s).
     const auto high = runProgram("realize -e \"x^1000 + y^500*x + 1\" -p x,y -m best");
     CHECK(high.status == 0);
