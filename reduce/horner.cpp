@@ -21,23 +21,15 @@ ex hornerPolynomial(const ex& p, const Ordering& order, std::size_t i) {
     return hornerInOne(coefficients, lowest, x, [&](const ex& c) { return hornerPolynomial(c, order, i + 1); });
 }
 
-// No product of factors is written with fewer than deg_x p occurrences of each x: each factor
-// needs its own degree in x, and the degrees of the factors add up.
-long factoredOrderFloor(const ex& p, const Ordering& order) {
-    const ex expanded = p.expand();
-    long floor = 0;
-    for (const auto& x : order) floor += expanded.degree(x);
-    return floor;
-}
-
 // The Horner form of p, or the product of the Horner forms of its factors over the rationals
 // when that is smaller ([Hecker, Example 3.5]: the denominator factors as (d1^2 - 4 d1 + 3)(d1 + d2)).
 // GiNaC's factor() takes seconds to minutes on sparse high powers (x^30 + y^30: 4.5 s), so it is
-// not called where the whole form is already at the floor no factoring can go below.
+// not called where the whole form is already at the floor no factoring can go below (the degrees of
+// factors add up).
 ex hornerOfFactors(const ex& p, const Ordering& order) {
     ex whole = hornerPolynomial(p, order, 0);
     if (!p.info(info_flags::polynomial)) return whole;
-    if (totalWrittenOrder(whole, order) <= factoredOrderFloor(p, order)) return whole;
+    if (totalWrittenOrder(whole, order) <= entryOrderFloor(p, order)) return whole;
     ex factored = factor(p);
     if (!is_a<mul>(factored) && !is_a<power>(factored)) return whole;
     exvector factors = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};

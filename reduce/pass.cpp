@@ -78,9 +78,7 @@ Rewritten searchInProcess(const SearchSpace& whole, std::chrono::steady_clock::t
         std::string why;
         const long score = scoreOrFailed(space, k, &why);
         winners.record(space, k, score, why);
-        // At the lowest score the floor allows nothing later can win (ties go to the lower index):
-        // the same winner, sooner.
-        if (space.floor >= 0 && space.groups == 1 && score >= 0 && score <= space.lowestScore()) {
+        if (space.atFloor(score)) {
             Rewritten out = space.assemble(winners);
             out.choices.startsSearched = std::min(out.choices.startsSearched, k + 1);
             out.choices.splitsSearched = std::min(out.choices.splitsSearched, k + 1);

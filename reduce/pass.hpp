@@ -98,7 +98,9 @@ struct SearchSpace {
     // Scores may carry a tie-break below the order: order = score / orderUnit. The tie-break is a
     // written order (of the candidate before its reduction), so the floor bounds it too.
     long orderUnit = 1;
-    long lowestScore() const { return floor * orderUnit + (orderUnit > 1 ? floor : 0); }
+    // A score whose order is at the floor: a one-group search may stop at the first such candidate
+    // (a later one could only win a tie-break below the order).
+    bool atFloor(long scored) const { return floor >= 0 && groups == 1 && scored >= 0 && scored / orderUnit <= floor; }
     // Candidates 0..mandatory-1 are scored whatever the deadline: a search cut short still has a
     // result, and where they hold the method's own choice (best's starts), one no worse than it.
     long mandatory = 1;

@@ -77,3 +77,19 @@ TEST_CASE("mpirun -np 2: kill -USR1 is Ctrl-C, the ranks stop and rank 0 prints 
     CHECK_THAT(text,
                Catch::Contains("stopped by Ctrl-C") && Catch::Contains("verified") && Catch::Contains("status=0"));
 }
+
+TEST_CASE("mpirun -np 2: Ctrl-C of mpirun (its SIGTERM) stops the ranks, rank 0 prints the best so far", "[cli][mpi]") {
+    if (!mpiAvailable()) return;
+    // mpirun sends SIGTERM a timeout after Ctrl-C and SIGKILL a timeout later: 10 s lets the ranks
+    // finish the candidates they are scoring.
+    const std::string out = "/tmp/lfrc-mpi-int.txt";
+    const std::string command =
+        "sh -c 'env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe "
+        "--mca odls_base_sigkill_timeout 10 " +
+        std::string(LFRC_BINARY) + " realize " + examplePath("belcastro_generic") + " -m best --tryhard > " + out +
+        " 2>&1 & p=$!; sleep 3; kill -INT $p; wait $p'";
+    const auto start = std::chrono::steady_clock::now();
+    std::system(command.c_str());  // mpirun's status is 1 after its Ctrl-C, whatever the ranks did
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(40));
+    CHECK_THAT(lfrc::test::readFile(out), Catch::Contains("stopped by Ctrl-C") && Catch::Contains("verified"));
+}

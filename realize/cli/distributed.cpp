@@ -38,10 +38,11 @@ MPI_Op operationOf(realize::Distribution::Operation op) {
 MpiSession::MpiSession(int& argc, char**& argv) {
     if (!startedByMpirun()) return;
     MPI_Init(&argc, &argv);
-    // mpirun's Ctrl-C ends the ranks (SIGTERM, SIGKILL a second later) and their output with them;
-    // `kill -USR1` of mpirun is forwarded to them: each stops its share as at Ctrl-C, and rank 0
-    // prints the best so far.
+    // mpirun cannot forward SIGINT: its Ctrl-C sends the ranks SIGTERM and, odls_base_sigkill_timeout
+    // seconds later, SIGKILL. Both SIGTERM and SIGUSR1 (which `kill -USR1` of mpirun forwards at once)
+    // are Ctrl-C here: each rank stops its share, and rank 0 prints the best so far.
     cas::InterruptGuard::alsoOn(SIGUSR1);
+    cas::InterruptGuard::alsoOn(SIGTERM);
     distribution_ = std::make_shared<realize::Distribution>();
     MPI_Comm_rank(MPI_COMM_WORLD, &distribution_->rank);
     MPI_Comm_size(MPI_COMM_WORLD, &distribution_->size);

@@ -32,9 +32,9 @@ void requireVerified(const RealizeResult& step, const std::string& what) {
 
 // L has one row per Delta coordinate of the nonlinear LFT, each entry a polynomial in the equilibrium
 // values: its decomposition costs about rows x terms (measured, vs_etd on a CSTR with (cA+cB+q)^k:
-// 72 x 1002 in 6 s, 114 x 2134 in 22 s, 147 x 3177 in 75 s and 1.3 GB; x^1000 + u: 999 x 1998, over
-// 300 s). Above kLftRouteWork the route is refused before that work, naming the symbolic route,
-// which realizes the same Jacobian directly (those models: under 1 s).
+// 72 x 1002 in 6 s, 114 x 2134 in 22 s, 147 x 3177 in 75 s and 1.3 GB; x^1000 + u: 999 x 1998, 42 s). Above
+// kLftRouteWork the route is refused before that work, naming the symbolic route, which realizes the same Jacobian
+// directly (those models: under 1 s).
 constexpr double kLftRouteWork = 250000;
 void checkDeltaPartSize(const GiNaC::matrix& L) {
     double terms = 0;

@@ -86,8 +86,7 @@ void noteFloorStop(const reduce::SearchSpace& space, const reduce::Winners& winn
 // Whether the search may stop: one group whose best reached the floor, every candidate before the
 // best scored (`scoredPrefix` of them, in index order).
 bool floorReached(const reduce::SearchSpace& space, const reduce::Winners& winners, long scoredPrefix) {
-    return space.floor >= 0 && space.groups == 1 && winners.best[0] >= 0 &&
-           winners.bestScore[0] / space.orderUnit <= space.floor && scoredPrefix >= winners.best[0];
+    return winners.best[0] >= 0 && space.atFloor(winners.bestScore[0]) && scoredPrefix >= winners.best[0];
 }
 
 void scoreInProcess(const reduce::SearchSpace& space, const InterruptGuard& interrupt, Clock::time_point deadline,
@@ -212,7 +211,7 @@ void scoreInWorkers(const reduce::SearchSpace& space, int workers, const Interru
     long cut = std::numeric_limits<long>::max();
     if (floorReached(space, live, prefix))
         for (const auto& s : scored)
-            if (s.score >= 0 && s.score / space.orderUnit <= space.floor) cut = std::min(cut, s.candidate);
+            if (space.atFloor(s.score)) cut = std::min(cut, s.candidate);
     for (const auto& s : scored)
         if (s.candidate <= cut) winners.record(space, s.candidate, s.score, s.why);
     if (floorReached(space, winners, prefix)) noteFloorStop(space, winners, summary);
@@ -253,12 +252,11 @@ void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, c
     if (flags[1]) throw InternalError("in a distributed search: " + (internal.empty() ? "another process" : internal));
     // A single-group order search stops at the first candidate that reaches the floor.
     std::vector<long> cut{kNone};
-    if (space.floor >= 0 && space.groups == 1)
-        for (const auto& [t, score] : scored)
-            if (score >= 0 && score / space.orderUnit <= space.floor) {
-                cut[0] = t;
-                break;
-            }
+    for (const auto& [t, score] : scored)
+        if (space.atFloor(score)) {
+            cut[0] = t;
+            break;
+        }
     d.allReduce(cut, Op::Minimum);
     std::vector<long> bestScore(space.groups, kNone), failed{kNone}, count{0};
     for (const auto& [t, score] : scored) {
