@@ -155,7 +155,7 @@ private:
     std::optional<Form> morton(const TermMatrix& g) {
         const Terms* base = nullptr;
         unsigned nonzero = 0;
-        Eigen::MatrixXd S = Eigen::MatrixXd::Zero(g.rows, g.cols);
+        cas::RationalMatrix S = cas::RationalMatrix::Zero(g.rows, g.cols);
         for (unsigned i = 0; i < g.rows; ++i)
             for (unsigned j = 0; j < g.cols; ++j) {
                 const Terms& e = g.at(i, j);
@@ -168,15 +168,12 @@ private:
                     if (e[k].exponents != (*base)[k].exponents ||
                         ex_to<numeric>(e[k].coefficient) != ratio * ex_to<numeric>((*base)[k].coefficient))
                         return std::nullopt;
-                S(i, j) = ratio.to_double();
+                S(i, j) = cas::rationalOf(ratio);
             }
         if (nonzero < 2) return std::nullopt;
         TermMatrix c(1, 1);
         c.at(0, 0) = *base;
-        const cas::RankFactorization LR = cas::rankFactorization(S, options_.tolerance);
-        return Form::combine(Form::Kind::Product,
-                             {Form::ofConstant(LR.left), Form::scalarIdentity(decompose(c), LR.left.cols()),
-                              Form::ofConstant(LR.right)});
+        return rankFactored(S, decompose(c), options_.tolerance);
     }
 
     Form variableForm(const Variable& v) const { return Form::ofEntries(matrix{{pow(parameters_[v.param], v.sign)}}); }
@@ -615,7 +612,8 @@ private:
                 long pieces = 0;
                 for (const auto& f : w.factors) pieces += f.power;
                 if (pieces < 2) continue;
-                std::vector<Form> factors{Form::ofConstant(Eigen::MatrixXd::Constant(1, 1, w.coefficient.to_double()))};
+                std::vector<Form> factors{
+                    Form::ofExactConstant(cas::RationalMatrix::Constant(1, 1, cas::rationalOf(w.coefficient)))};
                 for (const auto& f : w.factors) {
                     Form one = decompose(matrix{{f.base}});
                     for (long k = 0; k < (f.polynomial ? f.power : 1); ++k)

@@ -1,11 +1,14 @@
 #include "reduce/form.hpp"
 
 #include <cln/cln.h>
+
+#include <algorithm>
 #include <numeric>
 #include <sstream>
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
+#include "cas/linear_algebra.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;
@@ -21,7 +24,38 @@ Form Form::ofConstant(const Eigen::MatrixXd& c) {
     Form f;
     f.kind = Kind::Constant;
     f.constant = c;
+    if ((c.array() == c.array().round()).all())
+        f.exactConstant = c.unaryExpr([](double x) { return cas::rationalOf(x); });
     return f;
+}
+
+Form Form::ofExactConstant(const cas::RationalMatrix& c) {
+    Form f;
+    f.kind = Kind::Constant;
+    f.constant = cas::toDouble(c);
+    f.exactConstant = c;
+    return f;
+}
+
+std::optional<Form> rankFactored(const cas::RationalMatrix& S, const Form& coefficient, double tolerance) {
+    Form left, right;
+    if (tolerance == 0) {
+        const cas::ExactRankFactorization LR = cas::exactRankFactorization(S);
+        left = Form::ofExactConstant(LR.left);
+        right = Form::ofExactConstant(LR.right);
+    } else {
+        const cas::RankFactorization LR = cas::rankFactorization(cas::toDouble(S), tolerance);
+        left = Form::ofConstant(LR.left);
+        right = Form::ofConstant(LR.right);
+    }
+    const auto r = static_cast<unsigned>(left.constant.cols());
+    if (r == 0) return std::nullopt;
+    return Form::combine(Form::Kind::Product, {left, Form::scalarIdentity(coefficient, r), right});
+}
+
+bool isExact(const Form& form) {
+    if (form.kind == Form::Kind::Constant) return form.exactConstant.has_value();
+    return std::all_of(form.parts.begin(), form.parts.end(), [](const Form& part) { return isExact(part); });
 }
 
 Form Form::combine(Kind kind, std::vector<Form> parts) {
@@ -127,7 +161,14 @@ matrix constantMatrix(const Eigen::MatrixXd& c) {
 matrix formMatrix(const Form& form) {
     switch (form.kind) {
         case Form::Kind::Entries: return form.entries;
-        case Form::Kind::Constant: return constantMatrix(form.constant);
+        case Form::Kind::Constant: {
+            if (!form.exactConstant) return constantMatrix(form.constant);
+            matrix m(form.constant.rows(), form.constant.cols());
+            for (Eigen::Index i = 0; i < form.constant.rows(); ++i)
+                for (Eigen::Index j = 0; j < form.constant.cols(); ++j)
+                    m(i, j) = cas::numericOf((*form.exactConstant)(i, j));
+            return m;
+        }
         case Form::Kind::Inverse: return formMatrix(form.parts[0]).inverse();
         case Form::Kind::ScalarIdentity: {
             matrix m(form.size, form.size);

@@ -4,7 +4,10 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include "cas/rational.hpp"
+
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,15 +29,27 @@ struct Form {
     Kind kind = Kind::Entries;
     GiNaC::matrix entries;
     Eigen::MatrixXd constant;
+    // The constant's exact value where it is known: built from the model's rational coefficients,
+    // an integer matrix (selections), or an exact rank factorization (--exact). Empty after an SVD.
+    std::optional<cas::RationalMatrix> exactConstant;
     std::vector<Form> parts;
     unsigned size = 0;  // ScalarIdentity, LeftFraction, RightFraction
 
     static Form ofEntries(const GiNaC::matrix& m);
-    static Form ofConstant(const Eigen::MatrixXd& c);
+    static Form ofConstant(const Eigen::MatrixXd& c);  // exact where every entry is an integer
+    static Form ofExactConstant(const cas::RationalMatrix& c);
     static Form combine(Kind kind, std::vector<Form> parts);
     static Form scalarIdentity(Form scalar, unsigned size);
     static Form fraction(Kind kind, Form numeratorAndDenominator, unsigned size);
 };
+
+// L (c I_r) R for S = L R of rank r, with the scalar form c (Morton's step (3.11)); empty where S is
+// zero. The factorization is the SVD's with `tolerance`, or exact over Q where the tolerance is 0
+// (what --exact sets: nothing counts as zero but zero).
+std::optional<Form> rankFactored(const cas::RationalMatrix& S, const Form& coefficient, double tolerance);
+
+// Whether every constant of the form is known exactly (its realization can be exact).
+bool isExact(const Form& form);
 
 // Rows and columns of the matrix a form stands for.
 std::pair<unsigned, unsigned> formSize(const Form& form);

@@ -11,14 +11,10 @@ namespace lfrc::reduce {
 using namespace GiNaC;
 
 namespace {
-// L (c I_r) R from the SVD of S; an empty form list when S is zero.
-void addRankFactorization(const Eigen::MatrixXd& S, const Form& coefficient, double tolerance,
+// L (c I_r) R from the rank factorization of S; nothing when S is zero.
+void addRankFactorization(const cas::RationalMatrix& S, const Form& coefficient, double tolerance,
                           std::vector<Form>& parts) {
-    const cas::RankFactorization LR = cas::rankFactorization(S, tolerance);
-    const auto r = static_cast<unsigned>(LR.left.cols());
-    if (r == 0) return;
-    parts.push_back(Form::combine(Form::Kind::Product, {Form::ofConstant(LR.left), Form::scalarIdentity(coefficient, r),
-                                                        Form::ofConstant(LR.right)}));
+    if (auto factored = rankFactored(S, coefficient, tolerance)) parts.push_back(std::move(*factored));
 }
 }  // namespace
 
@@ -26,14 +22,14 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, double t
     const unsigned p = m.rows(), q = m.cols();
     struct Group {
         ex function;
-        Eigen::MatrixXd matrix;
+        cas::RationalMatrix matrix;
     };
     std::map<std::string, Group> groups;  // ordered by key: the same order on every run
-    Eigen::MatrixXd constant = Eigen::MatrixXd::Zero(p, q);
+    cas::RationalMatrix constant = cas::RationalMatrix::Zero(p, q);
     auto add = [&](const ex& function, const numeric& coefficient, unsigned i, unsigned j) {
         const std::string key = cas::canonicalKey(function);
-        auto [it, fresh] = groups.try_emplace(key, Group{function, Eigen::MatrixXd::Zero(p, q)});
-        it->second.matrix(i, j) += coefficient.to_double();
+        auto [it, fresh] = groups.try_emplace(key, Group{function, cas::RationalMatrix::Zero(p, q)});
+        it->second.matrix(i, j) += cas::rationalOf(coefficient);
     };
     for (unsigned i = 0; i < p; ++i)
         for (unsigned j = 0; j < q; ++j) {
@@ -42,7 +38,7 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, double t
                 for (const auto& t : cas::laurentTerms(f.numerator, parameters)) {
                     cas::LaurentTerm unit{1, t.exponents};
                     bool isConstant = std::all_of(t.exponents.begin(), t.exponents.end(), [](int k) { return k == 0; });
-                    if (isConstant) constant(i, j) += ex_to<numeric>(t.coefficient).to_double();
+                    if (isConstant) constant(i, j) += cas::rationalOf(ex_to<numeric>(t.coefficient));
                     else add(cas::laurentExpression({unit}, parameters), ex_to<numeric>(t.coefficient), i, j);
                 }
                 continue;
@@ -53,17 +49,18 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, double t
             add(unitFunction, lead, i, j);
         }
     std::vector<Form> parts;
-    if (!constant.isZero()) parts.push_back(Form::ofConstant(constant));
+    if (!constant.isZero()) parts.push_back(Form::ofExactConstant(constant));
     for (const auto& [key, group] : groups)
         addRankFactorization(group.matrix, Form::ofEntries(matrix{{group.function}}), tolerance, parts);
-    if (parts.empty()) return Form::ofConstant(constant);
+    if (parts.empty()) return Form::ofExactConstant(constant);
     return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
 }
 
 Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const std::vector<ex>& functions,
                 double tolerance) {
     const unsigned p = m.rows(), q = m.cols();
-    std::vector<Eigen::MatrixXd> G(functions.size() + 1, Eigen::MatrixXd::Zero(p, q));  // G[0]: the constant part
+    std::vector<cas::RationalMatrix> G(functions.size() + 1,
+                                       cas::RationalMatrix::Zero(p, q));  // G[0]: the constant part
     for (unsigned i = 0; i < p; ++i)
         for (unsigned j = 0; j < q; ++j) {
             // m(i,j) - a_0 - sum a_k c_k == 0 as a Laurent polynomial: linear equations in the a_k.
@@ -95,14 +92,14 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
             for (std::size_t k = 0; k <= functions.size(); ++k) {
                 ex value = unknowns.op(k).subs(solution);
                 if (!is_a<numeric>(value)) value = 0;  // undetermined: the functions are dependent
-                G[k](i, j) = ex_to<numeric>(value).to_double();
+                G[k](i, j) = cas::rationalOf(ex_to<numeric>(value));
             }
         }
     std::vector<Form> parts;
-    if (!G[0].isZero()) parts.push_back(Form::ofConstant(G[0]));
+    if (!G[0].isZero()) parts.push_back(Form::ofExactConstant(G[0]));
     for (std::size_t k = 0; k < functions.size(); ++k)
         addRankFactorization(G[k + 1], Form::ofEntries(matrix{{functions[k]}}), tolerance, parts);
-    if (parts.empty()) return Form::ofConstant(G[0]);
+    if (parts.empty()) return Form::ofExactConstant(G[0]);
     return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
 }
 

@@ -35,11 +35,11 @@ Form leafForm(const TermMatrix& m, const std::vector<symbol>& parameters) {
         for (const auto& t : e)
             for (int k : t.exponents) constant &= k == 0;
     if (!constant) return Form::ofEntries(expressions(m, parameters));
-    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(m.rows, m.cols);
+    cas::RationalMatrix c = cas::RationalMatrix::Zero(m.rows, m.cols);
     for (unsigned i = 0; i < m.rows; ++i)
         for (unsigned j = 0; j < m.cols; ++j)
-            for (const auto& t : m.at(i, j)) c(i, j) += ex_to<numeric>(t.coefficient).to_double();
-    return Form::ofConstant(c);
+            for (const auto& t : m.at(i, j)) c(i, j) += cas::rationalOf(ex_to<numeric>(t.coefficient));
+    return Form::ofExactConstant(c);
 }
 
 }  // namespace lfrc::reduce
