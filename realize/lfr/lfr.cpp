@@ -24,7 +24,8 @@ Index totalSize(const std::vector<Block>& blocks) {
     return n;
 }
 
-std::vector<Block> concatBlocks(const std::vector<Lfr>& parts) {
+template <class S>
+std::vector<Block> concatBlocks(const std::vector<BasicLfr<S>>& parts) {
     std::vector<Block> out;
     for (const auto& p : parts) out.insert(out.end(), p.blocks().begin(), p.blocks().end());
     return out;
@@ -39,11 +40,15 @@ std::vector<Block> blocksOfLabels(const std::vector<int>& labels) {
     return out;
 }
 
-MatrixXd identity(Index n) { return MatrixXd::Identity(n, n); }
+template <class S>
+MatrixOf<S> identity(Index n) {
+    return MatrixOf<S>::Identity(n, n);
+}
 
 }  // namespace
 
-Lfr::Lfr(MatrixXd M, std::vector<Block> blocks, Index rows, Index cols)
+template <class S>
+BasicLfr<S>::BasicLfr(Matrix M, std::vector<Block> blocks, Index rows, Index cols)
     : M_(std::move(M)), blocks_(std::move(blocks)), n_(totalSize(blocks_)), rows_(rows), cols_(cols) {
     blocks_.erase(std::remove_if(blocks_.begin(), blocks_.end(), [](const Block& b) { return b.size == 0; }),
                   blocks_.end());
@@ -52,20 +57,283 @@ Lfr::Lfr(MatrixXd M, std::vector<Block> blocks, Index rows, Index cols)
                          " does not fit Delta of size " + std::to_string(n_));
 }
 
-Index Lfr::order() const {
+template <class S>
+Index BasicLfr<S>::order() const {
     Index r = 0;
     for (const auto& b : blocks_)
         if (b.param >= 0) r += b.size;
     return r;
 }
 
-Index Lfr::blockSize(int param) const {
+template <class S>
+Index BasicLfr<S>::blockSize(int param) const {
     Index r = 0;
     for (const auto& b : blocks_)
         if (b.param == param) r += b.size;
     return r;
 }
 
+template <class S>
+BasicLfr<S> constantLfr(const MatrixOf<S>& D) {
+    return BasicLfr<S>(D, {}, D.rows(), D.cols());
+}
+
+template <class S>
+BasicLfr<S> elementary(int param) {
+    return scalarIdentity<S>(param, 1);
+}
+
+template <class S>
+BasicLfr<S> scalarIdentity(int param, Index size) {
+    MatrixOf<S> M = MatrixOf<S>::Zero(2 * size, 2 * size);
+    M.topRightCorner(size, size).setIdentity();
+    M.bottomLeftCorner(size, size).setIdentity();
+    return BasicLfr<S>(M, {{param, size}}, size, size);
+}
+
+template <class S>
+BasicLfr<S> sum(const std::vector<BasicLfr<S>>& terms) {
+    if (terms.empty()) throw InputError("sum of no LFRs");
+    const Index p = terms[0].rows(), m = terms[0].cols();
+    Index n = 0;
+    for (const auto& t : terms) {
+        if (t.rows() != p || t.cols() != m) throw InputError("sum of LFRs of different sizes");
+        n += t.n();
+    }
+    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
+    Index k = 0;
+    for (const auto& t : terms) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n, t.n(), m) = t.B();
+        M.block(n, k, p, t.n()) = t.C();
+        M.bottomRightCorner(p, m) += t.D();
+        k += t.n();
+    }
+    return BasicLfr<S>(std::move(M), concatBlocks(terms), p, m);
+}
+
+template <class S>
+BasicLfr<S> add(const BasicLfr<S>& a, const BasicLfr<S>& b) {
+    return sum<S>({a, b});
+}
+template <class S>
+BasicLfr<S> subtract(const BasicLfr<S>& a, const BasicLfr<S>& b) {
+    return sum<S>({a, negate(b)});
+}
+template <class S>
+BasicLfr<S> negate(const BasicLfr<S>& a) {
+    return scale(S(-1), a);
+}
+
+template <class S>
+BasicLfr<S> scale(const typename BasicLfr<S>::Scalar& c, const BasicLfr<S>& a) {
+    MatrixOf<S> M = a.M();
+    M.bottomRows(a.rows()) *= c;
+    return BasicLfr<S>(std::move(M), a.blocks(), a.rows(), a.cols());
+}
+
+template <class S>
+BasicLfr<S> leftMultiply(const MatrixOf<S>& K, const BasicLfr<S>& a) {
+    if (K.cols() != a.rows()) throw InputError("product of matrices of incompatible sizes");
+    MatrixOf<S> M(a.n() + K.rows(), a.n() + a.cols());
+    M.topRows(a.n()) = a.M().topRows(a.n());
+    M.bottomRows(K.rows()) = K * a.M().bottomRows(a.rows());
+    return BasicLfr<S>(std::move(M), a.blocks(), K.rows(), a.cols());
+}
+
+template <class S>
+BasicLfr<S> rightMultiply(const BasicLfr<S>& a, const MatrixOf<S>& K) {
+    if (a.cols() != K.rows()) throw InputError("product of matrices of incompatible sizes");
+    MatrixOf<S> M(a.n() + a.rows(), a.n() + K.cols());
+    M.leftCols(a.n()) = a.M().leftCols(a.n());
+    M.rightCols(K.cols()) = a.M().rightCols(a.cols()) * K;
+    return BasicLfr<S>(std::move(M), a.blocks(), a.rows(), K.cols());
+}
+
+template <class S>
+BasicLfr<S> multiply(const BasicLfr<S>& a, const BasicLfr<S>& b) {
+    if (a.cols() != b.rows()) throw InputError("product of matrices of incompatible sizes");
+    if (a.n() == 0) return leftMultiply<S>(a.D(), b);
+    if (b.n() == 0) return rightMultiply<S>(a, b.D());
+    const Index n1 = a.n(), n2 = b.n(), p = a.rows(), m = b.cols(), n = n1 + n2;
+    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
+    M.block(0, 0, n1, n1) = a.A();
+    M.block(0, n1, n1, n2) = a.B() * b.C();
+    M.block(0, n, n1, m) = a.B() * b.D();
+    M.block(n1, n1, n2, n2) = b.A();
+    M.block(n1, n, n2, m) = b.B();
+    M.block(n, 0, p, n1) = a.C();
+    M.block(n, n1, p, n2) = a.D() * b.C();
+    M.block(n, n, p, m) = a.D() * b.D();
+    return BasicLfr<S>(std::move(M), concatBlocks<S>({a, b}), p, m);
+}
+
+// The M that k - 1 series connections a * a * ... * a [Hecker, Lemma 2.1 (ii)] give, assembled
+// at once (repeated products copy M k times: cubic in the order, 18 s for x^1000): block i of the
+// state is factor i, A_ii = A, A_ij = B D^(j-1-i) C (i < j), B_i = B D^(k-i), C_j = D^(j-1) C, D^k.
+template <class S>
+BasicLfr<S> power(const BasicLfr<S>& a, int k) {
+    if (k < 1) throw InputError("power of an LFR needs k >= 1");
+    if (a.rows() != a.cols()) throw InputError("power of a non-square LFR");
+    if (k == 1 || a.n() == 0) {
+        BasicLfr<S> out = a;
+        for (int i = 1; i < k; ++i) out = multiply(out, a);
+        return out;
+    }
+    const Index r = a.n(), p = a.rows(), n = r * k;
+    std::vector<MatrixOf<S>> Dpower{identity<S>(p)};  // D^0 .. D^k
+    for (int j = 1; j <= k; ++j) Dpower.push_back(Dpower.back() * a.D());
+    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + p);
+    std::vector<MatrixOf<S>> BD(k);  // B D^j
+    for (int j = 0; j < k; ++j) BD[j] = a.B() * Dpower[j];
+    for (int i = 0; i < k; ++i) {
+        M.block(i * r, i * r, r, r) = a.A();
+        for (int j = i + 1; j < k; ++j) M.block(i * r, j * r, r, r) = BD[j - 1 - i] * a.C();
+        M.block(i * r, n, r, p) = BD[k - 1 - i];
+        M.block(n, i * r, p, r) = Dpower[i] * a.C();
+    }
+    M.block(n, n, p, p) = Dpower[k];
+    std::vector<BasicLfr<S>> factors(k, a);
+    return BasicLfr<S>(std::move(M), concatBlocks(factors), p, p);
+}
+
+template <class S>
+BasicLfr<S> columns(const std::vector<BasicLfr<S>>& parts) {
+    if (parts.empty()) throw InputError("concatenation of no LFRs");
+    const Index p = parts[0].rows();
+    Index n = 0, m = 0;
+    for (const auto& t : parts) {
+        if (t.rows() != p) throw InputError("column concatenation of LFRs with different numbers of rows");
+        n += t.n();
+        m += t.cols();
+    }
+    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
+    Index k = 0, c = 0;
+    for (const auto& t : parts) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n + c, t.n(), t.cols()) = t.B();
+        M.block(n, k, p, t.n()) = t.C();
+        M.block(n, n + c, p, t.cols()) = t.D();
+        k += t.n();
+        c += t.cols();
+    }
+    return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
+}
+
+template <class S>
+BasicLfr<S> rows(const std::vector<BasicLfr<S>>& parts) {
+    std::vector<BasicLfr<S>> transposed;
+    for (const auto& p : parts) transposed.push_back(transpose(p));
+    return transpose(columns<S>(transposed));
+}
+
+template <class S>
+BasicLfr<S> blockDiagonal(const std::vector<BasicLfr<S>>& parts) {
+    Index n = 0, p = 0, m = 0;
+    for (const auto& t : parts) {
+        n += t.n();
+        p += t.rows();
+        m += t.cols();
+    }
+    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
+    Index k = 0, r = 0, c = 0;
+    for (const auto& t : parts) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n + c, t.n(), t.cols()) = t.B();
+        M.block(n + r, k, t.rows(), t.n()) = t.C();
+        M.block(n + r, n + c, t.rows(), t.cols()) = t.D();
+        k += t.n();
+        r += t.rows();
+        c += t.cols();
+    }
+    return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
+}
+
+template <class S>
+BasicLfr<S> transpose(const BasicLfr<S>& a) {
+    return BasicLfr<S>(a.M().transpose(), a.blocks(), a.cols(), a.rows());
+}
+
+template <class S>
+BasicLfr<S> inverse(const BasicLfr<S>& a) {
+    if (a.rows() != a.cols()) throw InputError("inverse of a non-square matrix");
+    const Index p = a.rows(), n = a.n();
+    MatrixOf<S> M = MatrixOf<S>::Zero(p + n + p, p + n + p);
+    M.block(0, 0, p, p) = a.D() + identity<S>(p);
+    M.block(0, p, p, n) = a.C();
+    M.block(0, p + n, p, p) = identity<S>(p);
+    M.block(p, 0, n, p) = a.B();
+    M.block(p, p, n, n) = a.A();
+    M.block(p + n, 0, p, p) = -identity<S>(p);
+    std::vector<Block> blocks{{kConstantBlock, p}};
+    blocks.insert(blocks.end(), a.blocks().begin(), a.blocks().end());
+    return BasicLfr<S>(std::move(M), blocks, p, p);
+}
+
+template <class S>
+BasicLfr<S> leftFraction(const BasicLfr<S>& ND, Index p) {
+    const Index m = ND.cols() - p, n = ND.n();
+    if (ND.rows() != p || m < 0) throw InputError("left fraction: [N D] needs a square D of the row size");
+    MatrixOf<S> M = MatrixOf<S>::Zero(p + n + p, p + n + m);
+    M.block(0, 0, p, p) = ND.D().rightCols(p) + identity<S>(p);
+    M.block(0, p, p, n) = ND.C();
+    M.block(0, p + n, p, m) = ND.D().leftCols(m);
+    M.block(p, 0, n, p) = ND.B().rightCols(p);
+    M.block(p, p, n, n) = ND.A();
+    M.block(p, p + n, n, m) = ND.B().leftCols(m);
+    M.block(p + n, 0, p, p) = -identity<S>(p);
+    std::vector<Block> blocks{{kConstantBlock, p}};
+    blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
+    return BasicLfr<S>(std::move(M), blocks, p, m);
+}
+
+template <class S>
+BasicLfr<S> rightFraction(const BasicLfr<S>& ND, Index p) {
+    const Index q = ND.rows() - p, n = ND.n();
+    if (ND.cols() != p || q < 0) throw InputError("right fraction: [N; D] needs a square D of the column size");
+    MatrixOf<S> M = MatrixOf<S>::Zero(p + n + q, p + n + p);
+    M.block(0, 0, p, p) = ND.D().bottomRows(p) + identity<S>(p);
+    M.block(0, p, p, n) = ND.C().bottomRows(p);
+    M.block(0, p + n, p, p) = -identity<S>(p);
+    M.block(p, 0, n, p) = ND.B();
+    M.block(p, p, n, n) = ND.A();
+    M.block(p + n, 0, q, p) = ND.D().topRows(q);
+    M.block(p + n, p, q, n) = ND.C().topRows(q);
+    std::vector<Block> blocks{{kConstantBlock, p}};
+    blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
+    return BasicLfr<S>(std::move(M), blocks, q, p);
+}
+
+template <class S>
+BasicLfr<S> permuteDelta(const BasicLfr<S>& a, const std::vector<Index>& order) {
+    const Index n = a.n();
+    Eigen::VectorXi indices(n + a.rows()), colIndices(n + a.cols());
+    for (Index k = 0; k < n; ++k) indices[k] = colIndices[k] = static_cast<int>(order[k]);
+    for (Index k = 0; k < a.rows(); ++k) indices[n + k] = static_cast<int>(n + k);
+    for (Index k = 0; k < a.cols(); ++k) colIndices[n + k] = static_cast<int>(n + k);
+    MatrixOf<S> M = a.M()(indices, colIndices);
+    auto labels = coordinateLabels(a.blocks());
+    std::vector<int> permuted(n);
+    for (Index k = 0; k < n; ++k) permuted[k] = labels[order[k]];
+    return BasicLfr<S>(std::move(M), blocksOfLabels(permuted), a.rows(), a.cols());
+}
+
+template <class S>
+BasicLfr<S> mergeBlocks(const BasicLfr<S>& a) {
+    auto labels = coordinateLabels(a.blocks());
+    std::vector<Index> order(labels.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](Index x, Index y) { return labels[x] < labels[y]; });
+    return permuteDelta(a, order);
+}
+
+std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
+    std::vector<int> labels;
+    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b.param);
+    return labels;
+}
+
+template <>
 Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const {
     Eigen::VectorXd d(n_);
     Index k = 0;
@@ -77,232 +345,35 @@ Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) co
     return d;
 }
 
-std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
-    std::vector<int> labels;
-    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b.param);
-    return labels;
-}
+Lfr rounded(const ExactLfr& a) { return Lfr(cas::toDouble(a.M()), a.blocks(), a.rows(), a.cols()); }
 
-Lfr constantLfr(const MatrixXd& D) { return Lfr(D, {}, D.rows(), D.cols()); }
-
-Lfr elementary(int param) { return scalarIdentity(param, 1); }
-
-Lfr scalarIdentity(int param, Index size) {
-    MatrixXd M = MatrixXd::Zero(2 * size, 2 * size);
-    M.topRightCorner(size, size).setIdentity();
-    M.bottomLeftCorner(size, size).setIdentity();
-    return Lfr(M, {{param, size}}, size, size);
-}
-
-Lfr sum(const std::vector<Lfr>& terms) {
-    if (terms.empty()) throw InputError("sum of no LFRs");
-    const Index p = terms[0].rows(), m = terms[0].cols();
-    Index n = 0;
-    for (const auto& t : terms) {
-        if (t.rows() != p || t.cols() != m) throw InputError("sum of LFRs of different sizes");
-        n += t.n();
-    }
-    MatrixXd M = MatrixXd::Zero(n + p, n + m);
-    Index k = 0;
-    for (const auto& t : terms) {
-        M.block(k, k, t.n(), t.n()) = t.A();
-        M.block(k, n, t.n(), m) = t.B();
-        M.block(n, k, p, t.n()) = t.C();
-        M.bottomRightCorner(p, m) += t.D();
-        k += t.n();
-    }
-    return Lfr(std::move(M), concatBlocks(terms), p, m);
-}
-
-Lfr add(const Lfr& a, const Lfr& b) { return sum({a, b}); }
-Lfr subtract(const Lfr& a, const Lfr& b) { return sum({a, negate(b)}); }
-Lfr negate(const Lfr& a) { return scale(-1.0, a); }
-
-Lfr scale(double c, const Lfr& a) {
-    MatrixXd M = a.M();
-    M.bottomRows(a.rows()) *= c;
-    return Lfr(std::move(M), a.blocks(), a.rows(), a.cols());
-}
-
-Lfr leftMultiply(const MatrixXd& K, const Lfr& a) {
-    if (K.cols() != a.rows()) throw InputError("product of matrices of incompatible sizes");
-    MatrixXd M(a.n() + K.rows(), a.n() + a.cols());
-    M.topRows(a.n()) = a.M().topRows(a.n());
-    M.bottomRows(K.rows()) = K * a.M().bottomRows(a.rows());
-    return Lfr(std::move(M), a.blocks(), K.rows(), a.cols());
-}
-
-Lfr rightMultiply(const Lfr& a, const MatrixXd& K) {
-    if (a.cols() != K.rows()) throw InputError("product of matrices of incompatible sizes");
-    MatrixXd M(a.n() + a.rows(), a.n() + K.cols());
-    M.leftCols(a.n()) = a.M().leftCols(a.n());
-    M.rightCols(K.cols()) = a.M().rightCols(a.cols()) * K;
-    return Lfr(std::move(M), a.blocks(), a.rows(), K.cols());
-}
-
-Lfr multiply(const Lfr& a, const Lfr& b) {
-    if (a.cols() != b.rows()) throw InputError("product of matrices of incompatible sizes");
-    if (a.n() == 0) return leftMultiply(a.D(), b);
-    if (b.n() == 0) return rightMultiply(a, b.D());
-    const Index n1 = a.n(), n2 = b.n(), p = a.rows(), m = b.cols(), n = n1 + n2;
-    MatrixXd M = MatrixXd::Zero(n + p, n + m);
-    M.block(0, 0, n1, n1) = a.A();
-    M.block(0, n1, n1, n2) = a.B() * b.C();
-    M.block(0, n, n1, m) = a.B() * b.D();
-    M.block(n1, n1, n2, n2) = b.A();
-    M.block(n1, n, n2, m) = b.B();
-    M.block(n, 0, p, n1) = a.C();
-    M.block(n, n1, p, n2) = a.D() * b.C();
-    M.block(n, n, p, m) = a.D() * b.D();
-    return Lfr(std::move(M), concatBlocks({a, b}), p, m);
-}
-
-// The M that k - 1 series connections a * a * ... * a [Hecker, Lemma 2.1 (ii)] give, assembled
-// at once (repeated products copy M k times: cubic in the order, 18 s for x^1000): block i of the
-// state is factor i, A_ii = A, A_ij = B D^(j-1-i) C (i < j), B_i = B D^(k-i), C_j = D^(j-1) C, D^k.
-Lfr power(const Lfr& a, int k) {
-    if (k < 1) throw InputError("power of an LFR needs k >= 1");
-    if (a.rows() != a.cols()) throw InputError("power of a non-square LFR");
-    if (k == 1 || a.n() == 0) {
-        Lfr out = a;
-        for (int i = 1; i < k; ++i) out = multiply(out, a);
-        return out;
-    }
-    const Index r = a.n(), p = a.rows(), n = r * k;
-    std::vector<MatrixXd> Dpower{identity(p)};  // D^0 .. D^k
-    for (int j = 1; j <= k; ++j) Dpower.push_back(Dpower.back() * a.D());
-    MatrixXd M = MatrixXd::Zero(n + p, n + p);
-    std::vector<MatrixXd> BD(k);  // B D^j
-    for (int j = 0; j < k; ++j) BD[j] = a.B() * Dpower[j];
-    for (int i = 0; i < k; ++i) {
-        M.block(i * r, i * r, r, r) = a.A();
-        for (int j = i + 1; j < k; ++j) M.block(i * r, j * r, r, r) = BD[j - 1 - i] * a.C();
-        M.block(i * r, n, r, p) = BD[k - 1 - i];
-        M.block(n, i * r, p, r) = Dpower[i] * a.C();
-    }
-    M.block(n, n, p, p) = Dpower[k];
-    std::vector<Lfr> factors(k, a);
-    return Lfr(std::move(M), concatBlocks(factors), p, p);
-}
-
-Lfr columns(const std::vector<Lfr>& parts) {
-    if (parts.empty()) throw InputError("concatenation of no LFRs");
-    const Index p = parts[0].rows();
-    Index n = 0, m = 0;
-    for (const auto& t : parts) {
-        if (t.rows() != p) throw InputError("column concatenation of LFRs with different numbers of rows");
-        n += t.n();
-        m += t.cols();
-    }
-    MatrixXd M = MatrixXd::Zero(n + p, n + m);
-    Index k = 0, c = 0;
-    for (const auto& t : parts) {
-        M.block(k, k, t.n(), t.n()) = t.A();
-        M.block(k, n + c, t.n(), t.cols()) = t.B();
-        M.block(n, k, p, t.n()) = t.C();
-        M.block(n, n + c, p, t.cols()) = t.D();
-        k += t.n();
-        c += t.cols();
-    }
-    return Lfr(std::move(M), concatBlocks(parts), p, m);
-}
-
-Lfr rows(const std::vector<Lfr>& parts) {
-    std::vector<Lfr> transposed;
-    for (const auto& p : parts) transposed.push_back(transpose(p));
-    return transpose(columns(transposed));
-}
-
-Lfr blockDiagonal(const std::vector<Lfr>& parts) {
-    Index n = 0, p = 0, m = 0;
-    for (const auto& t : parts) {
-        n += t.n();
-        p += t.rows();
-        m += t.cols();
-    }
-    MatrixXd M = MatrixXd::Zero(n + p, n + m);
-    Index k = 0, r = 0, c = 0;
-    for (const auto& t : parts) {
-        M.block(k, k, t.n(), t.n()) = t.A();
-        M.block(k, n + c, t.n(), t.cols()) = t.B();
-        M.block(n + r, k, t.rows(), t.n()) = t.C();
-        M.block(n + r, n + c, t.rows(), t.cols()) = t.D();
-        k += t.n();
-        r += t.rows();
-        c += t.cols();
-    }
-    return Lfr(std::move(M), concatBlocks(parts), p, m);
-}
-
-Lfr transpose(const Lfr& a) { return Lfr(a.M().transpose(), a.blocks(), a.cols(), a.rows()); }
-
-Lfr inverse(const Lfr& a) {
-    if (a.rows() != a.cols()) throw InputError("inverse of a non-square matrix");
-    const Index p = a.rows(), n = a.n();
-    MatrixXd M = MatrixXd::Zero(p + n + p, p + n + p);
-    M.block(0, 0, p, p) = a.D() + identity(p);
-    M.block(0, p, p, n) = a.C();
-    M.block(0, p + n, p, p) = identity(p);
-    M.block(p, 0, n, p) = a.B();
-    M.block(p, p, n, n) = a.A();
-    M.block(p + n, 0, p, p) = -identity(p);
-    std::vector<Block> blocks{{kConstantBlock, p}};
-    blocks.insert(blocks.end(), a.blocks().begin(), a.blocks().end());
-    return Lfr(std::move(M), blocks, p, p);
-}
-
-Lfr leftFraction(const Lfr& ND, Index p) {
-    const Index m = ND.cols() - p, n = ND.n();
-    if (ND.rows() != p || m < 0) throw InputError("left fraction: [N D] needs a square D of the row size");
-    MatrixXd M = MatrixXd::Zero(p + n + p, p + n + m);
-    M.block(0, 0, p, p) = ND.D().rightCols(p) + identity(p);
-    M.block(0, p, p, n) = ND.C();
-    M.block(0, p + n, p, m) = ND.D().leftCols(m);
-    M.block(p, 0, n, p) = ND.B().rightCols(p);
-    M.block(p, p, n, n) = ND.A();
-    M.block(p, p + n, n, m) = ND.B().leftCols(m);
-    M.block(p + n, 0, p, p) = -identity(p);
-    std::vector<Block> blocks{{kConstantBlock, p}};
-    blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
-    return Lfr(std::move(M), blocks, p, m);
-}
-
-Lfr rightFraction(const Lfr& ND, Index p) {
-    const Index q = ND.rows() - p, n = ND.n();
-    if (ND.cols() != p || q < 0) throw InputError("right fraction: [N; D] needs a square D of the column size");
-    MatrixXd M = MatrixXd::Zero(p + n + q, p + n + p);
-    M.block(0, 0, p, p) = ND.D().bottomRows(p) + identity(p);
-    M.block(0, p, p, n) = ND.C().bottomRows(p);
-    M.block(0, p + n, p, p) = -identity(p);
-    M.block(p, 0, n, p) = ND.B();
-    M.block(p, p, n, n) = ND.A();
-    M.block(p + n, 0, q, p) = ND.D().topRows(q);
-    M.block(p + n, p, q, n) = ND.C().topRows(q);
-    std::vector<Block> blocks{{kConstantBlock, p}};
-    blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
-    return Lfr(std::move(M), blocks, q, p);
-}
-
-Lfr permuteDelta(const Lfr& a, const std::vector<Index>& order) {
-    const Index n = a.n();
-    Eigen::VectorXi indices(n + a.rows()), colIndices(n + a.cols());
-    for (Index k = 0; k < n; ++k) indices[k] = colIndices[k] = static_cast<int>(order[k]);
-    for (Index k = 0; k < a.rows(); ++k) indices[n + k] = static_cast<int>(n + k);
-    for (Index k = 0; k < a.cols(); ++k) colIndices[n + k] = static_cast<int>(n + k);
-    MatrixXd M = a.M()(indices, colIndices);
-    auto labels = coordinateLabels(a.blocks());
-    std::vector<int> permuted(n);
-    for (Index k = 0; k < n; ++k) permuted[k] = labels[order[k]];
-    return Lfr(std::move(M), blocksOfLabels(permuted), a.rows(), a.cols());
-}
-
-Lfr mergeBlocks(const Lfr& a) {
-    auto labels = coordinateLabels(a.blocks());
-    std::vector<Index> order(labels.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](Index x, Index y) { return labels[x] < labels[y]; });
-    return permuteDelta(a, order);
-}
+// The algebra for both scalars.
+#define LFRC_LFR_ALGEBRA(S)                                                              \
+    template class BasicLfr<S>;                                                          \
+    template BasicLfr<S> constantLfr<S>(const MatrixOf<S>&);                             \
+    template BasicLfr<S> elementary<S>(int);                                             \
+    template BasicLfr<S> scalarIdentity<S>(int, Index);                                  \
+    template BasicLfr<S> sum<S>(const std::vector<BasicLfr<S>>&);                        \
+    template BasicLfr<S> add<S>(const BasicLfr<S>&, const BasicLfr<S>&);                 \
+    template BasicLfr<S> subtract<S>(const BasicLfr<S>&, const BasicLfr<S>&);            \
+    template BasicLfr<S> negate<S>(const BasicLfr<S>&);                                  \
+    template BasicLfr<S> multiply<S>(const BasicLfr<S>&, const BasicLfr<S>&);            \
+    template BasicLfr<S> scale<S>(const S&, const BasicLfr<S>&);                         \
+    template BasicLfr<S> leftMultiply<S>(const MatrixOf<S>&, const BasicLfr<S>&);        \
+    template BasicLfr<S> rightMultiply<S>(const BasicLfr<S>&, const MatrixOf<S>&);       \
+    template BasicLfr<S> power<S>(const BasicLfr<S>&, int);                              \
+    template BasicLfr<S> columns<S>(const std::vector<BasicLfr<S>>&);                    \
+    template BasicLfr<S> rows<S>(const std::vector<BasicLfr<S>>&);                       \
+    template BasicLfr<S> blockDiagonal<S>(const std::vector<BasicLfr<S>>&);              \
+    template BasicLfr<S> transpose<S>(const BasicLfr<S>&);                               \
+    template BasicLfr<S> inverse<S>(const BasicLfr<S>&);                                 \
+    template BasicLfr<S> leftFraction<S>(const BasicLfr<S>&, Index);                     \
+    template BasicLfr<S> rightFraction<S>(const BasicLfr<S>&, Index);                    \
+    template BasicLfr<S> permuteDelta<S>(const BasicLfr<S>&, const std::vector<Index>&); \
+    template BasicLfr<S> mergeBlocks<S>(const BasicLfr<S>&);
+LFRC_LFR_ALGEBRA(double)
+LFRC_LFR_ALGEBRA(cas::Rational)
+#undef LFRC_LFR_ALGEBRA
 
 namespace {
 // Below this reciprocal condition number (of the equilibrated I - A Delta) evaluate() calls the point singular.
@@ -500,12 +571,15 @@ DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& 
     return denseSolveAtDiagonal<Eigen::MatrixXcd>(a, complexDeltaDiagonal(a, parameterValue, inverseS));
 }
 
-Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf) {
+template <class S>
+BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
+                        const std::function<std::optional<typename BasicLfr<S>::Scalar>(int)>& valueOf) {
+    using Matrix = MatrixOf<S>;
     auto labels = coordinateLabels(a.blocks());
     std::vector<int> closed, open, openLabels;
-    std::vector<double> values;
+    std::vector<S> values;
     for (std::size_t k = 0; k < labels.size(); ++k) {
-        std::optional<double> v = labels[k] == kConstantBlock ? std::optional<double>(1.0) : std::nullopt;
+        std::optional<S> v = labels[k] == kConstantBlock ? std::optional<S>(S(1)) : std::nullopt;
         if (auto given = valueOf(labels[k])) v = given;
         if (v) {
             closed.push_back(static_cast<int>(k));
@@ -520,21 +594,27 @@ Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& v
     std::vector<int> outRows(a.rows()), outCols(a.cols());
     std::iota(outRows.begin(), outRows.end(), static_cast<int>(n));
     std::iota(outCols.begin(), outCols.end(), static_cast<int>(n));
-    const MatrixXd& M = a.M();
-    Eigen::VectorXd dc = Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Index>(values.size()));
-    MatrixXd Acc = M(closed, closed);
-    MatrixXd S = identity(Acc.rows()) - Acc * dc.asDiagonal();
-    Eigen::PartialPivLU<MatrixXd> lu(S);
-    if (!(lu.rcond() > 1e-15)) throw NumericalError("closing blocks: I - A Delta is singular at the given values");
+    const Matrix& M = a.M();
+    using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+    const Vector dc = Eigen::Map<Vector>(values.data(), static_cast<Index>(values.size()));
+    const Matrix Acc = M(closed, closed);
+    const Eigen::PartialPivLU<Matrix> lu(Matrix(identity<S>(Acc.rows()) - Acc * dc.asDiagonal()));
+    bool singular;
+    if constexpr (std::is_same_v<S, double>) singular = !(lu.rcond() > 1e-15);
+    else singular = lu.determinant() == 0;
+    if (singular) throw NumericalError("closing blocks: I - A Delta is singular at the given values");
     // K = Dc (I - Acc Dc)^-1, applied to [A_co B_c] at once.
     std::vector<int> openAndIn = open;
     openAndIn.insert(openAndIn.end(), outCols.begin(), outCols.end());
-    MatrixXd right = dc.asDiagonal() * lu.solve(MatrixXd(M(closed, openAndIn)));
+    const Matrix right = dc.asDiagonal() * lu.solve(Matrix(M(closed, openAndIn)));
     std::vector<int> openAndOut = open;
     openAndOut.insert(openAndOut.end(), outRows.begin(), outRows.end());
-    MatrixXd out = M(openAndOut, openAndIn) + M(openAndOut, closed) * right;
-    return Lfr(std::move(out), blocksOfLabels(openLabels), a.rows(), a.cols());
+    Matrix out = M(openAndOut, openAndIn) + M(openAndOut, closed) * right;
+    return BasicLfr<S>(std::move(out), blocksOfLabels(openLabels), a.rows(), a.cols());
 }
+
+template Lfr closeBlocks<double>(const Lfr&, const std::function<std::optional<double>(int)>&);
+template ExactLfr closeBlocks<cas::Rational>(const ExactLfr&, const std::function<std::optional<cas::Rational>(int)>&);
 
 Lfr substitute(const Lfr& a, int param, const Lfr& by) {
     if (by.rows() != 1 || by.cols() != 1) throw InputError("substitution needs a scalar LFR");

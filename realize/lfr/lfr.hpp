@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "cas/rational.hpp"
+
 namespace lfrc::realize {
 
 using Eigen::Index;
@@ -25,16 +27,20 @@ struct Block {
     bool operator==(const Block& o) const { return param == o.param && size == o.size; }
 };
 
-class Lfr {
+// Scalar double, or cas::Rational for an exact LFR (--exact): the algebra below is one template for both.
+template <class ScalarType>
+class BasicLfr {
 public:
-    Lfr() = default;
+    using Scalar = ScalarType;
+    using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    BasicLfr() = default;
     // M is (n + rows) x (n + cols), n the sum of the block sizes.
-    Lfr(MatrixXd M, std::vector<Block> blocks, Index rows, Index cols);
+    BasicLfr(Matrix M, std::vector<Block> blocks, Index rows, Index cols);
 
     Index n() const { return n_; }
     Index rows() const { return rows_; }
     Index cols() const { return cols_; }
-    const MatrixXd& M() const { return M_; }
+    const Matrix& M() const { return M_; }
     const std::vector<Block>& blocks() const { return blocks_; }
 
     auto A() const { return M_.topLeftCorner(n_, n_); }
@@ -47,46 +53,79 @@ public:
     Index blockSize(int param) const;  // total size of that parameter's blocks
     Index constantSize() const { return blockSize(kConstantBlock); }
 
-    // The diagonal of Delta for given parameter values (constant block 1, integrator 1/s).
+    // The diagonal of Delta for given parameter values (constant block 1, integrator 1/s; double only).
     Eigen::VectorXd deltaDiagonal(const std::function<double(int)>& valueOf) const;
 
 private:
-    MatrixXd M_;
+    Matrix M_;
     std::vector<Block> blocks_;
     Index n_ = 0, rows_ = 0, cols_ = 0;
 };
+using Lfr = BasicLfr<double>;
+using ExactLfr = BasicLfr<cas::Rational>;
+template <>
+Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const;
+
+// The nearest double of every entry of an exact LFR.
+Lfr rounded(const ExactLfr& a);
 
 // The parameter of each coordinate of Delta, in order.
 std::vector<int> coordinateLabels(const std::vector<Block>& blocks);
 
+// The operations take both scalars; where nothing names the scalar (a braced list of LFRs, a
+// matrix expression) it is double.
+template <class S>
+using MatrixOf = typename BasicLfr<S>::Matrix;
+
 // --- Elementary objects [Hecker, Example 2.1] ---
-Lfr constantLfr(const MatrixXd& D);
-Lfr elementary(int param);                  // delta = Fu([0 1; 1 0], delta)
-Lfr scalarIdentity(int param, Index size);  // delta * I_size
+template <class S = double>
+BasicLfr<S> constantLfr(const MatrixOf<S>& D);
+template <class S = double>
+BasicLfr<S> elementary(int param);  // delta = Fu([0 1; 1 0], delta)
+template <class S = double>
+BasicLfr<S> scalarIdentity(int param, Index size);  // delta * I_size
 
 // --- [Hecker, Lemma 2.1] ---
-Lfr sum(const std::vector<Lfr>& terms);  // (i) parallel connection, any number of terms
-Lfr add(const Lfr& a, const Lfr& b);
-Lfr subtract(const Lfr& a, const Lfr& b);
-Lfr negate(const Lfr& a);
-Lfr multiply(const Lfr& a, const Lfr& b);  // (ii) series connection a * b
-Lfr scale(double c, const Lfr& a);
-Lfr leftMultiply(const MatrixXd& K, const Lfr& a);   // K * a
-Lfr rightMultiply(const Lfr& a, const MatrixXd& K);  // a * K
-Lfr power(const Lfr& a, int k);                      // a^k by repeated products, k >= 1
-Lfr columns(const std::vector<Lfr>& parts);          // (iii) [a b ...]
-Lfr rows(const std::vector<Lfr>& parts);             // (iv) [a; b; ...]
-Lfr blockDiagonal(const std::vector<Lfr>& parts);
-Lfr transpose(const Lfr& a);  // (v)
+template <class S = double>
+BasicLfr<S> sum(const std::vector<BasicLfr<S>>& terms);  // (i) parallel connection, any number of terms
+template <class S>
+BasicLfr<S> add(const BasicLfr<S>& a, const BasicLfr<S>& b);
+template <class S>
+BasicLfr<S> subtract(const BasicLfr<S>& a, const BasicLfr<S>& b);
+template <class S>
+BasicLfr<S> negate(const BasicLfr<S>& a);
+template <class S>
+BasicLfr<S> multiply(const BasicLfr<S>& a, const BasicLfr<S>& b);  // (ii) series connection a * b
+template <class S>
+BasicLfr<S> scale(const typename BasicLfr<S>::Scalar& c, const BasicLfr<S>& a);
+template <class S>
+BasicLfr<S> leftMultiply(const MatrixOf<S>& K, const BasicLfr<S>& a);  // K * a
+template <class S>
+BasicLfr<S> rightMultiply(const BasicLfr<S>& a, const MatrixOf<S>& K);  // a * K
+template <class S>
+BasicLfr<S> power(const BasicLfr<S>& a, int k);  // a^k by repeated products, k >= 1
+template <class S = double>
+BasicLfr<S> columns(const std::vector<BasicLfr<S>>& parts);  // (iii) [a b ...]
+template <class S = double>
+BasicLfr<S> rows(const std::vector<BasicLfr<S>>& parts);  // (iv) [a; b; ...]
+template <class S = double>
+BasicLfr<S> blockDiagonal(const std::vector<BasicLfr<S>>& parts);
+template <class S>
+BasicLfr<S> transpose(const BasicLfr<S>& a);  // (v)
 
 // --- Inversion and fractions without numeric inversion [Hecker, Corollaries 2.2-2.4] ---
-Lfr inverse(const Lfr& a);                  // a must be square
-Lfr leftFraction(const Lfr& ND, Index p);   // [N D] (D: last p columns) -> D^-1 N
-Lfr rightFraction(const Lfr& ND, Index p);  // [N; D] (D: last p rows) -> N D^-1
+template <class S>
+BasicLfr<S> inverse(const BasicLfr<S>& a);  // a must be square
+template <class S>
+BasicLfr<S> leftFraction(const BasicLfr<S>& ND, Index p);  // [N D] (D: last p columns) -> D^-1 N
+template <class S>
+BasicLfr<S> rightFraction(const BasicLfr<S>& ND, Index p);  // [N; D] (D: last p rows) -> N D^-1
 
 // --- [Hecker, Lemma 2.4]: permutation of Delta; merging the blocks of one parameter ---
-Lfr permuteDelta(const Lfr& a, const std::vector<Index>& order);  // new coordinate k = old order[k]
-Lfr mergeBlocks(const Lfr& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ...) in index order
+template <class S>
+BasicLfr<S> permuteDelta(const BasicLfr<S>& a, const std::vector<Index>& order);  // new coordinate k = old order[k]
+template <class S>
+BasicLfr<S> mergeBlocks(const BasicLfr<S>& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ...) in index order
 
 // --- Evaluation and partial closing ---
 // Fu(M, Delta) at given values (valueOf(param); the constant block is 1). Throws lfrc::Error when
@@ -151,7 +190,9 @@ Eigen::SparseMatrix<Scalar> identityMinus(const MatrixXd& A, const Eigen::Matrix
 }
 
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
-Lfr closeBlocks(const Lfr& a, const std::function<std::optional<double>(int)>& valueOf);
+template <class S>
+BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
+                        const std::function<std::optional<typename BasicLfr<S>::Scalar>(int)>& valueOf);
 // Nested substitution of parameter `param` by the scalar LFR `by`
 // [Marcos et al., Lemma 2]; the interconnection is kept in a constant block, so nothing is inverted.
 Lfr substitute(const Lfr& a, int param, const Lfr& by);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <type_traits>
 
 #include "cas/error.hpp"
 #include "cas/linear_algebra.hpp"
@@ -15,7 +16,8 @@ struct Span {
     Index offset, size;
 };
 
-std::vector<Span> coordinateSpans(const Lfr& a) {
+template <class S>
+std::vector<Span> coordinateSpans(const BasicLfr<S>& a) {
     std::vector<Span> spans;
     Index k = 0;
     for (const auto& b : a.blocks()) {
@@ -34,40 +36,54 @@ struct Reduced {
     bool operator()(int p) const { return all || p == param; }
 };
 
+// The subspaces of the reduction: orthonormal bases whose rank the threshold decides (double), or
+// exact bases of column spaces (rationals, --exact), and a left inverse of such a basis.
+MatrixXd spanBasis(const MatrixXd& X, double threshold) { return cas::orthonormalBasis(X, threshold); }
+cas::RationalMatrix spanBasis(const cas::RationalMatrix& X, double) { return cas::columnBasis(X); }
+MatrixXd leftInverse(const MatrixXd& orthonormal) { return orthonormal.transpose(); }
+cas::RationalMatrix leftInverse(const cas::RationalMatrix& T) { return cas::leftInverse(T); }
+
 // Removes the structurally uncontrollable part of the reduced blocks; the others keep all their
-// coordinates.
-Lfr controllablePart(const Lfr& a, double tolerance, Reduced reduced) {
+// coordinates. With V_b the basis of block b's part of the subspace (invariant: A's block columns
+// map it into the V's), the reduced LFR is [L A T, L B; C T, D], T = diag(V_b), L = diag(L_b) with
+// L_b V_b = I (any left inverse gives the same, by the invariance).
+template <class S>
+BasicLfr<S> controllablePart(const BasicLfr<S>& a, double tolerance, Reduced reduced) {
+    using Matrix = MatrixOf<S>;
     const auto spans = coordinateSpans(a);
-    const double threshold = tolerance * scaleOf(a);
-    std::vector<MatrixXd> basis(spans.size());
+    double threshold = 0;
+    if constexpr (std::is_same_v<S, double>) threshold = tolerance * scaleOf(a);
+    std::vector<Matrix> basis(spans.size());
     for (std::size_t b = 0; b < spans.size(); ++b)
         basis[b] = !reduced(a.blocks()[b].param)
-                       ? MatrixXd::Identity(spans[b].size, spans[b].size)
-                       : cas::orthonormalBasis(a.B().middleRows(spans[b].offset, spans[b].size), threshold);
+                       ? Matrix(Matrix::Identity(spans[b].size, spans[b].size))
+                       : spanBasis(Matrix(a.B().middleRows(spans[b].offset, spans[b].size)), threshold);
     // Only the directions added in the last round are multiplied by A: the images of the older
     // ones are inside the subspace already. So the whole iteration costs one product with A.
-    std::vector<MatrixXd> fresh = basis;
+    std::vector<Matrix> fresh = basis;
     for (bool grown = true; grown;) {
         grown = false;
         Index columns = 0;
         for (const auto& v : fresh) columns += v.cols();
-        MatrixXd AW(a.n(), columns);
+        Matrix AW(a.n(), columns);
         Index c = 0;
         for (std::size_t b = 0; b < spans.size(); ++b) {
             AW.middleCols(c, fresh[b].cols()) = a.A().middleCols(spans[b].offset, spans[b].size) * fresh[b];
             c += fresh[b].cols();
         }
         for (std::size_t b = 0; b < spans.size(); ++b) {
-            fresh[b] = MatrixXd(spans[b].size, 0);
+            fresh[b] = Matrix(spans[b].size, 0);
             if (basis[b].cols() == spans[b].size) continue;
-            const MatrixXd part = AW.middleRows(spans[b].offset, spans[b].size);
-            MatrixXd extra = cas::orthonormalBasis(part - basis[b] * (basis[b].transpose() * part), threshold);
+            const Matrix part = AW.middleRows(spans[b].offset, spans[b].size);
+            Matrix extra = spanBasis(Matrix(part - basis[b] * (leftInverse(basis[b]) * part)), threshold);
             if (extra.cols() == 0) continue;
             // Orthogonal to the basis once more (against rounding), then orthonormal again.
-            extra = cas::orthonormalBasis(extra - basis[b] * (basis[b].transpose() * extra), 0.5);
-            if (extra.cols() == 0) continue;
+            if constexpr (std::is_same_v<S, double>) {
+                extra = cas::orthonormalBasis(extra - basis[b] * (basis[b].transpose() * extra), 0.5);
+                if (extra.cols() == 0) continue;
+            }
             LFRC_ASSERT(basis[b].cols() + extra.cols() <= spans[b].size, "a subspace fits its block");
-            MatrixXd joined(spans[b].size, basis[b].cols() + extra.cols());
+            Matrix joined(spans[b].size, basis[b].cols() + extra.cols());
             joined << basis[b], extra;
             basis[b] = std::move(joined);
             fresh[b] = std::move(extra);
@@ -77,7 +93,7 @@ Lfr controllablePart(const Lfr& a, double tolerance, Reduced reduced) {
     Index kept = 0;
     for (const auto& v : basis) kept += v.cols();
     if (kept == a.n()) return a;
-    // [T' A T, T' B; C T, D] with T = diag(basis_b), block by block (T is block-diagonal).
+    // [L A T, L B; C T, D] block by block (T and L are block-diagonal).
     std::vector<Block> blocks;
     std::vector<Index> at;  // column of block b in the kept coordinates
     Index c = 0;
@@ -86,24 +102,25 @@ Lfr controllablePart(const Lfr& a, double tolerance, Reduced reduced) {
         at.push_back(c);
         c += basis[b].cols();
     }
-    MatrixXd AT(a.n() + a.rows(), kept);  // [A; C] T
+    Matrix AT(a.n() + a.rows(), kept);  // [A; C] T
     for (std::size_t b = 0; b < spans.size(); ++b)
         AT.middleCols(at[b], basis[b].cols()) =
             a.M().block(0, spans[b].offset, a.n() + a.rows(), spans[b].size) * basis[b];
-    MatrixXd M(kept + a.rows(), kept + a.cols());
+    Matrix M(kept + a.rows(), kept + a.cols());
     for (std::size_t b = 0; b < spans.size(); ++b) {
-        M.middleRows(at[b], basis[b].cols()).leftCols(kept) =
-            basis[b].transpose() * AT.middleRows(spans[b].offset, spans[b].size);
+        const Matrix left = leftInverse(basis[b]);
+        M.middleRows(at[b], basis[b].cols()).leftCols(kept) = left * AT.middleRows(spans[b].offset, spans[b].size);
         M.middleRows(at[b], basis[b].cols()).rightCols(a.cols()) =
-            basis[b].transpose() * a.B().middleRows(spans[b].offset, spans[b].size);
+            left * a.B().middleRows(spans[b].offset, spans[b].size);
     }
     M.bottomLeftCorner(a.rows(), kept) = AT.bottomRows(a.rows());
     M.bottomRightCorner(a.rows(), a.cols()) = a.D();
-    return Lfr(std::move(M), blocks, a.rows(), a.cols());
+    return BasicLfr<S>(std::move(M), blocks, a.rows(), a.cols());
 }
 
-Lfr structuredPart(const Lfr& a, double tolerance, Reduced reduced) {
-    Lfr controllable = controllablePart(a, tolerance, reduced);
+template <class S>
+BasicLfr<S> structuredPart(const BasicLfr<S>& a, double tolerance, Reduced reduced) {
+    BasicLfr<S> controllable = controllablePart(a, tolerance, reduced);
     return transpose(controllablePart(transpose(controllable), tolerance, reduced));
 }
 
@@ -157,6 +174,15 @@ double unitScale(int) { return 1.0; }
 
 Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
     return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, 0}); });
+}
+
+ExactLfr minimizeNd(const ExactLfr& a) {
+    ExactLfr x = mergeBlocks(a);
+    for (;;) {
+        ExactLfr next = structuredPart(x, 0, Reduced{true, 0});
+        if (next.n() == x.n()) return next;
+        x = std::move(next);
+    }
 }
 
 Lfr minimizeNdChecked(const Lfr& a, const std::vector<std::pair<double, double>>& box, const ParameterScale& scale,

@@ -23,6 +23,8 @@ using ParameterScale = std::function<double(int)>;
 double unitScale(int);
 
 Lfr minimizeNd(const Lfr& a, double tolerance = cas::kRankTolerance, const ParameterScale& scale = unitScale);
+// The same reduction in rationals (--exact): subspaces and ranks decided exactly, no tolerance.
+ExactLfr minimizeNd(const ExactLfr& a);
 
 // minimizeNd kept only where the reduced LFR agrees with `a` at `samples` random points of the box
 // (per parameter [min, max]; a parameter beyond the box: not checked) to 1e-8 relative, else `a`: a reduction of an

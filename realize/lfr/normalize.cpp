@@ -83,6 +83,49 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     return mergeBlocks(Lfr(std::move(M), keptBlocks, a.rows(), a.cols()));
 }
 
+ExactLfr normalize(const ExactLfr& a, const std::vector<ExactNormalizationMap>& maps) {
+    using cas::Rational;
+    using cas::RationalMatrix;
+    const Index n = a.n();
+    // (2.32) as in the double version, dense and exact: a singular S is a pole at the nominal point.
+    using Vector = Eigen::Matrix<Rational, Eigen::Dynamic, 1>;
+    Vector aN(n), bN(n), cN(n), dN(n);
+    std::vector<Index> kept;
+    std::vector<Block> keptBlocks;
+    Index k = 0;
+    for (const auto& b : a.blocks()) {
+        const bool constant = b.param == kConstantBlock;
+        Rational gamma = 0, alpha = 1, beta = 0;
+        if (b.param >= 0) {
+            gamma = cas::rationalOf(maps.at(b.param).gamma);
+            alpha = cas::rationalOf(maps.at(b.param).alpha);
+            beta = cas::rationalOf(maps.at(b.param).beta);
+        }
+        aN.segment(k, b.size).setConstant(constant ? Rational(0) : Rational(-beta));
+        bN.segment(k, b.size).setConstant(constant ? 0 : 1);
+        cN.segment(k, b.size).setConstant(constant ? Rational(0) : Rational(alpha - gamma * beta));
+        dN.segment(k, b.size).setConstant(constant ? Rational(1) : gamma);
+        for (Index i = 0; i < b.size && !constant; ++i) kept.push_back(k + i);
+        if (!constant) keptBlocks.push_back(b);
+        k += b.size;
+    }
+    const Eigen::PartialPivLU<RationalMatrix> S(RationalMatrix::Identity(n, n) - a.A() * dN.asDiagonal());
+    if (n > 0 && S.determinant() == 0)
+        throw NumericalError("E - A Delta_nom is singular at the nominal point: the LFR cannot be normalized");
+    const RationalMatrix XA = n > 0 ? RationalMatrix(S.solve(RationalMatrix(a.A()))) : RationalMatrix(0, 0);
+    const RationalMatrix XB = n > 0 ? RationalMatrix(S.solve(RationalMatrix(a.B()))) : RationalMatrix(0, a.cols());
+    const RationalMatrix Abar = RationalMatrix(aN.asDiagonal()) + bN.asDiagonal() * XA * cN.asDiagonal();
+    const RationalMatrix Bbar = bN.asDiagonal() * XB;
+    const RationalMatrix Cbar = (a.C() * dN.asDiagonal() * XA + a.C()) * cN.asDiagonal();
+    const Index r = static_cast<Index>(kept.size());
+    RationalMatrix M(r + a.rows(), r + a.cols());
+    M.topLeftCorner(r, r) = Abar(kept, kept);
+    M.topRightCorner(r, a.cols()) = Bbar(kept, Eigen::all);
+    M.bottomLeftCorner(a.rows(), r) = Cbar(Eigen::all, kept);
+    M.bottomRightCorner(a.rows(), a.cols()) = a.D() + a.C() * dN.asDiagonal() * XB;
+    return mergeBlocks(ExactLfr(std::move(M), keptBlocks, a.rows(), a.cols()));
+}
+
 matrix normalizeExpressions(const matrix& m, const cas::Model& model) {
     exmap substitution;
     for (const auto& p : model.parameters()) {

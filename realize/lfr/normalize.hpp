@@ -28,6 +28,8 @@ std::vector<NormalizationMap> coordinateMaps(const cas::Model& model, bool norma
 // the normalized t_i; an integrator block is kept as it is. Throws lfrc::Error on a pole at the
 // nominal point (I - A Delta_nom singular).
 Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps);
+// The same in exact arithmetic (--exact), with the maps of exactNormalizationMap.
+ExactLfr normalize(const ExactLfr& a, const std::vector<ExactNormalizationMap>& maps);
 
 // Normalizing first: every parameter p replaced by (gamma + alpha p)/(1 + beta p), exactly.
 GiNaC::matrix normalizeExpressions(const GiNaC::matrix& m, const cas::Model& model);

@@ -35,4 +35,9 @@ using NodeReduction = std::function<Lfr(const Lfr& node)>;
 Lfr realizeForm(const reduce::Form& form, const std::vector<GiNaC::symbol>& parameters, long maxOrder,
                 const NodeReduction& reduceNode);
 
+// --exact: the same realization in rationals, from the form's exact numbers (lfrc::Error where a
+// constant of the form is known only in floating point).
+ExactLfr realizeFormExactly(const reduce::Form& form, const std::vector<GiNaC::symbol>& parameters,
+                            long maxOrder = kDefaultMaxOrder);
+
 }  // namespace lfrc::realize
