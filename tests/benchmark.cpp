@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cas/error.hpp"
@@ -122,6 +123,33 @@ int main(int argc, char** argv) {
                         lfrc::realize::kDefaultMethod, static_cast<long>(plain.lfr.order()),
                         static_cast<long>(reduced.lfr.order()), time,
                         plain.check.passed && reduced.check.passed ? "" : " FAILED");
+        } catch (const lfrc::Error& e) {
+            std::printf("%-32s failed: %s\n", std::filesystem::path(file).stem().c_str(), e.what());
+        }
+
+    // --exact (issue 25 targets: a29 vs_etd with n-D reduction 11, proved, under 1 s; generic vs_etd
+    // 42 proved; RCAM S with the best symbolic method, proved, <= 66, under 60 s).
+    std::printf("\n%-32s %-8s %6s %6s %9s %7s %10s\n", "exact (--exact)", "method", "order", "bits", "proved", "points",
+                "seconds");
+    for (const auto& [file, method, minimize] : std::vector<std::tuple<std::string, const char*, const char*>>{
+             {dir + "/hecker_rcam_a29.json", "vs_etd", "nd"},
+             {dir + "/belcastro_generic.json", "vs_etd", "nd"},
+             {dir + "/belcastro_f16.json", "vs_etd", "nd"},
+             {dir + "/belcastro_generic.json", "horner", "nd"},
+             {LFRC_MODELS "/hecker_rcam_s.json", "vs_etd", "nd"}})
+        try {
+            const lfrc::cas::Model model = lfrc::cas::readModelFile(file);
+            lfrc::realize::RealizeOptions options;
+            options.method = method;
+            options.minimize = minimize;
+            options.normalize = true;
+            options.exact = true;
+            options.search.progress = false;
+            const auto t0 = Clock::now();
+            const auto r = lfrc::realize::realizeModel(model, options);
+            std::printf("%-32s %-8s %6ld %6ld %9s %7ld %10.3f\n", std::filesystem::path(file).stem().c_str(), method,
+                        static_cast<long>(r.lfr.order()), r.proof->largestBits, r.proof->proved ? "yes" : "no",
+                        r.proof->points, seconds(t0));
         } catch (const lfrc::Error& e) {
             std::printf("%-32s failed: %s\n", std::filesystem::path(file).stem().c_str(), e.what());
         }

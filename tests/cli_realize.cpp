@@ -177,3 +177,19 @@ TEST_CASE("realize -m nasa prints the paper's maxtest beside the check; --order 
     CHECK_THAT(json.output, Catch::Contains("\"parameter_order\": [\n    \"M\",\n    \"alpha\"\n  ]"));
     CHECK(program("realize -m nasa --minimize nasa2d " + example("belcastro_missile")).status == 1);
 }
+
+TEST_CASE("realize --exact prints M in rationals and the proof; refuses what it cannot do exactly", "[cli][exact]") {
+    const Run exact = program("realize " + lfrc::test::examplePath("hecker_rcam_a29") +
+                              " -m vs_etd --exact --normalize --minimize nd --json --no-timing");
+    CHECK(exact.status == 0);
+    CHECK_THAT(exact.output, Catch::Contains("\"order\": 11") && Catch::Contains("\"proved\": true") &&
+                                 Catch::Contains("\"points\": 1125") && Catch::Contains("\"largest_bits\": 93"));
+    CHECK_THAT(exact.output, Catch::Matches(R"([\s\S]*"-?[0-9]+/[0-9]+"[\s\S]*)"));  // entries "p/q"
+    const Run summary = program("realize " + lfrc::test::examplePath("belcastro_generic") + " -m vs_etd --exact");
+    CHECK_THAT(summary.output,
+               Catch::Contains("exact     M in rationals") &&
+                   Catch::Contains("proved: Fu(M, Delta) = G exactly at every point of a grid of 4752"));
+    const Run numerical = program("realize " + lfrc::test::examplePath("belcastro_generic") + " -m nasa --exact");
+    CHECK(numerical.status == 1);
+    CHECK_THAT(numerical.output, Catch::Contains("nasa is a numerical method"));
+}

@@ -6,7 +6,9 @@
 //  - the order predicted from the form is the order realized;
 //  - the normalized LFR, and its n-D minimization, verify to 1e-9 relative;
 //  - the program prints the same bytes on three runs (GiNaC's term order changes with the address layout);
-//  - a method that promises never to be worse than `none` is not.
+//  - a method that promises never to be worse than `none` is not;
+//  - the exact column: a symbolic method with --exact (static matrices, realizations up to
+//    kExactColumnOrder) gives an order no higher than the double path's, and a proof.
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -65,6 +67,9 @@ double formError(const reduce::Form& form, const GiNaC::matrix& m, const cas::Mo
     return worst;
 }
 
+// Beyond it the exact normalization (a dense rational LU) and the proof take seconds each.
+constexpr Index kExactColumnOrder = 60;
+
 }  // namespace
 
 TEST_CASE("every method conforms on every example", "[conformance]") {
@@ -116,6 +121,16 @@ TEST_CASE("every method conforms on every example", "[conformance]") {
             CHECK(minimized.order() <= result.lfr.order());
             CHECK(verify(minimized, model, modelReference(model), true, {200, 3, 1e-9}).passed);
 
+            if (method.rewrite && model.hasMatrix() && !model.hasSubstitutions() &&
+                result.lfr.order() <= kExactColumnOrder) {
+                RealizeOptions exact = options;
+                exact.exact = true;
+                const RealizeResult proved = realizeModel(model, exact);
+                CHECK(proved.lfr.order() <= result.lfr.order());
+                REQUIRE(proved.proof);
+                CHECK(proved.proof->proved);
+                CHECK(proved.check.passed);
+            }
             if (std::string(method.name) == "none") noneOrder = result.lfr.order();
             if (method.neverWorseThanNone && noneOrder >= 0) CHECK(result.lfr.order() <= noneOrder);
 

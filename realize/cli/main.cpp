@@ -179,6 +179,9 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_flag("--normalize-first", o.normalizeFirst,
                  "substitute the normalized parameters symbolically before realizing (usually a higher order)");
     app.add_flag("--json", c.json, "print one JSON object instead of the summary");
+    app.add_flag("--exact", o.exact,
+                 "M in rationals: the form realized, normalized and n-D reduced in exact arithmetic (ranks decided "
+                 "exactly), and proved equal to the model on an exact grid (symbolic methods, static matrices)");
     app.add_flag("--allow-poles", o.allowPoles,
                  "realize even when a denominator of the model vanishes in the parameter box (checked otherwise)");
     addVerifyOptions(app, o.verify);

@@ -62,6 +62,42 @@ Json searchJson(const realize::SearchSummary& search) {
 }
 }  // namespace
 
+namespace {
+// --exact: M's entries as "p/q" beside the doubles of "M", and the proof.
+Json exactJson(const ExactLfr& lfr, const Proof& proof, bool timing) {
+    Json M = Json::array();
+    for (Index i = 0; i < lfr.M().rows(); ++i) {
+        Json row = Json::array();
+        for (Index j = 0; j < lfr.M().cols(); ++j) row.push_back(cas::text(lfr.M()(i, j)));
+        M.push_back(row);
+    }
+    Json out{{"M", M}, {"largest_bits", proof.largestBits}, {"proved", proof.proved}, {"grid", proof.gridSizes}};
+    if (proof.proved) {
+        out["points"] = proof.points;
+        out["seconds"] = timing ? Json(proof.seconds) : Json(nullptr);
+    } else out["failure"] = proof.failure;
+    return out;
+}
+
+std::string seconds(double s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", s);
+    return text;
+}
+
+std::string exactLine(const Proof& proof) {
+    std::string grid;
+    for (std::size_t i = 0; i < proof.gridSizes.size(); ++i)
+        grid += (i ? " x " : "") + std::to_string(proof.gridSizes[i]);
+    const std::string bits = "M in rationals (entries up to " + std::to_string(proof.largestBits) + " bits); ";
+    if (proof.proved)
+        return bits + "proved: Fu(M, Delta) = G exactly at every point of a grid of " + std::to_string(proof.points) +
+               " (" + (grid.empty() ? "1" : grid) + ") rational points, which their degrees make a proof (" +
+               seconds(proof.seconds) + " s)";
+    return bits + "not proved (" + proof.failure + ")";
+}
+}  // namespace
+
 Json resultJson(const cas::Model& model, const RealizeResult& result, const ReportOptions& options) {
     const Lfr& lfr = result.lfr;
     Json M = Json::array();
@@ -103,6 +139,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
                                    {"substituted", steps},
                                    {"order_after", result.unminimized.order()}};
     }
+    if (result.exact && result.proof) out["exact"] = exactJson(*result.exact, *result.proof, options.timing);
     if (!result.minimizationNote.empty()) out["minimization"] = result.minimizationNote;
     if (!result.approximationNote.empty()) out["approximation"] = result.approximationNote;
     if (result.check.localStarts)
@@ -187,6 +224,7 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (result.check.passed)
         os << "verified  relative error within the tolerance " << cas::scientific(result.check.tolerance) << "\n";
     else os << "FAILED    " << result.check.failure << "\n";
+    if (result.proof) os << "exact     " << exactLine(*result.proof) << "\n";
     if (!result.minimizationNote.empty()) os << "note      " << result.minimizationNote << "\n";
     if (!result.approximationNote.empty()) os << "approx    " << result.approximationNote << "\n";
     if (!result.methodNote.empty()) os << "numerics  " << result.methodNote << "\n";

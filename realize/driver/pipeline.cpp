@@ -186,7 +186,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     }
     for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
     out.split = options.split;
-    out.svdTolerance = options.svdTolerance;
+    out.svdTolerance = options.exact ? 0 : options.svdTolerance;  // 0: exact rank factorizations
     for (const auto& p : model.parameters()) {
         out.magnitudes.push_back(p.magnitude());
         out.ranges.push_back({p.min.to_double(), p.max.to_double()});
@@ -280,7 +280,39 @@ void checkRealizeOptions(const RealizeOptions& options) {
                          std::to_string(options.beam));
     if (!(options.svdTolerance > 0 && options.svdTolerance < 1))
         throw InputError("--svd-tol must be a number in (0, 1), not " + cas::shortest(options.svdTolerance));
+    if (options.exact) {
+        if (!method.rewrite)
+            throw InputError(std::string("--exact: ") + method.name +
+                             " is a numerical method (its LFR comes from floating-point ranks); --exact takes the "
+                             "symbolic methods");
+        if (options.reduceNodes) throw InputError("--exact: --reduce-nodes is a numerical reduction");
+        if (how.kind != Minimization::Kind::None && how.kind != Minimization::Kind::Nd)
+            throw InputError("--exact takes --minimize none or nd (the n-D reduction in rationals), not " +
+                             options.minimize);
+    }
 }
+
+namespace {
+void checkExactModel(const cas::Model& model) {
+    if (!model.hasMatrix())
+        throw InputError(
+            "--exact: descriptor and nonlinear models are not realized exactly yet (static matrices only)");
+    if (model.hasSubstitutions())
+        throw InputError("--exact: the model has substitutions (--expand all realizes it as one matrix)");
+}
+
+// The matrix an exact LFR is proved against, in the LFR's coordinates.
+GiNaC::matrix provedMatrix(const cas::Model& model, const RealizeOptions& options) {
+    const GiNaC::matrix m = methodMatrix(model, options);
+    return options.normalize ? normalizeExpressions(m, model) : m;
+}
+
+std::vector<ExactNormalizationMap> exactNormalizationMaps(const cas::Model& model) {
+    std::vector<ExactNormalizationMap> maps;
+    for (const auto& p : model.parameters()) maps.push_back(exactNormalizationMap(p));
+    return maps;
+}
+}  // namespace
 
 RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given) {
     model.checkComplete();
@@ -300,7 +332,12 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given)
     const auto start = std::chrono::steady_clock::now();
     result.method = method.name;
     const GiNaC::matrix m = methodMatrix(model, options);
+    if (options.exact) checkExactModel(model);
     result.lfr = methodLfr(method, m, model, options, result);
+    if (options.exact) {
+        result.exact = realizeFormExactly(*result.form, model.symbols(), options.maxOrder);
+        result.lfr = rounded(*result.exact);
+    }
     if (model.hasSubstitutions()) {
         result.beforeSubstitution = result.lfr;
         result.lfr = substituteDefinitions(method, model, options, result.lfr, result);
@@ -369,7 +406,12 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     const auto start = std::chrono::steady_clock::now();
     result.normalized = options.normalize || options.normalizeFirst;
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
-    if (options.normalize) result.lfr = normalize(result.lfr, normalizationMaps(model));
+    if (options.normalize && result.exact) {
+        result.exact = normalize(*result.exact, exactNormalizationMaps(model));
+        result.lfr = rounded(*result.exact);
+    } else if (options.normalize) {
+        result.lfr = normalize(result.lfr, normalizationMaps(model));
+    }
     result.unminimized = result.lfr;
     const Reference reference = modelReference(model);
     double seconds = secondsSoFar + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -380,10 +422,16 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     if (how.kind != Minimization::Kind::None && result.unminimizedCheck.passed) {
         const auto minimizeStart = std::chrono::steady_clock::now();
         Lfr minimized = result.lfr;
+        std::optional<ExactLfr> minimizedExact;  // --exact: the n-D reduction in rationals
         Verification minimizedCheck;
         std::string impossible;  // why the minimization could not be made
         try {
-            minimized = minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
+            if (result.exact) {
+                minimizedExact = minimizeNd(*result.exact);
+                minimized = rounded(*minimizedExact);
+            } else {
+                minimized = minimizeLfr(result.lfr, options.minimize, options.rankTolerance, model, result.normalized);
+            }
         } catch (const NumericalError& e) {
             // The approximation's Gramians need the spectral radius of A below 1, which a fraction's
             // realization need not have without --normalize: the exact LFR stands.
@@ -412,6 +460,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
         if (minimizedCheck.passed) {
             result.lfr = minimized;
             result.check = minimizedCheck;
+            if (minimizedExact) result.exact = std::move(minimizedExact);
         } else {
             result.minimizationNote = std::string(impossible.empty() ? "the minimization lost accuracy ("
                                                                      : "the minimization could not be made (") +
@@ -419,6 +468,13 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
         }
     }
     result.seconds = seconds;
+    if (result.exact) {
+        result.proof = proveEqual(*result.exact, provedMatrix(model, options), model.symbols());
+        if (result.proof->refuted) {
+            result.check.passed = false;
+            result.check.failure = "the exact LFR is not the model: " + result.proof->failure;
+        }
+    }
     if (!result.check.passed && options.normalize && result.check.samples == options.verify.samples)
         result.check.failure +=
             " (normalization can be ill-conditioned for wide ranges and high degrees: try "

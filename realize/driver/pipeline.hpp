@@ -8,6 +8,7 @@
 
 #include "cas/model.hpp"
 #include "cas/tolerances.hpp"
+#include "realize/check/proof.hpp"
 #include "realize/check/reference.hpp"
 #include "realize/check/verify.hpp"
 #include "realize/driver/methods.hpp"
@@ -41,6 +42,9 @@ struct RealizeOptions {
     bool exhaustive = false;                     // --exhaustive: the ETD tries every step, cut by a lower bound
     bool reduceNodes = false;                    // --reduce-nodes: n-D reduction at every node of the form
     bool tryHard = false;                        // --tryhard: the method's search space, in workers
+    // --exact: M in rationals (the form realized, normalized and minimized exactly, ranks decided
+    // exactly) and proved equal to the model (realize/check/proof.hpp); the double LFR is its rounding.
+    bool exact = false;
     SearchOptions search;
     // The model's lower bound when the caller has it (compare): a one-group order search stops there;
     // otherwise such a search computes it.
@@ -69,6 +73,8 @@ struct RealizeResult {
     reduce::PassChoices choices;          // what the pass chose: split, orderings
     std::optional<SearchSummary> search;  // with --tryhard
     Lfr lfr;
+    std::optional<ExactLfr> exact;            // --exact: the LFR in rationals (lfr is its rounding)
+    std::optional<Proof> proof;               // --exact: Fu(exact) = the model, proved or why not
     Lfr unminimized;                          // the realization before --minimize (the same as lfr without it)
     std::optional<Lfr> beforeSubstitution;    // with substitutions: the LFR in the substituted parameters
     std::vector<Substitution> substitutions;  // in the order of the model

@@ -1,0 +1,213 @@
+#include "realize/check/proof.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <optional>
+
+#include "cas/error.hpp"
+#include "cas/format.hpp"
+#include "cas/laurent.hpp"
+#include "cas/rational.hpp"
+#include "realize/lfr/normalize.hpp"
+#include "reduce/scalar.hpp"
+
+namespace lfrc::realize {
+using cas::Rational;
+using cas::RationalMatrix;
+
+namespace {
+
+// An entry N/q of G as exact term lists (a Laurent entry: q = 1 and N's negative powers).
+struct ExactTerm {
+    Rational coefficient;
+    std::vector<int> exponents;
+};
+struct ExactEntry {
+    std::vector<ExactTerm> numerator, denominator;
+};
+
+std::vector<ExactTerm> exactTerms(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& parameters) {
+    std::vector<ExactTerm> out;
+    for (const auto& t : cas::laurentTerms(e, parameters)) {
+        if (!GiNaC::is_a<GiNaC::numeric>(t.coefficient))
+            throw InputError("--exact: a coefficient of the model is not a number");
+        out.push_back({cas::rationalOf(GiNaC::ex_to<GiNaC::numeric>(t.coefficient)), t.exponents});
+    }
+    return out;
+}
+
+// Step 1: the degree bounds D_i = r_i + max over entries of f_i.
+std::vector<long> degreeBounds(const ExactLfr& lfr, const GiNaC::matrix& expected,
+                               const std::vector<GiNaC::symbol>& parameters) {
+    std::vector<long> bounds(parameters.size(), 0);
+    for (unsigned k = 0; k < expected.nops(); ++k) {
+        const std::vector<long> floors = reduce::entryOrderFloors(expected.op(k), parameters);
+        for (std::size_t i = 0; i < parameters.size(); ++i) bounds[i] = std::max(bounds[i], floors[i]);
+    }
+    for (std::size_t i = 0; i < parameters.size(); ++i) bounds[i] += lfr.blockSize(static_cast<int>(i));
+    return bounds;
+}
+
+// The value of a term list at a point whose powers are cached per parameter.
+class PowerCache {
+public:
+    explicit PowerCache(const std::vector<Rational>& point) : point_(point) {}
+    Rational power(std::size_t i, int k) {
+        auto [it, fresh] = cache_.try_emplace({i, k}, Rational(0));
+        if (fresh) it->second = cln::expt(point_[i], k);
+        return it->second;
+    }
+    Rational value(const std::vector<ExactTerm>& terms) {
+        Rational sum = 0;
+        for (const auto& t : terms) {
+            Rational product = t.coefficient;
+            for (std::size_t i = 0; i < t.exponents.size(); ++i)
+                if (t.exponents[i] != 0) product *= power(i, t.exponents[i]);
+            sum += product;
+        }
+        return sum;
+    }
+
+private:
+    const std::vector<Rational>& point_;
+    std::map<std::pair<std::size_t, int>, Rational> cache_;
+};
+
+// The model's value at a point, exactly; empty where a denominator vanishes there.
+std::optional<RationalMatrix> modelAt(const std::vector<ExactEntry>& entries, Index rows, Index cols,
+                                      const std::vector<Rational>& point) {
+    PowerCache powers(point);
+    RationalMatrix G(rows, cols);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        const Rational q = entries[k].denominator.empty() ? Rational(1) : powers.value(entries[k].denominator);
+        if (q == 0) return std::nullopt;
+        G(static_cast<Index>(k) / cols, static_cast<Index>(k) % cols) = powers.value(entries[k].numerator) / q;
+    }
+    return G;
+}
+
+// Step 2: the grid visited parameter by parameter, each level closing one parameter's blocks at
+// its values (what is left is an LFR in the others, of lower order), so that the exact solves are
+// of the order of the blocks still open, not of n at every point. A closing that meets a singular
+// I - A_ii delta_i makes the point unusable (p may still be nonzero there: another grid is tried).
+struct GridWalk {
+    const std::vector<ExactEntry>& entries;
+    const std::vector<int>& closingOrder;  // parameters, the largest blocks first
+    const std::vector<Rational>& center;   // the LFR is in epsilon = delta - center
+    const std::vector<long>& bounds;       // epsilon_i takes 0 .. D_i
+    std::vector<Rational> point;           // delta
+    enum class Outcome { Equal, Different, Singular };
+
+    Outcome walk(const ExactLfr& lfr, std::size_t level) {
+        if (level == closingOrder.size()) {
+            const std::optional<RationalMatrix> G = modelAt(entries, lfr.rows(), lfr.cols(), point);
+            if (!G) return Outcome::Singular;
+            // Every parameter closed (and the constant block with the first): Fu is D.
+            ExactLfr closed = lfr;
+            if (closed.n() > 0) closed = closeBlocks(lfr, [](int) { return std::optional<Rational>(); });
+            return closed.D() == *G ? Outcome::Equal : Outcome::Different;
+        }
+        const int param = closingOrder[level];
+        const auto i = static_cast<std::size_t>(param);
+        for (long t = 0; t <= bounds[i]; ++t) {
+            const Rational v = t;
+            point[i] = center[i] + v;
+            ExactLfr rest;
+            try {
+                rest = closeBlocks(lfr, [&](int p) { return p == param ? std::optional<Rational>(v) : std::nullopt; });
+            } catch (const NumericalError&) {
+                return Outcome::Singular;
+            }
+            const Outcome o = walk(rest, level + 1);
+            if (o != Outcome::Equal) return o;
+        }
+        return Outcome::Equal;
+    }
+};
+
+// The walk's cost in rational operations: at level l, one closing per point of the grid so far,
+// each an update of the open part (m^2 r_l, m the order still open plus the outputs).
+double walkWork(const ExactLfr& lfr, const std::vector<int>& closingOrder, const std::vector<long>& bounds) {
+    double work = 0, closings = 1;
+    auto open = static_cast<double>(lfr.n() - lfr.constantSize() + std::max(lfr.rows(), lfr.cols()));
+    for (int param : closingOrder) {
+        const auto r = static_cast<double>(lfr.blockSize(param));
+        closings *= static_cast<double>(bounds[static_cast<std::size_t>(param)] + 1);
+        work += closings * open * open * std::max(r, 1.0);
+        open -= r;
+    }
+    return work;
+}
+
+}  // namespace
+
+Proof proveEqual(const ExactLfr& lfr, const GiNaC::matrix& expected, const std::vector<GiNaC::symbol>& parameters,
+                 double maxWork) {
+    const auto start = std::chrono::steady_clock::now();
+    LFRC_ASSERT(lfr.rows() == expected.rows() && lfr.cols() == expected.cols(), "the LFR has the model's size");
+    LFRC_ASSERT(lfr.blockSize(kIntegratorBlock) == 0, "a static LFR");
+    Proof proof;
+    proof.largestBits = cas::largestBits(lfr.M());
+    const std::vector<long> bounds = degreeBounds(lfr, expected, parameters);
+    std::vector<int> closingOrder(parameters.size());
+    std::iota(closingOrder.begin(), closingOrder.end(), 0);
+    std::stable_sort(closingOrder.begin(), closingOrder.end(),
+                     [&](int x, int y) { return lfr.blockSize(x) > lfr.blockSize(y); });
+    double points = 1;
+    for (long D : bounds) {
+        proof.gridSizes.push_back(D + 1);
+        points *= static_cast<double>(D + 1);
+    }
+    const double work = walkWork(lfr, closingOrder, bounds);
+    if (work > maxWork) {
+        proof.failure = "its grid of " + cas::shortest(points) + " points at order " + std::to_string(lfr.n()) +
+                        " is beyond the proof's limit (about " + cas::shortest(std::round(work / maxWork)) +
+                        " times its work)";
+        return proof;
+    }
+    proof.points = static_cast<long>(points);
+    std::vector<ExactEntry> entries;
+    for (unsigned k = 0; k < expected.nops(); ++k) {
+        const cas::Fraction f = cas::laurentOrFraction(expected.op(k), parameters);
+        entries.push_back({exactTerms(f.numerator, parameters),
+                           f.denominator == 1 ? std::vector<ExactTerm>{} : exactTerms(f.denominator, parameters)});
+    }
+    // The grid: delta_i = c_i + 0 .. c_i + D_i. The LFR is first written in epsilon = delta - c
+    // ([Hecker, Lemma 2.8] with delta = c + epsilon, exact), so that the closings of the walk, which
+    // leave the open parameters at epsilon = 0, meet I - A Delta at points near the grid, not at
+    // delta = 0 (where a model with 1/V has its pole). Where a point is singular (p, a closing or
+    // a q vanishes there), the grid is moved past itself; a few moves find one free of zeros.
+    for (int shift = 0; shift < 4; ++shift) {
+        std::vector<Rational> center(parameters.size());
+        std::vector<ExactNormalizationMap> maps;
+        for (std::size_t i = 0; i < parameters.size(); ++i) {
+            center[i] = 1 + shift * (bounds[i] + 1);
+            maps.push_back({cas::numericOf(center[i]), 1, 0});
+        }
+        ExactLfr shifted;
+        try {
+            shifted = normalize(lfr, maps);
+        } catch (const NumericalError&) {
+            continue;  // the center itself is singular
+        }
+        GridWalk grid{entries, closingOrder, center, bounds, std::vector<Rational>(parameters.size(), Rational(0))};
+        const GridWalk::Outcome outcome = grid.walk(shifted, 0);
+        if (outcome == GridWalk::Outcome::Different) {
+            proof.refuted = true;
+            proof.failure = "Fu(M, Delta) differs from the model at an exact grid point";
+            return proof;
+        }
+        if (outcome == GridWalk::Outcome::Equal) {
+            proof.proved = true;
+            proof.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            return proof;
+        }
+    }
+    proof.failure = "every grid tried meets a zero of det(I - A Delta) or of a denominator of the model";
+    return proof;
+}
+
+}  // namespace lfrc::realize
