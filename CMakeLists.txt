@@ -23,12 +23,15 @@ set(LFRC_WARNINGS -Wall -Wextra -Wshadow)
 # Sanitizer build (run.sh test runs the whole suite once under it) and the reader's fuzzer (clang).
 option(LFRC_SANITIZE "build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LFRC_FUZZ "build the libFuzzer harness of the readers (needs clang)" OFF)
+# shift-base is left out: CLN's inline cl_RA(int) tags a fixnum by shifting it, negative values too
+# (well-defined since C++20, undefined in C++17); Eigen makes Scalar(-1) of rationals in its LUs.
 if(LFRC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=shift-base -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(LFRC_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=shift-base -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 set(LFRC_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/lfrc)

@@ -184,7 +184,9 @@ TEST_CASE("realize --exact prints M in rationals and the proof; refuses what it 
     CHECK(exact.status == 0);
     CHECK_THAT(exact.output, Catch::Contains("\"order\": 11") && Catch::Contains("\"proved\": true") &&
                                  Catch::Contains("\"points\": 1125") && Catch::Contains("\"largest_bits\": 93"));
-    CHECK_THAT(exact.output, Catch::Matches(R"([\s\S]*"-?[0-9]+/[0-9]+"[\s\S]*)"));  // entries "p/q"
+    const auto at = exact.output.find("\"exact\"");
+    REQUIRE(at != std::string::npos);
+    CHECK(exact.output.find('/', at) != std::string::npos);  // entries "p/q" (std::regex recurses per character)
     const Run summary = program("realize " + lfrc::test::examplePath("belcastro_generic") + " -m vs_etd --exact");
     CHECK_THAT(summary.output,
                Catch::Contains("exact     M in rationals") &&
