@@ -95,6 +95,27 @@ TEST_CASE("the MATLAB script defines M, the blocks, Fu and the check's points", 
         CHECK_THAT(dynamic, Catch::Contains(expected));
 }
 
+TEST_CASE("the MATLAB script of an exact LFR says it was proved (MATLAB has no rationals: M is its rounding)",
+          "[export][exact]") {
+    const auto model = test::example("hecker_rcam_a29");
+    RealizeOptions o;
+    o.method = "vs_etd";
+    o.normalize = true;
+    o.minimize = "nd";
+    o.exact = true;
+    const auto r = realizeModel(model, o);
+    REQUIRE(r.proof);
+    auto e = exportedLfr(model, r.lfr, true, "vs_etd", r.check.maxRelativeError, {});
+    CHECK_THAT(matlabScript(e), !Catch::Contains("rational entries"));
+    e.proof = r.proof;
+    CHECK_THAT(matlabScript(e),
+               Catch::Contains("rational entries (up to " + std::to_string(r.proof->largestBits) + " bits") &&
+                   Catch::Contains("proved equal to the model") && Catch::Contains("1125 rational"));
+    e.proof->proved = false;
+    e.proof->failure = "its grid is beyond the proof's limit";
+    CHECK_THAT(matlabScript(e), Catch::Contains("not proved: its grid is beyond the proof's limit"));
+}
+
 TEST_CASE("the MAT-file holds M, its parts, the blocks and the check's points, read back by libmatio", "[export]") {
     const auto roll = test::example("hecker_roll_descriptor");
     const auto r = realizeExample(roll, "etd");

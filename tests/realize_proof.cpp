@@ -6,6 +6,7 @@
 #include "cas/error.hpp"
 #include "realize/check/proof.hpp"
 #include "realize/driver/pipeline.hpp"
+#include "realize/lfr/descriptor.hpp"
 #include "realize/lfr/minimize.hpp"
 #include "realize/lfr/normalize.hpp"
 
@@ -76,7 +77,37 @@ TEST_CASE("exactly: what cannot be done in rationals is refused by name", "[real
     CHECK_THROWS_WITH(exactly("belcastro_generic", "nasa", false, "none"),
                       Catch::Contains("nasa is a numerical method"));
     CHECK_THROWS_WITH(exactly("belcastro_generic", "vs_etd", false, "1d"), Catch::Contains("--minimize none or nd"));
-    CHECK_THROWS_WITH(exactly("hecker_roll_descriptor", "etd", false, "none"), Catch::Contains("static matrices only"));
+}
+
+TEST_CASE("descriptor systems exactly: proved in 1/s and the parameters, a wrong entry refuted",
+          "[realize][exact]") {
+    for (const std::string example : {"hecker_roll_descriptor", "hecker_single_track_descriptor"}) {
+        for (bool normalize : {false, true}) {
+            INFO(example << " normalized " << normalize);
+            const RealizeResult r = exactly(example, "vs_etd", normalize, "nd");
+            REQUIRE(r.exact);
+            CHECK(r.exact->blockSize(kIntegratorBlock) > 0);
+            CHECK(r.proof->proved);
+            CHECK(r.check.passed);
+            CHECK(r.lfr.M() == cas::toDouble(r.exact->M()));
+            // The double path's order, or lower.
+            RealizeOptions plain;
+            plain.method = "vs_etd";
+            plain.normalize = normalize;
+            plain.minimize = "nd";
+            CHECK(r.lfr.order() <= realizeModel(cas::readModelFile(test::examplePath(example)), plain).lfr.order());
+        }
+    }
+    const cas::Model roll = cas::readModelFile(test::examplePath("hecker_roll_descriptor"));
+    const ExactLfr lfr = *exactly("hecker_roll_descriptor", "vs_etd", false, "nd").exact;
+    cas::RationalMatrix M = lfr.M();
+    M(0, 0) += cas::Rational(1) / cln::expt(cas::Rational(10), 30);  // in the integrator's rows
+    const GiNaC::symbol inverseS("w");
+    std::vector<GiNaC::symbol> variables = roll.symbols();
+    variables.push_back(inverseS);
+    const GiNaC::matrix G = transferMatrix(*roll.system(), inverseS);
+    CHECK(proveEqual(lfr, G, variables).proved);
+    CHECK(proveEqual(ExactLfr(M, lfr.blocks(), lfr.rows(), lfr.cols()), G, variables).refuted);
 }
 
 TEST_CASE("Lemma 2.8 in rationals: the exact normalization is the double one, rounded", "[realize][exact]") {

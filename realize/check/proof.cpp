@@ -51,59 +51,108 @@ std::vector<long> degreeBounds(const ExactLfr& lfr, const GiNaC::matrix& expecte
     return bounds;
 }
 
-// The value of a term list at a point whose powers are cached per parameter.
-class PowerCache {
-public:
-    explicit PowerCache(const std::vector<Rational>& point) : point_(point) {}
-    Rational power(std::size_t i, int k) {
-        auto [it, fresh] = cache_.try_emplace({i, k}, Rational(0));
-        if (fresh) it->second = cln::expt(point_[i], k);
-        return it->second;
-    }
-    Rational value(const std::vector<ExactTerm>& terms) {
-        Rational sum = 0;
-        for (const auto& t : terms) {
-            Rational product = t.coefficient;
-            for (std::size_t i = 0; i < t.exponents.size(); ++i)
-                if (t.exponents[i] != 0) product *= power(i, t.exponents[i]);
-            sum += product;
-        }
-        return sum;
-    }
-
-private:
-    const std::vector<Rational>& point_;
-    std::map<std::pair<std::size_t, int>, Rational> cache_;
+// Step 2: the model's entries evaluated as the walk goes, one variable per level. Every entry's
+// numerator and denominator terms are one list; fixing a variable multiplies each term by its power
+// and adds up the terms that then agree in the other exponents. Which terms merge depends only on
+// the level, so it is worked out once (Stage), and the walk does only the products and sums: at a
+// point it spends the terms left at its level, not all the model's terms at every grid point.
+struct Stage {
+    std::size_t variable = 0;
+    std::vector<int> exponent;  // per input term: its power of the variable
+    std::vector<int> target;    // per input term: the output term it adds to
+    std::size_t outputs = 0;
 };
 
-// The model's value at a point, exactly; empty where a denominator vanishes there.
-std::optional<RationalMatrix> modelAt(const std::vector<ExactEntry>& entries, Index rows, Index cols,
-                                      const std::vector<Rational>& point) {
-    PowerCache powers(point);
-    RationalMatrix G(rows, cols);
+struct StagedModel {
+    std::vector<Rational> coefficients;  // of the level-0 terms
+    std::vector<Stage> stages;           // one per variable, in the walk's order
+    // After the last stage: per entry, the output term of its numerator and denominator (-1: 0 / 1).
+    std::vector<int> numerator, denominator;
+};
+
+StagedModel stagedModel(const std::vector<ExactEntry>& entries, const std::vector<int>& order) {
+    StagedModel staged;
+    std::vector<std::pair<int, std::vector<int>>> keys;  // (polynomial, exponents) per term
     for (std::size_t k = 0; k < entries.size(); ++k) {
-        const Rational q = entries[k].denominator.empty() ? Rational(1) : powers.value(entries[k].denominator);
+        for (int part = 0; part < 2; ++part) {
+            for (const auto& t : part == 0 ? entries[k].numerator : entries[k].denominator) {
+                keys.emplace_back(static_cast<int>(2 * k) + part, t.exponents);
+                staged.coefficients.push_back(t.coefficient);
+            }
+        }
+    }
+    for (int v : order) {
+        Stage stage;
+        stage.variable = static_cast<std::size_t>(v);
+        std::map<std::pair<int, std::vector<int>>, int> merged;
+        std::vector<std::pair<int, std::vector<int>>> next;
+        for (auto& key : keys) {
+            stage.exponent.push_back(key.second[stage.variable]);
+            key.second[stage.variable] = 0;
+            auto [it, fresh] = merged.try_emplace(key, static_cast<int>(next.size()));
+            if (fresh) next.push_back(key);
+            stage.target.push_back(it->second);
+        }
+        stage.outputs = next.size();
+        staged.stages.push_back(std::move(stage));
+        keys = std::move(next);
+    }
+    staged.numerator.assign(entries.size(), -1);
+    staged.denominator.assign(entries.size(), -1);
+    for (std::size_t t = 0; t < keys.size(); ++t) {
+        const auto k = static_cast<std::size_t>(keys[t].first / 2);
+        (keys[t].first % 2 == 0 ? staged.numerator : staged.denominator)[k] = static_cast<int>(t);
+    }
+    return staged;
+}
+
+// The terms left after fixing the stage's variable at `value`.
+std::vector<Rational> substituted(const Stage& stage, const std::vector<Rational>& terms, const Rational& value) {
+    std::map<int, Rational> powers;
+    std::vector<Rational> out(stage.outputs, Rational(0));
+    for (std::size_t k = 0; k < terms.size(); ++k) {
+        if (terms[k] == 0) continue;
+        const int e = stage.exponent[k];
+        if (e == 0) {
+            out[static_cast<std::size_t>(stage.target[k])] += terms[k];
+            continue;
+        }
+        auto [it, fresh] = powers.try_emplace(e, Rational(0));
+        if (fresh) it->second = cln::expt(value, e);
+        out[static_cast<std::size_t>(stage.target[k])] += terms[k] * it->second;
+    }
+    return out;
+}
+
+// The model's value once every variable is fixed; empty where a denominator vanishes there.
+std::optional<RationalMatrix> modelValue(const StagedModel& staged, const std::vector<Rational>& terms, Index rows,
+                                         Index cols) {
+    RationalMatrix G(rows, cols);
+    for (std::size_t k = 0; k < staged.numerator.size(); ++k) {
+        const int d = staged.denominator[k], n = staged.numerator[k];
+        const Rational q = d < 0 ? Rational(1) : terms[static_cast<std::size_t>(d)];
         if (q == 0) return std::nullopt;
-        G(static_cast<Index>(k) / cols, static_cast<Index>(k) % cols) = powers.value(entries[k].numerator) / q;
+        G(static_cast<Index>(k) / cols, static_cast<Index>(k) % cols) =
+            n < 0 ? Rational(0) : terms[static_cast<std::size_t>(n)] / q;
     }
     return G;
 }
 
-// Step 2: the grid visited parameter by parameter, each level closing one parameter's blocks at
+// Step 3: the grid visited parameter by parameter, each level closing one parameter's blocks at
 // its values (what is left is an LFR in the others, of lower order), so that the exact solves are
 // of the order of the blocks still open, not of n at every point. A closing that meets a singular
 // I - A_ii delta_i makes the point unusable (p may still be nonzero there: another grid is tried).
 struct GridWalk {
-    const std::vector<ExactEntry>& entries;
+    const StagedModel& model;
     const std::vector<int>& closingOrder;  // parameters, the largest blocks first
     const std::vector<Rational>& center;   // the LFR is in epsilon = delta - center
     const std::vector<long>& bounds;       // epsilon_i takes 0 .. D_i
-    std::vector<Rational> point;           // delta
     enum class Outcome { Equal, Different, Singular };
 
-    Outcome walk(const ExactLfr& lfr, std::size_t level) {
+    // terms: the model's terms with the variables of the levels above fixed.
+    Outcome walk(const ExactLfr& lfr, std::size_t level, const std::vector<Rational>& terms) {
         if (level == closingOrder.size()) {
-            const std::optional<RationalMatrix> G = modelAt(entries, lfr.rows(), lfr.cols(), point);
+            const std::optional<RationalMatrix> G = modelValue(model, terms, lfr.rows(), lfr.cols());
             if (!G) return Outcome::Singular;
             // Every parameter closed (and the constant block with the first): Fu is D.
             ExactLfr closed = lfr;
@@ -114,14 +163,13 @@ struct GridWalk {
         const auto i = static_cast<std::size_t>(param);
         for (long t = 0; t <= bounds[i]; ++t) {
             const Rational v = t;
-            point[i] = center[i] + v;
             ExactLfr rest;
             try {
                 rest = closeBlocks(lfr, [&](int p) { return p == param ? std::optional<Rational>(v) : std::nullopt; });
             } catch (const NumericalError&) {
                 return Outcome::Singular;
             }
-            const Outcome o = walk(rest, level + 1);
+            const Outcome o = walk(rest, level + 1, substituted(model.stages[level], terms, center[i] + v));
             if (o != Outcome::Equal) return o;
         }
         return Outcome::Equal;
@@ -142,13 +190,24 @@ double walkWork(const ExactLfr& lfr, const std::vector<int>& closingOrder, const
     return work;
 }
 
+// The integrator block as the parameter `index` (w = 1/s is a variable of the proof like the others).
+ExactLfr integratorAsParameter(const ExactLfr& lfr, int index) {
+    std::vector<Block> blocks = lfr.blocks();
+    for (auto& b : blocks)
+        if (b.param == kIntegratorBlock) b.param = index;
+    return mergeBlocks(ExactLfr(lfr.M(), blocks, lfr.rows(), lfr.cols()));
+}
+
 }  // namespace
 
-Proof proveEqual(const ExactLfr& lfr, const GiNaC::matrix& expected, const std::vector<GiNaC::symbol>& parameters,
+Proof proveEqual(const ExactLfr& given, const GiNaC::matrix& expected, const std::vector<GiNaC::symbol>& parameters,
                  double maxWork) {
     const auto start = std::chrono::steady_clock::now();
-    LFRC_ASSERT(lfr.rows() == expected.rows() && lfr.cols() == expected.cols(), "the LFR has the model's size");
-    LFRC_ASSERT(lfr.blockSize(kIntegratorBlock) == 0, "a static LFR");
+    LFRC_ASSERT(given.rows() == expected.rows() && given.cols() == expected.cols(), "the LFR has the model's size");
+    LFRC_ASSERT(!parameters.empty() || given.blockSize(kIntegratorBlock) == 0, "1/s has a symbol");
+    const ExactLfr lfr = given.blockSize(kIntegratorBlock) > 0
+                             ? integratorAsParameter(given, static_cast<int>(parameters.size()) - 1)
+                             : given;
     Proof proof;
     proof.largestBits = cas::largestBits(lfr.M());
     const std::vector<long> bounds = degreeBounds(lfr, expected, parameters);
@@ -175,6 +234,7 @@ Proof proveEqual(const ExactLfr& lfr, const GiNaC::matrix& expected, const std::
         entries.push_back({exactTerms(f.numerator, parameters),
                            f.denominator == 1 ? std::vector<ExactTerm>{} : exactTerms(f.denominator, parameters)});
     }
+    const StagedModel staged = stagedModel(entries, closingOrder);
     // The grid: delta_i = c_i + 0 .. c_i + D_i. The LFR is first written in epsilon = delta - c
     // ([Hecker, Lemma 2.8] with delta = c + epsilon, exact), so that the closings of the walk, which
     // leave the open parameters at epsilon = 0, meet I - A Delta at points near the grid, not at
@@ -193,8 +253,8 @@ Proof proveEqual(const ExactLfr& lfr, const GiNaC::matrix& expected, const std::
         } catch (const NumericalError&) {
             continue;  // the center itself is singular
         }
-        GridWalk grid{entries, closingOrder, center, bounds, std::vector<Rational>(parameters.size(), Rational(0))};
-        const GridWalk::Outcome outcome = grid.walk(shifted, 0);
+        GridWalk grid{staged, closingOrder, center, bounds};
+        const GridWalk::Outcome outcome = grid.walk(shifted, 0, staged.coefficients);
         if (outcome == GridWalk::Outcome::Different) {
             proof.refuted = true;
             proof.failure = "Fu(M, Delta) differs from the model at an exact grid point";

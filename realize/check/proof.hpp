@@ -11,6 +11,8 @@
 // S_1 x ... x S_k with |S_i| = D_i + 1 is zero (induction on k: the coefficients of the powers of
 // delta_k vanish at every point of the smaller grid). So if Fu and G agree exactly at every point
 // of such a grid at which neither p nor q vanishes, they are equal as rational functions.
+// A descriptor LFR's integrator block holds w = 1/s, one more variable of the same argument: G is
+// then D + C w (E - A w)^-1 B (realize/lfr/descriptor.hpp), its floor in w at most the number of states.
 #pragma once
 #include <string>
 #include <vector>
@@ -35,7 +37,8 @@ struct Proof {
 };
 
 // Fu(lfr) against the matrix `expected` in the LFR's coordinates (the model's matrix, normalized by
-// normalizeExpressions when the LFR is normalized); parameters: the symbols of the coordinates.
+// normalizeExpressions when the LFR is normalized); parameters: the symbols of the coordinates, and
+// for an LFR with an integrator block one more, last: the symbol of 1/s in `expected`.
 Proof proveEqual(const ExactLfr& lfr, const GiNaC::matrix& expected, const std::vector<GiNaC::symbol>& parameters,
                  double maxWork = kProofWork);
 

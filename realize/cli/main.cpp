@@ -179,9 +179,10 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     app.add_flag("--normalize-first", o.normalizeFirst,
                  "substitute the normalized parameters symbolically before realizing (usually a higher order)");
     app.add_flag("--json", c.json, "print one JSON object instead of the summary");
-    app.add_flag("--exact", o.exact,
-                 "M in rationals: the form realized, normalized and n-D reduced in exact arithmetic (ranks decided "
-                 "exactly), and proved equal to the model on an exact grid (symbolic methods, static matrices)");
+    app.add_flag(
+        "--exact", o.exact,
+        "M in rationals: the form realized, normalized and n-D reduced in exact arithmetic (ranks decided "
+        "exactly), and proved equal to the model on an exact grid (symbolic methods; descriptor systems in 1/s too)");
     app.add_flag("--allow-poles", o.allowPoles,
                  "realize even when a denominator of the model vanishes in the parameter box (checked otherwise)");
     addVerifyOptions(app, o.verify);
@@ -259,8 +260,10 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
     for (const auto& path : output.files) {
         const auto format = realize::exportFormat(path, output.format);
         const auto exported = [&] {
-            return realize::exportedLfr(model, result.lfr, result.normalized, method, result.check.maxRelativeError,
-                                        verify);
+            auto e = realize::exportedLfr(model, result.lfr, result.normalized, method, result.check.maxRelativeError,
+                                          verify);
+            e.proof = result.proof;
+            return e;
         };
         switch (format) {
             case realize::ExportFormat::Json:

@@ -122,6 +122,10 @@ LinearizeResult linearizeModel(const cas::Model& model, LinearizationRoute route
             "--normalize-first does not go with --route lft: the lft route realizes the nonlinear "
             "model before the equilibrium is put in, so the Jacobian's parameters cannot be normalized "
             "first; use --normalize (after the realization) or --route symbolic");
+    if (options.exact)
+        throw InputError(
+            "--exact does not go with --route lft: Eq. (3)'s M_bar is assembled from the nonlinear LFT in "
+            "doubles; --route symbolic realizes the exact Jacobian in rationals and proves it");
     if (options.normalize) out.linearization.model.checkNominalPoint();
     return lftRoute(model, std::move(out), options);
 }

@@ -294,17 +294,25 @@ void checkRealizeOptions(const RealizeOptions& options) {
 
 namespace {
 void checkExactModel(const cas::Model& model) {
-    if (!model.hasMatrix())
-        throw InputError(
-            "--exact: descriptor and nonlinear models are not realized exactly yet (static matrices only)");
+    if (!model.hasMatrix() && !model.system())
+        throw InputError("--exact: a nonlinear model is not realized exactly (its Jacobian by `lfrc linearize` is)");
     if (model.hasSubstitutions())
         throw InputError("--exact: the model has substitutions (--expand all realizes it as one matrix)");
 }
 
-// The matrix an exact LFR is proved against, in the LFR's coordinates.
-GiNaC::matrix provedMatrix(const cas::Model& model, const RealizeOptions& options) {
-    const GiNaC::matrix m = methodMatrix(model, options);
-    return options.normalize ? normalizeExpressions(m, model) : m;
+// What an exact LFR is proved against, in the LFR's coordinates: the model's matrix, or a
+// descriptor system's G in 1/s and the parameters (proveEqual's last variable).
+Proof proveModel(const ExactLfr& lfr, const cas::Model& model, const RealizeOptions& options) {
+    std::vector<GiNaC::symbol> variables = model.symbols();
+    GiNaC::matrix expected;
+    if (model.hasMatrix()) {
+        expected = model.structuredMatrix();
+    } else {
+        variables.emplace_back("inverse_s");
+        expected = transferMatrix(*model.system(), variables.back());
+    }
+    const bool normalized = options.normalize || options.normalizeFirst;
+    return proveEqual(lfr, normalized ? normalizeExpressions(expected, model) : expected, variables);
 }
 
 std::vector<ExactNormalizationMap> exactNormalizationMaps(const cas::Model& model) {
@@ -342,9 +350,16 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given)
         result.beforeSubstitution = result.lfr;
         result.lfr = substituteDefinitions(method, model, options, result.lfr, result);
     }
-    if (!model.hasMatrix())
-        result.lfr =
-            closeDescriptorLoops(result.lfr, model.system()->A.rows(), descriptorProcedure(options.descriptor));
+    if (!model.hasMatrix()) {
+        const Index states = model.system()->A.rows();
+        const DescriptorProcedure procedure = descriptorProcedure(options.descriptor);
+        if (result.exact) {
+            result.exact = closeDescriptorLoops(*result.exact, states, procedure);
+            result.lfr = rounded(*result.exact);
+        } else {
+            result.lfr = closeDescriptorLoops(result.lfr, states, procedure);
+        }
+    }
     finishRealization(model, options, result,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return result;
@@ -469,7 +484,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     }
     result.seconds = seconds;
     if (result.exact) {
-        result.proof = proveEqual(*result.exact, provedMatrix(model, options), model.symbols());
+        result.proof = proveModel(*result.exact, model, options);
         if (result.proof->refuted) {
             result.check.passed = false;
             result.check.failure = "the exact LFR is not the model: " + result.proof->failure;

@@ -2,10 +2,12 @@
 // each parameter's range and normalization map, and points of the accuracy check with the model's
 // values there, so that the receiving side can check the LFR itself.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cas/model.hpp"
+#include "realize/check/proof.hpp"
 #include "realize/check/verify.hpp"
 #include "realize/lfr/lfr.hpp"
 #include "realize/lfr/normalize.hpp"
@@ -26,6 +28,7 @@ struct ExportedLfr {
     std::vector<ExportedParameter> parameters;
     std::vector<SamplePoint> samples;
     double maxRelativeError = 0;  // of lfrc's own check
+    std::optional<Proof> proof;   // --exact: lfr is the rounding of an exact LFR, and this its proof
 };
 
 // The export of an LFR of the model: `samples` points of the check (seed as the check's).

@@ -71,6 +71,14 @@ std::string matlabScript(const ExportedLfr& e) {
        << "% Run it (run('file.m') or source) to define M, A, B, C, D, blocks, parameters, normalized,\n"
        << "% Fu (G at physical parameter values p, in the order of `parameters`" << (dynamic ? ", and s" : "")
        << ") and check (points of lfrc's accuracy check with the model's values there).\n";
+    if (e.proof && e.proof->proved)
+        os << "% M is the rounding to doubles of an LFR with rational entries (up to " << e.proof->largestBits
+           << " bits; lfrc --exact --json\n% prints them) proved equal to the model: Fu = G exactly at every point "
+              "of a grid of "
+           << e.proof->points << " rational points.\n";
+    else if (e.proof)
+        os << "% M is the rounding to doubles of an LFR with rational entries, not proved: "
+           << printable(e.proof->failure) << ".\n";
     os << "M = " << matrixLiteral(lfr.M()) << ";\n";
     os << "lfrc_n = " << lfr.n() << ";\n";
     os << "A = M(1:lfrc_n, 1:lfrc_n); B = M(1:lfrc_n, lfrc_n+1:end);\n"

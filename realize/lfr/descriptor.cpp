@@ -45,7 +45,8 @@ matrix descriptorMatrix(const cas::DescriptorSystem& s, DescriptorProcedure proc
     return ND;
 }
 
-Lfr closeDescriptorLoops(const Lfr& inner, Index n, DescriptorProcedure procedure) {
+template <class S>
+BasicLfr<S> closeDescriptorLoops(const BasicLfr<S>& inner, Index n, DescriptorProcedure procedure) {
     // Fu(Fu(M, Delta), diag(outer)) = Fu(M, diag(Delta, outer)) with the outer channels moved into
     // the state partition ([Hecker, Lemma 2.1] (vi)).
     const Index loops = procedure == DescriptorProcedure::General ? 2 * n : n;
@@ -54,7 +55,23 @@ Lfr closeDescriptorLoops(const Lfr& inner, Index n, DescriptorProcedure procedur
     std::vector<Block> blocks = inner.blocks();
     blocks.push_back({kIntegratorBlock, n});
     if (procedure == DescriptorProcedure::General) blocks.push_back({kConstantBlock, n});
-    return mergeBlocks(Lfr(inner.M(), blocks, rows, cols));
+    return mergeBlocks(BasicLfr<S>(inner.M(), blocks, rows, cols));
+}
+template Lfr closeDescriptorLoops(const Lfr&, Index, DescriptorProcedure);
+template ExactLfr closeDescriptorLoops(const ExactLfr&, Index, DescriptorProcedure);
+
+matrix transferMatrix(const cas::DescriptorSystem& s, const symbol& inverseS) {
+    const matrix pencil = s.E.sub(s.A.mul_scalar(inverseS));
+    matrix inverse;
+    try {
+        inverse = pencil.inverse();
+    } catch (const std::runtime_error&) {
+        throw InputError("the descriptor system's pencil sE - A is singular for every s");
+    }
+    const matrix G = s.D.add(s.C.mul_scalar(inverseS).mul(inverse).mul(s.B));
+    matrix out(G.rows(), G.cols());
+    for (unsigned k = 0; k < G.nops(); ++k) out.let_op(k) = normal(G.op(k));
+    return out;
 }
 
 }  // namespace lfrc::realize

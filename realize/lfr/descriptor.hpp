@@ -24,7 +24,12 @@ GiNaC::matrix descriptorMatrix(const cas::DescriptorSystem& system, DescriptorPr
 
 // The LFR of G(s, delta) from the LFR of the matrix above (realized, for invertible after the left
 // fraction): its first n rows and columns are closed through the integrator ([Hecker, Lemma 2.1] (vi)), and for
-// the general procedure the next n through the constant block.
-Lfr closeDescriptorLoops(const Lfr& matrixLfr, Index states, DescriptorProcedure procedure);
+// the general procedure the next n through the constant block. For doubles and rationals (--exact).
+template <class S>
+BasicLfr<S> closeDescriptorLoops(const BasicLfr<S>& matrixLfr, Index states, DescriptorProcedure procedure);
+
+// G(s, delta) = D + C (sE - A)^-1 B as a matrix of rational functions of inverseS = 1/s and the
+// parameters: D + C w (E - A w)^-1 B, which the proof of an exact descriptor LFR checks against.
+GiNaC::matrix transferMatrix(const cas::DescriptorSystem& system, const GiNaC::symbol& inverseS);
 
 }  // namespace lfrc::realize

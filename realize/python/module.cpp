@@ -15,6 +15,7 @@
 #include "cas/error.hpp"
 #include "cas/interrupt.hpp"
 #include "cas/model.hpp"
+#include "cas/rational.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/cli/report.hpp"
 #include "realize/driver/compare.hpp"
@@ -83,8 +84,9 @@ struct Realization {
             realize::writeFileAtomically(path, cli::jsonText(cli::resultJson(model, result, {})) + "\n");
             return;
         }
-        const auto exported = realize::exportedLfr(model, result.lfr, result.normalized, result.method,
-                                                   result.check.maxRelativeError, {});
+        auto exported = realize::exportedLfr(model, result.lfr, result.normalized, result.method,
+                                             result.check.maxRelativeError, {});
+        exported.proof = result.proof;
         if (f == realize::ExportFormat::Matlab) realize::writeFileAtomically(path, realize::matlabScript(exported));
         else realize::writeMatFile(path, exported, f);
     }
@@ -92,8 +94,10 @@ struct Realization {
 
 realize::RealizeOptions realizeOptions(const std::string& method, bool normalize, const std::string& reduce,
                                        bool tryhard, int samples, std::uint64_t seed, int workers, double maxError = 0,
-                                       int beam = 1, bool exhaustive = false, bool reduceNodes = false) {
+                                       int beam = 1, bool exhaustive = false, bool reduceNodes = false,
+                                       bool exact = false) {
     realize::RealizeOptions o;
+    o.exact = exact;
     o.beam = beam;
     o.exhaustive = exhaustive;
     o.reduceNodes = reduceNodes;
@@ -232,6 +236,24 @@ PYBIND11_MODULE(lfrc, m) {
             "blocks",
             [](const Realization& r) { return toPython(cli::blocksJson(r.model, r.result.lfr, r.result.normalized)); },
             "the blocks of Delta in order: name, size (normalized parameter blocks: gamma, alpha, beta)")
+        .def_property_readonly(
+            "M_exact",
+            [](const Realization& r) -> py::object {
+                if (!r.result.exact) return py::none();
+                const py::object fraction = py::module_::import("fractions").attr("Fraction");
+                py::list rows;
+                const auto& M = r.result.exact->M();
+                for (Eigen::Index i = 0; i < M.rows(); ++i) {
+                    py::list row;
+                    for (Eigen::Index j = 0; j < M.cols(); ++j) row.append(fraction(cas::text(M(i, j))));
+                    rows.append(row);
+                }
+                return rows;
+            },
+            "exact=True: M as rows of fractions.Fraction (M is their rounding); None otherwise")
+        .def_property_readonly(
+            "proved", [](const Realization& r) { return r.result.proof && r.result.proof->proved; },
+            "exact=True: Fu(M_exact, Delta) = the model, proved on an exact grid (json()['exact'] says how)")
         .def(
             "json", [](const Realization& r) { return toPython(cli::resultJson(r.model, r.result, {})); },
             "the result as `lfrc realize --json` prints it")
@@ -244,39 +266,43 @@ PYBIND11_MODULE(lfrc, m) {
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
            int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes,
-           long budget) {
+           long budget, bool exact) {
             realize::RealizeOptions o = realizeOptions(method, normalize, reduce, tryhard, samples, seed, workers,
-                                                       maxError, beam, exhaustive, reduceNodes);
+                                                       maxError, beam, exhaustive, reduceNodes, exact);
             o.search.budget = budget;
             return interruptible([&] { return Realization{model, realize::realizeModel(model, o)}; });
         },
         py::arg("model"), py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false,
         py::arg("reduce") = "none", py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1,
         py::arg("workers") = 0, py::arg("max_error") = 0.0, py::arg("beam") = 1, py::arg("exhaustive") = false,
-        py::arg("reduce_nodes") = false, py::arg("budget") = 0,
+        py::arg("reduce_nodes") = false, py::arg("budget") = 0, py::arg("exact") = false,
         "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
         "nasa1d, approx:TOL, approx with max_error: the lowest order within it), verified at `samples` random "
         "points; try-hard searches in worker processes; beam, exhaustive: the ETD's search (--beam, --exhaustive); "
         "reduce_nodes: n-D reduction at every node of the form (--reduce-nodes); budget: candidates per group of "
-        "a try-hard search (--budget; 0: all)");
+        "a try-hard search (--budget; 0: all); exact: M in rationals (M_exact) and a proof that it is the model "
+        "(proved; --exact: symbolic methods, reduce none or nd)");
     m.def(
         "linearize",
         [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,
-           const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed) {
+           const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed,
+           bool exact) {
             std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
             for (const auto& [name, text] : at)
                 fixed.emplace_back(name, model.parseNumber(text, "at value of " + name));
             return interruptible([&] {
-                auto r = realize::linearizeModel(model, realize::parseRoute(route), fixed,
-                                                 realizeOptions(method, normalize, reduce, false, samples, seed, 1));
+                auto r = realize::linearizeModel(
+                    model, realize::parseRoute(route), fixed,
+                    realizeOptions(method, normalize, reduce, false, samples, seed, 1, 0, 1, false, false, exact));
                 return Realization{r.linearization.model, r.result};
             });
         },
         py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, std::string>{},
         py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false, py::arg("reduce") = "none",
-        py::arg("samples") = 200, py::arg("seed") = 1,
+        py::arg("samples") = 200, py::arg("seed") = 1, py::arg("exact") = false,
         "an LFR of the Jacobian of a nonlinear model at a general equilibrium (route symbolic or lft [Marcos et al., "
-        "Lemma 1]); at: states or inputs fixed, as exact strings; the result's parameters include x_eq, u_eq");
+        "Lemma 1]); at: states or inputs fixed, as exact strings; the result's parameters include x_eq, u_eq; exact: "
+        "as realize's");
     m.def(
         "compare",
         [](const cas::Model& model, bool quick, const std::string& reduce, int workers, bool linearize, bool deep,

@@ -46,6 +46,24 @@ class RealizeTest(unittest.TestCase):
         self.assertEqual(n, sum(b["size"] for b in r.blocks))
         self.assertEqual(r.json()["max_error"], cli["max_error"])
 
+    def test_exact_rationals_and_the_proof_as_the_command_line(self):
+        from fractions import Fraction
+        model = lfrc.read_model(example("hecker_rcam_a29"))
+        r = lfrc.realize(model, method="vs_etd", normalize=True, reduce="nd", exact=True)
+        cli = command_line("realize", example("hecker_rcam_a29"), "-m", "vs_etd", "--normalize", "--minimize", "nd",
+                           "--exact")
+        self.assertEqual(r.order, 11)
+        self.assertTrue(r.proved)
+        self.assertEqual(r.json()["exact"]["points"], 1125)
+        self.assertEqual([[str(x) for x in row] for row in r.M_exact], cli["exact"]["M"])
+        self.assertTrue(all(isinstance(x, Fraction) for row in r.M_exact for x in row))
+        np.testing.assert_array_equal(r.M, np.array([[float(x) for x in row] for row in r.M_exact]))
+        plain = lfrc.realize(model, method="vs_etd", normalize=True, reduce="nd")
+        self.assertIsNone(plain.M_exact)
+        self.assertFalse(plain.proved)
+        with self.assertRaisesRegex(lfrc.InputError, "nasa is a numerical method"):
+            lfrc.realize(model, method="nasa", exact=True)
+
     def test_linearize_as_the_command_line(self):
         model = lfrc.read_model(example("marcos_cstr"))
         for route in ("symbolic", "lft"):
