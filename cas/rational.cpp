@@ -58,19 +58,31 @@ std::vector<Eigen::Index> pivotRows(const Eigen::FullPivLU<RationalMatrix>& lu) 
 }
 }  // namespace
 
-RationalMatrix columnBasis(const RationalMatrix& X) {
-    if (X.size() == 0) return RationalMatrix(X.rows(), 0);
+namespace {
+// X's pivot columns (independent, spanning its column space) and the pivot rows of its LU with
+// full pivoting (where those columns are independent).
+struct Pivots {
+    RationalMatrix columns;
+    std::vector<Eigen::Index> rows;
+};
+Pivots pivots(const RationalMatrix& X) {
+    if (X.size() == 0) return {RationalMatrix(X.rows(), 0), {}};
     const Eigen::FullPivLU<RationalMatrix> lu(X);
-    if (lu.rank() == 0) return RationalMatrix(X.rows(), 0);
-    RationalMatrix columns(X.rows(), lu.rank());
-    for (Eigen::Index k = 0; k < lu.rank(); ++k) columns.col(k) = X.col(lu.permutationQ().indices()(k));
+    Pivots out{RationalMatrix(X.rows(), lu.rank()), pivotRows(lu)};
+    for (Eigen::Index k = 0; k < lu.rank(); ++k) out.columns.col(k) = X.col(lu.permutationQ().indices()(k));
+    return out;
+}
+}  // namespace
+
+RationalMatrix columnBasis(const RationalMatrix& X) {
+    const Pivots p = pivots(X);
+    if (p.columns.cols() == 0) return p.columns;
     // Scaled so that its pivot rows are the identity: the entries stay small, and a left inverse
     // is a selection of rows.
-    const std::vector<Eigen::Index> rows = pivotRows(lu);
-    return RationalMatrix(columns(rows, Eigen::all))
+    return RationalMatrix(p.columns(p.rows, Eigen::all))
         .transpose()
         .partialPivLu()
-        .solve(RationalMatrix(columns.transpose()))
+        .solve(RationalMatrix(p.columns.transpose()))
         .transpose();
 }
 
@@ -88,20 +100,14 @@ RationalMatrix leftInverse(const RationalMatrix& T) {
 }
 
 ExactRankFactorization exactRankFactorization(const RationalMatrix& X) {
-    if (X.size() == 0) return {RationalMatrix(X.rows(), 0), RationalMatrix(0, X.cols())};
-    const Eigen::FullPivLU<RationalMatrix> lu(X);
-    const Eigen::Index r = lu.rank();
-    if (r == 0) return {RationalMatrix(X.rows(), 0), RationalMatrix(0, X.cols())};
-    RationalMatrix left(X.rows(), r);
-    // The pivot columns of X are independent and span its column space.
-    for (Eigen::Index k = 0; k < r; ++k) left.col(k) = X.col(lu.permutationQ().indices()(k));
-    // L R = X has the exact solution R = the coefficients of each column in that basis: the
-    // square system of L's independent rows (the pivot rows).
-    const std::vector<Eigen::Index> rows = pivotRows(lu);
-    const RationalMatrix square = left(rows, Eigen::all), rhs = X(rows, Eigen::all);
+    Pivots p = pivots(X);
+    if (p.columns.cols() == 0) return {std::move(p.columns), RationalMatrix(0, X.cols())};
+    // L R = X with L the pivot columns has the exact solution R = the coefficients of each column
+    // in that basis: the square system of L's independent rows (the pivot rows).
+    const RationalMatrix square = p.columns(p.rows, Eigen::all), rhs = X(p.rows, Eigen::all);
     RationalMatrix right = square.partialPivLu().solve(rhs);
-    LFRC_ASSERT(left * right == X, "an exact rank factorization");
-    return {std::move(left), std::move(right)};
+    LFRC_ASSERT(p.columns * right == X, "an exact rank factorization");
+    return {std::move(p.columns), std::move(right)};
 }
 
 }  // namespace lfrc::cas

@@ -16,10 +16,27 @@ bool required() {
     return v && std::string(v) == "1";
 }
 
-// `lfrc args` under mpirun with `ranks` processes (root may run it: CI containers).
+// The command line of `lfrc args` under mpirun with `ranks` processes (root may run it: CI
+// containers); mpiOptions go to mpirun.
+std::string mpirunCommand(int ranks, const std::string& args, const std::string& mpiOptions = "") {
+    return "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np " + std::to_string(ranks) +
+           " --oversubscribe " + mpiOptions + " " + LFRC_BINARY + " " + args;
+}
+
 lfrc::test::ProgramRun underMpirun(int ranks, const std::string& args) {
-    return lfrc::test::runCommand("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np " +
-                                  std::to_string(ranks) + " --oversubscribe " + LFRC_BINARY + " " + args);
+    return lfrc::test::runCommand(mpirunCommand(ranks, args));
+}
+
+// generic's best --tryhard under mpirun -np 2, output to `out`, the signal sent to mpirun after 3 s;
+// then `after` (shell). The seconds it took.
+double signalledSearch(const std::string& signal, const std::string& out, const std::string& mpiOptions,
+                       const std::string& after) {
+    const std::string command =
+        "sh -c '" + mpirunCommand(2, "realize " + examplePath("belcastro_generic") + " -m best --tryhard", mpiOptions) +
+        " > " + out + " 2>&1 & p=$!; sleep 3; kill -" + signal + " $p; wait $p; " + after + "'";
+    const auto start = std::chrono::steady_clock::now();
+    (void)std::system(command.c_str());  // mpirun's status is 1 after its Ctrl-C, whatever the ranks did
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 bool mpiAvailable() {
@@ -65,16 +82,8 @@ TEST_CASE("mpirun -np 2: kill -USR1 is Ctrl-C, the ranks stop and rank 0 prints 
     if (!mpiAvailable()) return;
     // mpirun's own Ctrl-C ends the job and its output (exit 1, nothing printed); SIGUSR1 it forwards.
     const std::string out = "/tmp/lfrc-mpi-usr1.txt";
-    const std::string command =
-        "sh -c 'env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "
-        "--oversubscribe " +
-        std::string(LFRC_BINARY) + " realize " + examplePath("belcastro_generic") + " -m best --tryhard > " + out +
-        " 2>&1 & p=$!; sleep 3; kill -USR1 $p; wait $p; " + "echo status=$? >> " + out + "'";
-    const auto start = std::chrono::steady_clock::now();
-    REQUIRE(std::system(command.c_str()) == 0);
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
-    const std::string text = lfrc::test::readFile(out);
-    CHECK_THAT(text,
+    CHECK(signalledSearch("USR1", out, "", "echo status=$? >> " + out) < 30);
+    CHECK_THAT(lfrc::test::readFile(out),
                Catch::Contains("stopped by Ctrl-C") && Catch::Contains("verified") && Catch::Contains("status=0"));
 }
 
@@ -83,13 +92,6 @@ TEST_CASE("mpirun -np 2: Ctrl-C of mpirun (its SIGTERM) stops the ranks, rank 0 
     // mpirun sends SIGTERM a timeout after Ctrl-C and SIGKILL a timeout later: 10 s lets the ranks
     // finish the candidates they are scoring.
     const std::string out = "/tmp/lfrc-mpi-int.txt";
-    const std::string command =
-        "sh -c 'env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe "
-        "--mca odls_base_sigkill_timeout 10 " +
-        std::string(LFRC_BINARY) + " realize " + examplePath("belcastro_generic") + " -m best --tryhard > " + out +
-        " 2>&1 & p=$!; sleep 3; kill -INT $p; wait $p'";
-    const auto start = std::chrono::steady_clock::now();
-    std::system(command.c_str());  // mpirun's status is 1 after its Ctrl-C, whatever the ranks did
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(40));
+    CHECK(signalledSearch("INT", out, "--mca odls_base_sigkill_timeout 10", "") < 40);
     CHECK_THAT(lfrc::test::readFile(out), Catch::Contains("stopped by Ctrl-C") && Catch::Contains("verified"));
 }

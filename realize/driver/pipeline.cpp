@@ -134,6 +134,10 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
     result.choices = std::move(rewritten.choices);
     rewritten.form = realized(rewritten.form);
     result.form = rewritten.form;
+    if (options.exact) {  // the form realized once, in rationals; the double LFR is its rounding
+        result.exact = realizeFormExactly(*result.form, pass.parameters, options.maxOrder);
+        return rounded(*result.exact);
+    }
     if (!options.reduceNodes && !result.choices.reduceNodes)
         return realizeForm(*result.form, pass.parameters, options.maxOrder);
     return realizeReducingNodes(*result.form, pass, options.maxOrder, result.nodeReduction);
@@ -342,10 +346,6 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given)
     const GiNaC::matrix m = methodMatrix(model, options);
     if (options.exact) checkExactModel(model);
     result.lfr = methodLfr(method, m, model, options, result);
-    if (options.exact) {
-        result.exact = realizeFormExactly(*result.form, model.symbols(), options.maxOrder);
-        result.lfr = rounded(*result.exact);
-    }
     if (model.hasSubstitutions()) {
         result.beforeSubstitution = result.lfr;
         result.lfr = substituteDefinitions(method, model, options, result.lfr, result);

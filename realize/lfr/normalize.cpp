@@ -1,5 +1,7 @@
 #include "realize/lfr/normalize.hpp"
 
+#include <array>
+
 #include "cas/error.hpp"
 
 namespace lfrc::realize {
@@ -26,25 +28,53 @@ std::vector<NormalizationMap> coordinateMaps(const cas::Model& model, bool norma
     return normalized ? normalizationMaps(model) : std::vector<NormalizationMap>{};
 }
 
-Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
-    const Index n = a.n();
-    // Diagonals of A_N, B_N, C_N, D_N of (2.32); the integrator maps to itself (gamma 0, alpha 1).
-    Eigen::VectorXd aN(n), bN(n), cN(n), dN(n);
-    std::vector<int> kept;
+namespace {
+// The diagonals of A_N, B_N, C_N, D_N of (2.32) per coordinate, and the coordinates and blocks that
+// stay ((2.35): the constant block's drop out); the integrator maps to itself (gamma 0, alpha 1).
+template <class S>
+struct Diagonals {
+    using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+    Vector aN, bN, cN, dN;
+    std::vector<Index> kept;
     std::vector<Block> keptBlocks;
+};
+
+// map(param) = {gamma, alpha, beta} of a parameter block.
+template <class S, class Map>
+Diagonals<S> diagonals(const BasicLfr<S>& a, Map map) {
+    const Index n = a.n();
+    Diagonals<S> d{typename Diagonals<S>::Vector(n),
+                   typename Diagonals<S>::Vector(n),
+                   typename Diagonals<S>::Vector(n),
+                   typename Diagonals<S>::Vector(n),
+                   {},
+                   {}};
     Index k = 0;
     for (const auto& b : a.blocks()) {
-        NormalizationMap m{0, 1, 0};
-        if (b.param >= 0) m = maps.at(b.param);
         const bool constant = b.param == kConstantBlock;
-        aN.segment(k, b.size).setConstant(constant ? 0 : -m.beta);
-        bN.segment(k, b.size).setConstant(constant ? 0 : 1);
-        cN.segment(k, b.size).setConstant(constant ? 0 : m.alpha - m.gamma * m.beta);
-        dN.segment(k, b.size).setConstant(constant ? 1 : m.gamma);
-        for (Index i = 0; i < b.size && !constant; ++i) kept.push_back(static_cast<int>(k + i));
-        if (!constant) keptBlocks.push_back(b);
+        const std::array<S, 3> m = b.param >= 0 ? map(b.param) : std::array<S, 3>{S(0), S(1), S(0)};
+        const S& gamma = m[0];
+        const S& alpha = m[1];
+        const S& beta = m[2];
+        d.aN.segment(k, b.size).setConstant(constant ? S(0) : S(-beta));
+        d.bN.segment(k, b.size).setConstant(constant ? S(0) : S(1));
+        d.cN.segment(k, b.size).setConstant(constant ? S(0) : S(alpha - gamma * beta));
+        d.dN.segment(k, b.size).setConstant(constant ? S(1) : gamma);
+        for (Index i = 0; i < b.size && !constant; ++i) d.kept.push_back(k + i);
+        if (!constant) d.keptBlocks.push_back(b);
         k += b.size;
     }
+    return d;
+}
+}  // namespace
+
+Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
+    const Index n = a.n();
+    const Diagonals<double> d = diagonals(a, [&](int param) {
+        const NormalizationMap& m = maps.at(static_cast<std::size_t>(param));
+        return std::array<double, 3>{m.gamma, m.alpha, m.beta};
+    });
+    const auto& [aN, bN, cN, dN, kept, keptBlocks] = d;
     // Exact poles are caught on the model (cas::Model::nominalPole); here a singular S shows as
     // non-finite numbers (an rcond threshold would depend on the scaling of the parameters).
     // Large realizations are sparse: a sparse LU of S and a sparse S^-1 A instead of O(n^3).
@@ -68,7 +98,7 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     // (2.32) assembled straight into M; (2.35): rows and columns of the constant block drop out.
     const Index r = kept.size();
     std::vector<Index> position(n, -1);
-    for (Index q = 0; q < r; ++q) position[kept[q]] = q;
+    for (Index q = 0; q < r; ++q) position[static_cast<std::size_t>(kept[static_cast<std::size_t>(q)])] = q;
     MatrixXd M = MatrixXd::Zero(r + a.rows(), r + a.cols());
     for (Index q = 0; q < r; ++q) M(q, q) = aN(kept[q]);
     for (Index j = 0; j < XA.outerSize(); ++j)
@@ -88,27 +118,11 @@ ExactLfr normalize(const ExactLfr& a, const std::vector<ExactNormalizationMap>& 
     using cas::RationalMatrix;
     const Index n = a.n();
     // (2.32) as in the double version, dense and exact: a singular S is a pole at the nominal point.
-    using Vector = Eigen::Matrix<Rational, Eigen::Dynamic, 1>;
-    Vector aN(n), bN(n), cN(n), dN(n);
-    std::vector<Index> kept;
-    std::vector<Block> keptBlocks;
-    Index k = 0;
-    for (const auto& b : a.blocks()) {
-        const bool constant = b.param == kConstantBlock;
-        Rational gamma = 0, alpha = 1, beta = 0;
-        if (b.param >= 0) {
-            gamma = cas::rationalOf(maps.at(b.param).gamma);
-            alpha = cas::rationalOf(maps.at(b.param).alpha);
-            beta = cas::rationalOf(maps.at(b.param).beta);
-        }
-        aN.segment(k, b.size).setConstant(constant ? Rational(0) : Rational(-beta));
-        bN.segment(k, b.size).setConstant(constant ? 0 : 1);
-        cN.segment(k, b.size).setConstant(constant ? Rational(0) : Rational(alpha - gamma * beta));
-        dN.segment(k, b.size).setConstant(constant ? Rational(1) : gamma);
-        for (Index i = 0; i < b.size && !constant; ++i) kept.push_back(k + i);
-        if (!constant) keptBlocks.push_back(b);
-        k += b.size;
-    }
+    const Diagonals<Rational> d = diagonals(a, [&](int param) {
+        const ExactNormalizationMap& m = maps.at(static_cast<std::size_t>(param));
+        return std::array<Rational, 3>{cas::rationalOf(m.gamma), cas::rationalOf(m.alpha), cas::rationalOf(m.beta)};
+    });
+    const auto& [aN, bN, cN, dN, kept, keptBlocks] = d;
     const Eigen::PartialPivLU<RationalMatrix> S(RationalMatrix::Identity(n, n) - a.A() * dN.asDiagonal());
     if (n > 0 && S.determinant() == 0)
         throw NumericalError("E - A Delta_nom is singular at the nominal point: the LFR cannot be normalized");
