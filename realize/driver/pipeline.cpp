@@ -420,8 +420,15 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
                        double secondsSoFar) {
     const auto start = std::chrono::steady_clock::now();
     result.normalized = options.normalize || options.normalizeFirst;
+    const Minimization how = parseMinimization(options.minimize);
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
-    if (options.normalize && result.exact) {
+    if (options.normalize && result.exact && how.kind == Minimization::Kind::Nd) {
+        // In rationals there is no scaling to protect: the n-D reduction runs before Lemma 2.8 too,
+        // so that its dense exact solve is of the reduced order (generic's `none`, 1091: 50 s -> 0.1 s),
+        // and after it (below). The LFR before the minimization is reported as the double path has it.
+        result.lfr = normalize(result.lfr, normalizationMaps(model));
+        result.exact = normalize(minimizeNd(*result.exact), exactNormalizationMaps(model));
+    } else if (options.normalize && result.exact) {
         result.exact = normalize(*result.exact, exactNormalizationMaps(model));
         result.lfr = rounded(*result.exact);
     } else if (options.normalize) {
@@ -433,8 +440,8 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify);
     result.check = result.unminimizedCheck;
     // A realization that failed its check is not minimized; a minimization that loses accuracy is undone.
-    const Minimization how = parseMinimization(options.minimize);
-    if (how.kind != Minimization::Kind::None && result.unminimizedCheck.passed) {
+    // (An exact LFR is judged by its proof: its reduction goes on whatever the double check said.)
+    if (how.kind != Minimization::Kind::None && (result.unminimizedCheck.passed || result.exact)) {
         const auto minimizeStart = std::chrono::steady_clock::now();
         Lfr minimized = result.lfr;
         std::optional<ExactLfr> minimizedExact;  // --exact: the n-D reduction in rationals
@@ -480,6 +487,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
             result.minimizationNote = std::string(impossible.empty() ? "the minimization lost accuracy ("
                                                                      : "the minimization could not be made (") +
                                       minimizedCheck.failure + "): the LFR before minimization is kept";
+            if (result.exact) result.lfr = rounded(*result.exact);  // the printed LFR is the exact one's rounding
         }
     }
     result.seconds = seconds;
