@@ -1,5 +1,6 @@
 #include "cas/linear_algebra.hpp"
 
+#include <optional>
 #include <string>
 
 #include "cas/error.hpp"
@@ -13,16 +14,29 @@ RankedSvd rankedSvd(const Eigen::MatrixXd& X, double relativeTolerance, unsigned
                              " matrix is not finite); scale the model's numbers");
     const double largest = X.size() == 0 ? 0.0 : X.cwiseAbs().maxCoeff();
     const double scale = largest > 0 ? largest : 1.0;
-    Eigen::BDCSVD<Eigen::MatrixXd> svd(X / scale, options);
-    svd.setThreshold(relativeTolerance);
-    return {svd, X.size() == 0 ? 0 : svd.rank(), scale};
+    const Eigen::MatrixXd scaled = X / scale;
+    auto result = [&](auto& svd) -> std::optional<RankedSvd> {
+        svd.setThreshold(relativeTolerance);
+        RankedSvd out{(options & Eigen::ComputeThinU) ? Eigen::MatrixXd(svd.matrixU()) : Eigen::MatrixXd(),
+                      (options & Eigen::ComputeThinV) ? Eigen::MatrixXd(svd.matrixV()) : Eigen::MatrixXd(),
+                      scale * svd.singularValues(), X.size() == 0 ? 0 : svd.rank()};
+        if (!out.U.allFinite() || !out.V.allFinite() || !out.singularValues.allFinite()) return std::nullopt;
+        return out;
+    };
+    Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, options);
+    if (auto out = result(svd)) return *out;
+    // Eigen 3.4.0's BDCSVD can return NaN in U or V where singular values (nearly) repeat (the
+    // orthonormal sequences of the NASA method's augmentations): the Jacobi SVD then.
+    Eigen::JacobiSVD<Eigen::MatrixXd> jacobi(scaled, options);
+    if (auto out = result(jacobi)) return *out;
+    throw NumericalError("a singular value decomposition did not converge (" + std::to_string(X.rows()) + " x " +
+                         std::to_string(X.cols()) + ")");
 }
 
 RankFactorization rankFactorization(const Eigen::MatrixXd& X, double relativeTolerance) {
     const RankedSvd s = rankedSvd(X, relativeTolerance, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const Eigen::Index r = s.rank;
-    return {s.svd.matrixU().leftCols(r) * s.singularValues().head(r).asDiagonal(),
-            s.svd.matrixV().leftCols(r).transpose()};
+    return {s.U.leftCols(r) * s.singularValues.head(r).asDiagonal(), s.V.leftCols(r).transpose()};
 }
 
 Eigen::MatrixXd blockHankel(const std::vector<Eigen::MatrixXd>& blocks, std::size_t first, Eigen::Index count,

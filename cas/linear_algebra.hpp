@@ -13,10 +13,9 @@ namespace lfrc::cas {
 // of entries near the ends of the double range neither overflows nor underflows inside the SVD
 // (Eigen's BDCSVD reads out of bounds on infinities); X must be finite.
 struct RankedSvd {
-    Eigen::BDCSVD<Eigen::MatrixXd> svd;  // of X / scale
+    Eigen::MatrixXd U, V;            // thin, where the options ask for them (empty otherwise)
+    Eigen::VectorXd singularValues;  // of X, descending
     Eigen::Index rank;
-    double scale;
-    Eigen::VectorXd singularValues() const { return scale * svd.singularValues(); }
 };
 RankedSvd rankedSvd(const Eigen::MatrixXd& X, double relativeTolerance, unsigned options);
 

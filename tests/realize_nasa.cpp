@@ -264,3 +264,27 @@ TEST_CASE("nasa on the thesis' RCAM S is normalized (its S at the nominal point 
     CHECK(r.check.passed);
     CHECK(r.lfr.order() <= 102);
 }
+
+TEST_CASE("nasa on the thesis' RCAM S: no parameter order gives a non-finite LFR, the search's winner normalizes",
+          "[realize][nasa]") {
+    // With the order Xcg, m, Zcg, V the row augmentation of V realizes an orthonormal sequence whose
+    // singular values repeat, where Eigen 3.4.0's BDCSVD returned NaN in V: an LFR that was not finite
+    // scored 89 and won the search, then failed its normalization ("E - A Delta_nom is singular").
+    const cas::Model model = cas::readModelFile(test::testModelPath("hecker_rcam_s"));
+    RealizeOptions o;
+    o.method = "nasa";
+    o.ordering = {"Xcg", "m", "Zcg", "V"};
+    const RealizeResult fixed = realizeModel(model, o);
+    CHECK(fixed.lfr.M().allFinite());
+    CHECK(fixed.check.passed);
+    CHECK(fixed.lfr.order() == 82);
+    o.ordering.clear();
+    o.tryHard = true;
+    o.normalize = true;
+    o.minimize = "nd";
+    o.search.progress = false;
+    const RealizeResult searched = realizeModel(model, o);
+    CHECK(searched.check.passed);
+    CHECK(searched.unminimized.order() == 73);  // Xcg, Zcg, m, V
+    CHECK(searched.lfr.order() <= 70);
+}

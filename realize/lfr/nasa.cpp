@@ -175,10 +175,10 @@ Chain realizeSequence(const std::vector<MatrixXd>& H, const std::string& what, P
     const Index p = H[0].rows(), m = H[0].cols();
     const MatrixXd H0 = cas::blockHankel(H, 0, eta, p, m), H1 = cas::blockHankel(H, 1, eta, p, m);
     const cas::RankedSvd s = cas::rankedSvd(H0, problem.tolerance, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    noteCloseRank(s.svd.singularValues(), s.rank, what, problem);
+    noteCloseRank(s.singularValues, s.rank, what, problem);
     const Index r = s.rank;
-    const Eigen::VectorXd root = s.singularValues().head(r).cwiseSqrt();
-    const MatrixXd U = s.svd.matrixU().leftCols(r), V = s.svd.matrixV().leftCols(r);
+    const Eigen::VectorXd root = s.singularValues.head(r).cwiseSqrt();
+    const MatrixXd U = s.U.leftCols(r), V = s.V.leftCols(r);
     Chain c;
     // L_bar = U root, R_bar = root V^T (18); their pseudo-inverses are root^-1 U^T and V root^-1 (20).
     c.out = (U * root.asDiagonal()).topRows(p);
@@ -502,6 +502,10 @@ Lfr nasaFromCoefficients(CoefficientMatrices S, const std::vector<std::string>& 
         blocks.push_back({S.reciprocal[v] ? reciprocalBase + S.parameter[v] : S.parameter[v], r});
     }
     M.bottomRightCorner(S.rows, S.cols) = S0;
+    // (A search scores a parameter order by its LFR: one that is not finite must fail, not win.)
+    if (!M.allFinite())
+        throw NumericalError("the numerical method's LFR is not finite (an SVD or least-squares step of " +
+                             std::string("its realization failed)"));
     Lfr lfr(std::move(M), blocks, S.rows, S.cols);
     // delta^-1, a variable of its own, substituted by the LFR of 1/delta (its constant block is
     // removed by normalization).
