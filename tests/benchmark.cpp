@@ -128,28 +128,33 @@ int main(int argc, char** argv) {
         }
 
     // --exact (issue 25 targets: a29 vs_etd with n-D reduction 11, proved, under 1 s; generic vs_etd
-    // 42 proved; RCAM S with the best symbolic method, proved, <= 66, under 60 s).
-    std::printf("\n%-32s %-8s %6s %6s %9s %7s %10s\n", "exact (--exact)", "method", "order", "bits", "proved", "points",
-                "seconds");
-    for (const auto& [file, method, minimize] : std::vector<std::tuple<std::string, const char*, const char*>>{
-             {dir + "/hecker_rcam_a29.json", "vs_etd", "nd"},
-             {dir + "/belcastro_generic.json", "vs_etd", "nd"},
-             {dir + "/belcastro_f16.json", "vs_etd", "nd"},
-             {dir + "/belcastro_generic.json", "horner", "nd"},
-             {LFRC_MODELS "/hecker_rcam_s.json", "vs_etd", "nd"}})
+    // 42 proved; RCAM S with the best symbolic method, proved, <= 66, under 60 s; descriptor systems
+    // proved in 1/s).
+    std::printf("\n%-32s %-15s %6s %6s %9s %7s %10s\n", "exact (--exact)", "method", "order", "bits", "proved",
+                "points", "seconds");
+    for (const auto& [file, method, tryHard] : std::vector<std::tuple<std::string, const char*, bool>>{
+             {dir + "/hecker_rcam_a29.json", "vs_etd", false},
+             {dir + "/belcastro_generic.json", "vs_etd", false},
+             {dir + "/belcastro_f16.json", "vs_etd", false},
+             {dir + "/belcastro_generic.json", "horner", false},
+             {dir + "/belcastro_generic.json", "none", false},
+             {dir + "/hecker_roll_descriptor.json", "vs_etd", false},
+             {LFRC_MODELS "/hecker_rcam_s.json", "vs_etd", false},
+             {LFRC_MODELS "/hecker_rcam_s.json", "vs_etd", true}})
         try {
             const lfrc::cas::Model model = lfrc::cas::readModelFile(file);
             lfrc::realize::RealizeOptions options;
             options.method = method;
-            options.minimize = minimize;
+            options.tryHard = tryHard;
+            options.minimize = "nd";
             options.normalize = true;
             options.exact = true;
             options.search.progress = false;
             const auto t0 = Clock::now();
             const auto r = lfrc::realize::realizeModel(model, options);
-            std::printf("%-32s %-8s %6ld %6ld %9s %7ld %10.3f\n", std::filesystem::path(file).stem().c_str(), method,
-                        static_cast<long>(r.lfr.order()), r.proof->largestBits, r.proof->proved ? "yes" : "no",
-                        r.proof->points, seconds(t0));
+            std::printf("%-32s %-15s %6ld %6ld %9s %7ld %10.3f\n", std::filesystem::path(file).stem().c_str(),
+                        (std::string(method) + (tryHard ? " --tryhard" : "")).c_str(), static_cast<long>(r.lfr.order()),
+                        r.proof->largestBits, r.proof->proved ? "yes" : "no", r.proof->points, seconds(t0));
         } catch (const lfrc::Error& e) {
             std::printf("%-32s failed: %s\n", std::filesystem::path(file).stem().c_str(), e.what());
         }

@@ -1,6 +1,8 @@
 // Method best (realize/driver/best.cpp): multi-start n-D reduction and the deep search.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "tests/support.hpp"
 
 #include "realize/driver/best.hpp"
@@ -76,6 +78,12 @@ TEST_CASE("best: starting points and their forms", "[realize][best]") {
     // n-D reduction of every node (the blocks reduced, then stacked and reduced again).
     CHECK(blocks == 2 * 7 * 2);
     CHECK(beams == kDeepBeam - 1);  // etd
+    // --exact (rank tolerance 0): no start reduces its nodes numerically.
+    reduce::PassOptions exact = pass;
+    exact.svdTolerance = 0;
+    const auto exactStarts = startingPoints(m, exact, true);
+    CHECK(std::none_of(exactStarts.begin(), exactStarts.end(), [](const auto& s) { return s.reduceNodes; }));
+    CHECK(exactStarts.size() == deep.size() - 2 * 7);
     for (const auto& start : deep) {
         INFO(start.method << " " << start.choice);
         const reduce::Rewritten r = startingForm(m, pass, start);

@@ -68,8 +68,11 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
         for (const auto& method : methods())
             if (method.rewrite && !method.entrywise && !isBest(method)) {
                 sources.emplace_back();
+                // --exact (rank tolerance 0) realizes forms in rationals, without the numerical
+                // reduction at every node: its starts would be scored by an order it cannot give.
                 for (bool reduceNodes : {false, true})
-                    sources.back().push_back({method.name, -1, false, 0, blocks, false, reduceNodes});
+                    if (!reduceNodes || options.svdTolerance > 0)
+                        sources.back().push_back({method.name, -1, false, 0, blocks, false, reduceNodes});
             }
     }
     std::size_t longest = 0;
