@@ -416,16 +416,23 @@ ApproximationChoice lowestOrderWithin(const Lfr& exact, const cas::Model& model,
 }
 }  // namespace
 
+// --exact --normalize --minimize nd: above this order the LFR is reduced before its exact
+// normalization too (the dense rational solve of Lemma 2.8 takes seconds from about 500 on).
+constexpr Index kExactNormalizationOrder = 500;
+
 void finishRealization(const cas::Model& model, const RealizeOptions& options, RealizeResult& result,
                        double secondsSoFar) {
     const auto start = std::chrono::steady_clock::now();
     result.normalized = options.normalize || options.normalizeFirst;
     const Minimization how = parseMinimization(options.minimize);
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
-    if (options.normalize && result.exact && how.kind == Minimization::Kind::Nd) {
-        // In rationals there is no scaling to protect: the n-D reduction runs before Lemma 2.8 too,
-        // so that its dense exact solve is of the reduced order (generic's `none`, 1091: 50 s -> 0.1 s),
-        // and after it (below). The LFR before the minimization is reported as the double path has it.
+    if (options.normalize && result.exact && how.kind == Minimization::Kind::Nd &&
+        result.exact->n() > kExactNormalizationOrder) {
+        // A large LFR in rationals: the n-D reduction runs before Lemma 2.8 too (no scaling to
+        // protect), so that its dense exact solve is of the reduced order (generic's `none`, 1091:
+        // 50 s -> 0.1 s), and after it (below). (Not below that order: the reduction is not
+        // canonical, and on the normalized LFR it can go lower: a29 `written` 21, reduced first 24.)
+        // The LFR before the minimization is reported as the double path has it.
         result.lfr = normalize(result.lfr, normalizationMaps(model));
         result.exact = normalize(minimizeNd(*result.exact), exactNormalizationMaps(model));
     } else if (options.normalize && result.exact) {
