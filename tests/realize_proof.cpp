@@ -79,8 +79,7 @@ TEST_CASE("exactly: what cannot be done in rationals is refused by name", "[real
     CHECK_THROWS_WITH(exactly("belcastro_generic", "vs_etd", false, "1d"), Catch::Contains("--minimize none or nd"));
 }
 
-TEST_CASE("descriptor systems exactly: proved in 1/s and the parameters, a wrong entry refuted",
-          "[realize][exact]") {
+TEST_CASE("descriptor systems exactly: proved in 1/s and the parameters, a wrong entry refuted", "[realize][exact]") {
     for (const std::string example : {"hecker_roll_descriptor", "hecker_single_track_descriptor"}) {
         for (bool normalize : {false, true}) {
             INFO(example << " normalized " << normalize);
