@@ -191,6 +191,11 @@ TEST_CASE("realize --exact prints M in rationals and the proof; refuses what it 
     CHECK_THAT(summary.output,
                Catch::Contains("exact     M in rationals") &&
                    Catch::Contains("proved: Fu(M, Delta) = G exactly at every point of a grid of 4752"));
+    // --no-timing: the proof's line has no seconds, the summary is the same bytes on every run.
+    const std::string untimed = "realize " + lfrc::test::examplePath("hecker_rcam_a29") + " --exact --no-timing";
+    const Run once = program(untimed), twice = program(untimed);
+    CHECK_THAT(once.output, Catch::Contains("make a proof\n"));
+    CHECK(once.output == twice.output);
     const Run numerical = program("realize " + lfrc::test::examplePath("belcastro_generic") + " -m nasa --exact");
     CHECK(numerical.status == 1);
     CHECK_THAT(numerical.output, Catch::Contains("nasa is a numerical method"));

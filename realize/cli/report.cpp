@@ -85,15 +85,16 @@ std::string seconds(double s) {
     return text;
 }
 
-std::string exactLine(const Proof& proof) {
+// timing false (--no-timing): without the proof's seconds, so the line is the same on every run.
+std::string exactLine(const Proof& proof, bool timing) {
     std::string grid;
     for (std::size_t i = 0; i < proof.gridSizes.size(); ++i)
         grid += (i ? " x " : "") + std::to_string(proof.gridSizes[i]);
     const std::string bits = "M in rationals (entries up to " + std::to_string(proof.largestBits) + " bits); ";
     if (proof.proved)
         return bits + "proved: Fu(M, Delta) = G exactly at every point of a grid of " + std::to_string(proof.points) +
-               " (" + (grid.empty() ? "1" : grid) + ") rational points, which their degrees make a proof (" +
-               seconds(proof.seconds) + " s)";
+               " (" + (grid.empty() ? "1" : grid) + ") rational points, which their degrees make a proof" +
+               (timing ? " (" + seconds(proof.seconds) + " s)" : "");
     return bits + "not proved (" + proof.failure + ")";
 }
 }  // namespace
@@ -224,7 +225,7 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
     if (result.check.passed)
         os << "verified  relative error within the tolerance " << cas::scientific(result.check.tolerance) << "\n";
     else os << "FAILED    " << result.check.failure << "\n";
-    if (result.proof) os << "exact     " << exactLine(*result.proof) << "\n";
+    if (result.proof) os << "exact     " << exactLine(*result.proof, options.timing) << "\n";
     if (!result.minimizationNote.empty()) os << "note      " << result.minimizationNote << "\n";
     if (!result.approximationNote.empty()) os << "approx    " << result.approximationNote << "\n";
     if (!result.methodNote.empty()) os << "numerics  " << result.methodNote << "\n";
