@@ -102,25 +102,35 @@ std::pair<unsigned, unsigned> formSize(const Form& form) {
     return {0, 0};
 }
 
-std::vector<long> writtenOrder(const ex& e, const std::vector<symbol>& parameters) {
-    std::vector<long> order(parameters.size(), 0);
+namespace {
+// The written order of e, times `weight`, added to `order` (one vector for the whole walk: it runs
+// for every candidate of every search). Symbols compared by is_equal: `==` builds a relational.
+void addWrittenOrder(const ex& e, const std::vector<symbol>& parameters, long weight, std::vector<long>& order) {
+    if (is_exactly_a<numeric>(e)) return;
     if (is_a<symbol>(e)) {
         for (std::size_t i = 0; i < parameters.size(); ++i)
-            if (parameters[i] == e) order[i] = 1;
-        return order;
+            if (e.is_equal(parameters[i])) order[i] += weight;
+        return;
     }
-    if (is_a<numeric>(e)) return order;
-    long factor = 1;
     if (is_a<power>(e)) {
-        factor = std::labs(ex_to<numeric>(e.op(1)).to_long());
-        order = writtenOrder(e.op(0), parameters);
-        for (auto& o : order) o *= factor;
-        return order;
+        addWrittenOrder(e.op(0), parameters, weight * std::labs(ex_to<numeric>(e.op(1)).to_long()), order);
+        return;
     }
-    for (const auto& operand : e) {
-        auto part = writtenOrder(operand, parameters);
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] += part[i];
-    }
+    for (const auto& operand : e) addWrittenOrder(operand, parameters, weight, order);
+}
+
+void addWrittenOrder(const Form& form, const std::vector<symbol>& parameters, long weight, std::vector<long>& order) {
+    if (form.kind == Form::Kind::ScalarIdentity) weight *= form.size;
+    if (form.kind == Form::Kind::Entries)
+        for (unsigned k = 0; k < form.entries.nops(); ++k)
+            addWrittenOrder(form.entries.op(k), parameters, weight, order);
+    for (const auto& part : form.parts) addWrittenOrder(part, parameters, weight, order);
+}
+}  // namespace
+
+std::vector<long> writtenOrder(const ex& e, const std::vector<symbol>& parameters) {
+    std::vector<long> order(parameters.size(), 0);
+    addWrittenOrder(e, parameters, 1, order);
     return order;
 }
 
@@ -136,16 +146,7 @@ long totalWrittenOrder(const Form& form, const std::vector<symbol>& parameters) 
 
 std::vector<long> writtenOrder(const Form& form, const std::vector<symbol>& parameters) {
     std::vector<long> order(parameters.size(), 0);
-    auto accumulate = [&](const std::vector<long>& part) {
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] += part[i];
-    };
-    if (form.kind == Form::Kind::Entries) {
-        for (unsigned i = 0; i < form.entries.rows(); ++i)
-            for (unsigned j = 0; j < form.entries.cols(); ++j) accumulate(writtenOrder(form.entries(i, j), parameters));
-    }
-    for (const auto& part : form.parts) accumulate(writtenOrder(part, parameters));
-    if (form.kind == Form::Kind::ScalarIdentity)
-        for (auto& o : order) o *= form.size;
+    addWrittenOrder(form, parameters, 1, order);
     return order;
 }
 

@@ -5,10 +5,12 @@
 #include "reduce/lht.hpp"
 
 #include <algorithm>
-#include <limits>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <optional>
+#include <unordered_map>
 
 #include "cas/error.hpp"
 #include "reduce/horner.hpp"
@@ -87,31 +89,27 @@ LineMetrics lineReductions(const TermMatrix& m, unsigned variable, bool row, uns
     out.index = index;
     const unsigned length = row ? m.cols : m.rows;
     auto entryOf = [&](unsigned k) -> const Terms& { return m.entries[row ? index * m.cols + k : k * m.cols + index]; };
-    long terms = 0;
-    int lowest = std::numeric_limits<int>::max();
+    // The line's exponents, highest first: the terms kept by a factor f are then a prefix.
+    thread_local std::vector<int> exponents;
+    exponents.clear();
     for (unsigned k = 0; k < length; ++k)
-        for (const auto& t : entryOf(k)) {
-            const int e = exponentOf(t, variable);
-            out.sigma += e;
-            lowest = std::min(lowest, e);
-            ++terms;
-        }
+        for (const auto& t : entryOf(k)) exponents.push_back(exponentOf(t, variable));
+    out.sigma = std::accumulate(exponents.begin(), exponents.end(), 0L);
     if (out.sigma == 0) return out;
-    out.fac = lowest;
-    out.red = (terms - 1) * lowest;
-    for (unsigned k = 0; k < length; ++k)
-        for (const auto& candidate : entryOf(k)) {
-            const int f = exponentOf(candidate, variable);
-            if (f <= 0) continue;
-            long kept = 0;
-            for (unsigned l = 0; l < length; ++l)
-                for (const auto& t : entryOf(l)) kept += exponentOf(t, variable) >= f;
-            const long value = (kept - 1) * f;
-            if (value > out.redPossible || (value == out.redPossible && value > 0 && f < out.facPossible)) {
-                out.redPossible = value;
-                out.facPossible = f;
-            }
+    std::sort(exponents.begin(), exponents.end(), std::greater<>());
+    const long terms = static_cast<long>(exponents.size());
+    out.fac = exponents.back();
+    out.red = (terms - 1) * out.fac;
+    for (long k = 0; k < terms && exponents[k] > 0;) {
+        const int f = exponents[k];
+        while (k < terms && exponents[k] == f) ++k;  // k: the terms with exponent >= f
+        const long value = (k - 1) * f;
+        // Ties to the smaller f, which comes later.
+        if (value > 0 && value >= out.redPossible) {
+            out.redPossible = value;
+            out.facPossible = f;
         }
+    }
     return out;
 }
 
@@ -163,17 +161,17 @@ TermMatrix affineFactor(const TermMatrix& m, unsigned variable, Direction direct
 // every exponent is zero.
 std::optional<Form> diagonalFactor(const std::vector<std::vector<int>>& exponents,
                                    const std::vector<symbol>& parameters) {
-    bool any = false;
+    const bool any = std::any_of(exponents.begin(), exponents.end(), [](const std::vector<int>& line) {
+        return std::any_of(line.begin(), line.end(), [](int e) { return e != 0; });
+    });
+    if (!any) return std::nullopt;
     matrix d(static_cast<unsigned>(exponents.size()), static_cast<unsigned>(exponents.size()));
     for (unsigned k = 0; k < exponents.size(); ++k) {
         ex monomial = 1;
-        for (std::size_t p = 0; p < parameters.size(); ++p) {
-            monomial *= pow(parameters[p], exponents[k][p]);
-            any |= exponents[k][p] != 0;
-        }
+        for (std::size_t p = 0; p < parameters.size(); ++p)
+            if (exponents[k][p] != 0) monomial *= pow(parameters[p], exponents[k][p]);
         d(k, k) = monomial;
     }
-    if (!any) return std::nullopt;
     return Form::ofEntries(d);
 }
 
@@ -349,6 +347,10 @@ std::vector<std::vector<bool>> sumDecomposition(const TermMatrix& m, std::vector
 }
 
 namespace {
+// The decomposition of one matrix, its sub-matrices' taken from `within` where known.
+Form decomposedTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const LhtTies& ties, LhtMemo& within);
+Form cachedTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const LhtTies& ties, LhtMemo& within);
+
 // The nesting of (2) at one level: (constants +) L inner R.
 Form assembled(const TermMatrix& constants, const std::vector<std::vector<int>>& left, Form inner,
                const std::vector<std::vector<int>>& right, const std::vector<symbol>& parameters) {
@@ -362,14 +364,16 @@ Form assembled(const TermMatrix& constants, const std::vector<std::vector<int>>&
 }
 
 // DECOMPOSITION-LIST and SUM-DECOMP on the factored matrix: M_bar = M_A + M_B, the primary first.
-Form decomposedSum(const TermMatrix& current, const std::vector<symbol>& parameters, const LhtTies& ties) {
+Form decomposedSum(const TermMatrix& current, const std::vector<symbol>& parameters, const LhtTies& ties,
+                   LhtMemo& within) {
     const auto list = decompositionList(current, ties);
     if (list.empty()) return leaf(current, parameters);
     const auto primary = sumDecomposition(current, list, ties);
     const TermMatrix A = selectTerms(current, primary, true), B = selectTerms(current, primary, false);
     if (A.isZero()) return leaf(current, parameters);
     if (!B.isZero())
-        return Form::combine(Form::Kind::Sum, {lhtTerms(A, parameters, ties), lhtTerms(B, parameters, ties)});
+        return Form::combine(Form::Kind::Sum,
+                             {cachedTerms(A, parameters, ties, within), cachedTerms(B, parameters, ties, within)});
     // The first line factorizes whole but its direction lost to the other: factor it now.
     const LineMetrics& first = list.front();
     std::vector<std::vector<int>> factors(first.row ? current.rows : current.cols,
@@ -378,13 +382,23 @@ Form decomposedSum(const TermMatrix& current, const std::vector<symbol>& paramet
         affineFactor(current, first.variable, first.row ? Direction::Rows : Direction::Columns, factors);
     const auto diagonal = diagonalFactor(factors, parameters);
     LFRC_ASSERT(diagonal.has_value(), "a whole line with red_pos > 0 factorizes");
-    const Form rest = lhtTerms(factored, parameters, ties);
+    const Form rest = cachedTerms(factored, parameters, ties, within);
     return first.row ? Form::combine(Form::Kind::Product, {*diagonal, rest})
                      : Form::combine(Form::Kind::Product, {rest, *diagonal});
 }
 }  // namespace
 
-Form lhtTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const LhtTies& ties) {
+Form lhtTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const LhtTies& ties, LhtMemo* memo) {
+    if (memo)
+        if (const Form* known = memo->find(m, ties)) return *known;
+    LhtMemo within;  // the full previews meet the same sub-matrices again and again
+    Form out = decomposedTerms(m, parameters, ties, within);
+    if (memo) memo->add(m, ties, out);
+    return out;
+}
+
+namespace {
+Form decomposedTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const LhtTies& ties, LhtMemo& within) {
     // SYMBOLIC-COEFF / CONSTANT-COEFF: constant terms cost no order and block factorizations.
     std::vector<std::vector<bool>> symbolic(m.entries.size());
     for (unsigned e = 0; e < m.entries.size(); ++e)
@@ -405,7 +419,7 @@ Form lhtTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const 
             for (Direction d : {Direction::Rows, Direction::Columns}) {
                 auto l = left, r = right;
                 const TermMatrix factored = affineFactor(current, v, d, d == Direction::Rows ? l : r);
-                Form whole = assembled(constants, l, lhtTerms(factored, parameters, deeper), r, parameters);
+                Form whole = assembled(constants, l, cachedTerms(factored, parameters, deeper, within), r, parameters);
                 const long order = totalWrittenOrder(whole, parameters);
                 if (!best || order < bestOrder) best = std::move(whole), bestOrder = order;
             }
@@ -414,7 +428,84 @@ Form lhtTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const 
         const Direction d = affineDirection(current, v, ties);
         if (d != Direction::None) current = affineFactor(current, v, d, d == Direction::Rows ? left : right);
     }
-    return assembled(constants, left, decomposedSum(current, parameters, ties), right, parameters);
+    return assembled(constants, left, decomposedSum(current, parameters, ties, within), right, parameters);
+}
+
+Form cachedTerms(const TermMatrix& m, const std::vector<symbol>& parameters, const LhtTies& ties, LhtMemo& within) {
+    if (const Form* known = within.find(m, ties)) return *known;
+    Form out = decomposedTerms(m, parameters, ties, within);
+    within.add(m, ties, out);
+    return out;
+}
+
+// A term matrix and ties in a few flat arrays (the matrices are mostly empty cells): sizes, ties,
+// then per non-zero entry its index, term count and the terms' exponents; the coefficients apart.
+struct MemoKey {
+    std::vector<long> shape;
+    std::vector<ex> coefficients;
+    MemoKey(const TermMatrix& m, const LhtTies& ties) {
+        shape = {m.rows, m.cols, ties.fullPreviews, ties.previewColumnsFirst};
+        shape.insert(shape.end(), ties.variableRank.begin(), ties.variableRank.end());
+        for (std::size_t k = 0; k < m.entries.size(); ++k) {
+            if (m.entries[k].empty()) continue;
+            shape.push_back(static_cast<long>(k));
+            shape.push_back(static_cast<long>(m.entries[k].size()));
+            for (const auto& t : m.entries[k]) {
+                shape.insert(shape.end(), t.exponents.begin(), t.exponents.end());
+                coefficients.push_back(t.coefficient);
+            }
+        }
+    }
+};
+struct MemoKeyHash {
+    std::size_t operator()(const MemoKey& k) const {
+        std::size_t h = 0;
+        auto mix = [&h](std::size_t x) { h ^= x + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
+        for (long x : k.shape) mix(static_cast<std::size_t>(x));
+        for (const auto& c : k.coefficients) mix(c.gethash());
+        return h;
+    }
+};
+struct MemoKeyEqual {
+    bool operator()(const MemoKey& a, const MemoKey& b) const {
+        return a.shape == b.shape &&
+               std::equal(a.coefficients.begin(), a.coefficients.end(), b.coefficients.begin(), b.coefficients.end(),
+                          [](const ex& x, const ex& y) { return x.is_equal(y); });
+    }
+};
+}  // namespace
+
+struct LhtMemo::Table {
+    std::mutex lock;  // a search may score candidates from more than one thread
+    std::unordered_map<MemoKey, Form, MemoKeyHash, MemoKeyEqual> forms;
+    std::size_t cells = 0;  // of the keys and forms held
+};
+LhtMemo::LhtMemo() : table_(std::make_unique<Table>()) {}
+LhtMemo::~LhtMemo() = default;
+
+const Form* LhtMemo::find(const TermMatrix& m, const LhtTies& ties) const {
+    const std::lock_guard<std::mutex> guard(table_->lock);
+    const auto it = table_->forms.find(MemoKey(m, ties));
+    return it == table_->forms.end() ? nullptr : &it->second;
+}
+
+namespace {
+// What a form holds, in matrix cells (expressions, doubles, rationals): the memo's measure of size.
+std::size_t formCells(const Form& form) {
+    std::size_t cells = form.entries.nops() + static_cast<std::size_t>(form.constant.size()) +
+                        (form.exactConstant ? static_cast<std::size_t>(form.exactConstant->size()) : 0);
+    for (const auto& part : form.parts) cells += formCells(part);
+    return cells;
+}
+}  // namespace
+
+void LhtMemo::add(const TermMatrix& m, const LhtTies& ties, const Form& form) {
+    const std::lock_guard<std::mutex> guard(table_->lock);
+    MemoKey key(m, ties);
+    const std::size_t cells = key.shape.size() + key.coefficients.size() + formCells(form);
+    if (table_->cells + cells > kLhtMemoCells) return;
+    table_->cells += cells;
+    table_->forms.emplace(std::move(key), form);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 // A negative power is a variable of its own (delta^-1 as delta-hat): variable 2p is delta_p, 2p+1
 // its reciprocal (the layout of reduce/vs.hpp).
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -67,9 +68,32 @@ std::vector<LineMetrics> decompositionList(const TermMatrix& m, const LhtTies& t
 std::vector<std::vector<bool>> sumDecomposition(const TermMatrix& m, std::vector<LineMetrics> list,
                                                 const LhtTies& ties = {});
 
+// Decompositions made, by term matrix and ties: vs_lht's splits and chains meet the same factors,
+// and the full previews of one decomposition the same sub-matrices, again and again
+// (belcastro_generic's vs_lht made 19219 decompositions, 2276 of them distinct). A cache held for one
+// decomposition or one search; it never changes a result. It holds at most kLhtMemoCells matrix
+// cells (keys and forms), then adds no more: a form is dense, and RCAM S's vs_lht, all its
+// sub-matrices in one memo, would hold 86 million cells.
+constexpr std::size_t kLhtMemoCells = std::size_t{1} << 24;
+class LhtMemo {
+public:
+    LhtMemo();
+    ~LhtMemo();
+    LhtMemo(const LhtMemo&) = delete;
+    LhtMemo& operator=(const LhtMemo&) = delete;
+    const Form* find(const TermMatrix& m, const LhtTies& ties) const;
+    void add(const TermMatrix& m, const LhtTies& ties, const Form& form);
+
+private:
+    struct Table;
+    std::unique_ptr<Table> table_;
+};
+
 // The whole decomposition of a Laurent term matrix; leaves are realized as written or, when
 // smaller, in Horner form with the HORNER-ORDERING of the matrix (by red_pos along rows and columns).
-Form lhtTerms(const TermMatrix& m, const std::vector<GiNaC::symbol>& parameters, const LhtTies& ties = {});
+// `memo`: whole matrices decomposed before (a search's); the sub-matrices are cached for this call.
+Form lhtTerms(const TermMatrix& m, const std::vector<GiNaC::symbol>& parameters, const LhtTies& ties = {},
+              LhtMemo* memo = nullptr);
 
 // Method `lht`: rational matrices through the smaller of a left and a right polynomial fraction.
 Rewritten lht(const GiNaC::matrix& m, const PassOptions& options);

@@ -275,7 +275,7 @@ Form splitTerms(const TermMatrix& m, const Split& split, const std::vector<symbo
 }
 
 Form variableSplitting(const matrix& m, const Split& split, const std::vector<symbol>& parameters, double tolerance,
-                       FactorMethod factors, int beam) {
+                       FactorMethod factors, int beam, LhtMemo* memo) {
     // Rational matrices through a polynomial fraction whose [N D] or [N; D] is split.
     return rationalDecomposition(m, parameters, false, [&](const TermMatrix& t) {
         if (factors == FactorMethod::Lht)
@@ -283,7 +283,7 @@ Form variableSplitting(const matrix& m, const Split& split, const std::vector<sy
             return splitTerms(t, split, parameters, [&](const TermMatrix& f) {
                 LhtTies ties;
                 ties.fullPreviews = kLhtFullPreviews;
-                return lhtTerms(f, parameters, ties);
+                return lhtTerms(f, parameters, ties, memo);
             });
         return splitTerms(t, split, parameters, DecompositionOptions{true, true, tolerance, true, beam});
     });
@@ -294,8 +294,10 @@ namespace {
 // written order of their forms.
 SearchSpace splitSpace(const matrix& m, const PassOptions& options, FactorMethod factors,
                        std::function<Split(long)> splitOf, long count, unsigned long long skipped) {
-    auto formOf = [m, options, splitOf, factors](long k) {
-        return variableSplitting(m, splitOf(k), options.parameters, options.svdTolerance, factors, options.beam);
+    // The splits and chains share factors: their LHT decompositions are made once.
+    auto formOf = [m, options, splitOf, factors, memo = std::make_shared<LhtMemo>()](long k) {
+        return variableSplitting(m, splitOf(k), options.parameters, options.svdTolerance, factors, options.beam,
+                                 memo.get());
     };
     SearchSpace space;
     space.candidates = count;

@@ -54,9 +54,13 @@ std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals); 
 // pre-processing of [Marcos et al., §2.1, footnote 3]).
 enum class FactorMethod { Etd, Lht };
 
-// G = V U for one split, row- or column-wise (the smaller), each factor by `factors`.
+class LhtMemo;
+
+// G = V U for one split, row- or column-wise (the smaller), each factor by `factors`; the LHT's
+// decompositions cached in `memo` when given (a search's splits share it).
 Form variableSplitting(const GiNaC::matrix& m, const Split& split, const std::vector<GiNaC::symbol>& parameters,
-                       double tolerance = cas::kSvdTolerance, FactorMethod factors = FactorMethod::Etd, int beam = 1);
+                       double tolerance = cas::kSvdTolerance, FactorMethod factors = FactorMethod::Etd, int beam = 1,
+                       LhtMemo* memo = nullptr);
 
 // Method `vs_etd`: the split of options.split, or the best split of the parameters (each with its
 // reciprocal), searched in this process.

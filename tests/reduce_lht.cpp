@@ -149,3 +149,28 @@ TEST_CASE("compare ranks rows by --objective: the order, the largest block or we
     CHECK(bad.status == 1);
     CHECK_THAT(bad.output, Catch::Contains("'q=1' is not PARAMETER=WEIGHT"));
 }
+
+TEST_CASE("lht: the memo of decompositions changes no result", "[reduce][lht]") {
+    // vs_lht's splits share it; the full previews meet the same sub-matrices within one decomposition.
+    for (const char* name : {"marcos_lht_ex3", "hecker_rcam_a29", "belcastro_missile"}) {
+        INFO(name);
+        const Example e = load(name);
+        reduce::LhtTies ties;
+        ties.fullPreviews = reduce::kLhtFullPreviews;
+        const reduce::Form plain = reduce::lhtTerms(e.terms, e.symbols, ties);
+        reduce::LhtMemo memo;
+        CHECK(memo.find(e.terms, ties) == nullptr);
+        const reduce::Form first = reduce::lhtTerms(e.terms, e.symbols, ties, &memo);
+        REQUIRE(memo.find(e.terms, ties) != nullptr);
+        const reduce::Form again = reduce::lhtTerms(e.terms, e.symbols, ties, &memo);
+        for (const reduce::Form* f : {&first, &again}) {
+            CHECK(reduce::describe(*f) == reduce::describe(plain));
+            CHECK(reduce::writtenOrder(*f, e.symbols) == reduce::writtenOrder(plain, e.symbols));
+            CHECK((reduce::formMatrix(*f).sub(reduce::formMatrix(plain))).expand().is_zero_matrix());
+        }
+        // Other ties are another decomposition.
+        reduce::LhtTies columns = ties;
+        columns.previewColumnsFirst = true;
+        CHECK(memo.find(e.terms, columns) == nullptr);
+    }
+}
