@@ -43,6 +43,9 @@ struct PassOptions {
     long searchBudget = 0;    // --budget: of a search the pass runs itself beyond its own (best's deep starts)
     int beam = 1;             // --beam: the ETD's steps tried at each of its first decisions
     bool exhaustive = false;  // --exhaustive: the ETD tries every step, cut by a lower bound
+    // best beside every other method's row (compare): without the starts those rows compute, each
+    // method's own form and its search (as far as the budget takes it); the table takes the lowest.
+    bool besideMethodRows = false;
 };
 
 // What the ETD's exhaustive search tried (--exhaustive).

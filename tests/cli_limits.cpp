@@ -210,16 +210,17 @@ TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli]
     // The rows of none, written and morton on x^1000 + x y^500 + 1 spend 10 s in the n-D reduction of
     // their order 1501 outside any search: their workers are ended kInterruptGrace (2 s) after Ctrl-C
     // (such rows were waited for, over 200 s; x^60 + y^60 was one until factor() was no longer called
-    // on forms at their floor).
+    // on forms at their floor). The eight rows before morton's take about 1 s each (their checks and
+    // their LFRs of order 1500 sent back as text); Ctrl-C after 7 s.
     const std::string out = "/tmp/lfrc-limits-interrupt-rows.txt";
     const std::string model =
         writeFile("x1000y500.json", "{\"parameters\": [\"x\", \"y\"], \"matrix\": [[\"x^1000 + y^500*x + 1\"]]}");
     const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --workers 2 " + model + " > " + out +
-                                " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
+                                " 2>&1 & p=$!; sleep 7; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
     const auto start = std::chrono::steady_clock::now();
     REQUIRE(std::system(command.c_str()) == 0);
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
-    // Exit 0 with the rows done; 130 only where none was done in those 2 s (the sanitizer build).
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(13));
+    // Exit 0 with the rows done; 130 only where none was done in those 7 s (the sanitizer build).
     CHECK_THAT(lfrc::test::readFile(out),
                Catch::Contains("its worker did not stop within 2 s") &&
                    (Catch::Contains("status=0") ||

@@ -91,3 +91,33 @@ TEST_CASE("best: starting points and their forms", "[realize][best]") {
         CHECK(reducedOrder(r.form, pass, start.reduceNodes) <= reduce::totalWrittenOrder(r.form, pass.parameters));
     }
 }
+
+TEST_CASE("best beside the method rows (compare): no start another row computes", "[realize][best]") {
+    const cas::Model model = test::example("marcos_lht_ex3");
+    const RealizeOptions options;
+    reduce::PassOptions pass = passOptions(model, options);
+    const GiNaC::matrix m = model.matrix();
+    pass.searchBudget = 16;
+    const auto deep = startingPoints(m, pass, true);
+    pass.besideMethodRows = true;
+    const auto beside = startingPoints(m, pass, true);
+    CHECK(beside.size() < deep.size());
+    // lht's 24 tie-breaks: its row scores the first 1 + 16, best the rest.
+    long lhtStarts = 0;
+    for (const auto& start : beside) {
+        INFO(start.method << " " << start.choice);
+        CHECK_FALSE(start.tryHard);  // each per-entry search is its method's row
+        const bool plain =
+            start.choice < 0 && start.beam == 0 && !start.exhaustive && start.blocks == StartingPoint::Blocks::Whole;
+        CHECK_FALSE(plain);  // each method's own form is its row
+        if (start.method == "lht" && start.blocks == StartingPoint::Blocks::Whole) {
+            CHECK(start.choice >= 17);
+            ++lhtStarts;
+        }
+    }
+    CHECK(lhtStarts == 24 - 17);
+    // compare --deep: the rows search whole, best keeps its own kinds of start only.
+    pass.searchBudget = 0;
+    for (const auto& start : startingPoints(m, pass, true))
+        CHECK((start.beam > 0 || start.exhaustive || start.blocks != StartingPoint::Blocks::Whole));
+}

@@ -1,7 +1,6 @@
 #include "realize/driver/best.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -15,7 +14,7 @@
 namespace lfrc::realize {
 
 namespace {
-bool isBest(const Method& method) { return std::strcmp(method.name, "best") == 0; }
+bool isBest(const Method& method) { return method.multiStart; }
 
 // What a starting point chose, for the report: "vs_etd, split Xcg,Zcg/m,V".
 std::string describeStart(const StartingPoint& start, const reduce::PassChoices& choices) {
@@ -40,7 +39,7 @@ std::string describeStart(const StartingPoint& start, const reduce::PassChoices&
 std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::PassOptions& options, bool deep) {
     std::vector<StartingPoint> points;
     for (const auto& method : methods())
-        if (method.rewrite && !isBest(method)) points.push_back({method.name});
+        if (method.rewrite && !isBest(method) && !options.besideMethodRows) points.push_back({method.name});
     if (!deep) return points;
     // The deep search's sources, each a list of starts; taken in turns (the first of each list, then
     // the second, ...), so that a search cut by a budget has tried every kind of start.
@@ -49,9 +48,14 @@ std::vector<StartingPoint> startingPoints(const GiNaC::matrix& m, const reduce::
         if (!method.rewrite || !method.search || isBest(method)) continue;
         const reduce::SearchSpace space = method.search(m, options);
         sources.emplace_back();
-        if (space.groups != 1) sources.back().push_back({method.name, -1, true});
-        else
-            for (long k = 0; k < space.candidates; ++k) sources.back().push_back({method.name, k});
+        if (space.groups != 1) {
+            if (!options.besideMethodRows) sources.back().push_back({method.name, -1, true});
+            continue;
+        }
+        // Beside the method's row: the candidates its search leaves unscored under the budget.
+        const long scoredByRow =
+            options.besideMethodRows ? reduce::budgeted(space, options.searchBudget).candidates : 0;
+        for (long k = scoredByRow; k < space.candidates; ++k) sources.back().push_back({method.name, k});
     }
     // The ETD's choices: its beams, on the methods whose search is not already over their splits.
     for (const auto& method : methods()) {
@@ -196,6 +200,7 @@ reduce::SearchSpace scoredByReducedOrder(reduce::SearchSpace space, const reduce
 }
 
 reduce::Rewritten best(const GiNaC::matrix& m, const reduce::PassOptions& options) {
+    LFRC_ASSERT(!options.besideMethodRows, "best beside the other rows is its deep search (their forms are the rows)");
     const auto starts = startForms(m, options, false);
     starts->forms.resize(starts->points.size());
     const reduce::SearchSpace space = startSpace(starts, false);

@@ -22,6 +22,7 @@ RealizeOptions rowOptions(const Method& method, const CompareOptions& options) {
     o.tryHard = !options.quick && method.accepts(kTakesTryHard);
     o.search = options.search;
     o.allowPoles = true;  // the box was checked for poles once, before the rows
+    o.besideMethodRows = o.tryHard && method.multiStart;
     return o;
 }
 
@@ -36,6 +37,8 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
     RealizeOptions o = rowOptions(method, options);
     o.knownLowerBound = lowerBound;
     row.tryHard = o.tryHard;
+    // best without --tryhard starts from the other methods' forms only: the other rows are its starts.
+    if (method.multiStart && !o.tryHard) return row;
     try {
         row.result = route ? linearizeModel(model, *route, {}, o).result : realizeModel(model, o);
     } catch (const std::exception& e) {
@@ -205,6 +208,44 @@ bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& 
     return x < y || (x == y && objective.score(a.unminimized) < objective.score(b.unminimized));
 }
 
+// A multi-start row (best) ran only the starts no other row computes (none without --tryhard): it
+// takes the lowest of its own and the rows of the symbolic methods it starts from, of its route,
+// as its search over all of them would. Its seconds and search summary stay its own.
+void mergeMultiStartRows(Comparison& out, const std::vector<std::string>& labels, const Objective& objective,
+                         std::size_t routes) {
+    const auto& methodList = methods();
+    for (std::size_t k = 0; k < out.rows.size(); ++k) {
+        if (!methodList[k / routes].multiStart) continue;
+        ComparisonRow& row = out.rows[k];
+        long from = -1;
+        for (std::size_t j = 0; j < out.rows.size(); ++j) {
+            const Method& method = methodList[j / routes];
+            if (j % routes != k % routes || method.multiStart || !method.rewrite || !out.rows[j].verified()) continue;
+            const RealizeResult& kept = from >= 0 ? *out.rows[from].result : *row.result;
+            if ((from < 0 && !row.verified()) || betterRow(*out.rows[j].result, kept, objective))
+                from = static_cast<long>(j);
+        }
+        if (from < 0) {
+            if (!row.result && row.failure.empty())
+                row.failure = "no row of the methods it starts from gave a verified LFR";
+            continue;
+        }
+        RealizeResult taken = *out.rows[from].result;
+        taken.method = row.method;
+        taken.choices.start = "the " + labels[from] + " row";
+        if (row.result) {
+            taken.seconds = row.result->seconds;
+            taken.search = row.result->search;
+        } else {
+            taken.seconds = 0;
+            taken.search.reset();
+        }
+        if (!row.failure.empty()) taken.methodNote = "its own starts failed: " + row.failure;
+        row.result = std::move(taken);
+        row.failure.clear();
+    }
+}
+
 }  // namespace
 
 std::string ComparisonRow::label(const std::string& tryHardMark) const {
@@ -342,6 +383,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     for (std::size_t k = 0; k < out.rows.size(); ++k)
         if (!done[k]) out.rows[k].failure = "not run (interrupted)";
     out.interrupted = interrupt.requested();
+    mergeMultiStartRows(out, labels, objective, routes);
     for (std::size_t k = 0; k < out.rows.size(); ++k) {
         const auto& r = out.rows[k].result;
         if (out.rows[k].verified() && (out.best < 0 || betterRow(*r, *out.rows[out.best].result, objective)))

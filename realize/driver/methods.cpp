@@ -52,7 +52,7 @@ const std::vector<Method>& methods() {
         {"best",
          "multi-start: every symbolic method's form, judged by its order after n-D reduction; --tryhard: the deep "
          "search, also every split, chain and tie-break of their searches [Hecker, §5.1, Table 5.8]",
-         kTakesTryHard | kTakesBeam, false, best, bestSearch},
+         kTakesTryHard | kTakesBeam, false, best, bestSearch, nullptr, false, true},
     };
     return list;
 }

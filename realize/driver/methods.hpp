@@ -38,6 +38,9 @@ struct Method {
     reduce::SearchSpaceOf search = nullptr;  // its --tryhard search space
     NumericalMethod numerical = nullptr;     // numerical: matrix -> LFR
     bool entrywise = false;                  // its form is entry by entry (row blocks would give the same)
+    // Its starts are the other methods' forms and searches (best): compare's row of it takes the
+    // lowest of its own further starts and the other rows.
+    bool multiStart = false;
     bool accepts(MethodOption option) const { return (takes & option) != 0; }
 };
 

@@ -206,6 +206,7 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     }
     out.deadline = deadlineOf(options.search);
     out.searchBudget = options.search.budget;
+    out.besideMethodRows = options.besideMethodRows;
     out.beam = options.beam;
     out.exhaustive = options.exhaustive;
     return out;

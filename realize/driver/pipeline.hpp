@@ -49,6 +49,8 @@ struct RealizeOptions {
     // The model's lower bound when the caller has it (compare): a one-group order search stops there;
     // otherwise such a search computes it.
     std::optional<long> knownLowerBound;
+    // best in compare: leaves out the starts the other rows compute (reduce::PassOptions::besideMethodRows).
+    bool besideMethodRows = false;
 };
 
 // One substitution of [Marcos et al., Lemma 2]: the parameter, how often it occurred (its block

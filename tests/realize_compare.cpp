@@ -1,0 +1,54 @@
+// compare (realize/driver/compare.cpp): the rows, the best row beside them, the ranking.
+#include <catch2/catch.hpp>
+
+#include "tests/support.hpp"
+
+#include "realize/driver/compare.hpp"
+
+using namespace lfrc;
+using namespace lfrc::realize;
+
+namespace {
+// The lowest minimized order of the verified rows of symbolic methods other than best.
+long lowestSymbolicRow(const Comparison& table) {
+    long lowest = -1;
+    for (const auto& row : table.rows) {
+        const Method& method = findMethod(row.method);
+        if (!method.rewrite || method.multiStart || !row.verified()) continue;
+        if (lowest < 0 || row.result->lfr.order() < lowest) lowest = row.result->lfr.order();
+    }
+    return lowest;
+}
+
+const ComparisonRow& bestRow(const Comparison& table) {
+    for (const auto& row : table.rows)
+        if (findMethod(row.method).multiStart) return row;
+    FAIL("no best row");
+    return table.rows.front();
+}
+}  // namespace
+
+TEST_CASE("compare: the best row is the lowest of its own starts and the other symbolic rows", "[realize][compare]") {
+    CompareOptions quick;
+    quick.quick = true;
+    quick.search.progress = false;
+    const Comparison a29 = compareMethods(test::example("hecker_rcam_a29"), quick);
+    const ComparisonRow& plain = bestRow(a29);
+    // Without --tryhard best's starts are the other methods' forms, which are the rows: it runs none.
+    REQUIRE(plain.verified());
+    CHECK(plain.result->lfr.order() == lowestSymbolicRow(a29));
+    CHECK(plain.result->lfr.order() == 11);  // Table 5.8's VS+ETD
+    CHECK(plain.result->choices.start == "the vs_etd row");
+    CHECK(plain.result->seconds == 0);
+    // --tryhard: its own starts are those no row computes; the table takes the lowest of both.
+    CompareOptions deep;
+    deep.search.progress = false;
+    const Comparison ex3 = compareMethods(test::example("marcos_lht_ex3"), deep);
+    const ComparisonRow& searched = bestRow(ex3);
+    REQUIRE(searched.verified());
+    REQUIRE(searched.result->search);
+    CHECK(searched.result->search->what == "starting points");
+    CHECK(searched.result->lfr.order() <= lowestSymbolicRow(ex3));
+    CHECK(searched.result->lfr.order() == 8);  // the paper's 8 {3, 4, 1}
+    CHECK(ex3.rows[ex3.best].result->lfr.order() == 8);
+}
