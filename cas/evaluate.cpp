@@ -28,7 +28,7 @@ void CompiledExpression::compile(const ex& e, const std::vector<symbol>& paramet
     }
     if (is_a<symbol>(e)) {
         for (std::size_t i = 0; i < parameters.size(); ++i)
-            if (parameters[i] == e) {
+            if (e.is_equal(parameters[i])) {
                 program_.push_back({Op::Parameter, 0, static_cast<int>(i)});
                 return;
             }

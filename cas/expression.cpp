@@ -1,10 +1,14 @@
 #include "cas/expression.hpp"
 
+#include "cas/memo.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace lfrc::cas {
+
+constexpr std::size_t kFactorMemoEntries = 20000;
 using namespace GiNaC;
 
 namespace {
@@ -61,6 +65,11 @@ Canonical canonical(const ex& e) {
 }
 
 std::string canonicalKey(const ex& e) { return canonical(e).key; }
+
+ex factored(const ex& polynomial) {
+    static ExpressionMemo<ex> memo(kFactorMemoEntries);
+    return memo.get(polynomial, [&] { return factor(polynomial); });
+}
 
 std::vector<ex> sortedOperands(const ex& e) {
     std::vector<std::pair<std::string, ex>> keyed;

@@ -27,6 +27,10 @@ long degreeBound(const GiNaC::ex& e);
 // An upper bound of the number of terms that expanding e can produce (saturates at `cap`).
 double expandedTermBound(const GiNaC::ex& e, double cap = 1e12);
 
+// GiNaC's factor(), cached (cas/memo.hpp): a search factors the same entries for every ordering it
+// tries.
+GiNaC::ex factored(const GiNaC::ex& polynomial);
+
 // The expression printed with exact rationals, operands in canonical order (for --show-form).
 std::string toText(const GiNaC::ex& e);
 

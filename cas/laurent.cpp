@@ -4,6 +4,7 @@
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
+#include "cas/memo.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;
@@ -13,10 +14,11 @@ namespace {
 // Above this many terms an expansion is refused before it starts: its order would be far above any
 // --max-order, and GiNaC would take minutes and gigabytes to expand it ((d1+d2+d3+d4)^225: 2e6 terms).
 constexpr double kMaxExpandedTerms = 1e5;
+constexpr std::size_t kFractionMemoEntries = 20000;
 
 int indexOf(const ex& s, const std::vector<symbol>& parameters) {
     for (std::size_t i = 0; i < parameters.size(); ++i)
-        if (parameters[i] == s) return static_cast<int>(i);
+        if (s.is_equal(parameters[i])) return static_cast<int>(i);
     return -1;
 }
 
@@ -107,7 +109,8 @@ numeric largestCoefficient(const ex& polynomial, const std::vector<symbol>& para
     return largest.is_zero() ? numeric(1) : abs(largest);
 }
 
-Fraction laurentOrFraction(const ex& e, const std::vector<symbol>& parameters) {
+namespace {
+Fraction computedFraction(const ex& e, const std::vector<symbol>& parameters) {
     ex nd = e.normal().numer_denom();
     ex den = nd.op(1);
     LaurentTerm probe;
@@ -116,6 +119,15 @@ Fraction laurentOrFraction(const ex& e, const std::vector<symbol>& parameters) {
     den = expandGuarded(den);
     const numeric scale = largestCoefficient(den, parameters);
     return {expandGuarded(nd.op(0) / scale), expandGuarded(den / scale)};
+}
+}  // namespace
+
+Fraction laurentOrFraction(const ex& e, const std::vector<symbol>& parameters) {
+    // Every pass asks for its entries' fractions, and a search for each of its candidates.
+    static ExpressionMemo<Fraction> memo(kFractionMemoEntries);
+    lst key{e};
+    for (const auto& p : parameters) key.append(p);
+    return memo.get(key, [&] { return computedFraction(e, parameters); });
 }
 
 std::vector<long> orderMetric(const ex& e, const std::vector<symbol>& parameters) {

@@ -30,7 +30,7 @@ ex hornerOfFactors(const ex& p, const Ordering& order) {
     ex whole = hornerPolynomial(p, order, 0);
     if (!p.info(info_flags::polynomial)) return whole;
     if (totalWrittenOrder(whole, order) <= entryOrderFloor(p, order)) return whole;
-    ex factored = factor(p);
+    ex factored = cas::factored(p);
     if (!is_a<mul>(factored) && !is_a<power>(factored)) return whole;
     exvector factors = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
     std::sort(factors.begin(), factors.end(),

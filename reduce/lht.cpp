@@ -525,7 +525,7 @@ LhtTies tiesOf(long k, const std::vector<symbol>& parameters) {
     for (std::size_t p = 0; p < parameters.size(); ++p) {
         std::size_t rank = p;  // beyond the permuted ones: model order
         for (std::size_t r = 0; r < order.size(); ++r)
-            if (order[r] == parameters[p]) rank = r;
+            if (order[r].is_equal(parameters[p])) rank = r;
         ties.variableRank[2 * p] = static_cast<unsigned>(2 * rank);
         ties.variableRank[2 * p + 1] = static_cast<unsigned>(2 * rank + 1);
     }

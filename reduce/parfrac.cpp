@@ -30,7 +30,7 @@ struct FactoredDenominator {
 };
 FactoredDenominator factorDenominator(const ex& denominator, const symbol& x) {
     FactoredDenominator out;
-    const ex factored = factor(denominator);
+    const ex factored = cas::factored(denominator);
     const exvector parts = is_a<mul>(factored) ? exvector(factored.begin(), factored.end()) : exvector{factored};
     for (const auto& f : parts) {
         const ex base = is_a<power>(f) ? f.op(0) : f;

@@ -38,7 +38,7 @@ using NodeReductionOf = std::function<BasicLfr<S>(const BasicLfr<S>&)>;
 
 int parameterOf(const ex& s, const std::vector<symbol>& parameters) {
     for (std::size_t i = 0; i < parameters.size(); ++i)
-        if (parameters[i] == s) return static_cast<int>(i);
+        if (s.is_equal(parameters[i])) return static_cast<int>(i);
     throw InputError("cannot realize: '" + ex_to<symbol>(s).get_name() + "' is not a parameter");
 }
 
