@@ -51,6 +51,11 @@ TEST_CASE("the README's method list is the registry", "[docs]") {
     CHECK(listed == registered);
 }
 
+TEST_CASE("the README names the default method", "[docs]") {
+    CHECK_THAT(readme(), Catch::Contains("realizes a model by the default method, `" +
+                                         std::string(lfrc::realize::kDefaultMethod) + "`"));
+}
+
 TEST_CASE("the README's C++ is the code of the examples", "[docs]") {
     std::string examples;
     for (const auto& entry : std::filesystem::directory_iterator(LFRC_EXAMPLES))
