@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 namespace lfrc::realize {
@@ -48,8 +49,8 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
     return row;
 }
 
-// A row as plain text, to come back from its worker process: numbers in hexadecimal floating
-// point (exact), texts with their length first. Rows made in this process take the same road, so
+// A row as text, to come back from its worker process: numbers in hexadecimal floating point
+// (exact), texts with their length first, M as its bytes. Rows made in this process take the same road, so
 // the table cannot depend on the number of workers. What a row carries: the LFRs, their checks,
 // the notes, the split and parameter order chosen and the search summary (not the rewritten form).
 class RowWriter {
@@ -66,8 +67,9 @@ public:
         integer(a.cols());
         integer(static_cast<long long>(a.blocks().size()));
         for (const auto& b : a.blocks()) integer(b.param), integer(b.size);
-        for (Index j = 0; j < a.M().cols(); ++j)
-            for (Index i = 0; i < a.M().rows(); ++i) number(a.M()(i, j));
+        // M as its bytes: exact, and the worker is a fork of the reader (the same layout). In hexadecimal
+        // text an order-1091 row took a tenth of its time to write and read.
+        text(std::string(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size()));
     }
     void check(const Verification& v) {
         number(v.maxAbsoluteError), number(v.maxRelativeError), integer(v.samples), integer(v.replaced);
@@ -102,8 +104,9 @@ public:
             n += b.size;
         }
         MatrixXd M(n + rows, n + cols);
-        for (Index j = 0; j < M.cols(); ++j)
-            for (Index i = 0; i < M.rows(); ++i) M(i, j) = number();
+        const std::string bytes = text();
+        LFRC_ASSERT(bytes.size() == sizeof(double) * M.size(), "a row's M has its size");
+        std::memcpy(M.data(), bytes.data(), bytes.size());
         return Lfr(std::move(M), std::move(blocks), rows, cols);
     }
     Verification check() {
