@@ -13,6 +13,7 @@
 #include "cas/format.hpp"
 #include "cas/nonlinear.hpp"
 #include "cas/poles.hpp"
+#include "cas/suggest.hpp"
 #include "cas/tolerances.hpp"
 
 namespace lfrc::cas {
@@ -568,29 +569,12 @@ const std::vector<std::string> kParameterKeys{"name", "min", "max", "nominal"};
 const std::vector<std::string> kDefinitionKeys{"name", "value"};
 const std::vector<std::string> kSystemKeys{"E", "A", "B", "C", "D"};
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    std::iota(row.begin(), row.end(), 0);
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
 void checkKeys(const Json& object, const std::vector<std::string>& known, const std::string& where) {
     for (const auto& item : object.items()) {
         const std::string key = item.key();  // a name, not a structured binding: lambdas capture it
         if (std::find(known.begin(), known.end(), key) != known.end()) continue;
         // A known key the unknown one abbreviates ("nom") is the closest; else the fewest edits.
-        auto distance = [&](const std::string& k) { return k.rfind(key, 0) == 0 ? 0 : editDistance(key, k); };
-        const auto closest = std::min_element(known.begin(), known.end(),
-                                              [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+        const auto closest = closestName(key, known);
         std::string known_list;
         for (const auto& k : known) known_list += (known_list.empty() ? "'" : ", '") + k + "'";
         throw InputError(where + ": unknown key '" + key + "' (did you mean '" + *closest + "'? known: " + known_list +

@@ -7,6 +7,7 @@
 
 #include "cas/error.hpp"
 #include "cas/expression.hpp"
+#include "cas/suggest.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;
@@ -253,7 +254,11 @@ private:
         }
         pos_ = after;
         auto found = names_.find(id);
-        if (found == names_.end()) fail("unknown name '" + id + "'", begin);
+        if (found == names_.end()) {
+            std::vector<std::string> known;
+            for (const auto& [name, value] : names_) known.push_back(name);
+            fail("unknown name '" + id + "'" + didYouMean(id, known), begin);
+        }
         return {found->second, begin, pos_};
     }
 

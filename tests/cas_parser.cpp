@@ -2,9 +2,11 @@
 
 #include "cas/error.hpp"
 #include "cas/parser.hpp"
+#include "cas/suggest.hpp"
 
 using namespace GiNaC;
 using lfrc::cas::parseExpression;
+namespace cas = lfrc::cas;
 
 namespace {
 struct Names {
@@ -72,4 +74,16 @@ TEST_CASE("structure is kept as written", "[cas][parser]") {
     ex e = p("(x+y)^5*(x-y)^5");
     CHECK(is_a<mul>(e));  // not expanded
     for (const auto& factor : e) CHECK_FALSE(is_a<add>(factor));
+}
+
+TEST_CASE("suggestions: the closest known name, a prefix first, none when far", "[cas][parser]") {
+    CHECK(cas::editDistance("kitten", "sitting") == 3);
+    CHECK(cas::editDistance("", "abc") == 3);
+    CHECK(cas::closestName("nom", {"name", "nominal", "min"}) == std::string("nominal"));  // a prefix
+    CHECK(cas::closestName("mni", {"name", "nominal", "min"}) == std::string("min"));
+    CHECK_FALSE(cas::closestName("zzzzzz", {"name", "min"}, 2).has_value());
+    CHECK(cas::didYouMean("--metod", {"--method", "--order"}) == " (did you mean '--method'?)");
+    CHECK(cas::didYouMean("q", {"d", "x"}).empty());  // one letter: any other is one edit away
+    CHECK(cas::didYouMean("xyz", {"x"}).empty());
+    CHECK(cas::didYouMean("xx", {"x", "y"}) == " (did you mean 'x'?)");
 }

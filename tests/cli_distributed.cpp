@@ -27,14 +27,14 @@ lfrc::test::ProgramRun underMpirun(int ranks, const std::string& args) {
     return lfrc::test::runCommand(mpirunCommand(ranks, args));
 }
 
-// generic's best --tryhard --beam 3 under mpirun -np 2 (about 10 s: the signal must come before the end,
+// generic's best --tryhard --beam 5 under mpirun -np 2 (about 25 s: the signal must come before the end,
 // and mpirun takes seconds to pass Ctrl-C on), output to `out`, the signal sent to mpirun after 3 s;
 // then `after` (shell). The seconds it took.
 double signalledSearch(const std::string& signal, const std::string& out, const std::string& mpiOptions,
                        const std::string& after) {
     const std::string command =
         "sh -c '" +
-        mpirunCommand(2, "realize " + examplePath("belcastro_generic") + " -m best --tryhard --beam 3", mpiOptions) +
+        mpirunCommand(2, "realize " + examplePath("belcastro_generic") + " -m best --tryhard --beam 5", mpiOptions) +
         " > " + out + " 2>&1 & p=$!; sleep 3; kill -" + signal + " $p; wait $p; " + after + "'";
     const auto start = std::chrono::steady_clock::now();
     (void)std::system(command.c_str());  // mpirun's status is 1 after its Ctrl-C, whatever the ranks did

@@ -83,6 +83,21 @@ TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method doe
     CHECK_THAT(version.output, Catch::StartsWith("lfrc "));
 }
 
+TEST_CASE("a mistyped command, option or name gets the closest known one", "[cli]") {
+    Run command = program("realze " + example("hecker_ex2_2"));
+    CHECK(command.status == 2);
+    CHECK_THAT(command.output, Catch::Contains("'realze' is not a command (did you mean 'realize'?)"));
+    Run option = program("compare " + example("hecker_ex2_2") + " --quik --budget=3 --samples 5");
+    CHECK(option.status == 2);
+    CHECK_THAT(option.output, Catch::Contains("compare has no option '--quik' (did you mean '--quick'?)"));
+    CHECK_THAT(option.output, !Catch::Contains("--budget'") && !Catch::Contains("--samples'"));  // known ones
+    CHECK_THAT(program("nothinglike " + example("hecker_ex2_2")).output, !Catch::Contains("did you mean"));
+    const std::string d = "{\"name\": \"delta\", \"min\": 1, \"max\": 2}";
+    Run name = program("realize " + writeModel("typo", model(d, "delta + detla")));
+    CHECK(name.status == 1);
+    CHECK_THAT(name.output, Catch::Contains("unknown name 'detla' (did you mean 'delta'?)"));
+}
+
 TEST_CASE("realize -m etd --exhaustive reports what its search tried, in text and JSON", "[cli]") {
     Run text = program("realize -m etd --exhaustive --minimize nd " + example("hecker_rcam_a29"));
     CHECK(text.status == 0);

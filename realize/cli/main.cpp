@@ -11,6 +11,7 @@
 #include "cas/error.hpp"
 #include "cas/format.hpp"
 #include "cas/model.hpp"
+#include "cas/suggest.hpp"
 #include "realize/check/bound.hpp"
 #include "realize/cli/distributed.hpp"
 #include "realize/cli/report.hpp"
@@ -563,6 +564,35 @@ int guarded(const std::function<int()>& command) {
     }
 }
 
+// "Did you mean" for a mistyped command or option: CLI11 says only what it did not expect.
+void suggestCorrections(CLI::App& app, int argc, char** argv) {
+    if (argc < 2) return;
+    const std::string first = argv[1];
+    std::vector<std::string> commands;
+    CLI::App* command = nullptr;
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        commands.push_back(sub->get_name());
+        if (sub->get_name() == first) command = sub;
+    }
+    if (!command) {
+        if (first.rfind('-', 0) != 0)
+            if (const std::string hint = cas::didYouMean(first, commands); !hint.empty())
+                std::cerr << "lfrc: '" << first << "' is not a command" << hint << "\n";
+        return;
+    }
+    std::vector<std::string> options;
+    for (const CLI::Option* option : command->get_options())
+        for (const auto& name : option->get_lnames()) options.push_back("--" + name);
+    for (int k = 2; k < argc; ++k) {
+        std::string argument = argv[k];
+        if (argument.rfind("--", 0) != 0) continue;
+        argument = argument.substr(0, argument.find('='));
+        if (std::find(options.begin(), options.end(), argument) != options.end()) continue;
+        if (const std::string hint = cas::didYouMean(argument, options); !hint.empty())
+            std::cerr << "lfrc: " << first << " has no option '" << argument << "'" << hint << "\n";
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -685,6 +715,7 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
+        suggestCorrections(app, argc, argv);
         return kExitCommandLine;
     }
     if (!mpi->primary() && !*realizeApp) return kExitSuccess;
