@@ -63,6 +63,12 @@ TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method doe
         INFO(args);
         CHECK(program(args).status == 2);
     }
+    // eval prints values: it refuses what realize writes and prints of an LFR.
+    for (const char* option : {"--tree t.svg", "-o x.m", "--print-matrix", "--show-form", "--no-timing"}) {
+        INFO(option);
+        CHECK(program("eval " + example("hecker_ex2_2") + " --at d=1.5 " + option).status == 2);
+    }
+    CHECK(program("eval " + example("hecker_ex2_2") + " --at d=1.5").status == 0);
     Run order = program("realize -m etd --order m " + example("hecker_rcam_a29"));
     CHECK(order.status == 1);
     CHECK_THAT(order.output,

@@ -188,7 +188,6 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                  "realize even when a denominator of the model vanishes in the parameter box (checked otherwise)");
     addVerifyOptions(app, o.verify);
     app.add_option("--max-order", o.maxOrder, "refuse realizations above this order")->capture_default_str();
-    app.add_flag("--show-form", c.report.showForm, "print the rewritten form that was realized");
     app.add_option(
         "--order", c.ordering,
         realize::methodsTaking(realize::kTakesOrder) +
@@ -244,13 +243,18 @@ void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
                      "its order so far plus a lower bound of the rest cannot beat the best (after " +
                      std::to_string(reduce::kExhaustiveNodeLimit) + " sub-matrices, the greedy step)");
     addSearchOptions(app, o.search);
+    app.footer(methodList());
+}
+
+// What realize and linearize write and print of their LFR (eval prints values only, and takes none).
+void addResultOptions(CLI::App& app, RealizeCommand& c) {
+    app.add_flag("--show-form", c.report.showForm, "print the rewritten form that was realized");
     app.add_flag("--no-timing", c.noTiming, "omit the timing (seconds: null), so output is identical on every run");
     addOutputOptions(app, c.output, "the LFR");
     app.add_option("--tree", c.tree,
                    "draw the rewritten form as a tree, each node with its order per parameter (Graphviz): FILE.svg, "
                    ".png, .pdf or .dot");
     app.add_flag("--print-matrix", c.printMatrix, "print M with the block of each row and column");
-    app.footer(methodList());
 }
 
 // Every --output file of a result; the list of what was written.
@@ -611,6 +615,7 @@ int main(int argc, char** argv) {
     RealizeCommand realizeCommand;
     auto* realizeApp = app.add_subcommand("realize", "realize one model as an LFR, verified against the model");
     addRealizeOptions(*realizeApp, realizeCommand);
+    addResultOptions(*realizeApp, realizeCommand);
 
     BoundCommand boundCommand;
     auto* boundApp = app.add_subcommand("bound", "lower bounds of the LFR order [Hecker, §3.6] and the simple bound");
@@ -680,6 +685,7 @@ int main(int argc, char** argv) {
         "linearize",
         "an LFR of the Jacobian [A B; C D] of a nonlinear model at a general equilibrium [Marcos et al., Lemma 1]");
     addRealizeOptions(*linearizeApp, linearizeCommand.realize);
+    addResultOptions(*linearizeApp, linearizeCommand.realize);
     linearizeApp
         ->add_option("--route", linearizeCommand.route,
                      "symbolic (GiNaC's exact Jacobian, then the method), lft (the nonlinear LFT of Eq. (11), the "
