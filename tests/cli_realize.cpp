@@ -84,6 +84,11 @@ TEST_CASE("exit statuses: 2 for a bad command line, 1 for an option a method doe
     CHECK_THAT(both.output, Catch::Contains("choose one of --beam and --exhaustive"));
     CHECK(program("--help").status == 0);
     CHECK(program("realize --help").status == 0);
+    // Every method's name stands apart from its summary (the longest ran into it).
+    const std::string help = program("realize --help").output;
+    for (const auto& method : lfrc::realize::methods())
+        CHECK_THAT(help, Catch::Contains(std::string(method.name) + "  "));
+    CHECK_THAT(program("--help").output, Catch::Contains("130 interrupted"));
     Run version = program("--version");
     CHECK(version.status == 0);
     CHECK_THAT(version.output, Catch::StartsWith("lfrc "));

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <functional>
 #include <iostream>
 
@@ -124,9 +125,11 @@ void addReadOptions(CLI::App& app, ReadCommand& r) {
 
 std::string methodList() {
     std::string out = "Methods (--method):\n";
+    std::size_t width = 0;
+    for (const auto& m : realize::methods()) width = std::max(width, std::strlen(m.name));
     for (const auto& m : realize::methods()) {
         std::string line = std::string("  ") + m.name;
-        line.resize(12, ' ');
+        line.resize(width + 4, ' ');  // the longest name and two spaces
         out += line + m.summary + "\n";
     }
     return out;
@@ -609,8 +612,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.footer(
         "Exit status: 0 success, 1 bad input, 2 bad command line, 3 verification failed (error above --tolerance), 4 "
-        "numerical "
-        "failure, 5 internal error.");
+        "numerical failure, 5 internal error, 130 interrupted before any result.");
 
     RealizeCommand realizeCommand;
     auto* realizeApp = app.add_subcommand("realize", "realize one model as an LFR, verified against the model");
