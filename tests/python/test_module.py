@@ -26,7 +26,9 @@ def example(name):
 
 
 def command_line(*args):
-    out = subprocess.run([BINARY, *args, "--json", "--no-timing"], check=True, capture_output=True, text=True)
+    # eval prints no times (and refuses --no-timing); the others' JSON then has the same bytes every run.
+    timing = [] if args[0] == "eval" else ["--no-timing"]
+    out = subprocess.run([BINARY, *args, "--json", *timing], check=True, capture_output=True, text=True)
     return json.loads(out.stdout)
 
 
