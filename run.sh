@@ -63,12 +63,14 @@ check_sanitizers() {
     # normalized (142 s), take 10 minutes under the sanitizers and add no code path: the plain run
     # covers them. The mpirun test runs in the plain run only: under the
     # sanitizers it would check Open MPI's runtime, not lfrc's code (whose paths it shares with the
-    # single-process searches).
+    # single-process searches). The Ctrl-C test on rows outside any search sends its signal after a
+    # fixed 7 s, when the plain build is in the n-D reductions; the sanitized build has not reached them
+    # then (its rows are 3 to 5 times slower), so the test would test nothing there.
     # print_suppressions=0: LeakSanitizer's summary of the suppressions used would land in the middle
     # of a program's captured output (it writes at exit, between the flushes of stdout).
     (cd build/sanitize && LSAN_OPTIONS="suppressions=$PWD/../../tests/fuzz/lsan.supp:print_suppressions=0" \
         UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j"$(nproc)" \
-        -E "every method conforms on every example|give the same bytes on every run and for any number of workers|LHT on the benchmark models|every matrix example realizes and verifies|mpirun -np 2")
+        -E "every method conforms on every example|give the same bytes on every run and for any number of workers|LHT on the benchmark models|every matrix example realizes and verifies|mpirun -np 2|Ctrl-C in compare is prompt when a row has no search to stop")
     echo "run.sh: the test suite passes under AddressSanitizer and UndefinedBehaviorSanitizer"
 }
 

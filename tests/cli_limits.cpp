@@ -220,7 +220,8 @@ TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli]
     const auto start = std::chrono::steady_clock::now();
     REQUIRE(std::system(command.c_str()) == 0);
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(13));
-    // Exit 0 with the rows done; 130 only where none was done in those 7 s (the sanitizer build).
+    // Exit 0 with the rows done; 130 only where none was done in those 7 s (a loaded machine; the
+    // sanitized build, 3 to 5 times slower, does not run this test: run.sh).
     CHECK_THAT(lfrc::test::readFile(out),
                Catch::Contains("its worker did not stop within 2 s") &&
                    (Catch::Contains("status=0") ||
