@@ -63,9 +63,8 @@ check_sanitizers() {
     # normalized (142 s), take 10 minutes under the sanitizers and add no code path: the plain run
     # covers them. The mpirun test runs in the plain run only: under the
     # sanitizers it would check Open MPI's runtime, not lfrc's code (whose paths it shares with the
-    # single-process searches). The Ctrl-C test on rows outside any search sends its signal after a
-    # fixed 7 s, when the plain build is in the n-D reductions; the sanitized build has not reached them
-    # then (its rows are 3 to 5 times slower), so the test would test nothing there.
+    # single-process searches). The Ctrl-C test on rows outside any search waits for the table's last
+    # rows (40 s under the sanitizers) to test the parent's handling of its workers, as the plain run does.
     # print_suppressions=0: LeakSanitizer's summary of the suppressions used would land in the middle
     # of a program's captured output (it writes at exit, between the flushes of stdout).
     (cd build/sanitize && LSAN_OPTIONS="suppressions=$PWD/../../tests/fuzz/lsan.supp:print_suppressions=0" \

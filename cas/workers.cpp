@@ -75,12 +75,13 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
                     _exit(1);
                 }
                 // The length first: a result cut short (a crash) is told from a complete one.
-                const std::string framed = std::to_string(text.size()) + "\n" + text;
-                for (std::size_t at = 0; at < framed.size();) {
-                    const ssize_t n = write(child.fd, framed.data() + at, framed.size() - at);
-                    if (n <= 0) _exit(1);
-                    at += static_cast<std::size_t>(n);
-                }
+                const std::string length = std::to_string(text.size()) + "\n";
+                for (const std::string* part : {&length, static_cast<const std::string*>(&text)})
+                    for (std::size_t at = 0; at < part->size();) {
+                        const ssize_t n = write(child.fd, part->data() + at, part->size() - at);
+                        if (n <= 0) _exit(1);
+                        at += static_cast<std::size_t>(n);
+                    }
                 _exit(0);
             }
             started[next] = true;
@@ -108,16 +109,21 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
             char buf[65536];
             const ssize_t n = read(running[k].fd, buf, sizeof buf);
             if (n > 0) {
-                running[k].text.append(buf, static_cast<std::size_t>(n));
+                std::string& text = running[k].text;
+                const bool first = text.empty();
+                text.append(buf, static_cast<std::size_t>(n));
+                // The length comes first (in the first read, a pipe's 4 KB at least): room for all of it.
+                if (const std::size_t newline = text.find('\n'); first && newline != std::string::npos)
+                    text.reserve(newline + 1 + std::stoul(text.substr(0, newline)));
                 continue;
             }
             close(running[k].fd);
             waitpid(running[k].pid, nullptr, 0);
             std::optional<std::string> result;
-            const std::string& text = running[k].text;
+            std::string& text = running[k].text;
             const std::size_t newline = text.find('\n');
             if (newline != std::string::npos && text.size() - newline - 1 == std::stoul(text.substr(0, newline)))
-                result = text.substr(newline + 1);
+                result = std::move(text.erase(0, newline + 1));
             const long done = running[k].task;
             running.erase(running.begin() + static_cast<long>(k));
             onDone(done, std::move(result));

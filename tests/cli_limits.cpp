@@ -3,8 +3,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
 
+#include <signal.h>
+
+#include "realize/driver/methods.hpp"
 #include "tests/support.hpp"
 
 namespace {
@@ -207,25 +211,47 @@ TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
 }
 
 TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli][limits]") {
-    // The rows of none, written and morton on x^1000 + x y^500 + 1 spend 10 s in the n-D reduction of
-    // their order 1501 outside any search: their workers are ended kInterruptGrace (2 s) after Ctrl-C
-    // (such rows were waited for, over 200 s; x^60 + y^60 was one until factor() was no longer called
-    // on forms at their floor). The eight rows before morton's take about 1 s each (their checks and
-    // their LFRs of order 1500 sent back as text); Ctrl-C after 7 s.
-    const std::string out = "/tmp/lfrc-limits-interrupt-rows.txt";
+    // The rows of none and written on x^1000 + x y^500 + 1 spend 10 s in the n-D reduction of their
+    // order 1501 outside any search: their workers are ended kInterruptGrace (2 s) after Ctrl-C (such
+    // rows were waited for, over 200 s). The rows run in reverse list order, none and written last:
+    // Ctrl-C goes when the worker of the next to last row has been forked (the program's children are
+    // watched in /proc), so one of those two is running whatever the machine's speed.
+    const std::string out = "/tmp/lfrc-limits-interrupt-rows.txt", pidFile = "/tmp/lfrc-limits-interrupt-rows.pid";
+    std::filesystem::remove(out);
+    std::filesystem::remove(pidFile);
     const std::string model =
         writeFile("x1000y500.json", "{\"parameters\": [\"x\", \"y\"], \"matrix\": [[\"x^1000 + y^500*x + 1\"]]}");
     const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --workers 2 " + model + " > " + out +
-                                " 2>&1 & p=$!; sleep 7; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
-    const auto start = std::chrono::steady_clock::now();
+                                " 2>&1 & p=$!; echo $p > " + pidFile + "; wait $p; echo status=$? >> " + out + "' &";
     REQUIRE(std::system(command.c_str()) == 0);
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(13));
-    // Exit 0 with the rows done; 130 only where none was done in those 7 s (a loaded machine; the
-    // sanitized build, 3 to 5 times slower, does not run this test: run.sh).
+    auto finished = [&] { return lfrc::test::readFile(out).find("status=") != std::string::npos; };
+    pid_t program = 0;
+    for (int k = 0; k < 500 && program == 0; ++k) {
+        std::ifstream(pidFile) >> program;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    REQUIRE(program > 0);
+    // A row takes 0.3 s at least here (its checks at order 1500): polled every 10 ms, no worker is missed.
+    const std::string children = "/proc/" + std::to_string(program) + "/task/" + std::to_string(program) + "/children";
+    const std::size_t rows = lfrc::realize::methods().size();
+    std::set<long> forked;
+    for (auto start = std::chrono::steady_clock::now();
+         forked.size() + 1 < rows && !finished() &&
+         std::chrono::steady_clock::now() - start < std::chrono::minutes(5);) {
+        std::ifstream in(children);
+        for (long pid; in >> pid;) forked.insert(pid);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    REQUIRE(forked.size() + 1 >= rows);
+    REQUIRE(!finished());
+    const auto signalled = std::chrono::steady_clock::now();
+    kill(program, SIGINT);
+    while (!finished() && std::chrono::steady_clock::now() - signalled < std::chrono::minutes(1))
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    CHECK(std::chrono::steady_clock::now() - signalled < std::chrono::seconds(6));  // the grace, then the table
+    // Exit 0 with the rows done, the running no-search row ended.
     CHECK_THAT(lfrc::test::readFile(out),
-               Catch::Contains("its worker did not stop within 2 s") &&
-                   (Catch::Contains("status=0") ||
-                    (Catch::Contains("status=130") && Catch::Contains("no method gave a verified LFR"))));
+               Catch::Contains("its worker did not stop within 2 s") && Catch::Contains("status=0"));
 }
 
 namespace {

@@ -24,8 +24,9 @@ void checkVerifyOptions(const VerifyOptions& options);
 
 // Points of the check also evaluated as a user's dense solve would: every point up to order
 // kDenseSolveEveryPoint, kDenseSolveSamples of them up to kDenseSolveOrder (the two dense LUs of
-// order 1000 take about 0.1 s; LFRs that large are not final ones), none beyond.
-constexpr Index kDenseSolveEveryPoint = 128;
+// order 1000 take about 0.1 s; LFRs that large are not final ones), none beyond. (Every point up to
+// 128 was a tenth of compare's time on belcastro_generic: three LUs per point where the check needs one.)
+constexpr Index kDenseSolveEveryPoint = 32;
 constexpr int kDenseSolveSamples = 10;
 constexpr Index kDenseSolveOrder = 1000;
 // Beyond this condition number of I - A Delta (rows and columns equilibrated) an LFR is flagged

@@ -5,9 +5,12 @@
 #include <cctype>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <iostream>
+#include <dlfcn.h>
+#include <malloc.h>
 
 #include "cas/error.hpp"
 #include "cas/format.hpp"
@@ -603,6 +606,27 @@ void suggestCorrections(CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // The realizations allocate dense matrices of megabytes again and again (an order-1091 M is 10 MB):
+    // glibc would map each anew and give it back, and the page faults of those fresh pages were a
+    // sixth of compare's CPU time (a worker is a fork: every fresh page faults in each). Kept in the heap
+    // instead. The program only: the library leaves the host's allocator alone.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // One BLAS thread: compare's and the searches' workers already fill the cores. OpenBLAS makes its
+    // pool anew in both processes at every fork, and a new helper thread spins (sched_yield) before it
+    // sleeps: a quarter of the samples of an order-1091 realization. Its pool is shut down and sized
+    // one (what OPENBLAS_NUM_THREADS=1 gives at load), unless the user set that variable; looked up,
+    // so that another BLAS links as well.
+    if (!std::getenv("OPENBLAS_NUM_THREADS")) {
+        auto* poolSize = static_cast<int*>(dlsym(RTLD_DEFAULT, "blas_num_threads"));
+        auto* setThreads = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+        auto* shutdown = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"));
+        if (poolSize && setThreads && shutdown) {
+            setThreads(1);
+            shutdown();
+            *poolSize = 1;
+        }
+    }
     CLI::App app{
         "lfrc: turns symbolic parametric matrices into Linear Fractional Representations of low order.\n"
         "Convention: G(delta) = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"

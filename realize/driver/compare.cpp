@@ -61,7 +61,13 @@ public:
         out_ += b;
     }
     void integer(long long x) { out_ += std::to_string(x) + " "; }
-    void text(const std::string& t) { out_ += std::to_string(t.size()) + ":" + t + " "; }
+    void text(const std::string& t) { bytes(t.data(), t.size()); }
+    void bytes(const char* data, std::size_t size) {
+        out_ += std::to_string(size);
+        out_ += ':';
+        out_.append(data, size);
+        out_ += ' ';
+    }
     void lfr(const Lfr& a) {
         integer(a.rows());
         integer(a.cols());
@@ -69,13 +75,13 @@ public:
         for (const auto& b : a.blocks()) integer(b.param), integer(b.size);
         // M as its bytes: exact, and the worker is a fork of the reader (the same layout). In hexadecimal
         // text an order-1091 row took a tenth of its time to write and read.
-        text(std::string(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size()));
+        bytes(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size());
     }
     void check(const Verification& v) {
         number(v.maxAbsoluteError), number(v.maxRelativeError), integer(v.samples), integer(v.replaced);
         number(v.tolerance), integer(v.passed), text(v.failure);
     }
-    std::string str() const { return out_; }
+    std::string take() { return std::move(out_); }
 
 private:
     std::string out_;
@@ -87,12 +93,17 @@ public:
     double number() { return std::strtod(token().c_str(), nullptr); }
     long long integer() { return std::stoll(token()); }
     std::string text() {
+        const auto [data, size] = bytes();
+        return std::string(data, size);
+    }
+    // A text in place: where it starts in the row and its length.
+    std::pair<const char*, std::size_t> bytes() {
         const std::size_t colon = in_.find(':', at_);
         LFRC_ASSERT(colon != std::string::npos, "a row's text has its length");
         const std::size_t length = std::stoul(in_.substr(at_, colon - at_));
-        std::string t = in_.substr(colon + 1, length);
+        LFRC_ASSERT(colon + 1 + length < in_.size(), "a row's text is complete");
         at_ = colon + 1 + length + 1;
-        return t;
+        return {in_.data() + colon + 1, length};
     }
     Lfr lfr() {
         const Index rows = integer(), cols = integer();
@@ -104,9 +115,9 @@ public:
             n += b.size;
         }
         MatrixXd M(n + rows, n + cols);
-        const std::string bytes = text();
-        LFRC_ASSERT(bytes.size() == sizeof(double) * M.size(), "a row's M has its size");
-        std::memcpy(M.data(), bytes.data(), bytes.size());
+        const auto [data, size] = bytes();
+        LFRC_ASSERT(size == sizeof(double) * M.size(), "a row's M has its size");
+        std::memcpy(M.data(), data, size);
         return Lfr(std::move(M), std::move(blocks), rows, cols);
     }
     Verification check() {
@@ -137,7 +148,7 @@ std::string rowText(const ComparisonRow& row) {
     RowWriter w;
     w.text(row.failure);
     w.integer(row.result.has_value());
-    if (!row.result) return w.str();
+    if (!row.result) return w.take();
     const RealizeResult& r = *row.result;
     w.lfr(r.lfr);
     w.lfr(r.unminimized);
@@ -166,7 +177,7 @@ std::string rowText(const ComparisonRow& row) {
         w.text(r.search->what);
         w.integer(r.search->ownResultKept);
     }
-    return w.str();
+    return w.take();
 }
 
 void readRow(const std::string& text, const cas::Model& model, ComparisonRow& row) {

@@ -220,11 +220,29 @@ BasicLfr<S> columns(const std::vector<BasicLfr<S>>& parts) {
     return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
 }
 
+// The transpose of columns() of the transposes, assembled at once (the transposes copied M three
+// times: a tenth of an order-1091 realization).
 template <class S>
 BasicLfr<S> rows(const std::vector<BasicLfr<S>>& parts) {
-    std::vector<BasicLfr<S>> transposed;
-    for (const auto& p : parts) transposed.push_back(transpose(p));
-    return transpose(columns<S>(transposed));
+    if (parts.empty()) throw InputError("concatenation of no LFRs");
+    const Index m = parts[0].cols();
+    Index n = 0, p = 0;
+    for (const auto& t : parts) {
+        if (t.cols() != m) throw InputError("row concatenation of LFRs with different numbers of columns");
+        n += t.n();
+        p += t.rows();
+    }
+    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
+    Index k = 0, r = 0;
+    for (const auto& t : parts) {
+        M.block(k, k, t.n(), t.n()) = t.A();
+        M.block(k, n, t.n(), m) = t.B();
+        M.block(n + r, k, t.rows(), t.n()) = t.C();
+        M.block(n + r, n, t.rows(), m) = t.D();
+        k += t.n();
+        r += t.rows();
+    }
+    return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
 }
 
 template <class S>
