@@ -35,6 +35,15 @@ if(LFRC_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 set(LFRC_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/lfrc)
+# Headers are included as <lfrc/cas/model.hpp>, <lfrc/lfrc.hpp> (the umbrella, realize/lfrc.hpp), in
+# the tree as installed: build/include/lfrc links to the source folders, so no generic folder name
+# (cas/, reduce/) is an include root.
+set(LFRC_BUILD_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${LFRC_BUILD_INCLUDE}/lfrc)
+foreach(link cas reduce realize realize/lfrc.hpp)
+  get_filename_component(name ${link} NAME)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${link} ${LFRC_BUILD_INCLUDE}/lfrc/${name} SYMBOLIC)
+endforeach()
 
 # The layers build on each other one way: cas/ (expressions, models) knows nothing of LFRs;
 # reduce/ (symbolic rewriting to a form) uses cas/; realize/ (LFR objects, checks, the driver) uses
@@ -42,8 +51,8 @@ set(LFRC_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/lfrc)
 function(lfrc_layer name)
   cmake_parse_arguments(LAYER "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(${name} STATIC ${LAYER_SOURCES})
-  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                            $<INSTALL_INTERFACE:${LFRC_INCLUDE_DIR}>)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${LFRC_BUILD_INCLUDE}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PUBLIC ${LAYER_PUBLIC} PRIVATE ${LAYER_PRIVATE})
   target_compile_options(${name} PRIVATE ${LFRC_WARNINGS})
 endfunction()
@@ -141,6 +150,7 @@ foreach(dir cas reduce realize/lfr realize/check realize/driver realize/export r
   file(GLOB headers ${dir}/*.hpp)
   install(FILES ${headers} DESTINATION ${LFRC_INCLUDE_DIR}/${dir})
 endforeach()
+install(FILES realize/lfrc.hpp DESTINATION ${LFRC_INCLUDE_DIR})
 install(EXPORT lfrcTargets NAMESPACE lfrc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lfrc)
 configure_package_config_file(cmake/lfrcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/lfrcConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lfrc)
@@ -159,6 +169,7 @@ if(LFRC_TESTS)
   add_executable(lfrc-tests tests/main.cpp ${TEST_SOURCES})
   target_link_libraries(lfrc-tests PRIVATE lfrc_report PkgConfig::OUTPUT_LIBS Catch2::Catch2)
   target_compile_options(lfrc-tests PRIVATE ${LFRC_WARNINGS})
+  target_include_directories(lfrc-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # tests/support.hpp
   target_compile_definitions(lfrc-tests PRIVATE
     LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples"
     LFRC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

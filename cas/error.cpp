@@ -1,4 +1,4 @@
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc {
 

@@ -1,10 +1,10 @@
-#include "cas/evaluate.hpp"
+#include "lfrc/cas/evaluate.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;

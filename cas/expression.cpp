@@ -1,6 +1,6 @@
-#include "cas/expression.hpp"
+#include "lfrc/cas/expression.hpp"
 
-#include "cas/memo.hpp"
+#include "lfrc/cas/memo.hpp"
 
 #include <algorithm>
 #include <cmath>

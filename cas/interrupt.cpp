@@ -1,4 +1,4 @@
-#include "cas/interrupt.hpp"
+#include "lfrc/cas/interrupt.hpp"
 
 namespace lfrc::cas {
 

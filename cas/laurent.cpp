@@ -1,10 +1,10 @@
-#include "cas/laurent.hpp"
+#include "lfrc/cas/laurent.hpp"
 
 #include <algorithm>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/memo.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/memo.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;

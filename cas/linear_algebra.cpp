@@ -1,9 +1,9 @@
-#include "cas/linear_algebra.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
 
 #include <optional>
 #include <string>
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::cas {
 

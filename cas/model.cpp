@@ -1,4 +1,4 @@
-#include "cas/model.hpp"
+#include "lfrc/cas/model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +8,13 @@
 #include <numeric>
 #include <sstream>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/format.hpp"
-#include "cas/nonlinear.hpp"
-#include "cas/poles.hpp"
-#include "cas/suggest.hpp"
-#include "cas/tolerances.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/cas/nonlinear.hpp"
+#include "lfrc/cas/poles.hpp"
+#include "lfrc/cas/suggest.hpp"
+#include "lfrc/cas/tolerances.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "cas/parser.hpp"
-#include "cas/poles.hpp"
+#include "lfrc/cas/parser.hpp"
+#include "lfrc/cas/poles.hpp"
 
 namespace lfrc::cas {
 

@@ -1,4 +1,4 @@
-#include "cas/modular.hpp"
+#include "lfrc/cas/modular.hpp"
 
 namespace lfrc::cas {
 

@@ -1,9 +1,9 @@
-#include "cas/nonlinear.hpp"
+#include "lfrc/cas/nonlinear.hpp"
 
 #include <algorithm>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;

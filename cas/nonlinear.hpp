@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "cas/model.hpp"
+#include "lfrc/cas/model.hpp"
 
 namespace lfrc::cas {
 

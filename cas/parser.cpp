@@ -1,13 +1,13 @@
 // Recursive-descent reader (GiNaC's own parser turns decimals into floats, reads x^-2*y as
 // x^(-2*y), knows I/Pi/beta as built-ins and reports no positions).
-#include "cas/parser.hpp"
+#include "lfrc/cas/parser.hpp"
 
 #include <cctype>
 #include <cstdio>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/suggest.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/suggest.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;

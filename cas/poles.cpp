@@ -1,9 +1,9 @@
-#include "cas/poles.hpp"
+#include "lfrc/cas/poles.hpp"
 
 #include <cmath>
 #include <random>
 
-#include "cas/laurent.hpp"
+#include "lfrc/cas/laurent.hpp"
 
 namespace lfrc::cas {
 using namespace GiNaC;

@@ -1,4 +1,4 @@
-#include "cas/rational.hpp"
+#include "lfrc/cas/rational.hpp"
 
 #include <cln/float.h>
 #include <cln/integer.h>
@@ -10,8 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
 
 namespace lfrc::cas {
 

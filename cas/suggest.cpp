@@ -1,4 +1,4 @@
-#include "cas/suggest.hpp"
+#include "lfrc/cas/suggest.hpp"
 
 #include <algorithm>
 #include <numeric>

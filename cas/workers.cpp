@@ -1,4 +1,4 @@
-#include "cas/workers.hpp"
+#include "lfrc/cas/workers.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "cas/error.hpp"
-#include "cas/interrupt.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
 
 namespace lfrc::cas {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "cas/model.hpp"
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 int main() {
     const int size = 4;

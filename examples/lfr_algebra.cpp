@@ -4,7 +4,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 int main() {
     namespace lfr = lfrc::realize;

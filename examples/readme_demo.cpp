@@ -3,8 +3,7 @@
 // against the installed package (examples/consumer).
 #include <iostream>
 
-#include "cas/model.hpp"
-#include "realize/driver/pipeline.hpp"
+#include <lfrc/lfrc.hpp>
 
 int main() {
     lfrc::cas::Model model("demo");

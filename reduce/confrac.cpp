@@ -1,12 +1,12 @@
 // [Hecker, §3.3.3]: continued-fraction form w.r.t. one parameter, g = P0 + c1/(P1 + c2/(P2 + ...)),
 // each remainder split into its content c_k (free of the parameter) and primitive part, so the
 // coefficients stay outside the nested denominators ([Hecker, Example 3.6] reaches order 4 this way).
-#include "reduce/confrac.hpp"
+#include "lfrc/reduce/confrac.hpp"
 
 #include <algorithm>
 
-#include "reduce/horner.hpp"
-#include "reduce/internal/univariate.hpp"
+#include "lfrc/reduce/horner.hpp"
+#include "lfrc/reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -1,6 +1,6 @@
 // Method `confrac`: continued fraction [Hecker, §3.3.3] w.r.t. the first parameter, coefficients nested in the others.
 #pragma once
-#include "reduce/scalar.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::reduce {
 

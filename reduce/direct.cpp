@@ -1,6 +1,6 @@
-#include "reduce/direct.hpp"
+#include "lfrc/reduce/direct.hpp"
 
-#include "cas/laurent.hpp"
+#include "lfrc/cas/laurent.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -2,7 +2,7 @@
 // entry as expanded numerator over expanded denominator of its normal form), so its order is the
 // order metric of [Hecker, Definition 3.3]; and `written`, the entries as the model writes them.
 #pragma once
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::reduce {
 

@@ -13,11 +13,11 @@
 
 #include <limits>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/linear_algebra.hpp"
-#include "reduce/etd.hpp"
-#include "reduce/internal/terms.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
+#include "lfrc/reduce/etd.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -1,7 +1,7 @@
 // Tree decomposition [Hecker, §3.4.2, Algorithm 1] and the enhanced tree decomposition
 // [Hecker, §3.4.2, Algorithm 2].
 #pragma once
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::reduce {
 

@@ -1,4 +1,4 @@
-#include "reduce/form.hpp"
+#include "lfrc/reduce/form.hpp"
 
 #include <cln/cln.h>
 
@@ -6,9 +6,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/linear_algebra.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -4,7 +4,7 @@
 #pragma once
 #include <ginac/ginac.h>
 
-#include "cas/rational.hpp"
+#include "lfrc/cas/rational.hpp"
 
 #include <Eigen/Dense>
 #include <optional>

@@ -1,8 +1,8 @@
 // [Hecker, §3.3.1]: nested multivariate Horner form (negative powers like positive ones).
-#include "reduce/horner.hpp"
-#include "cas/expression.hpp"
-#include "cas/laurent.hpp"
-#include "reduce/internal/univariate.hpp"
+#include "lfrc/reduce/horner.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -1,7 +1,7 @@
 // Method `horner`: nested multivariate Horner form [Hecker, §3.3.1]; numerator and denominator of a rational entry
 // apart.
 #pragma once
-#include "reduce/scalar.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::reduce {
 

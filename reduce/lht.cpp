@@ -2,7 +2,7 @@
 // METRICS, SIGMA-ORDERING, AFFINE-DIRECTION, AFF-FACTOR, DECOMPOSITION-LIST, SUM-DECOMP with
 // CONFLICT-ANALYSIS, and the HORNER-ORDERING of the leaves; lhtTerms nests them as the paper's (2),
 // the primary matrix decomposed before the secondary one (FULLY-DEC / NONFULLY-DEC).
-#include "reduce/lht.hpp"
+#include "lfrc/reduce/lht.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -12,10 +12,10 @@
 #include <optional>
 #include <unordered_map>
 
-#include "cas/error.hpp"
-#include "reduce/horner.hpp"
-#include "reduce/internal/terms.hpp"
-#include "reduce/scalar.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/reduce/horner.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

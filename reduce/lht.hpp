@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::reduce {
 

@@ -1,11 +1,11 @@
 // [Hecker, §3.4.1]: Morton's method and its extension to rational coefficient functions (Hecker's ref. [21]).
 #include <map>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/linear_algebra.hpp"
-#include "reduce/internal/terms.hpp"
-#include "reduce/morton.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
+#include "lfrc/reduce/morton.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

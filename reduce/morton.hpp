@@ -1,7 +1,7 @@
 // Morton's method [Hecker, §3.4.1]: G = G0 + sum_i c_i(delta) G_i with the rank factorizations
 // G_i = L_i R_i of the SVD, realized as L_i (c_i I) R_i.
 #pragma once
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::reduce {
 

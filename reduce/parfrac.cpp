@@ -2,10 +2,10 @@
 // denominator is factored over the rationals (factors that do not split stay whole), the entry is
 // split into its polynomial part and the sum of A_ij / f_i^j (deg_x A_ij < deg_x f_i, found by
 // comparing coefficients), and every coefficient is treated again w.r.t. the next parameter.
-#include "reduce/parfrac.hpp"
-#include "cas/expression.hpp"
-#include "reduce/horner.hpp"
-#include "reduce/internal/univariate.hpp"
+#include "lfrc/reduce/parfrac.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/reduce/horner.hpp"
+#include "lfrc/reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -1,7 +1,7 @@
 // Method `parfrac`: multivariate partial fractions [Hecker, §3.3.2] w.r.t. the first parameter, every term again w.r.t.
 // the next.
 #pragma once
-#include "reduce/scalar.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::reduce {
 

@@ -1,10 +1,10 @@
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::reduce {
 

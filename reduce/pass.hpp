@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "cas/poles.hpp"
-#include "cas/tolerances.hpp"
-#include "reduce/form.hpp"
+#include "lfrc/cas/poles.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/reduce/form.hpp"
 
 namespace lfrc::reduce {
 

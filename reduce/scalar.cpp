@@ -1,10 +1,10 @@
-#include "reduce/scalar.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 #include <algorithm>
 #include <numeric>
 
-#include "cas/laurent.hpp"
-#include "reduce/direct.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/reduce/direct.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -4,7 +4,7 @@
 #pragma once
 #include <functional>
 
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::reduce {
 

@@ -6,10 +6,10 @@
 #include <memory>
 #include <sstream>
 
-#include "cas/error.hpp"
-#include "reduce/internal/terms.hpp"
-#include "reduce/lht.hpp"
-#include "reduce/vs.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
+#include "lfrc/reduce/lht.hpp"
+#include "lfrc/reduce/vs.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -3,7 +3,7 @@
 #pragma once
 #include <functional>
 
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::reduce {
 

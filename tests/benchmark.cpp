@@ -9,15 +9,15 @@
 #include <tuple>
 #include <vector>
 
-#include "cas/error.hpp"
-#include "cas/model.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/driver/compare.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/driver/methods.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/methods.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 #include "tests/benchmark_scaling.hpp"
 
 using Clock = std::chrono::steady_clock;

@@ -19,16 +19,16 @@
 #include <utility>
 #include <vector>
 
-#include "cas/model.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/check/reference.hpp"
-#include "realize/check/verify.hpp"
-#include "realize/driver/methods.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/normalize.hpp"
-#include "realize/lfr/realize_form.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/check/verify.hpp"
+#include "lfrc/realize/driver/methods.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/realize/lfr/realize_form.hpp"
 
 namespace lfrc::bench {
 

@@ -3,9 +3,9 @@
 
 #include <stdexcept>
 
-#include "cas/expression.hpp"
-#include "cas/laurent.hpp"
-#include "cas/memo.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/cas/memo.hpp"
 
 using namespace lfrc;
 

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "cas/error.hpp"
-#include "cas/laurent.hpp"
-#include "cas/model.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/cas/model.hpp"
 #include "tests/support.hpp"
 
 using namespace GiNaC;

@@ -2,9 +2,9 @@
 // substitutions and trim; the matrix of Eq. (11); the exact Jacobian at a general equilibrium.
 #include <catch2/catch.hpp>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/nonlinear.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/nonlinear.hpp"
 #include "tests/support.hpp"
 
 using namespace GiNaC;

@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 
-#include "cas/error.hpp"
-#include "cas/parser.hpp"
-#include "cas/suggest.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/parser.hpp"
+#include "lfrc/cas/suggest.hpp"
 
 using namespace GiNaC;
 using lfrc::cas::parseExpression;

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "cas/error.hpp"
-#include "cas/rational.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/rational.hpp"
 
 using namespace lfrc;
 using cas::Rational;

@@ -8,7 +8,7 @@
 
 #include <signal.h>
 
-#include "realize/driver/methods.hpp"
+#include "lfrc/realize/driver/methods.hpp"
 #include "tests/support.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include "tests/support.hpp"
 
-#include "realize/driver/methods.hpp"
+#include "lfrc/realize/driver/methods.hpp"
 
 namespace {
 

@@ -17,10 +17,10 @@
 
 #include "tests/support.hpp"
 
-#include "cas/error.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/driver/methods.hpp"
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/methods.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

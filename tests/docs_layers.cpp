@@ -41,7 +41,10 @@ TEST_CASE("nothing lower includes anything higher", "[docs][layers]") {
                 INFO(path << ": " << line);
                 if (header) CHECK_FALSE(std::regex_search(line, thirdParty));
                 if (!std::regex_search(line, m, include)) continue;
-                const std::string target = m[1];
+                // Project headers by the paths they are installed at: lfrc/cas/..., never cas/... (an
+                // include root of generic folder names).
+                CHECK(std::string(m[1]).rfind("lfrc/", 0) == 0);
+                const std::string target = std::string(m[1]).substr(std::string("lfrc/").size());
                 const bool allowed =
                     std::any_of(layer.mayInclude.begin(), layer.mayInclude.end(),
                                 [&](const std::string& prefix) { return target.rfind(prefix, 0) == 0; });

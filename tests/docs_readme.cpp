@@ -8,9 +8,9 @@
 #include <regex>
 #include <sstream>
 
-#include "cas/error.hpp"
-#include "cas/model.hpp"
-#include "realize/driver/methods.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/driver/methods.hpp"
 #include "tests/support.hpp"
 
 namespace {

@@ -5,8 +5,8 @@
 
 #include "tests/support.hpp"
 
-#include "realize/driver/best.hpp"
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/realize/driver/best.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "realize/check/bound.hpp"
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 #include "tests/support.hpp"
 
 using namespace lfrc;

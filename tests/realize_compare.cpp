@@ -3,7 +3,7 @@
 
 #include "tests/support.hpp"
 
-#include "realize/driver/compare.hpp"
+#include "lfrc/realize/driver/compare.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

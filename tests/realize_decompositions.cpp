@@ -3,7 +3,7 @@
 
 #include "tests/support.hpp"
 
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

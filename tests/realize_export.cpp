@@ -6,13 +6,13 @@
 #include <catch2/catch.hpp>
 #include <set>
 
-#include "cas/error.hpp"
-#include "realize/check/reference.hpp"
-#include "realize/draw/draw.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/export/blocks.hpp"
-#include "realize/export/escape.hpp"
-#include "realize/export/export.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/draw/draw.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/export/blocks.hpp"
+#include "lfrc/realize/export/escape.hpp"
+#include "lfrc/realize/export/export.hpp"
 #include "tests/support.hpp"
 
 using namespace lfrc;

@@ -3,12 +3,12 @@
 
 #include <random>
 
-#include "cas/error.hpp"
-#include "cas/nonlinear.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/lfr/jacobian.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/nonlinear.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/lfr/jacobian.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 #include "tests/support.hpp"
 
 using namespace lfrc;

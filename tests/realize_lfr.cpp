@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "cas/error.hpp"
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

@@ -2,7 +2,7 @@
 // cannot, and the non-commuting Example 3.2 left alone.
 #include <catch2/catch.hpp>
 
-#include "realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

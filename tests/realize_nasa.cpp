@@ -6,12 +6,12 @@
 
 #include "tests/support.hpp"
 
-#include "cas/error.hpp"
-#include "cas/evaluate.hpp"
-#include "cas/linear_algebra.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/nasa.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/evaluate.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/nasa.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

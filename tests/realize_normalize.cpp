@@ -1,10 +1,10 @@
 #include <catch2/catch.hpp>
 
-#include "cas/error.hpp"
-#include "realize/check/reference.hpp"
-#include "realize/check/verify.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/check/verify.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

@@ -3,10 +3,10 @@
 
 #include "tests/support.hpp"
 
-#include "cas/error.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

@@ -2,9 +2,9 @@
 
 #include "tests/support.hpp"
 
-#include "realize/check/bound.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "reduce/vs.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/reduce/vs.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;

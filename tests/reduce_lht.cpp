@@ -2,9 +2,9 @@
 // examples, its final orders, and the benchmark models.
 #include <catch2/catch.hpp>
 
-#include "realize/driver/pipeline.hpp"
-#include "reduce/internal/terms.hpp"
-#include "reduce/lht.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
+#include "lfrc/reduce/lht.hpp"
 #include "tests/support.hpp"
 
 using namespace lfrc;

@@ -7,11 +7,11 @@
 #include <set>
 #include "tests/support.hpp"
 
-#include "cas/model.hpp"
-#include "reduce/confrac.hpp"
-#include "reduce/horner.hpp"
-#include "reduce/parfrac.hpp"
-#include "reduce/scalar.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/reduce/confrac.hpp"
+#include "lfrc/reduce/horner.hpp"
+#include "lfrc/reduce/parfrac.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 using namespace GiNaC;
 using namespace lfrc;

@@ -4,11 +4,11 @@
 
 #include "tests/support.hpp"
 
-#include "cas/error.hpp"
-#include "reduce/etd.hpp"
-#include "reduce/internal/terms.hpp"
-#include "reduce/morton.hpp"
-#include "reduce/vs.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/reduce/etd.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
+#include "lfrc/reduce/morton.hpp"
+#include "lfrc/reduce/vs.hpp"
 
 using namespace GiNaC;
 using namespace lfrc;

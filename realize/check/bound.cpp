@@ -1,11 +1,11 @@
-#include "realize/check/bound.hpp"
+#include "lfrc/realize/check/bound.hpp"
 
 #include <random>
 
-#include "cas/error.hpp"
-#include "cas/interrupt.hpp"
-#include "cas/linear_algebra.hpp"
-#include "cas/modular.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
+#include "lfrc/cas/modular.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "cas/model.hpp"
+#include "lfrc/cas/model.hpp"
 
 namespace lfrc::realize {
 

@@ -1,4 +1,4 @@
-#include "realize/check/proof.hpp"
+#include "lfrc/realize/check/proof.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,12 +7,12 @@
 #include <numeric>
 #include <optional>
 
-#include "cas/error.hpp"
-#include "cas/format.hpp"
-#include "cas/laurent.hpp"
-#include "cas/rational.hpp"
-#include "realize/lfr/normalize.hpp"
-#include "reduce/scalar.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/cas/rational.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::realize {
 using cas::Rational;

@@ -1,8 +1,8 @@
-#include "realize/check/reference.hpp"
+#include "lfrc/realize/check/reference.hpp"
 
 #include <memory>
 
-#include "cas/evaluate.hpp"
+#include "lfrc/cas/evaluate.hpp"
 
 namespace lfrc::realize {
 using Eigen::MatrixXd;

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "cas/model.hpp"
+#include "lfrc/cas/model.hpp"
 
 namespace lfrc::realize {
 

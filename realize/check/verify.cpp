@@ -1,12 +1,12 @@
-#include "realize/check/verify.hpp"
+#include "lfrc/realize/check/verify.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "cas/error.hpp"
-#include "cas/format.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 namespace lfrc::realize {
 

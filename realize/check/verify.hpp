@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <string>
 
-#include "cas/model.hpp"
-#include "cas/tolerances.hpp"
-#include "realize/check/reference.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 namespace lfrc::realize {
 

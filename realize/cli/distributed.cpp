@@ -1,10 +1,10 @@
-#include "realize/cli/distributed.hpp"
+#include "lfrc/realize/cli/distributed.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 
-#include "cas/error.hpp"
-#include "cas/interrupt.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
 
 #ifdef LFRC_WITH_MPI
 #include <mpi.h>

@@ -4,7 +4,7 @@
 #pragma once
 #include <memory>
 
-#include "realize/driver/search.hpp"
+#include "lfrc/realize/driver/search.hpp"
 
 namespace lfrc::cli {
 

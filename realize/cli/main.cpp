@@ -12,20 +12,20 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
-#include "cas/error.hpp"
-#include "cas/format.hpp"
-#include "cas/model.hpp"
-#include "cas/suggest.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/cli/distributed.hpp"
-#include "realize/cli/report.hpp"
-#include "realize/draw/draw.hpp"
-#include "realize/driver/compare.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/export/blocks.hpp"
-#include "realize/export/export.hpp"
-#include "realize/export/output_file.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/suggest.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/cli/distributed.hpp"
+#include "lfrc/realize/cli/report.hpp"
+#include "lfrc/realize/draw/draw.hpp"
+#include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/export/blocks.hpp"
+#include "lfrc/realize/export/export.hpp"
+#include "lfrc/realize/export/output_file.hpp"
 
 namespace {
 using namespace lfrc;

@@ -1,4 +1,4 @@
-#include "realize/cli/report.hpp"
+#include "lfrc/realize/cli/report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,14 @@
 #include <functional>
 #include <sstream>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "cas/format.hpp"
-#include "realize/export/blocks.hpp"
-#include "realize/export/escape.hpp"
-#include "realize/lfr/normalize.hpp"
-#include "reduce/internal/terms.hpp"
-#include "reduce/lht.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/realize/export/blocks.hpp"
+#include "lfrc/realize/export/escape.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
+#include "lfrc/reduce/lht.hpp"
 
 namespace lfrc::cli {
 

@@ -5,12 +5,12 @@
 #include <optional>
 #include <string>
 
-#include "cas/model.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/driver/compare.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 namespace lfrc::cli {
 

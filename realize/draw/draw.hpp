@@ -3,9 +3,9 @@
 #pragma once
 #include <string>
 
-#include "cas/model.hpp"
-#include "realize/driver/compare.hpp"
-#include "reduce/form.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/reduce/form.hpp"
 
 namespace lfrc::realize {
 

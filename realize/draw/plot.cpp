@@ -8,11 +8,11 @@
 #include <memory>
 #include <string>
 
-#include "cas/error.hpp"
-#include "realize/draw/draw.hpp"
-#include "realize/export/blocks.hpp"
-#include "realize/export/escape.hpp"
-#include "realize/export/output_file.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/draw/draw.hpp"
+#include "lfrc/realize/export/blocks.hpp"
+#include "lfrc/realize/export/escape.hpp"
+#include "lfrc/realize/export/output_file.hpp"
 
 namespace lfrc::realize {
 

@@ -3,12 +3,12 @@
 
 #include <memory>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "realize/draw/draw.hpp"
-#include "realize/export/blocks.hpp"
-#include "realize/export/escape.hpp"
-#include "realize/export/output_file.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/realize/draw/draw.hpp"
+#include "lfrc/realize/export/blocks.hpp"
+#include "lfrc/realize/export/escape.hpp"
+#include "lfrc/realize/export/output_file.hpp"
 
 namespace lfrc::realize {
 

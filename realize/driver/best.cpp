@@ -1,15 +1,15 @@
-#include "realize/driver/best.hpp"
+#include "lfrc/realize/driver/best.hpp"
 
 #include <algorithm>
 #include <memory>
 #include <optional>
 
-#include "cas/error.hpp"
-#include "realize/driver/methods.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/realize_form.hpp"
-#include "reduce/scalar.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/driver/methods.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/realize_form.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::realize {
 

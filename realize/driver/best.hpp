@@ -11,7 +11,7 @@
 #pragma once
 #include <functional>
 
-#include "reduce/pass.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::realize {
 

@@ -1,7 +1,7 @@
-#include "realize/driver/compare.hpp"
+#include "lfrc/realize/driver/compare.hpp"
 
-#include "cas/error.hpp"
-#include "cas/interrupt.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "cas/nonlinear.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/cas/nonlinear.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 namespace lfrc::realize {
 

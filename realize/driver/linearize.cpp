@@ -1,10 +1,10 @@
-#include "realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
 
 #include <chrono>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
-#include "realize/lfr/jacobian.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
+#include "lfrc/realize/lfr/jacobian.hpp"
 
 namespace lfrc::realize {
 

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "cas/nonlinear.hpp"
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/cas/nonlinear.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 namespace lfrc::realize {
 

@@ -1,16 +1,16 @@
-#include "realize/driver/methods.hpp"
+#include "lfrc/realize/driver/methods.hpp"
 
-#include "cas/error.hpp"
-#include "realize/driver/best.hpp"
-#include "realize/lfr/nasa.hpp"
-#include "reduce/confrac.hpp"
-#include "reduce/direct.hpp"
-#include "reduce/etd.hpp"
-#include "reduce/horner.hpp"
-#include "reduce/lht.hpp"
-#include "reduce/morton.hpp"
-#include "reduce/parfrac.hpp"
-#include "reduce/vs.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/driver/best.hpp"
+#include "lfrc/realize/lfr/nasa.hpp"
+#include "lfrc/reduce/confrac.hpp"
+#include "lfrc/reduce/direct.hpp"
+#include "lfrc/reduce/etd.hpp"
+#include "lfrc/reduce/horner.hpp"
+#include "lfrc/reduce/lht.hpp"
+#include "lfrc/reduce/morton.hpp"
+#include "lfrc/reduce/parfrac.hpp"
+#include "lfrc/reduce/vs.hpp"
 
 namespace lfrc::realize {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "cas/model.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "reduce/pass.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::realize {
 

@@ -1,18 +1,18 @@
-#include "realize/driver/pipeline.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "cas/error.hpp"
-#include "cas/format.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/driver/best.hpp"
-#include "realize/lfr/descriptor.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/normalize.hpp"
-#include "reduce/scalar.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/driver/best.hpp"
+#include "lfrc/realize/lfr/descriptor.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::realize {
 

@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "cas/model.hpp"
-#include "cas/tolerances.hpp"
-#include "realize/check/proof.hpp"
-#include "realize/check/reference.hpp"
-#include "realize/check/verify.hpp"
-#include "realize/driver/methods.hpp"
-#include "realize/driver/search.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "realize/lfr/realize_form.hpp"
-#include "reduce/pass.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/realize/check/proof.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/check/verify.hpp"
+#include "lfrc/realize/driver/methods.hpp"
+#include "lfrc/realize/driver/search.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/realize_form.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::realize {
 

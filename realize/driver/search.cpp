@@ -1,4 +1,4 @@
-#include "realize/driver/search.hpp"
+#include "lfrc/realize/driver/search.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -12,10 +12,10 @@
 #include <set>
 #include <thread>
 
-#include "cas/error.hpp"
-#include "cas/format.hpp"
-#include "cas/interrupt.hpp"
-#include "cas/workers.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/cas/interrupt.hpp"
+#include "lfrc/cas/workers.hpp"
 
 namespace lfrc::realize {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "cas/workers.hpp"
-#include "reduce/pass.hpp"
+#include "lfrc/cas/workers.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::realize {
 

@@ -1,4 +1,4 @@
-#include "realize/export/blocks.hpp"
+#include "lfrc/realize/export/blocks.hpp"
 
 namespace lfrc::realize {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "cas/model.hpp"
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 namespace lfrc::realize {
 

@@ -1,4 +1,4 @@
-#include "realize/export/escape.hpp"
+#include "lfrc/realize/export/escape.hpp"
 
 #include <cstdio>
 

@@ -1,8 +1,8 @@
-#include "realize/export/export.hpp"
+#include "lfrc/realize/export/export.hpp"
 
-#include "cas/error.hpp"
-#include "realize/check/reference.hpp"
-#include "realize/export/blocks.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/export/blocks.hpp"
 
 namespace lfrc::realize {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "cas/model.hpp"
-#include "realize/check/proof.hpp"
-#include "realize/check/verify.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/check/proof.hpp"
+#include "lfrc/realize/check/verify.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 namespace lfrc::realize {
 

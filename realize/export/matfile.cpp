@@ -10,10 +10,10 @@
 #include <memory>
 #include <optional>
 
-#include "cas/error.hpp"
-#include "cas/workers.hpp"
-#include "realize/export/export.hpp"
-#include "realize/export/output_file.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/workers.hpp"
+#include "lfrc/realize/export/export.hpp"
+#include "lfrc/realize/export/output_file.hpp"
 
 namespace lfrc::realize {
 

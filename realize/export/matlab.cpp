@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "realize/export/escape.hpp"
-#include "realize/export/export.hpp"
+#include "lfrc/realize/export/escape.hpp"
+#include "lfrc/realize/export/export.hpp"
 
 namespace lfrc::realize {
 

@@ -1,4 +1,4 @@
-#include "realize/export/output_file.hpp"
+#include "lfrc/realize/export/output_file.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::realize {
 

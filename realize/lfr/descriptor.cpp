@@ -1,6 +1,6 @@
-#include "realize/lfr/descriptor.hpp"
+#include "lfrc/realize/lfr/descriptor.hpp"
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;

@@ -1,8 +1,8 @@
-#include "realize/lfr/jacobian.hpp"
+#include "lfrc/realize/lfr/jacobian.hpp"
 
 #include <cmath>
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::realize {
 using GiNaC::ex;

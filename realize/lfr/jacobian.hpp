@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 namespace lfrc::realize {
 

@@ -1,4 +1,4 @@
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 #include <dlfcn.h>
 
@@ -12,7 +12,7 @@
 
 #include <Eigen/Sparse>
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::realize {
 

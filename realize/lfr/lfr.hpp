@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cas/rational.hpp"
+#include "lfrc/cas/rational.hpp"
 
 namespace lfrc::realize {
 

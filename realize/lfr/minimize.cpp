@@ -1,12 +1,12 @@
-#include "realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
 
 #include <cmath>
 #include <functional>
 #include <random>
 #include <type_traits>
 
-#include "cas/error.hpp"
-#include "cas/linear_algebra.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
 
 namespace lfrc::realize {
 

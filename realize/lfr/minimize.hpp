@@ -4,8 +4,8 @@
 #pragma once
 #include <functional>
 
-#include "cas/tolerances.hpp"
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 namespace lfrc::realize {
 

@@ -1,4 +1,4 @@
-#include "realize/lfr/nasa.hpp"
+#include "lfrc/realize/lfr/nasa.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,14 @@
 #include <numeric>
 #include <optional>
 
-#include "cas/error.hpp"
-#include "cas/format.hpp"
-#include "cas/laurent.hpp"
-#include "cas/linear_algebra.hpp"
-#include "realize/lfr/minimize.hpp"
-#include "realize/lfr/realize_form.hpp"
-#include "reduce/etd.hpp"
-#include "reduce/scalar.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/cas/linear_algebra.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+#include "lfrc/realize/lfr/realize_form.hpp"
+#include "lfrc/reduce/etd.hpp"
+#include "lfrc/reduce/scalar.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "cas/tolerances.hpp"
-#include "realize/lfr/lfr.hpp"
-#include "reduce/pass.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/reduce/pass.hpp"
 
 namespace lfrc::realize {
 

@@ -1,8 +1,8 @@
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 #include <array>
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;

@@ -1,8 +1,8 @@
 // Normalization of the parameters to [-1, 1] [Hecker, §2.3.4]: delta = (gamma + alpha t)/(1 + beta t)
 // of (2.31), applied to the LFR as its last step [Hecker, Lemma 2.8] or to the expressions first.
 #pragma once
-#include "cas/model.hpp"
-#include "realize/lfr/lfr.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
 
 namespace lfrc::realize {
 

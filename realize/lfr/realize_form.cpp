@@ -1,10 +1,10 @@
-#include "realize/lfr/realize_form.hpp"
+#include "lfrc/realize/lfr/realize_form.hpp"
 
 #include <numeric>
 #include <type_traits>
 
-#include "cas/error.hpp"
-#include "cas/expression.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/expression.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;

@@ -5,8 +5,8 @@
 
 #include <functional>
 
-#include "realize/lfr/lfr.hpp"
-#include "reduce/form.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/reduce/form.hpp"
 
 namespace lfrc::realize {
 

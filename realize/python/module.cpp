@@ -12,18 +12,18 @@
 #include <cmath>
 #include <sstream>
 
-#include "cas/error.hpp"
-#include "cas/interrupt.hpp"
-#include "cas/model.hpp"
-#include "cas/rational.hpp"
-#include "realize/check/bound.hpp"
-#include "realize/cli/report.hpp"
-#include "realize/driver/compare.hpp"
-#include "realize/driver/linearize.hpp"
-#include "realize/driver/pipeline.hpp"
-#include "realize/export/export.hpp"
-#include "realize/export/output_file.hpp"
-#include "realize/lfr/normalize.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/rational.hpp"
+#include "lfrc/realize/check/bound.hpp"
+#include "lfrc/realize/cli/report.hpp"
+#include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/export/export.hpp"
+#include "lfrc/realize/export/output_file.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
 
 namespace py = pybind11;
 using namespace lfrc;

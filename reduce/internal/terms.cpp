@@ -1,6 +1,6 @@
-#include "reduce/internal/terms.hpp"
+#include "lfrc/reduce/internal/terms.hpp"
 
-#include "cas/error.hpp"
+#include "lfrc/cas/error.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

@@ -4,11 +4,11 @@
 #include <functional>
 #include <string>
 
-#include "cas/laurent.hpp"
-#include "cas/tolerances.hpp"
-#include "reduce/form.hpp"
-#include "reduce/pass.hpp"
-#include "reduce/vs.hpp"
+#include "lfrc/cas/laurent.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/reduce/form.hpp"
+#include "lfrc/reduce/pass.hpp"
+#include "lfrc/reduce/vs.hpp"
 
 namespace lfrc::reduce {
 

@@ -1,4 +1,4 @@
-#include "reduce/internal/univariate.hpp"
+#include "lfrc/reduce/internal/univariate.hpp"
 
 namespace lfrc::reduce {
 using namespace GiNaC;

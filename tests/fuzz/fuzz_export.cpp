@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "realize/export/escape.hpp"
-#include "realize/export/export.hpp"
+#include "lfrc/realize/export/escape.hpp"
+#include "lfrc/realize/export/export.hpp"
 
 namespace {
 

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "cas/error.hpp"
-#include "cas/model.hpp"
-#include "cas/nonlinear.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/nonlinear.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "cas/error.hpp"
-#include "cas/model.hpp"
-#include "cas/parser.hpp"
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/parser.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size == 0) return 0;
