@@ -1,5 +1,7 @@
 // lfrc: symbolic parametric matrices to low-order LFRs. Stages: the command line is parsed into
 // one Command, the command runs, and one policy turns every error into its message and exit status.
+#include <dlfcn.h>
+#include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
@@ -9,8 +11,6 @@
 #include <cstring>
 #include <functional>
 #include <iostream>
-#include <dlfcn.h>
-#include <malloc.h>
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/format.hpp"
