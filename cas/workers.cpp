@@ -1,5 +1,7 @@
 #include "lfrc/cas/workers.hpp"
 
+#include <dlfcn.h>
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -9,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "lfrc/cas/error.hpp"
@@ -42,6 +45,21 @@ Forked forkWithPipe(const std::string& what) {
     }
     close(pipefd[pid == 0 ? 0 : 1]);
     return {pid, pipefd[pid == 0 ? 1 : 0]};
+}
+
+void tuneProgramForWorkers() {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // What OPENBLAS_NUM_THREADS=1 gives at load: the pool shut down and sized one. Looked up by name,
+    // so that another BLAS links as well.
+    if (std::getenv("OPENBLAS_NUM_THREADS")) return;
+    auto* poolSize = static_cast<int*>(dlsym(RTLD_DEFAULT, "blas_num_threads"));
+    auto* setThreads = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    auto* shutdown = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"));
+    if (!poolSize || !setThreads || !shutdown) return;
+    setThreads(1);
+    shutdown();
+    *poolSize = 1;
 }
 
 int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }

@@ -20,6 +20,13 @@ struct Forked {
 };
 Forked forkWithPipe(const std::string& what);
 
+// For a program (lfrc, lfrc-bench), not a host of the library such as Python, whose allocator and BLAS
+// are its own: glibc keeps large blocks in the heap (an order-1091 M is 10 MB, allocated again and
+// again; mapped anew, its pages faulted in every worker: a sixth of compare's CPU time), and OpenBLAS
+// runs one thread (unless OPENBLAS_NUM_THREADS says otherwise): the workers fill the cores, and
+// OpenBLAS makes its pool anew at every fork, each new thread spinning before it sleeps.
+void tuneProgramForWorkers();
+
 // The cores of this machine (at least 1), and the number of workers `workers` (0: one per core) stands for.
 int cores();
 int workerCount(int workers);

@@ -11,6 +11,7 @@
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/model.hpp"
+#include "lfrc/cas/workers.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
@@ -45,6 +46,7 @@ std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const st
 }  // namespace
 
 int main(int argc, char** argv) {
+    lfrc::cas::tuneProgramForWorkers();  // as the program runs
     if (argc > 1 && std::string(argv[1]) == "--scaling") return lfrc::bench::runScaling();
     std::string dir = argc > 1 ? argv[1] : LFRC_EXAMPLES;
     int repeats = argc > 2 ? std::stoi(argv[2]) : 5;

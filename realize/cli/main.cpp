@@ -1,7 +1,5 @@
 // lfrc: symbolic parametric matrices to low-order LFRs. Stages: the command line is parsed into
 // one Command, the command runs, and one policy turns every error into its message and exit status.
-#include <dlfcn.h>
-#include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
@@ -16,6 +14,7 @@
 #include "lfrc/cas/format.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/cas/suggest.hpp"
+#include "lfrc/cas/workers.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/cli/distributed.hpp"
 #include "lfrc/realize/cli/report.hpp"
@@ -606,27 +605,7 @@ void suggestCorrections(CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // The realizations allocate dense matrices of megabytes again and again (an order-1091 M is 10 MB):
-    // glibc would map each anew and give it back, and the page faults of those fresh pages were a
-    // sixth of compare's CPU time (a worker is a fork: every fresh page faults in each). Kept in the heap
-    // instead. The program only: the library leaves the host's allocator alone.
-    mallopt(M_MMAP_THRESHOLD, 256 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    // One BLAS thread: compare's and the searches' workers already fill the cores. OpenBLAS makes its
-    // pool anew in both processes at every fork, and a new helper thread spins (sched_yield) before it
-    // sleeps: a quarter of the samples of an order-1091 realization. Its pool is shut down and sized
-    // one (what OPENBLAS_NUM_THREADS=1 gives at load), unless the user set that variable; looked up,
-    // so that another BLAS links as well.
-    if (!std::getenv("OPENBLAS_NUM_THREADS")) {
-        auto* poolSize = static_cast<int*>(dlsym(RTLD_DEFAULT, "blas_num_threads"));
-        auto* setThreads = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-        auto* shutdown = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"));
-        if (poolSize && setThreads && shutdown) {
-            setThreads(1);
-            shutdown();
-            *poolSize = 1;
-        }
-    }
+    lfrc::cas::tuneProgramForWorkers();
     CLI::App app{
         "lfrc: turns symbolic parametric matrices into Linear Fractional Representations of low order.\n"
         "Convention: G(delta) = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"
