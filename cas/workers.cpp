@@ -82,6 +82,10 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
     long next = 0;
     const int most = workerCount(workers);
     std::fflush(nullptr);
+    // The heap's free memory given back first: a worker that allocated in it would copy each page it
+    // touches (copy-on-write), where fresh pages are only zeroed (a long-lived parent such as
+    // lfrc-bench holds hundreds of MB free after its large models; tuneProgramForWorkers keeps it).
+    malloc_trim(0);
     while (next < count || !running.empty()) {
         while (next < count && static_cast<int>(running.size()) < most && !InterruptGuard::requested()) {
             const Forked child = forkWithPipe("a worker");
