@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numeric>
@@ -322,14 +323,38 @@ BasicLfr<S> rightFraction(const BasicLfr<S>& ND, Index p) {
     return BasicLfr<S>(std::move(M), blocks, q, p);
 }
 
+namespace {
+// The runs of consecutive old indices in a permutation: (new start, old start, length).
+std::vector<std::array<Index, 3>> runsOf(const std::vector<Index>& order, Index tail) {
+    std::vector<std::array<Index, 3>> runs;
+    const Index n = static_cast<Index>(order.size());
+    for (Index k = 0; k < n; ++k) {
+        if (!runs.empty() && order[k] == runs.back()[1] + runs.back()[2]) ++runs.back()[2];
+        else runs.push_back({k, order[k], 1});
+    }
+    if (tail > 0) runs.push_back({n, n, tail});  // the outputs' rows (inputs' columns) stay
+    return runs;
+}
+}  // namespace
+
 template <class S>
 BasicLfr<S> permuteDelta(const BasicLfr<S>& a, const std::vector<Index>& order) {
     const Index n = a.n();
-    Eigen::VectorXi indices(n + a.rows()), colIndices(n + a.cols());
-    for (Index k = 0; k < n; ++k) indices[k] = colIndices[k] = static_cast<int>(order[k]);
-    for (Index k = 0; k < a.rows(); ++k) indices[n + k] = static_cast<int>(n + k);
-    for (Index k = 0; k < a.cols(); ++k) colIndices[n + k] = static_cast<int>(n + k);
-    MatrixOf<S> M = a.M()(indices, colIndices);
+    const auto rowRuns = runsOf(order, a.rows()), colRuns = runsOf(order, a.cols());
+    MatrixOf<S> M(a.M().rows(), a.M().cols());
+    // A merge moves whole blocks: copied as blocks of M (column segments), not entry by entry
+    // (the gather of an indexed view was a fifth of an order-1091 realization).
+    if (rowRuns.size() * colRuns.size() <= static_cast<std::size_t>(M.size() / 64) + 4) {
+        for (const auto& [newCol, oldCol, cols] : colRuns)
+            for (const auto& [newRow, oldRow, rows] : rowRuns)
+                M.block(newRow, newCol, rows, cols) = a.M().block(oldRow, oldCol, rows, cols);
+    } else {
+        Eigen::VectorXi indices(n + a.rows()), colIndices(n + a.cols());
+        for (Index k = 0; k < n; ++k) indices[k] = colIndices[k] = static_cast<int>(order[k]);
+        for (Index k = 0; k < a.rows(); ++k) indices[n + k] = static_cast<int>(n + k);
+        for (Index k = 0; k < a.cols(); ++k) colIndices[n + k] = static_cast<int>(n + k);
+        M = a.M()(indices, colIndices);
+    }
     auto labels = coordinateLabels(a.blocks());
     std::vector<int> permuted(n);
     for (Index k = 0; k < n; ++k) permuted[k] = labels[order[k]];
@@ -398,7 +423,9 @@ namespace {
 constexpr double kSingularRcond = 1e-14;
 }  // namespace
 
-bool worthSparse(const MatrixXd& A) { return A.rows() > 64 && (A.array() != 0).count() < A.size() / 8; }
+bool worthSparse(const Eigen::Ref<const MatrixXd>& A) {
+    return A.rows() > 64 && (A.array() != 0).count() < A.size() / 8;
+}
 
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf) {
     return evaluate(a, valueOf, Conditioning::Checked);
@@ -435,7 +462,7 @@ struct Evaluator::Prepared {
 
 Evaluator::Evaluator(const Lfr& a) : lfr_(a), prepared_(std::make_unique<Prepared>()) {
     prepared_->sparse = worthSparse(a.A());
-    if (prepared_->sparse) prepared_->A = MatrixXd(a.A()).sparseView();
+    if (prepared_->sparse) prepared_->A = a.A().sparseView();
     prepared_->B = a.B();
     prepared_->C = a.C();
     prepared_->D = a.D();

@@ -174,7 +174,7 @@ DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& 
                                 std::complex<double> inverseS);
 // Shared by evaluation and normalization: whether I - A Delta deserves a sparse LU (beyond small
 // sizes, mostly zeros, as realizations are), and that matrix for the diagonal d of Delta.
-bool worthSparse(const MatrixXd& A);
+bool worthSparse(const Eigen::Ref<const MatrixXd>& A);
 template <class Scalar>
 Eigen::SparseMatrix<Scalar> identityMinus(const Eigen::SparseMatrix<double>& A,
                                           const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d) {

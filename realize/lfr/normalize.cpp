@@ -84,9 +84,12 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     Eigen::SparseMatrix<double> XA;
     MatrixXd XB;
     Eigen::SparseLU<Eigen::SparseMatrix<double>> sparse;
-    if (worthSparse(a.A())) sparse.compute(identityMinus(a.A(), dN));
-    if (worthSparse(a.A()) && sparse.info() == Eigen::Success) {
-        XA = sparse.solve(Eigen::SparseMatrix<double>(MatrixXd(a.A()).sparseView()));
+    const bool sparseA = worthSparse(a.A());
+    const Eigen::SparseMatrix<double> A =
+        sparseA ? Eigen::SparseMatrix<double>(a.A().sparseView()) : Eigen::SparseMatrix<double>();
+    if (sparseA) sparse.compute(identityMinus(A, dN));
+    if (sparseA && sparse.info() == Eigen::Success) {
+        XA = sparse.solve(A);
         XB = sparse.solve(MatrixXd(a.B()));
     } else {
         // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
