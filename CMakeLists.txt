@@ -162,6 +162,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lfrc.pc DESTINATION ${CMAKE_INSTALL_LI
 
 option(LFRC_TESTS "build the unit tests" ON)
 if(LFRC_TESTS)
+  # The Python the README's commands run with: the one the module is built for, else python3.
+  if(Python_EXECUTABLE)
+    set(LFRC_TEST_PYTHON ${Python_EXECUTABLE})
+  else()
+    set(LFRC_TEST_PYTHON python3)
+  endif()
   find_package(Catch2 2 REQUIRED)
   enable_testing()
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/cas_*.cpp tests/reduce_*.cpp tests/realize_*.cpp tests/cli_*.cpp
@@ -173,7 +179,8 @@ if(LFRC_TESTS)
   target_compile_definitions(lfrc-tests PRIVATE
     LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples"
     LFRC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    LFRC_BINARY="$<TARGET_FILE:lfrc>")
+    LFRC_BINARY="$<TARGET_FILE:lfrc>"
+    LFRC_PYTHON="${LFRC_TEST_PYTHON}")
   add_dependencies(lfrc-tests lfrc)
   include(Catch)
   catch_discover_tests(lfrc-tests)

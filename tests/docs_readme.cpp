@@ -1,12 +1,14 @@
 // The README stays true: its method list is the registry's, its C++ is the code of the examples
 // that CI builds, its model is a model, its exit statuses are the program's, and every option the
 // program shows in --help is documented.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/model.hpp"
@@ -24,6 +26,12 @@ std::string readFile(const std::string& path) {
 
 std::string readme() { return readFile(std::string(LFRC_SOURCE_DIR) + "/README.md"); }
 
+// The documentation: the top-level README, then the folders' (the methods, the checks).
+std::string docs() {
+    return readme() + readFile(std::string(LFRC_SOURCE_DIR) + "/reduce/README.md") +
+           readFile(std::string(LFRC_SOURCE_DIR) + "/realize/README.md");
+}
+
 // The fenced blocks of one language.
 std::vector<std::string> fencedBlocks(const std::string& text, const std::string& language) {
     std::vector<std::string> blocks;
@@ -38,10 +46,10 @@ std::vector<std::string> fencedBlocks(const std::string& text, const std::string
 
 }  // namespace
 
-TEST_CASE("the README's method list is the registry", "[docs]") {
-    const std::string text = readme();
+TEST_CASE("reduce/README.md's method list is the registry", "[docs]") {
+    const std::string text = readFile(std::string(LFRC_SOURCE_DIR) + "/reduce/README.md");
     const std::string section =
-        text.substr(text.find("### Methods"), text.find("### Options of") - text.find("### Methods"));
+        text.substr(text.find("## Methods"), text.find("## The numerical method") - text.find("## Methods"));
     std::vector<std::string> listed;
     std::regex item(R"(\n- `([a-z_0-9]+)`)");
     for (std::sregex_iterator it(section.begin(), section.end(), item), end; it != end; ++it)
@@ -83,8 +91,8 @@ TEST_CASE("the README's exit statuses are the program's", "[docs]") {
         CHECK(text.find("| " + std::to_string(status) + " | ") != std::string::npos);
 }
 
-TEST_CASE("every option in --help is in the README", "[docs]") {
-    const std::string text = readme();
+TEST_CASE("every option in --help is in the README or a folder's", "[docs]") {
+    const std::string text = docs();
     std::regex option(R"((--[a-z][a-z-]*))");
     for (const char* command : {"--help", "realize --help", "compare --help", "bound --help", "eval --help",
                                 "metrics --help", "linearize --help"}) {
@@ -95,5 +103,51 @@ TEST_CASE("every option in --help is in the README", "[docs]") {
             INFO(command << ": " << name);
             CHECK(std::regex_search(text, std::regex(name + "(?![a-z-])")));
         }
+    }
+}
+
+TEST_CASE("the README's first section runs as written", "[docs][cli]") {
+    const std::string text = readme();
+    const std::size_t begin = text.find("## Start here"), end = text.find("\n## ", begin + 1);
+    REQUIRE(begin != std::string::npos);
+    const std::string section = text.substr(begin, end - begin);
+    CHECK(std::count(section.begin(), section.end(), '\n') < 80);  // a first section, not a manual
+    // Its model files where its commands run, a folder of their own.
+    const std::filesystem::path here = std::filesystem::temp_directory_path() / "lfrc-readme-start";
+    std::filesystem::remove_all(here);
+    std::filesystem::create_directories(here);
+    const std::regex file(R"(```json ([A-Za-z_0-9.]+)\n([^`]*)```)");
+    int files = 0;
+    for (std::sregex_iterator it(section.begin(), section.end(), file), e; it != e; ++it, ++files) {
+        std::ofstream((here / (*it)[1].str()).string()) << (*it)[2];
+        CHECK_NOTHROW(lfrc::cas::readModelFile((here / (*it)[1].str()).string()));
+    }
+    CHECK(files == 2);
+    // Its commands, with build/ the build directory of these tests and python3 the one CMake found.
+    const std::string build = std::filesystem::path(LFRC_BINARY).parent_path().string();
+    std::vector<std::string> commands;
+    for (const auto& block : fencedBlocks(section, "sh")) {
+        std::istringstream lines(block);
+        for (std::string line; std::getline(lines, line);)
+            if (!line.empty()) commands.push_back(line);
+    }
+    CHECK(commands.size() == 7);
+    for (std::string command : commands) {
+        command = std::regex_replace(command, std::regex("build/"), build + "/");
+        command = std::regex_replace(command, std::regex("(^| )python3 "), "$1" LFRC_PYTHON " ");
+        INFO(command);
+        const std::string out = (here / "out.txt").string();
+        // On lines of their own: a comment ends with its line, not with the redirection.
+        const int status =
+            std::system(("cd " + here.string() + " && {\n" + command + "\n} > " + out + " 2>&1").c_str());
+        INFO(readFile(out));
+        CHECK(status == 0);
+        // What the comments promise.
+        if (command.find("realize msd.json  ") != std::string::npos)
+            CHECK_THAT(readFile(out), Catch::Contains("order     3  {m 1, c 1, k 1} + constant block 1 of size 1"));
+        if (command.find("octave") != std::string::npos)
+            CHECK_THAT(readFile(out), Catch::Contains("-1.8182  -0.1818"));  // -k/m, -c/m at m 1.1, c 0.2, k 2
+        if (command.find("loadmat") != std::string::npos) CHECK_THAT(readFile(out), Catch::Contains("(5, 5)"));
+        if (command.find("import lfrc") != std::string::npos) CHECK_THAT(readFile(out), Catch::Contains("3 (5, 5)"));
     }
 }
