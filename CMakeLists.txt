@@ -162,11 +162,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lfrc.pc DESTINATION ${CMAKE_INSTALL_LI
 
 option(LFRC_TESTS "build the unit tests" ON)
 if(LFRC_TESTS)
-  # The Python the README's commands run with: the one the module is built for, else python3.
-  if(Python_EXECUTABLE)
+  # The Python the README's commands run with: the one the module is built for (none: those lines wait).
+  if(pybind11_FOUND)
     set(LFRC_TEST_PYTHON ${Python_EXECUTABLE})
   else()
-    set(LFRC_TEST_PYTHON python3)
+    set(LFRC_TEST_PYTHON "")
   endif()
   find_package(Catch2 2 REQUIRED)
   enable_testing()

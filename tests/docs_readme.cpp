@@ -133,6 +133,10 @@ TEST_CASE("the README's first section runs as written", "[docs][cli]") {
     }
     CHECK(commands.size() == 7);
     for (std::string command : commands) {
+        if (command.find("python3 ") != std::string::npos && std::string(LFRC_PYTHON).empty()) {
+            WARN("no Python module in this build (pybind11 not found, or a sanitizer build): not run: " << command);
+            continue;
+        }
         command = std::regex_replace(command, std::regex("build/"), build + "/");
         command = std::regex_replace(command, std::regex("(^| )python3 "), "$1" LFRC_PYTHON " ");
         INFO(command);
