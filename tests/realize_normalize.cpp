@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <complex>
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/realize/check/reference.hpp"
@@ -37,6 +38,21 @@ TEST_CASE("an integrator block is kept by normalization", "[realize][normalize]"
     };
     double d = maps[0](0.4);
     CHECK(value(3.0, 0.4) == Approx((d + 1 / d) / 3.0));
+}
+
+TEST_CASE("evaluation at physical values takes s itself, and only where the LFR has an integrator",
+          "[realize][normalize]") {
+    // (d + 1/d) / s, normalized: at d = 2.2 and s = 3 + 1i.
+    const Lfr a = mergeBlocks(multiply(elementary(kIntegratorBlock), add(elementary(0), inverse(elementary(0)))));
+    const std::vector<NormalizationMap> maps{{2.0, 0.5, 0.0}};
+    const Lfr n = normalize(a, maps);
+    const std::complex<double> s(3.0, 1.0);
+    CHECK(std::abs(evaluateAtValues(n, maps, {2.2}, s)(0, 0) - (2.2 + 1 / 2.2) / s) < 1e-12);
+    CHECK_THROWS_AS(evaluateAtValues(n, maps, {2.2}), InputError);  // a descriptor LFR needs s
+    CHECK_THROWS_WITH(evaluateAtValues(n, maps, {2.2}, 0.0), Catch::Contains("pole of the integrator"));
+    const Lfr staticLfr = add(elementary(0), inverse(elementary(0)));
+    CHECK(evaluateAtValues(staticLfr, {}, {2.0})(0, 0).real() == Approx(2.5));
+    CHECK_THROWS_AS(evaluateAtValues(staticLfr, {}, {2.0}, s), InputError);
 }
 
 TEST_CASE("normalizing an LFR with a pole at the nominal point is an error", "[realize][normalize]") {

@@ -4,6 +4,7 @@
 // pole of the model is replaced by another), a finite M, and an error within the tolerance.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "lfrc/cas/model.hpp"
@@ -79,10 +80,12 @@ SampleSet samplePoints(const cas::Model& model, const Reference& reference, bool
 Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point);
 Eigen::MatrixXcd evaluateAtSample(const Evaluator& lfr, bool dynamic, const SamplePoint& point);
 // The LFR at physical parameter values (normalized by `maps`, one per parameter: at t = map^-1(delta);
-// none: the LFR holds the parameters themselves) and, with an integrator block, at 1/s; lfrc::Error
-// when I - A Delta is singular there.
+// none: the LFR holds the parameters themselves) and, with an integrator block, at the frequency s
+// (InputError when a descriptor LFR has none or s = 0, or a static one has one); lfrc::Error when
+// I - A Delta is singular there.
 Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<NormalizationMap>& maps,
-                                  const std::vector<double>& values, std::complex<double> inverseS);
+                                  const std::vector<double>& values,
+                                  std::optional<std::complex<double>> s = std::nullopt);
 
 // The LFR against the model at samplePoints(options.samples, options.seed).
 Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,

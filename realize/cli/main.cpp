@@ -505,7 +505,8 @@ int runEval(EvalCommand& c) {
     }
     const Eigen::MatrixXcd G = realize::modelReference(model)(values, inverseS);
     const Eigen::MatrixXcd F =
-        realize::evaluateAtValues(loaded.lfr, loaded.maps, std::vector<double>(values.begin(), values.end()), inverseS);
+        realize::evaluateAtValues(loaded.lfr, loaded.maps, std::vector<double>(values.begin(), values.end()),
+                                  dynamic ? std::optional<std::complex<double>>(laplaceOf(c.s)) : std::nullopt);
     if (c.realize.json)
         std::cout << cli::jsonText(cli::evaluationJson(model, values, inverseS, G, F, loaded, notes)) << "\n";
     else std::cout << cli::evaluationText(model, values, inverseS, G, F, loaded, notes);

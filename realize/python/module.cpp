@@ -55,7 +55,8 @@ struct Realization {
 
     // G at physical parameter values (a dict name -> value; missing ones at their nominal value) and,
     // for descriptor models, at s.
-    Eigen::MatrixXcd evaluate(const std::map<std::string, double>& at, std::optional<std::complex<double>> s) const {
+    // Real for a static model, complex for a descriptor one (at complex s).
+    py::object evaluate(const std::map<std::string, double>& at, std::optional<std::complex<double>> s) const {
         std::vector<double> values;
         for (const auto& p : model.parameters()) values.push_back(p.nominal.to_double());
         for (const auto& [name, value] : at) {
@@ -74,8 +75,10 @@ struct Realization {
         const bool dynamic = result.lfr.blockSize(realize::kIntegratorBlock) > 0;
         if (dynamic != s.has_value())
             throw InputError(dynamic ? "evaluate: a descriptor model needs s" : "evaluate: this model has no s");
-        return realize::evaluateAtValues(result.lfr, realize::coordinateMaps(model, result.normalized), values,
-                                         dynamic ? 1.0 / *s : 0.0);
+        const Eigen::MatrixXcd G =
+            realize::evaluateAtValues(result.lfr, realize::coordinateMaps(model, result.normalized), values, s);
+        if (dynamic) return py::cast(G);
+        return py::cast(Eigen::MatrixXd(G.real()));
     }
 
     void write(const std::string& path, const std::string& format) const {
@@ -284,12 +287,18 @@ PYBIND11_MODULE(lfrc, m) {
         "(proved; --exact: symbolic methods, reduce none or nd)");
     m.def(
         "linearize",
-        [](const cas::Model& model, const std::string& route, const std::map<std::string, std::string>& at,
+        [](const cas::Model& model, const std::string& route, const std::map<std::string, py::object>& at,
            const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed,
            bool exact) {
+            // Numbers or exact strings: a float as Python prints it (0.1 is 1/10), "4/7" as written.
             std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
-            for (const auto& [name, text] : at)
-                fixed.emplace_back(name, model.parseNumber(text, "at value of " + name));
+            for (const auto& [name, value] : at) {
+                if (py::isinstance<py::bool_>(value) ||
+                    !(py::isinstance<py::str>(value) || py::isinstance<py::int_>(value) ||
+                      py::isinstance<py::float_>(value)))
+                    throw InputError("linearize: the value of '" + name + "' in at is not a number or a string");
+                fixed.emplace_back(name, model.parseNumber(std::string(py::str(value)), "at value of " + name));
+            }
             return interruptible([&] {
                 auto r = realize::linearizeModel(
                     model, realize::parseRoute(route), fixed,
@@ -297,11 +306,12 @@ PYBIND11_MODULE(lfrc, m) {
                 return Realization{r.linearization.model, r.result};
             });
         },
-        py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, std::string>{},
+        py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, py::object>{},
         py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false, py::arg("reduce") = "none",
         py::arg("samples") = 200, py::arg("seed") = 1, py::arg("exact") = false,
         "an LFR of the Jacobian of a nonlinear model at a general equilibrium (route symbolic or lft [Marcos et al., "
-        "Lemma 1]); at: states or inputs fixed, as exact strings; the result's parameters include x_eq, u_eq; exact: "
+        "Lemma 1]); at: states or inputs fixed, as numbers or exact strings (\"4/7\"); the result's parameters include "
+        "x_eq, u_eq; exact: "
         "as realize's");
     m.def(
         "compare",

@@ -79,6 +79,14 @@ class RealizeTest(unittest.TestCase):
             np.testing.assert_allclose(J, [[-(5 / 6 + 0.5), 0, 10 - 4], [5 / 6, -(5 / 3 + 0.5), -1.5]], rtol=1e-12)
         with self.assertRaises(lfrc.InputError):
             lfrc.linearize(lfrc.read_model(example("hecker_rcam_a29")))
+        # Fixed values as numbers or exact strings: 0.5 is "1/2"; a bool or a list is refused.
+        by_number = lfrc.linearize(model, route="lft", method="lht", at={"q": 0.5})
+        by_text = lfrc.linearize(model, route="lft", method="lht", at={"q": "1/2"})
+        np.testing.assert_array_equal(by_number.M, by_text.M)
+        self.assertEqual(lfrc.linearize(model, route="lft", method="lht", at={"q": 1}).order, by_text.order)
+        for bad in (True, [0.5]):
+            with self.assertRaisesRegex(lfrc.InputError, "not a number or a string"):
+                lfrc.linearize(model, at={"q": bad})
         table = lfrc.compare(model, quick=True, linearize=True, workers=1)
         self.assertEqual(table["model"], "marcos_cstr_linearized")
         self.assertEqual({row.get("route") for row in table["rows"]}, {"symbolic", "lft"})
@@ -96,6 +104,7 @@ class RealizeTest(unittest.TestCase):
         for normalize in (False, True):
             r = lfrc.realize(model, method="etd", normalize=normalize)
             G = r.evaluate({"m": 110000, "beta": 0.5})
+            self.assertEqual(G.dtype, np.float64)  # a static model's G is real
             expected = np.array([[9.81 * 110000 / 2.5, 0], [1, 110000.0**2]])
             np.testing.assert_allclose(G.real, expected, rtol=1e-12)
             # Parameters not given take their nominal values.
@@ -105,6 +114,7 @@ class RealizeTest(unittest.TestCase):
         model = lfrc.read_model(example("hecker_roll_descriptor"))
         r = lfrc.realize(model, method="etd", normalize=True)
         G = r.evaluate({"v": 50}, s=0.5j)
+        self.assertEqual(G.dtype, np.complex128)
         cli = command_line("eval", example("hecker_roll_descriptor"), "-m", "etd", "--normalize", "--at", "v=50",
                            "--s", "0.5j")
         model_value = complex(*cli["model_value"][0][0])
