@@ -198,61 +198,17 @@ BasicLfr<S> power(const BasicLfr<S>& a, int k) {
     return BasicLfr<S>(std::move(M), concatBlocks(factors), p, p);
 }
 
+namespace {
+// [Hecker, Lemma 2.1 (iii), (iv)] and the block diagonal: the parts' states one after the other (A
+// block diagonal), their outputs in the same rows (sameOutputs: [a b ...]) or stacked, their inputs in
+// the same columns (sameInputs: [a; b; ...]) or side by side; M assembled at once.
 template <class S>
-BasicLfr<S> columns(const std::vector<BasicLfr<S>>& parts) {
-    if (parts.empty()) throw InputError("concatenation of no LFRs");
-    const Index p = parts[0].rows();
-    Index n = 0, m = 0;
-    for (const auto& t : parts) {
-        if (t.rows() != p) throw InputError("column concatenation of LFRs with different numbers of rows");
-        n += t.n();
-        m += t.cols();
-    }
-    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
-    Index k = 0, c = 0;
-    for (const auto& t : parts) {
-        M.block(k, k, t.n(), t.n()) = t.A();
-        M.block(k, n + c, t.n(), t.cols()) = t.B();
-        M.block(n, k, p, t.n()) = t.C();
-        M.block(n, n + c, p, t.cols()) = t.D();
-        k += t.n();
-        c += t.cols();
-    }
-    return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
-}
-
-// The transpose of columns() of the transposes, assembled at once (the transposes copied M three
-// times: a tenth of an order-1091 realization).
-template <class S>
-BasicLfr<S> rows(const std::vector<BasicLfr<S>>& parts) {
-    if (parts.empty()) throw InputError("concatenation of no LFRs");
-    const Index m = parts[0].cols();
-    Index n = 0, p = 0;
-    for (const auto& t : parts) {
-        if (t.cols() != m) throw InputError("row concatenation of LFRs with different numbers of columns");
-        n += t.n();
-        p += t.rows();
-    }
-    MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
-    Index k = 0, r = 0;
-    for (const auto& t : parts) {
-        M.block(k, k, t.n(), t.n()) = t.A();
-        M.block(k, n, t.n(), m) = t.B();
-        M.block(n + r, k, t.rows(), t.n()) = t.C();
-        M.block(n + r, n, t.rows(), m) = t.D();
-        k += t.n();
-        r += t.rows();
-    }
-    return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
-}
-
-template <class S>
-BasicLfr<S> blockDiagonal(const std::vector<BasicLfr<S>>& parts) {
-    Index n = 0, p = 0, m = 0;
+BasicLfr<S> concatenated(const std::vector<BasicLfr<S>>& parts, bool sameOutputs, bool sameInputs) {
+    Index n = 0, p = sameOutputs ? parts.at(0).rows() : 0, m = sameInputs ? parts.at(0).cols() : 0;
     for (const auto& t : parts) {
         n += t.n();
-        p += t.rows();
-        m += t.cols();
+        if (!sameOutputs) p += t.rows();
+        if (!sameInputs) m += t.cols();
     }
     MatrixOf<S> M = MatrixOf<S>::Zero(n + p, n + m);
     Index k = 0, r = 0, c = 0;
@@ -262,10 +218,36 @@ BasicLfr<S> blockDiagonal(const std::vector<BasicLfr<S>>& parts) {
         M.block(n + r, k, t.rows(), t.n()) = t.C();
         M.block(n + r, n + c, t.rows(), t.cols()) = t.D();
         k += t.n();
-        r += t.rows();
-        c += t.cols();
+        if (!sameOutputs) r += t.rows();
+        if (!sameInputs) c += t.cols();
     }
     return BasicLfr<S>(std::move(M), concatBlocks(parts), p, m);
+}
+}  // namespace
+
+template <class S>
+BasicLfr<S> columns(const std::vector<BasicLfr<S>>& parts) {
+    if (parts.empty()) throw InputError("concatenation of no LFRs");
+    for (const auto& t : parts)
+        if (t.rows() != parts[0].rows())
+            throw InputError("column concatenation of LFRs with different numbers of rows");
+    return concatenated(parts, true, false);
+}
+
+// Assembled at once, not as the transpose of columns() of the transposes (which copied M three times:
+// a tenth of an order-1091 realization).
+template <class S>
+BasicLfr<S> rows(const std::vector<BasicLfr<S>>& parts) {
+    if (parts.empty()) throw InputError("concatenation of no LFRs");
+    for (const auto& t : parts)
+        if (t.cols() != parts[0].cols())
+            throw InputError("row concatenation of LFRs with different numbers of columns");
+    return concatenated(parts, false, true);
+}
+
+template <class S>
+BasicLfr<S> blockDiagonal(const std::vector<BasicLfr<S>>& parts) {
+    return concatenated(parts, false, false);
 }
 
 template <class S>
