@@ -47,7 +47,13 @@ void raise(const py::object& type, const Error& e) {
 }
 
 // A number given as a string ("0.061601", read exactly) or a Python number (by its shortest repr).
-std::string numberText(const py::handle& value) { return py::str(value); }
+// A number given as a Python number or an exact string: a float as Python prints it (0.1 is 1/10).
+std::string numberText(const py::handle& value, const std::string& what) {
+    if (py::isinstance<py::bool_>(value) ||
+        !(py::isinstance<py::str>(value) || py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)))
+        throw InputError(what + " is not a number or a string");
+    return py::str(value);
+}
 
 struct Realization {
     cas::Model model;
@@ -72,12 +78,10 @@ struct Realization {
             }
             values[index] = value;
         }
-        const bool dynamic = result.lfr.blockSize(realize::kIntegratorBlock) > 0;
-        if (dynamic != s.has_value())
-            throw InputError(dynamic ? "evaluate: a descriptor model needs s" : "evaluate: this model has no s");
+        // evaluateAtValues refuses a missing s (a descriptor model), an s where there is none, and s = 0.
         const Eigen::MatrixXcd G =
             realize::evaluateAtValues(result.lfr, realize::coordinateMaps(model, result.normalized), values, s);
-        if (dynamic) return py::cast(G);
+        if (result.lfr.blockSize(realize::kIntegratorBlock) > 0) return py::cast(G);
         return py::cast(Eigen::MatrixXd(G.real()));
     }
 
@@ -185,11 +189,14 @@ PYBIND11_MODULE(lfrc, m) {
             "add_parameter",
             [](cas::Model& self, const std::string& name, const py::object& minValue, const py::object& maxValue,
                const py::object& nominalValue) {
-                const std::string min = numberText(minValue), max = numberText(maxValue);
+                const std::string min = numberText(minValue, "the min of " + name),
+                                  max = numberText(maxValue, "the max of " + name);
                 auto number = [&](const std::string& text) { return self.parseNumber(text, "parameter " + name); };
                 const auto lo = number(min), hi = number(max);
                 self.addParameter(name, lo, hi,
-                                  nominalValue.is_none() ? (lo + hi) / 2 : number(numberText(nominalValue)));
+                                  nominalValue.is_none()
+                                      ? (lo + hi) / 2
+                                      : number(numberText(nominalValue, "the nominal value of " + name)));
             },
             py::arg("name"), py::arg("min") = -1, py::arg("max") = 1, py::arg("nominal") = py::none(),
             "a parameter with its range [min, max] and nominal value (default: the centre); numbers as exact "
@@ -197,7 +204,7 @@ PYBIND11_MODULE(lfrc, m) {
         .def(
             "add_constant",
             [](cas::Model& self, const std::string& name, const py::object& value) {
-                self.addConstant(name, numberText(value));
+                self.addConstant(name, numberText(value, "the constant " + name));
             },
             py::arg("name"), py::arg("value"))
         .def("add_definition", &cas::Model::addDefinition, py::arg("name"), py::arg("value"))
@@ -290,15 +297,11 @@ PYBIND11_MODULE(lfrc, m) {
         [](const cas::Model& model, const std::string& route, const std::map<std::string, py::object>& at,
            const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed,
            bool exact) {
-            // Numbers or exact strings: a float as Python prints it (0.1 is 1/10), "4/7" as written.
             std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
-            for (const auto& [name, value] : at) {
-                if (py::isinstance<py::bool_>(value) ||
-                    !(py::isinstance<py::str>(value) || py::isinstance<py::int_>(value) ||
-                      py::isinstance<py::float_>(value)))
-                    throw InputError("linearize: the value of '" + name + "' in at is not a number or a string");
-                fixed.emplace_back(name, model.parseNumber(std::string(py::str(value)), "at value of " + name));
-            }
+            for (const auto& [name, value] : at)
+                fixed.emplace_back(name,
+                                   model.parseNumber(numberText(value, "linearize: the value of '" + name + "' in at"),
+                                                     "at value of " + name));
             return interruptible([&] {
                 auto r = realize::linearizeModel(
                     model, realize::parseRoute(route), fixed,
