@@ -20,4 +20,5 @@
 #include "lfrc/realize/lfr/lfr.hpp"
 #include "lfrc/realize/lfr/minimize.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/realize/lfr/system.hpp"
 #include "lfrc/reduce/form.hpp"

@@ -598,10 +598,41 @@ DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& 
     return denseSolveAtDiagonal<Eigen::MatrixXcd>(a, complexDeltaDiagonal(a, parameterValue, inverseS));
 }
 
+namespace {
+// The coordinates `closed` of Delta fixed at `values`: M_oo + M_oc Dc (I - M_cc Dc)^-1 M_co, the
+// coordinates `open` (labelled openLabels) left. Singular where I - M_cc Dc is.
+template <class S>
+std::optional<BasicLfr<S>> closeCoordinates(const BasicLfr<S>& a, const std::vector<int>& closed,
+                                            const std::vector<S>& values, const std::vector<int>& open,
+                                            const std::vector<int>& openLabels) {
+    using Matrix = MatrixOf<S>;
+    const Index n = a.n();
+    std::vector<int> outRows(a.rows()), outCols(a.cols());
+    std::iota(outRows.begin(), outRows.end(), static_cast<int>(n));
+    std::iota(outCols.begin(), outCols.end(), static_cast<int>(n));
+    const Matrix& M = a.M();
+    using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+    const Vector dc = Eigen::Map<const Vector>(values.data(), static_cast<Index>(values.size()));
+    const Matrix Acc = M(closed, closed);
+    const Eigen::PartialPivLU<Matrix> lu(Matrix(identity<S>(Acc.rows()) - Acc * dc.asDiagonal()));
+    bool singular;
+    if constexpr (std::is_same_v<S, double>) singular = !(lu.rcond() > 1e-15);
+    else singular = lu.determinant() == 0;
+    if (singular) return std::nullopt;
+    // K = Dc (I - Acc Dc)^-1, applied to [A_co B_c] at once.
+    std::vector<int> openAndIn = open;
+    openAndIn.insert(openAndIn.end(), outCols.begin(), outCols.end());
+    const Matrix right = dc.asDiagonal() * lu.solve(Matrix(M(closed, openAndIn)));
+    std::vector<int> openAndOut = open;
+    openAndOut.insert(openAndOut.end(), outRows.begin(), outRows.end());
+    Matrix out = M(openAndOut, openAndIn) + M(openAndOut, closed) * right;
+    return BasicLfr<S>(std::move(out), blocksOfLabels(openLabels), a.rows(), a.cols());
+}
+}  // namespace
+
 template <class S>
 BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
                         const std::function<std::optional<typename BasicLfr<S>::Scalar>(int)>& valueOf) {
-    using Matrix = MatrixOf<S>;
     auto labels = coordinateLabels(a.blocks());
     std::vector<int> closed, open, openLabels;
     std::vector<S> values;
@@ -617,31 +648,47 @@ BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
         }
     }
     if (closed.empty()) return a;
-    const Index n = a.n();
-    std::vector<int> outRows(a.rows()), outCols(a.cols());
-    std::iota(outRows.begin(), outRows.end(), static_cast<int>(n));
-    std::iota(outCols.begin(), outCols.end(), static_cast<int>(n));
-    const Matrix& M = a.M();
-    using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-    const Vector dc = Eigen::Map<Vector>(values.data(), static_cast<Index>(values.size()));
-    const Matrix Acc = M(closed, closed);
-    const Eigen::PartialPivLU<Matrix> lu(Matrix(identity<S>(Acc.rows()) - Acc * dc.asDiagonal()));
-    bool singular;
-    if constexpr (std::is_same_v<S, double>) singular = !(lu.rcond() > 1e-15);
-    else singular = lu.determinant() == 0;
-    if (singular) throw NumericalError("closing blocks: I - A Delta is singular at the given values");
-    // K = Dc (I - Acc Dc)^-1, applied to [A_co B_c] at once.
-    std::vector<int> openAndIn = open;
-    openAndIn.insert(openAndIn.end(), outCols.begin(), outCols.end());
-    const Matrix right = dc.asDiagonal() * lu.solve(Matrix(M(closed, openAndIn)));
-    std::vector<int> openAndOut = open;
-    openAndOut.insert(openAndOut.end(), outRows.begin(), outRows.end());
-    Matrix out = M(openAndOut, openAndIn) + M(openAndOut, closed) * right;
-    return BasicLfr<S>(std::move(out), blocksOfLabels(openLabels), a.rows(), a.cols());
+    auto out = closeCoordinates(a, closed, values, open, openLabels);
+    if (!out) throw NumericalError("closing blocks: I - A Delta is singular at the given values");
+    return std::move(*out);
 }
 
 template Lfr closeBlocks<double>(const Lfr&, const std::function<std::optional<double>(int)>&);
 template ExactLfr closeBlocks<cas::Rational>(const ExactLfr&, const std::function<std::optional<cas::Rational>(int)>&);
+
+template <class S>
+BasicLfr<S> interconnect(const BasicLfr<S>& a, const MatrixOf<S>& F, const MatrixOf<S>& E, const MatrixOf<S>& select) {
+    const Index n = a.n(), m = a.cols(), p = a.rows(), inputs = E.cols(), outputs = select.rows();
+    if (F.rows() != m || F.cols() != p || E.rows() != m || select.cols() != p)
+        throw InputError("interconnection: F must be " + std::to_string(m) + " x " + std::to_string(p) + ", E have " +
+                         std::to_string(m) + " rows and the output selection " + std::to_string(p) + " columns");
+    // Delta = diag(I_m (the loop, w = u), Delta_a): z_loop = F y + E r, y = C w + D u.
+    MatrixOf<S> M = MatrixOf<S>::Zero(m + n + outputs, m + n + inputs);
+    M.topLeftCorner(m, m) = F * a.D();
+    M.block(0, m, m, n) = F * a.C();
+    M.topRightCorner(m, inputs) = E;
+    M.block(m, 0, n, m) = a.B();
+    M.block(m, m, n, n) = a.A();
+    M.bottomLeftCorner(outputs, m) = select * a.D();
+    M.block(m + n, m, outputs, n) = select * a.C();
+    std::vector<Block> blocks{{kConstantBlock, m}};
+    blocks.insert(blocks.end(), a.blocks().begin(), a.blocks().end());
+    const BasicLfr<S> open(std::move(M), std::move(blocks), outputs, inputs);
+    // Only the loop is closed (a's own constant blocks may need its parameter blocks to be invertible).
+    std::vector<int> loop(static_cast<std::size_t>(m)), rest(static_cast<std::size_t>(n));
+    std::iota(loop.begin(), loop.end(), 0);
+    std::iota(rest.begin(), rest.end(), static_cast<int>(m));
+    const std::vector<int> restLabels = coordinateLabels(a.blocks());
+    auto closed = closeCoordinates(open, loop, std::vector<S>(static_cast<std::size_t>(m), S(1)), rest, restLabels);
+    if (!closed)
+        throw NumericalError(
+            "the interconnection is not well-posed: I - F D (the loop of the connected signals) is "
+            "singular");
+    return std::move(*closed);
+}
+template Lfr interconnect<double>(const Lfr&, const MatrixXd&, const MatrixXd&, const MatrixXd&);
+template ExactLfr interconnect<cas::Rational>(const ExactLfr&, const MatrixOf<cas::Rational>&,
+                                              const MatrixOf<cas::Rational>&, const MatrixOf<cas::Rational>&);
 
 Lfr substitute(const Lfr& a, int param, const Lfr& by) {
     if (by.rows() != 1 || by.cols() != 1) throw InputError("substitution needs a scalar LFR");

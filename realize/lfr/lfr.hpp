@@ -113,6 +113,13 @@ BasicLfr<S> blockDiagonal(const std::vector<BasicLfr<S>>& parts);
 template <class S>
 BasicLfr<S> transpose(const BasicLfr<S>& a);  // (v)
 
+// --- Interconnection [Hecker, Lemma 2.1] generalized: the inputs u of `a` driven by its own outputs y
+// through u = F y + E r, the new outputs select * y, the new inputs r. The loop is the constant block of
+// [Hecker, Corollary 2.2] (nothing inverted while building), closed at once with every constant block
+// of `a`: NumericalError where the interconnection is not well-posed (I - F D singular there).
+template <class S>
+BasicLfr<S> interconnect(const BasicLfr<S>& a, const MatrixOf<S>& F, const MatrixOf<S>& E, const MatrixOf<S>& select);
+
 // --- Inversion and fractions without numeric inversion [Hecker, Corollaries 2.2-2.4] ---
 template <class S>
 BasicLfr<S> inverse(const BasicLfr<S>& a);  // a must be square

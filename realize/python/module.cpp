@@ -5,8 +5,10 @@
 //   model = lfrc.read_model("examples/hecker_rcam_a29.json")
 //   r = lfrc.realize(model, method="vs_etd", normalize=True, reduce="nd")
 //   r.M, r.blocks, r.order, r.max_error, r.evaluate({"m": 120000, "V": 80})
+#include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <cmath>
@@ -24,6 +26,7 @@
 #include "lfrc/realize/export/export.hpp"
 #include "lfrc/realize/export/output_file.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/realize/lfr/system.hpp"
 
 namespace py = pybind11;
 using namespace lfrc;
@@ -98,6 +101,42 @@ struct Realization {
         else realize::writeMatFile(path, exported, f);
     }
 };
+
+// A system's blocks as dicts: name (the parameter's, "1" or "1/s") and size.
+py::list systemBlocks(const realize::System& system) {
+    py::list out;
+    for (const auto& b : system.lfr.blocks()) {
+        py::dict block;
+        block["name"] = b.param == realize::kConstantBlock     ? std::string("1")
+                        : b.param == realize::kIntegratorBlock ? std::string("1/s")
+                                                               : system.parameters.at(b.param).name;
+        block["size"] = b.size;
+        out.append(block);
+    }
+    return out;
+}
+
+py::list systemParameters(const realize::System& system) {
+    py::list out;
+    for (const auto& p : system.parameters) {
+        py::dict d;
+        d["name"] = p.name;
+        d["min"] = p.min;
+        d["max"] = p.max;
+        d["nominal"] = p.nominal;
+        d["normalized"] = p.normalization.has_value();
+        out.append(d);
+    }
+    return out;
+}
+
+// G at a point: real for a static system, complex at s for a dynamic one.
+py::object systemValue(const realize::System& system, const std::map<std::string, double>& at,
+                       std::optional<std::complex<double>> s) {
+    const Eigen::MatrixXcd G = realize::evaluate(system, at, s);
+    if (system.dynamic()) return py::cast(G);
+    return py::cast(Eigen::MatrixXd(G.real()));
+}
 
 realize::RealizeOptions realizeOptions(const std::string& method, bool normalize, const std::string& reduce,
                                        bool tryhard, int samples, std::uint64_t seed, int workers, double maxError = 0,
@@ -269,8 +308,94 @@ PYBIND11_MODULE(lfrc, m) {
             "the result as `lfrc realize --json` prints it")
         .def("evaluate", &Realization::evaluate, py::arg("at") = std::map<std::string, double>{},
              py::arg("s") = py::none(), "G = Fu(M, Delta) at physical parameter values (and s)")
+        .def(
+            "system",
+            [](const Realization& r, std::vector<std::string> inputs, std::vector<std::string> outputs) {
+                return realize::systemOf(r.model, r.result.lfr, r.result.normalized, std::move(inputs),
+                                         std::move(outputs));
+            },
+            py::arg("inputs") = std::vector<std::string>{}, py::arg("outputs") = std::vector<std::string>{},
+            "the LFR as an lfrc.System with named inputs and outputs (default u1.., y1..), for interconnection")
         .def("write", &Realization::write, py::arg("path"), py::arg("format") = "",
              "write the LFR as .json, .m or .mat (by the extension, or format json|m|mat|mat73)");
+
+    py::class_<realize::System>(
+        m, "System",
+        "an uncertain system: an LFR with named parameters, inputs and outputs; combine with +, -, "
+        "* (a * b: b first), lfrc.series, parallel, feedback, lft, connect, append, horizontal, "
+        "vertical; .minimal() reduces it")
+        .def_property_readonly("M", [](const realize::System& x) { return x.lfr.M(); })
+        .def_property_readonly("A", [](const realize::System& x) { return Eigen::MatrixXd(x.lfr.A()); })
+        .def_property_readonly("B", [](const realize::System& x) { return Eigen::MatrixXd(x.lfr.B()); })
+        .def_property_readonly("C", [](const realize::System& x) { return Eigen::MatrixXd(x.lfr.C()); })
+        .def_property_readonly("D", [](const realize::System& x) { return Eigen::MatrixXd(x.lfr.D()); })
+        .def_property_readonly("order", &realize::System::order)
+        .def_property_readonly("dynamic", &realize::System::dynamic)
+        .def_property_readonly("blocks", &systemBlocks, "the blocks of Delta in order: name, size")
+        .def_property_readonly("parameters", &systemParameters,
+                               "name, min, max, nominal, normalized (its blocks hold t in [-1, 1])")
+        .def_readonly("inputs", &realize::System::inputs)
+        .def_readonly("outputs", &realize::System::outputs)
+        .def("evaluate", &systemValue, py::arg("at") = std::map<std::string, double>{}, py::arg("s") = py::none(),
+             "G at physical parameter values by name (missing: nominal) and, for a dynamic system, at s")
+        .def(
+            "freqresp",
+            [](const realize::System& x, const std::vector<std::complex<double>>& s,
+               const std::map<std::string, double>& at) {
+                const auto response = realize::frequencyResponse(x, s, at);
+                py::array_t<std::complex<double>> out({static_cast<py::ssize_t>(response.size()),
+                                                       static_cast<py::ssize_t>(x.lfr.rows()),
+                                                       static_cast<py::ssize_t>(x.lfr.cols())});
+                auto view = out.mutable_unchecked<3>();
+                for (std::size_t k = 0; k < response.size(); ++k)
+                    for (Eigen::Index i = 0; i < x.lfr.rows(); ++i)
+                        for (Eigen::Index j = 0; j < x.lfr.cols(); ++j)
+                            view(static_cast<py::ssize_t>(k), i, j) = response[k](i, j);
+                return out;
+            },
+            py::arg("s"), py::arg("at") = std::map<std::string, double>{},
+            "G at each s (an array of len(s) x outputs x inputs), the parameters as in evaluate")
+        .def("minimal", &realize::minimal, py::arg("tolerance") = cas::kRankTolerance,
+             "the n-D reduction of the LFR (after an interconnection)")
+        .def(
+            "substitute",
+            [](const realize::System& x, const std::map<std::string, double>& values) {
+                return realize::substitute(x, values);
+            },
+            py::arg("values"), "usubs: the named parameters fixed at physical values, their blocks closed")
+        .def("inverse", [](const realize::System& x) { return realize::inverse(x); })
+        .def("__add__", [](const realize::System& a, const realize::System& b) { return a + b; })
+        .def("__sub__", [](const realize::System& a, const realize::System& b) { return a - b; })
+        .def("__mul__", [](const realize::System& a, const realize::System& b) { return a * b; })
+        .def("__neg__", [](const realize::System& a) { return -a; })
+        .def("__repr__", [](const realize::System& x) {
+            std::ostringstream os;
+            os << "<lfrc.System " << x.lfr.rows() << " x " << x.lfr.cols() << ", order " << x.order();
+            for (const auto& b : x.lfr.blocks())
+                if (b.param >= 0) os << ", " << x.parameters.at(b.param).name << " " << b.size;
+            if (x.dynamic()) os << ", 1/s " << x.lfr.blockSize(realize::kIntegratorBlock);
+            os << ">";
+            return os.str();
+        });
+    m.def(
+        "gain",
+        [](const Eigen::MatrixXd& D, std::vector<std::string> inputs, std::vector<std::string> outputs) {
+            return realize::gain(D, std::move(inputs), std::move(outputs));
+        },
+        py::arg("D"), py::arg("inputs") = std::vector<std::string>{}, py::arg("outputs") = std::vector<std::string>{},
+        "a constant system (a controller gain, a sum junction [[1, -1]]) with named signals");
+    m.def("series", &realize::series, py::arg("a"), py::arg("b"), "b after a (MATLAB's series(a, b) = b * a)");
+    m.def("parallel", &realize::parallel, py::arg("a"), py::arg("b"));
+    m.def("feedback", &realize::feedback, py::arg("forward"), py::arg("back"), py::arg("sign") = -1,
+          "the closed loop u = r + sign * back(y), y = forward(u)");
+    m.def(
+        "lft", &realize::lft, py::arg("a"), py::arg("b"), py::arg("nu"), py::arg("ny"),
+        "the star product: a's last nu inputs from b's first nu outputs, b's first ny inputs from a's last ny outputs");
+    m.def("append", &realize::append, py::arg("a"), py::arg("b"), "diag(a, b)");
+    m.def("horizontal", &realize::horizontal, py::arg("a"), py::arg("b"), "[a b]");
+    m.def("vertical", &realize::vertical, py::arg("a"), py::arg("b"), "[a; b]");
+    m.def("connect", &realize::connect, py::arg("systems"), py::arg("inputs"), py::arg("outputs"),
+          "interconnection by signal names (RCT's connect): an input named as an output is driven by it");
 
     m.def(
         "realize",

@@ -1,0 +1,303 @@
+#include "lfrc/realize/lfr/system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lfrc/cas/error.hpp"
+#include "lfrc/cas/suggest.hpp"
+#include "lfrc/realize/lfr/minimize.hpp"
+
+namespace lfrc::realize {
+
+namespace {
+
+std::vector<std::string> numbered(const std::string& prefix, Index count) {
+    std::vector<std::string> names;
+    for (Index k = 0; k < count; ++k) names.push_back(prefix + std::to_string(k + 1));
+    return names;
+}
+
+// The given names, or prefix1, prefix2, ... when none are given; InputError when they do not fit.
+std::vector<std::string> signalNames(std::vector<std::string> names, const std::string& prefix, Index count,
+                                     const std::string& what) {
+    if (names.empty()) return numbered(prefix, count);
+    if (static_cast<Index>(names.size()) != count)
+        throw InputError(std::to_string(names.size()) + " " + what + " names for " + std::to_string(count) + " " +
+                         what + "s");
+    return names;
+}
+
+// The LFR with each parameter index p renamed newIndex[p] (the constant and integrator blocks stay).
+Lfr reindexed(const Lfr& a, const std::vector<int>& newIndex) {
+    std::vector<Block> blocks = a.blocks();
+    for (auto& b : blocks)
+        if (b.param >= 0) b.param = newIndex.at(b.param);
+    return Lfr(a.M(), std::move(blocks), a.rows(), a.cols());
+}
+
+bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
+    auto close = [](double u, double v) {
+        return std::abs(u - v) <= 1e-12 * std::max({1.0, std::abs(u), std::abs(v)});
+    };
+    return close(x.min, y.min) && close(x.max, y.max) && close(x.nominal, y.nominal) &&
+           x.normalization.has_value() == y.normalization.has_value();
+}
+
+std::string rangeText(const UncertainParameter& p) {
+    return "[" + std::to_string(p.min) + ", " + std::to_string(p.max) + "] (nominal " + std::to_string(p.nominal) +
+           (p.normalization ? ", normalized" : "") + ")";
+}
+
+// Two systems in one list of parameters, joined by name: a's list, then b's new names; b's LFR
+// renumbered into it.
+struct Joined {
+    std::vector<UncertainParameter> parameters;
+    Lfr a, b;
+};
+Joined joined(const System& a, const System& b) {
+    Joined out{a.parameters, a.lfr, {}};
+    std::vector<int> newIndex;
+    for (const auto& p : b.parameters) {
+        const int k = a.parameterIndex(p.name);
+        if (k < 0) {
+            newIndex.push_back(static_cast<int>(out.parameters.size()));
+            out.parameters.push_back(p);
+            continue;
+        }
+        if (!sameParameter(a.parameters[k], p))
+            throw InputError("the parameter '" + p.name + "' is " + rangeText(a.parameters[k]) + " in one system and " +
+                             rangeText(p) + " in the other");
+        newIndex.push_back(k);
+    }
+    out.b = reindexed(b.lfr, newIndex);
+    return out;
+}
+
+template <class T>
+std::vector<T> concatenation(std::vector<T> x, const std::vector<T>& y) {
+    x.insert(x.end(), y.begin(), y.end());
+    return x;
+}
+
+void requireSize(bool fits, const std::string& what) {
+    if (!fits) throw InputError(what);
+}
+
+std::string sizeText(const System& a) { return std::to_string(a.lfr.rows()) + " x " + std::to_string(a.lfr.cols()); }
+
+// The LFR's value at each parameter's coordinate (t for a normalized one) of given physical values.
+std::function<double(int)> coordinates(const System& a, const std::map<std::string, double>& values) {
+    std::vector<double> at;
+    for (const auto& p : a.parameters) at.push_back(p.nominal);
+    std::vector<std::string> names;
+    for (const auto& p : a.parameters) names.push_back(p.name);
+    for (const auto& [name, value] : values) {
+        const int k = a.parameterIndex(name);
+        if (k < 0) throw InputError("'" + name + "' is not a parameter of the system" + cas::didYouMean(name, names));
+        if (!std::isfinite(value)) throw InputError("the value of '" + name + "' is not a finite number");
+        at[k] = value;
+    }
+    for (std::size_t k = 0; k < at.size(); ++k)
+        if (const auto& map = a.parameters[k].normalization) at[k] = map->inverse(at[k]);
+    return [at](int p) { return at.at(p); };
+}
+
+std::complex<double> inverseOf(const System& a, std::optional<std::complex<double>> s) {
+    if (a.dynamic() != s.has_value())
+        throw InputError(a.dynamic() ? "a dynamic system is evaluated at a frequency s" : "a static system has no s");
+    if (!s) return 0.0;
+    if (*s == 0.0) throw InputError("s = 0 is the pole of the integrator block 1/s");
+    return 1.0 / *s;
+}
+
+}  // namespace
+
+int System::parameterIndex(const std::string& name) const {
+    for (std::size_t k = 0; k < parameters.size(); ++k)
+        if (parameters[k].name == name) return static_cast<int>(k);
+    return -1;
+}
+
+System systemOf(const cas::Model& model, const Lfr& lfr, bool normalized, std::vector<std::string> inputs,
+                std::vector<std::string> outputs) {
+    System out{lfr,
+               {},
+               signalNames(std::move(inputs), "u", lfr.cols(), "input"),
+               signalNames(std::move(outputs), "y", lfr.rows(), "output")};
+    const auto maps = normalized ? normalizationMaps(model) : std::vector<NormalizationMap>{};
+    for (std::size_t k = 0; k < model.parameters().size(); ++k) {
+        const auto& p = model.parameters()[k];
+        out.parameters.push_back({p.name, p.min.to_double(), p.max.to_double(), p.nominal.to_double(),
+                                  normalized ? std::optional<NormalizationMap>(maps[k]) : std::nullopt});
+    }
+    return out;
+}
+
+System gain(const MatrixXd& D, std::vector<std::string> inputs, std::vector<std::string> outputs) {
+    return {constantLfr(D),
+            {},
+            signalNames(std::move(inputs), "u", D.cols(), "input"),
+            signalNames(std::move(outputs), "y", D.rows(), "output")};
+}
+
+System series(const System& a, const System& b) {
+    requireSize(a.lfr.rows() == b.lfr.cols(), "series: the first system's " + std::to_string(a.lfr.rows()) +
+                                                  " outputs cannot drive the second's " + std::to_string(b.lfr.cols()) +
+                                                  " inputs");
+    Joined j = joined(a, b);
+    return {multiply(j.b, j.a), j.parameters, a.inputs, b.outputs};
+}
+
+System parallel(const System& a, const System& b) {
+    requireSize(a.lfr.rows() == b.lfr.rows() && a.lfr.cols() == b.lfr.cols(),
+                "parallel: systems of sizes " + sizeText(a) + " and " + sizeText(b));
+    Joined j = joined(a, b);
+    return {add(j.a, j.b), j.parameters, a.inputs, a.outputs};
+}
+
+System append(const System& a, const System& b) {
+    Joined j = joined(a, b);
+    return {blockDiagonal({j.a, j.b}), j.parameters, concatenation(a.inputs, b.inputs),
+            concatenation(a.outputs, b.outputs)};
+}
+
+System horizontal(const System& a, const System& b) {
+    requireSize(a.lfr.rows() == b.lfr.rows(), "[a b]: systems of sizes " + sizeText(a) + " and " + sizeText(b));
+    Joined j = joined(a, b);
+    return {columns({j.a, j.b}), j.parameters, concatenation(a.inputs, b.inputs), a.outputs};
+}
+
+System vertical(const System& a, const System& b) {
+    requireSize(a.lfr.cols() == b.lfr.cols(), "[a; b]: systems of sizes " + sizeText(a) + " and " + sizeText(b));
+    Joined j = joined(a, b);
+    return {rows({j.a, j.b}), j.parameters, a.inputs, concatenation(a.outputs, b.outputs)};
+}
+
+System inverse(const System& a) {
+    requireSize(a.lfr.rows() == a.lfr.cols(), "inverse of a non-square system (" + sizeText(a) + ")");
+    return {inverse(a.lfr), a.parameters, a.outputs, a.inputs};
+}
+
+System negate(const System& a) { return {negate(a.lfr), a.parameters, a.inputs, a.outputs}; }
+
+System operator+(const System& a, const System& b) { return parallel(a, b); }
+System operator-(const System& a, const System& b) { return parallel(a, negate(b)); }
+System operator*(const System& a, const System& b) { return series(b, a); }
+System operator-(const System& a) { return negate(a); }
+
+System feedback(const System& forward, const System& back, int sign) {
+    const Index m = forward.lfr.cols(), p = forward.lfr.rows();
+    requireSize(back.lfr.cols() == p && back.lfr.rows() == m, "feedback: a " + sizeText(forward) + " system needs a " +
+                                                                  std::to_string(m) + " x " + std::to_string(p) +
+                                                                  " feedback, not " + sizeText(back));
+    if (sign != 1 && sign != -1) throw InputError("feedback: the sign is +1 or -1, not " + std::to_string(sign));
+    const System both = append(forward, back);
+    MatrixXd F = MatrixXd::Zero(m + p, p + m), E = MatrixXd::Zero(m + p, m), select = MatrixXd::Zero(p, p + m);
+    F.block(0, p, m, m) = sign * MatrixXd::Identity(m, m);  // u = r + sign * back's output
+    F.block(m, 0, p, p).setIdentity();                      // back's input = y
+    E.topRows(m).setIdentity();
+    select.leftCols(p).setIdentity();
+    return {interconnect(both.lfr, F, E, select), both.parameters, forward.inputs, forward.outputs};
+}
+
+System lft(const System& a, const System& b, Index nu, Index ny) {
+    const Index ma = a.lfr.cols(), pa = a.lfr.rows(), mb = b.lfr.cols(), pb = b.lfr.rows();
+    requireSize(nu >= 0 && ny >= 0 && nu <= ma && nu <= pb && ny <= pa && ny <= mb,
+                "lft: nu = " + std::to_string(nu) + " and ny = " + std::to_string(ny) +
+                    " do not fit systems of sizes " + sizeText(a) + " and " + sizeText(b));
+    const System both = append(a, b);
+    const Index inputs = ma - nu + mb - ny, outputs = pa - ny + pb - nu;
+    MatrixXd F = MatrixXd::Zero(ma + mb, pa + pb), E = MatrixXd::Zero(ma + mb, inputs),
+             select = MatrixXd::Zero(outputs, pa + pb);
+    F.block(ma - nu, pa, nu, nu).setIdentity();  // a's last nu inputs = b's first nu outputs
+    F.block(ma, pa - ny, ny, ny).setIdentity();  // b's first ny inputs = a's last ny outputs
+    E.topLeftCorner(ma - nu, ma - nu).setIdentity();
+    E.bottomRightCorner(mb - ny, mb - ny).setIdentity();
+    select.topLeftCorner(pa - ny, pa - ny).setIdentity();
+    select.bottomRightCorner(pb - nu, pb - nu).setIdentity();
+    std::vector<std::string> in(a.inputs.begin(), a.inputs.end() - nu), out(a.outputs.begin(), a.outputs.end() - ny);
+    in.insert(in.end(), b.inputs.begin() + ny, b.inputs.end());
+    out.insert(out.end(), b.outputs.begin() + nu, b.outputs.end());
+    return {interconnect(both.lfr, F, E, select), both.parameters, in, out};
+}
+
+System connect(const std::vector<System>& systems, const std::vector<std::string>& inputs,
+               const std::vector<std::string>& outputs) {
+    if (systems.empty()) throw InputError("connect: no systems");
+    System all = systems[0];
+    for (std::size_t k = 1; k < systems.size(); ++k) all = append(all, systems[k]);
+    const Index m = all.lfr.cols(), p = all.lfr.rows();
+    auto position = [](const std::vector<std::string>& names, const std::string& name) {
+        return static_cast<Index>(std::find(names.begin(), names.end(), name) - names.begin());
+    };
+    for (Index i = 0; i < p; ++i)
+        if (position(all.outputs, all.outputs[i]) != i)
+            throw InputError("connect: two outputs are named '" + all.outputs[i] + "' (an output drives a signal)");
+    MatrixXd F = MatrixXd::Zero(m, p), E = MatrixXd::Zero(m, static_cast<Index>(inputs.size())),
+             select = MatrixXd::Zero(static_cast<Index>(outputs.size()), p);
+    for (std::size_t e = 0; e < inputs.size(); ++e) {
+        if (position(all.inputs, inputs[e]) == m)
+            throw InputError("connect: '" + inputs[e] + "' is not an input of the systems" +
+                             cas::didYouMean(inputs[e], all.inputs));
+        if (position(all.outputs, inputs[e]) < p)
+            throw InputError("connect: '" + inputs[e] + "' is an output of a system, not an input of the whole");
+    }
+    for (Index j = 0; j < m; ++j) {
+        const Index driver = position(all.outputs, all.inputs[j]), external = position(inputs, all.inputs[j]);
+        if (driver < p) F(j, driver) = 1;
+        else if (external < static_cast<Index>(inputs.size())) E(j, external) = 1;
+        else
+            throw InputError("connect: the input '" + all.inputs[j] +
+                             "' is driven by no output and is not an input of the whole");
+    }
+    for (std::size_t o = 0; o < outputs.size(); ++o) {
+        const Index i = position(all.outputs, outputs[o]);
+        if (i == p)
+            throw InputError("connect: '" + outputs[o] + "' is not an output of the systems" +
+                             cas::didYouMean(outputs[o], all.outputs));
+        select(static_cast<Index>(o), i) = 1;
+    }
+    return {interconnect(all.lfr, F, E, select), all.parameters, inputs, outputs};
+}
+
+System substitute(const System& a, const std::map<std::string, double>& values) {
+    const auto coordinate = coordinates(a, values);
+    std::vector<int> newIndex;
+    std::vector<UncertainParameter> kept;
+    for (const auto& p : a.parameters) {
+        newIndex.push_back(values.count(p.name) ? -1 : static_cast<int>(kept.size()));
+        if (!values.count(p.name)) kept.push_back(p);
+    }
+    const Lfr closed = closeBlocks<double>(a.lfr, [&](int p) -> std::optional<double> {
+        if (p >= 0 && newIndex.at(p) < 0) return coordinate(p);
+        return std::nullopt;
+    });
+    return {reindexed(closed, newIndex), kept, a.inputs, a.outputs};
+}
+
+System minimal(const System& a, double tolerance) {
+    const auto scale = [&a](int p) {
+        const auto& q = a.parameters.at(p);
+        return q.normalization ? 1.0 : std::max({std::abs(q.min), std::abs(q.max), 1e-300});
+    };
+    return {minimizeNd(a.lfr, tolerance, scale), a.parameters, a.inputs, a.outputs};
+}
+
+Eigen::MatrixXcd evaluate(const System& a, const std::map<std::string, double>& values,
+                          std::optional<std::complex<double>> s) {
+    const std::complex<double> inverseS = inverseOf(a, s);
+    const auto coordinate = coordinates(a, values);
+    if (!a.dynamic()) return evaluate(a.lfr, coordinate).cast<std::complex<double>>();
+    return evaluate(a.lfr, coordinate, inverseS);
+}
+
+std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
+                                                const std::map<std::string, double>& values) {
+    const auto coordinate = coordinates(a, values);
+    const Evaluator evaluator(a.lfr);
+    std::vector<Eigen::MatrixXcd> response;
+    for (const auto& at : s) response.push_back(evaluator.at(coordinate, inverseOf(a, at)));
+    return response;
+}
+
+}  // namespace lfrc::realize

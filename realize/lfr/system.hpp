@@ -1,0 +1,85 @@
+// Uncertain systems: an LFR with names, as MATLAB's uss, the LFR toolbox's lfr objects and
+// RobustAndOptimalControl.jl's UncertainSS are. Its blocks refer to its own list of parameters (name,
+// range, nominal, and the normalization map where the blocks hold t in [-1, 1]), its inputs and
+// outputs are named, and the interconnections of [Hecker, Lemma 2.1] (series, parallel, feedback, the
+// star product, concatenation, inversion) combine systems from different models, joining their
+// parameters by name. Every interconnection is `interconnect` of realize/lfr/lfr.hpp on the
+// systems side by side; `minimal` is the n-D reduction after it, one call.
+#pragma once
+#include <complex>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lfrc/cas/model.hpp"
+#include "lfrc/cas/tolerances.hpp"
+#include "lfrc/realize/lfr/lfr.hpp"
+#include "lfrc/realize/lfr/normalize.hpp"
+
+namespace lfrc::realize {
+
+struct UncertainParameter {
+    std::string name;
+    double min = -1, max = 1, nominal = 0;
+    std::optional<NormalizationMap> normalization;  // set: the parameter's blocks hold t = map.inverse(value)
+};
+
+struct System {
+    Lfr lfr;                                     // block params index `parameters`
+    std::vector<UncertainParameter> parameters;  // every parameter a block may refer to
+    std::vector<std::string> inputs, outputs;    // one name per column and row of G
+
+    Index order() const { return lfr.order(); }
+    bool dynamic() const { return lfr.blockSize(kIntegratorBlock) > 0; }
+    int parameterIndex(const std::string& name) const;  // -1 when it has none of that name
+};
+
+// The LFR of a realization of `model` (normalized: its parameter blocks hold t), inputs u1, u2, ...
+// and outputs y1, y2, ... unless named; its parameters are all the model's.
+System systemOf(const cas::Model& model, const Lfr& lfr, bool normalized, std::vector<std::string> inputs = {},
+                std::vector<std::string> outputs = {});
+// A constant gain D (a controller, a sum junction [1 -1]), with its signals' names (default u*, y*).
+System gain(const MatrixXd& D, std::vector<std::string> inputs = {}, std::vector<std::string> outputs = {});
+
+// b after a (MATLAB's series(a, b) = b * a): a's outputs drive b's inputs.
+System series(const System& a, const System& b);
+// a + b on the same inputs (a's names kept).
+System parallel(const System& a, const System& b);
+// The closed loop of `forward` with `back` in its feedback path: u = r + sign * back(y)
+// (sign -1: negative feedback, MATLAB's feedback(forward, back)).
+System feedback(const System& forward, const System& back, int sign = -1);
+// The star product (MATLAB's lft(a, b, nu, ny)): a's last nu inputs driven by b's first nu outputs,
+// b's first ny inputs by a's last ny outputs; inputs and outputs: a's remaining, then b's.
+System lft(const System& a, const System& b, Index nu, Index ny);
+// diag(a, b): inputs and outputs of both (MATLAB's append / blkdiag).
+System append(const System& a, const System& b);
+System horizontal(const System& a, const System& b);  // [a b]: a's outputs
+System vertical(const System& a, const System& b);    // [a; b]: a's inputs
+System inverse(const System& a);                      // outputs become inputs
+System negate(const System& a);
+System operator+(const System& a, const System& b);  // parallel
+System operator-(const System& a, const System& b);
+System operator*(const System& a, const System& b);  // a * b = series(b, a)
+System operator-(const System& a);
+
+// RCT's connect by signal names: every input of a system that has the name of an output of one
+// (outputs are unique) is driven by it, every other input must be one of `inputs` (several systems'
+// inputs of one name share it), and `outputs` names outputs of the systems, in order.
+System connect(const std::vector<System>& systems, const std::vector<std::string>& inputs,
+               const std::vector<std::string>& outputs);
+
+// usubs: the named parameters fixed at (physical) values, their blocks closed.
+System substitute(const System& a, const std::map<std::string, double>& values);
+// The n-D reduction (minimizeNd, each parameter scaled by its magnitude unless normalized).
+System minimal(const System& a, double tolerance = cas::kRankTolerance);
+
+// G at physical parameter values by name (missing ones at their nominal), and at s for a dynamic
+// system (none for a static one): InputError otherwise, or for an unknown name.
+Eigen::MatrixXcd evaluate(const System& a, const std::map<std::string, double>& values,
+                          std::optional<std::complex<double>> s = std::nullopt);
+// The frequency response at each s, the parameters as in evaluate.
+std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
+                                                const std::map<std::string, double>& values = {});
+
+}  // namespace lfrc::realize

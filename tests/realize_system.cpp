@@ -1,0 +1,177 @@
+// Uncertain systems (realize/lfr/system): names, interconnections against the same arithmetic on
+// the values, and the closed loops of the mass-spring-damper minimized in one call.
+#include <catch2/catch.hpp>
+#include <complex>
+
+#include "tests/support.hpp"
+
+#include "lfrc/cas/error.hpp"
+#include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/system.hpp"
+
+using namespace lfrc;
+using namespace lfrc::realize;
+
+namespace {
+
+cas::Model massSpringDamper(bool descriptor) {
+    cas::Model model(descriptor ? "msd_system" : "msd_matrices");
+    model.addParameter("m", "0.8", "1.2");
+    model.addParameter("c", "0.1", "0.3");
+    model.addParameter("k", "1", "3");
+    // [A B; C 0] of x = (position, velocity), u a force, y the position.
+    if (descriptor)
+        model.setSystem({{"1", "0"}, {"0", "m"}}, {{"0", "1"}, {"-k", "-c"}}, {{"0"}, {"1"}}, {{"1", "0"}}, {{"0"}});
+    else model.setMatrix({{"0", "1", "0"}, {"-k/m", "-c/m", "1/m"}, {"1", "0", "0"}});
+    return model;
+}
+
+System realized(const cas::Model& model, bool normalize = false) {
+    RealizeOptions options;
+    options.normalize = normalize;
+    const RealizeResult r = realizeModel(model, options);
+    REQUIRE(r.check.passed);
+    return systemOf(model, r.lfr, r.normalized);
+}
+
+const std::map<std::string, double> kPoint{{"m", 0.9}, {"c", 0.25}, {"k", 2.5}};
+
+std::complex<double> msdResponse(std::complex<double> s, double m = 0.9, double c = 0.25, double k = 2.5) {
+    return 1.0 / (m * s * s + c * s + k);
+}
+
+// A random system of the given blocks, inputs and outputs, its parameters p0, p1, ... in [-1, 1].
+System randomSystem(const std::vector<Block>& blocks, Index rows, Index cols, unsigned seed) {
+    System s{randomLfr(blocks, rows, cols, seed), {}, {}, {}};
+    for (int p = 0; p < 3; ++p) s.parameters.push_back({"p" + std::to_string(p), -1, 1, 0, std::nullopt});
+    s.inputs = std::vector<std::string>(static_cast<std::size_t>(cols), "u");
+    s.outputs = std::vector<std::string>(static_cast<std::size_t>(rows), "y");
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("the mass-spring-damper in feedback: order 3 after one call", "[system]") {
+    const System G = realized(massSpringDamper(true));
+    CHECK(G.dynamic());
+    CHECK(G.inputs == std::vector<std::string>{"u1"});
+    const System loop = minimal(feedback(G, gain(MatrixXd::Constant(1, 1, 2.0))));
+    CHECK(loop.order() == 3);
+    CHECK(loop.lfr.blockSize(kIntegratorBlock) == 2);
+    // y = G / (1 + 2 G) = 1 / (m s^2 + c s + k + 2), at 20 frequencies.
+    std::vector<std::complex<double>> s;
+    for (int k = 0; k < 20; ++k) s.emplace_back(0.0, 0.1 * (k + 1));
+    const auto response = frequencyResponse(loop, s, kPoint);
+    for (std::size_t k = 0; k < s.size(); ++k)
+        CHECK(std::abs(response[k](0, 0) - msdResponse(s[k], 0.9, 0.25, 4.5)) < 1e-12);
+}
+
+TEST_CASE("the closed-loop matrix A - B K C of the matrices [A B; C 0]: order 3 after one call", "[system]") {
+    // The static LFR of [A B; C 0] with its last input and output closed through -K: A - B K C.
+    const System ABC = realized(massSpringDamper(false));
+    const double K = 2;
+    const System closed = minimal(lft(ABC, gain(MatrixXd::Constant(1, 1, -K)), 1, 1));
+    CHECK(closed.lfr.rows() == 2);
+    CHECK(closed.lfr.cols() == 2);
+    CHECK(closed.order() == 3);
+    const Eigen::MatrixXcd value = evaluate(closed, kPoint);
+    Eigen::Matrix2d expected;
+    expected << 0, 1, -(2.5 + K) / 0.9, -0.25 / 0.9;
+    CHECK((value - expected.cast<std::complex<double>>()).norm() < 1e-12);
+    // A, B realized apart (method none) and composed: A - B K C is order 5 as written, 3 after minimal.
+    auto part = [](const std::string& name, const std::vector<std::vector<std::string>>& entries) {
+        cas::Model model(name);
+        model.addParameter("m", "0.8", "1.2");
+        model.addParameter("c", "0.1", "0.3");
+        model.addParameter("k", "1", "3");
+        model.setMatrix(entries);
+        RealizeOptions none;
+        none.method = "none";
+        return systemOf(model, realizeModel(model, none).lfr, false);
+    };
+    const System A = part("A", {{"0", "1"}, {"-k/m", "-c/m"}}), B = part("B", {{"0"}, {"1/m"}});
+    const System composed = A - B * gain(MatrixXd::Constant(1, 1, K)) * gain((MatrixXd(1, 2) << 1, 0).finished());
+    CHECK(composed.order() == 5);
+    const System reduced = minimal(composed);
+    CHECK(reduced.order() == 3);
+    CHECK((evaluate(reduced, kPoint) - expected.cast<std::complex<double>>()).norm() < 1e-12);
+}
+
+TEST_CASE("interconnections equal the same arithmetic on the values", "[system]") {
+    const System a = randomSystem({{0, 2}, {1, 1}}, 2, 2, 3), b = randomSystem({{1, 2}, {2, 1}}, 2, 2, 4);
+    const System small = randomSystem({{2, 1}}, 2, 2, 5);
+    const std::map<std::string, double> at{{"p0", 0.3}, {"p1", -0.4}, {"p2", 0.7}};
+    const Eigen::MatrixXcd A = evaluate(a, at), B = evaluate(b, at), I = Eigen::MatrixXcd::Identity(2, 2);
+    const Eigen::MatrixXcd S = evaluate(small, at);
+    auto near = [](const Eigen::MatrixXcd& x, const Eigen::MatrixXcd& y) {
+        return (x - y).norm() < 1e-10 * (1 + y.norm());
+    };
+    CHECK(near(evaluate(series(a, b), at), B * A));
+    CHECK(near(evaluate(a * b, at), A * B));
+    CHECK(near(evaluate(a + b, at), A + B));
+    CHECK(near(evaluate(a - b, at), A - B));
+    CHECK(near(evaluate(feedback(a, b), at), (I + A * B).inverse() * A));
+    CHECK(near(evaluate(feedback(a, b, +1), at), (I - A * B).inverse() * A));
+    CHECK(near(evaluate(inverse(a), at), A.inverse()));
+    Eigen::MatrixXcd side(2, 4), stacked(4, 2), diagonal = Eigen::MatrixXcd::Zero(4, 4);
+    side << A, B;
+    stacked << A, B;
+    diagonal.topLeftCorner(2, 2) = A;
+    diagonal.bottomRightCorner(2, 2) = B;
+    CHECK(near(evaluate(horizontal(a, b), at), side));
+    CHECK(near(evaluate(vertical(a, b), at), stacked));
+    CHECK(near(evaluate(append(a, b), at), diagonal));
+    // The star product with one channel each way: a's last input from small's first output, small's
+    // first input from a's last output; Fl(a, small) = a11 + a12 s11 (1 - a22 s11)^-1 a21 for the loop, plus
+    // small's own channel through.
+    const System star = lft(a, small, 1, 1);
+    REQUIRE(star.lfr.rows() == 2);
+    REQUIRE(star.lfr.cols() == 2);
+    const std::complex<double> loop = 1.0 - A(1, 1) * S(0, 0);
+    const Eigen::MatrixXcd G = evaluate(star, at);
+    CHECK(std::abs(G(0, 0) - (A(0, 0) + A(0, 1) * S(0, 0) * A(1, 0) / loop)) < 1e-10);
+    CHECK(std::abs(G(1, 1) - (S(1, 1) + S(1, 0) * A(1, 1) * S(0, 1) / loop)) < 1e-10);
+    // The parameters are joined by name: p1 is one parameter of the series.
+    CHECK(series(a, b).parameters.size() == 3);
+    CHECK(series(a, b).lfr.blockSize(1) == 3);
+}
+
+TEST_CASE("connect by signal names is feedback where the names say so", "[system]") {
+    const System G = realized(massSpringDamper(true));
+    System plant = G;
+    plant.inputs = {"u"};
+    plant.outputs = {"y"};
+    const System controller = gain(MatrixXd::Constant(1, 1, 2.0), {"e"}, {"v"});
+    const System junction = gain((MatrixXd(1, 2) << 1, -1).finished(), {"r", "y"}, {"e"});
+    System force = gain(MatrixXd::Identity(1, 1), {"v"}, {"u"});
+    const System loop = minimal(connect({plant, controller, junction, force}, {"r"}, {"y"}));
+    CHECK(loop.order() == 3);
+    const std::complex<double> s(0.0, 1.3);
+    // y = 2 G / (1 + 2 G) = 2 / (m s^2 + c s + k + 2).
+    CHECK(std::abs(evaluate(loop, kPoint, s)(0, 0) - 2.0 * msdResponse(s, 0.9, 0.25, 4.5)) < 1e-12);
+    CHECK_THROWS_WITH(connect({plant, controller}, {"r"}, {"y"}),
+                      Catch::Contains("'r' is not an input of the systems"));
+    CHECK_THROWS_WITH(connect({plant, controller, junction}, {"r"}, {"y"}),
+                      Catch::Contains("the input 'u' is driven by no output"));
+    CHECK_THROWS_WITH(connect({plant, controller, junction, force}, {"r"}, {"yy"}),
+                      Catch::Contains("did you mean 'y'"));
+}
+
+TEST_CASE("usubs, evaluation and the refusals of systems", "[system]") {
+    const System G = realized(massSpringDamper(true), true);
+    const System fixed = substitute(G, {{"m", 0.9}});
+    CHECK(fixed.parameters.size() == 2);
+    CHECK(fixed.parameters[0].name == "c");
+    CHECK(fixed.order() == 2);
+    const std::complex<double> s(0.2, 0.7);
+    CHECK(std::abs(evaluate(fixed, {{"c", 0.25}, {"k", 2.5}}, s)(0, 0) - msdResponse(s)) < 1e-12);
+    CHECK(std::abs(evaluate(G, kPoint, s)(0, 0) - msdResponse(s)) < 1e-12);  // physical values of a normalized system
+    CHECK_THROWS_AS(evaluate(G, kPoint), InputError);                        // a dynamic system needs s
+    CHECK_THROWS_WITH(evaluate(G, {{"kk", 1.0}}, s), Catch::Contains("did you mean 'k'"));
+    CHECK_THROWS_AS(feedback(G, gain(MatrixXd::Identity(2, 2))), InputError);
+    // Different ranges for one name cannot be joined.
+    System other = realized(massSpringDamper(true));
+    CHECK_THROWS_WITH(series(G, other), Catch::Contains("the parameter 'm'"));
+    // An algebraic loop of gain 1 is not well-posed.
+    CHECK_THROWS_AS(feedback(gain(MatrixXd::Identity(1, 1)), gain(MatrixXd::Identity(1, 1)), +1), NumericalError);
+}
