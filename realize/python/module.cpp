@@ -58,6 +58,8 @@ std::string numberText(const py::handle& value, const std::string& what) {
     return py::str(value);
 }
 
+using Rows = std::vector<std::vector<std::string>>;
+
 struct Realization {
     cas::Model model;
     realize::RealizeResult result;
@@ -251,6 +253,13 @@ PYBIND11_MODULE(lfrc, m) {
             "set_matrix",
             [](cas::Model& self, const std::vector<std::vector<std::string>>& entries) { self.setMatrix(entries); },
             py::arg("entries"), "the matrix as rows of expression strings")
+        .def(
+            "set_system",
+            [](cas::Model& self, const Rows& E, const Rows& A, const Rows& B, const Rows& C, const Rows& D) {
+                self.setSystem(E, A, B, C, D);
+            },
+            py::arg("E"), py::arg("A"), py::arg("B"), py::arg("C"), py::arg("D"),
+            "a descriptor system E x' = A x + B u, y = C x + D u, each matrix as rows of expression strings")
         .def_property_readonly("parameters", [](const cas::Model& self) {
             std::vector<std::string> names;
             for (const auto& p : self.parameters()) names.push_back(p.name);

@@ -1,0 +1,89 @@
+"""lfrc.System: uncertain systems with names, their interconnections and minimal() from Python.
+
+Run by ctest with PYTHONPATH at the built module:
+    python3 -m unittest -v test_system
+"""
+import unittest
+
+import numpy as np
+
+import lfrc
+
+POINT = {"m": 0.9, "c": 0.25, "k": 2.5}
+
+
+def msd(kind):
+    """The mass-spring-damper: its descriptor system, or the matrices A and B, realized."""
+    model = lfrc.Model("msd_" + kind)
+    model.add_parameter("m", "0.8", "1.2")
+    model.add_parameter("c", "0.1", "0.3")
+    model.add_parameter("k", 1, 3)
+    if kind == "A":
+        model.set_matrix([["0", "1"], ["-k/m", "-c/m"]])
+    else:
+        model.set_matrix([["0"], ["1/m"]])
+    return lfrc.realize(model, method="none").system()
+
+
+def plant(s, m=0.9, c=0.25, k=2.5):
+    return 1 / (m * s * s + c * s + k)
+
+
+class SystemTest(unittest.TestCase):
+    def test_closed_loop_matrix_is_order_3_after_one_call(self):
+        A, B = msd("A"), msd("B")
+        K, C = lfrc.gain([[2.0]]), lfrc.gain([[1.0, 0.0]])
+        closed = A - B * K * C
+        self.assertEqual(closed.order, 5)
+        reduced = closed.minimal()
+        self.assertEqual(reduced.order, 3)
+        self.assertEqual([b["name"] for b in reduced.blocks if b["name"] not in ("1",)], ["m", "c", "k"])
+        expected = np.array([[0, 1], [-(2.5 + 2) / 0.9, -0.25 / 0.9]])
+        value = reduced.evaluate(POINT)
+        self.assertEqual(value.dtype, np.float64)  # a static system is real
+        np.testing.assert_allclose(value, expected, atol=1e-12)
+
+    def test_feedback_of_the_descriptor_plant_at_20_frequencies(self):
+        G = lfrc.realize(self.descriptor_model()).system(inputs=["u"], outputs=["y"])
+        self.assertTrue(G.dynamic)
+        loop = lfrc.feedback(G, lfrc.gain([[2.0]])).minimal()
+        self.assertEqual(loop.order, 3)
+        self.assertEqual(loop.inputs, ["u"])
+        s = 1j * np.linspace(0.1, 2.0, 20)
+        response = loop.freqresp(s, POINT)
+        self.assertEqual(response.shape, (20, 1, 1))
+        np.testing.assert_allclose(response[:, 0, 0], plant(s, k=4.5), rtol=1e-12)
+        # connect by names: r -> e = r - y -> controller -> u -> plant -> y
+        junction = lfrc.gain([[1.0, -1.0]], inputs=["r", "y"], outputs=["e"])
+        controller = lfrc.gain([[2.0]], inputs=["e"], outputs=["u"])
+        tracking = lfrc.connect([G, junction, controller], inputs=["r"], outputs=["y"]).minimal()
+        self.assertEqual(tracking.order, 3)
+        np.testing.assert_allclose(tracking.evaluate(POINT, s=1.3j)[0, 0], 2 * plant(1.3j, k=4.5), rtol=1e-12)
+
+    def test_usubs_and_refusals(self):
+        G = lfrc.realize(self.descriptor_model(), normalize=True).system()
+        fixed = G.substitute({"m": 0.9})
+        self.assertEqual([p["name"] for p in fixed.parameters], ["c", "k"])
+        self.assertAlmostEqual(fixed.evaluate({"c": 0.25, "k": 2.5}, s=0.5j)[0, 0], plant(0.5j), places=12)
+        with self.assertRaisesRegex(lfrc.InputError, "needs a 1 x 1 feedback|feedback"):
+            lfrc.feedback(G, lfrc.gain(np.eye(2)))
+        with self.assertRaisesRegex(lfrc.InputError, "did you mean 'k'"):
+            G.evaluate({"kk": 1.0}, s=1j)
+        with self.assertRaisesRegex(lfrc.InputError, "frequency s"):
+            G.evaluate(POINT)
+        with self.assertRaises(lfrc.NumericalError):
+            lfrc.feedback(lfrc.gain([[1.0]]), lfrc.gain([[1.0]]), sign=1)
+
+    @staticmethod
+    def descriptor_model():
+        model = lfrc.Model("msd_system")
+        model.add_parameter("m", "0.8", "1.2")
+        model.add_parameter("c", "0.1", "0.3")
+        model.add_parameter("k", 1, 3)
+        model.set_system(E=[["1", "0"], ["0", "m"]], A=[["0", "1"], ["-k", "-c"]], B=[["0"], ["1"]], C=[["1", "0"]],
+                         D=[["0"]])
+        return model
+
+
+if __name__ == "__main__":
+    unittest.main()
