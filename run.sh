@@ -12,7 +12,7 @@ PACKAGES=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev liblap
     libmatio-dev libgraphviz-dev graphviz libcairo2-dev pybind11-dev python3-dev python3-numpy)
 # What the tests need besides: the format check, clang with libFuzzer for the reader's fuzzer, and
 # what reads the exports: Octave runs the .m scripts, SciPy reads the MAT-files.
-TEST_PACKAGES=(clang-format clang libclang-rt-14-dev octave python3-scipy)
+TEST_PACKAGES=(clang-format clang libclang-rt-14-dev octave octave-control python3-scipy)
 # Debian's Python, the one its numpy, scipy and pybind11 packages belong to (not a pyenv on PATH).
 PYTHON=/usr/bin/python3
 

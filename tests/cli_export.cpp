@@ -17,13 +17,13 @@ using lfrc::test::readFile;
 TEST_CASE("realize -o writes .m, .mat and .json; a bad extension is refused before any work", "[cli][export]") {
     const auto run =
         runProgram("realize " + example("hecker_rcam_a29") +
-                   " -m vs_etd --normalize --minimize nd -o /tmp/lfrc-test-a29.m -o /tmp/lfrc-test-a29.mat "
+                   " -m vs_etd --normalize --minimize nd -o /tmp/lfrc_test_a29.m -o /tmp/lfrc-test-a29.mat "
                    "-o /tmp/lfrc-test-a29.json --tree /tmp/lfrc-test-a29.svg --print-matrix");
     REQUIRE(run.status == 0);
-    CHECK_THAT(run.output, Catch::Contains("written   /tmp/lfrc-test-a29.m (MATLAB/Octave script)"));
+    CHECK_THAT(run.output, Catch::Contains("written   /tmp/lfrc_test_a29.m (MATLAB/Octave function lfrc_test_a29)"));
     CHECK_THAT(run.output, Catch::Contains("written   /tmp/lfrc-test-a29.mat (MAT-file v5)"));
     CHECK_THAT(run.output, Catch::Contains("rows: the Delta coordinates by block"));
-    CHECK_THAT(readFile("/tmp/lfrc-test-a29.m"), Catch::Contains("Fu = @(p)"));
+    CHECK_THAT(readFile("/tmp/lfrc_test_a29.m"), Catch::Contains("result.Fu = @(varargin)"));
     CHECK(readFile("/tmp/lfrc-test-a29.mat").substr(0, 6) == "MATLAB");
     CHECK_THAT(readFile("/tmp/lfrc-test-a29.json"), Catch::Contains("\"order\": 11"));
     CHECK_THAT(readFile("/tmp/lfrc-test-a29.svg"), Catch::Contains("<svg"));
@@ -80,9 +80,10 @@ TEST_CASE("eval: the model and the LFR side by side, realized here or read from 
 
 TEST_CASE("compare writes the best row with -o and draws --plot", "[cli][export]") {
     const auto run = runProgram("compare " + example("hecker_ex3_4") +
-                                " --quick -o /tmp/lfrc-test-best.m --plot /tmp/lfrc-test-plot.svg");
+                                " --quick -o /tmp/lfrc_test_best.m --plot /tmp/lfrc-test-plot.svg");
     REQUIRE(run.status == 0);
-    CHECK_THAT(run.output, Catch::Contains("written /tmp/lfrc-test-best.m (MATLAB/Octave script): the best row"));
+    CHECK_THAT(run.output,
+               Catch::Contains("written /tmp/lfrc_test_best.m (MATLAB/Octave function lfrc_test_best): the best row"));
     CHECK_THAT(readFile("/tmp/lfrc-test-plot.svg"), Catch::Contains("<svg"));
-    CHECK_THAT(readFile("/tmp/lfrc-test-best.m"), Catch::Contains("normalized = true"));
+    CHECK_THAT(readFile("/tmp/lfrc_test_best.m"), Catch::Contains("result.normalized = true"));
 }

@@ -49,7 +49,7 @@ TEST_CASE("linearize refuses what it cannot do, saying why", "[cli][linearize]")
     const auto numerical = runProgram("linearize " + example("marcos_cstr") + " --route lft -m nasa");
     CHECK(numerical.status == 1);
     CHECK_THAT(numerical.output, Catch::Contains("nasa is numerical"));
-    const auto both = runProgram("linearize " + example("marcos_cstr") + " --route both -o /tmp/lfrc-test-lin.m");
+    const auto both = runProgram("linearize " + example("marcos_cstr") + " --route both -o /tmp/lfrc_test_lin.m");
     CHECK(both.status == 1);
     CHECK_THAT(both.output, Catch::Contains("take one route"));
     const auto pole =

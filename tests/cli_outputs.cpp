@@ -34,16 +34,18 @@ TEST_CASE("outputs that cannot be written are errors, and an old file is kept", 
         CHECK_THAT(full.output, !Catch::Contains("HDF5: infinite loop") && !Catch::Contains("#001:"));
     }
     // A failed run (exit 3: round-off above a tolerance of 1e-300) leaves an existing file as it was.
-    const std::string keep = lfrc::test::writeTestFile("outputs-keep.m", "% keep me\n");
+    const std::string keep = "/tmp/lfrc_test_outputs_keep.m";  // a .m file is named as a function
+    std::ofstream(keep) << "% keep me\n";
     const auto failed = runProgram("realize -e \"x/3 + x^2/7 + 1/(x+5)\" -p x:1:2 --tolerance 1e-300 -o " + keep);
     CHECK(failed.status == 3);
     CHECK_THAT(failed.output, Catch::Contains("no file was written"));
     CHECK(readFile(keep) == "% keep me\n");
     // A good run replaces it whole, and leaves no temporary file beside it.
     CHECK(runProgram("realize " + a29 + " -m vs_etd -o " + keep).status == 0);
-    CHECK_THAT(readFile(keep), Catch::StartsWith("% LFR of the model 'hecker_rcam_a29'"));
+    CHECK_THAT(readFile(keep),
+               Catch::StartsWith("function result = lfrc_test_outputs_keep()\n% LFR of the model 'hecker_rcam_a29'"));
     for (const auto& entry : std::filesystem::directory_iterator("/tmp"))
-        CHECK_THAT(entry.path().filename().string(), !Catch::Contains(".lfrc-") || !Catch::Contains("outputs-keep"));
+        CHECK_THAT(entry.path().filename().string(), !Catch::Contains(".lfrc-") || !Catch::Contains("outputs_keep"));
 }
 
 TEST_CASE("two outputs to one path are refused before the work", "[cli][outputs]") {

@@ -77,22 +77,31 @@ TEST_CASE("export formats follow the extension or --format, anything else is ref
     CHECK_THROWS_WITH(exportFormat("a.m", "xls"), Catch::Contains("not json, m, mat or mat73"));
 }
 
-TEST_CASE("the MATLAB script defines M, the blocks, Fu and the check's points", "[export]") {
+TEST_CASE("the MATLAB function returns M, the blocks, Fu, blk and the check's points", "[export]") {
     const auto model = test::example("hecker_rcam_a29");
     const auto r = realizeExample(model, "vs_etd");
     const auto e = exportedLfr(model, r.lfr, true, "vs_etd", r.check.maxRelativeError, {});
     REQUIRE(e.samples.size() == 10);
-    const std::string script = matlabScript(e);
-    for (const char* expected : {"M = [", "blocks = struct('name', {'m', 'V', 'Xcg', 'Zcg'}", "'size', {2, 4, 2, 3}",
-                                 "Fu = @(p)", "lfrc_t = @(p) (p(:) - lfrc_gamma)", "check.G(:, :, 10) =",
-                                 "exist('ureal')", "ureal('m', 125000, 'Range', [100000 150000])", "lft(blkdiag("})
+    const std::string script = matlabFunction(e, "a29");
+    CHECK(script.rfind("function result = a29()\n", 0) == 0);
+    for (const char* expected : {"result.M = [", "result.blocks = struct('name', {'m', 'V', 'Xcg', 'Zcg'}",
+                                 "'size', {2, 4, 2, 3}", "result.Fu = @(varargin) lfrc_fu(result, varargin{:});",
+                                 "result.blk = [-2 0;\n    -4 0;\n    -2 0;\n    -3 0];", "result.check.G(:, :, 10) =",
+                                 "exist('ureal')", "ureal('m', 125000, 'Range', [100000 150000])",
+                                 "result.uss = lft(blkdiag(", "\nfunction t = lfrc_coordinates(lfr, p)"})
         CHECK_THAT(script, Catch::Contains(expected));
     // A descriptor model: Fu takes s, the check's s are complex, the integrator is an ss object.
     const auto roll = test::example("hecker_roll_descriptor");
     const auto d = realizeExample(roll, "etd");
-    const std::string dynamic = matlabScript(exportedLfr(roll, d.lfr, true, "etd", d.check.maxRelativeError, {}));
-    for (const char* expected : {"Fu = @(p, s)", "check.s = complex(", "ss(zeros(4), eye(4), eye(4), 0)"})
+    const std::string dynamic =
+        matlabFunction(exportedLfr(roll, d.lfr, true, "etd", d.check.maxRelativeError, {}), "roll");
+    for (const char* expected :
+         {"result.dynamic = true;", "result.check.s = complex(", "ss(zeros(4), eye(4), eye(4), 0)"})
         CHECK_THAT(dynamic, Catch::Contains(expected));
+    // The function is named as its file, which must be able to hold one.
+    CHECK(matlabFunctionName("out/a29_lfr.m") == "a29_lfr");
+    for (const char* bad : {"x-y.m", "2nd.m", "dir/.m", "a b.m"}) CHECK_THROWS_AS(matlabFunctionName(bad), InputError);
+    CHECK_THROWS_WITH(exportFormat("my-model.m", ""), Catch::Contains("is not a function name"));
 }
 
 TEST_CASE("the MATLAB script of an exact LFR says it was proved (MATLAB has no rationals: M is its rounding)",
@@ -106,14 +115,14 @@ TEST_CASE("the MATLAB script of an exact LFR says it was proved (MATLAB has no r
     const auto r = realizeModel(model, o);
     REQUIRE(r.proof);
     auto e = exportedLfr(model, r.lfr, true, "vs_etd", r.check.maxRelativeError, {});
-    CHECK_THAT(matlabScript(e), !Catch::Contains("rational entries"));
+    CHECK_THAT(matlabFunction(e, "a29"), !Catch::Contains("rational entries"));
     e.proof = r.proof;
-    CHECK_THAT(matlabScript(e),
+    CHECK_THAT(matlabFunction(e, "a29"),
                Catch::Contains("rational entries (up to " + std::to_string(r.proof->largestBits) + " bits") &&
                    Catch::Contains("proved equal to the model") && Catch::Contains("1125 rational"));
     e.proof->proved = false;
     e.proof->failure = "its grid is beyond the proof's limit";
-    CHECK_THAT(matlabScript(e), Catch::Contains("not proved: its grid is beyond the proof's limit"));
+    CHECK_THAT(matlabFunction(e, "a29"), Catch::Contains("not proved: its grid is beyond the proof's limit"));
 }
 
 TEST_CASE("the MAT-file holds M, its parts, the blocks and the check's points, read back by libmatio", "[export]") {
@@ -147,6 +156,12 @@ TEST_CASE("the MAT-file holds M, its parts, the blocks and the check's points, r
             name += static_cast<const char*>(first->data)[k * static_cast<std::size_t>(first->data_size)];
         CHECK(name == "1/s");
         Mat_VarFree(blocks);
+        matvar_t* blk = Mat_VarRead(file, "blk");  // mussv's structure, a row [-r 0] per parameter block
+        REQUIRE(blk != nullptr);
+        const Eigen::MatrixXi expected = mussvBlocks(r.lfr.blocks());
+        CHECK(static_cast<Index>(blk->dims[0]) == expected.rows());
+        CHECK(static_cast<const double*>(blk->data)[0] == expected(0, 0));
+        Mat_VarFree(blk);
         matvar_t* G = Mat_VarRead(file, "check_G");
         REQUIRE(G != nullptr);
         CHECK(G->rank == 3);
@@ -226,8 +241,9 @@ TEST_CASE("a user's string never becomes code or markup: one escape per format",
             "matrix": [["x + 1"]]})",
         "hostile");
     const RealizeResult r = realizeExample(model, "horner", false);
-    const std::string script = matlabScript(exportedLfr(model, r.lfr, false, "horner", 0, {}));
-    CHECK(script.substr(0, script.find('\n')) ==
+    const std::string script = matlabFunction(exportedLfr(model, r.lfr, false, "horner", 0, {}), "hostile");
+    const std::string comment = script.substr(script.find('\n') + 1);
+    CHECK(comment.substr(0, comment.find('\n')) ==
           "% LFR of the model 'demo'\"\\ndisp(\"INJECTED\")\\n%' written by lfrc (method horner).");
     CHECK(script.find("\ndisp(") == std::string::npos);
 }

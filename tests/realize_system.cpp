@@ -157,6 +157,33 @@ TEST_CASE("connect by signal names is feedback where the names say so", "[system
                       Catch::Contains("did you mean 'y'"));
 }
 
+TEST_CASE("the hand-off to mu analysis: N with 1/s closed, blk, and Fu(N, Delta) = G", "[system]") {
+    const System G = realized(massSpringDamper(true), true);
+    const System loop = minimal(feedback(G, gain(MatrixXd::Constant(1, 1, 2.0))));
+    const std::complex<double> s(0.0, 0.8);
+    const MuProblem mu = muProblem(loop, s);
+    REQUIRE(mu.blk.rows() == 3);
+    CHECK(mu.blk.col(0).sum() == -3);
+    CHECK(mu.blk.col(1).isZero());
+    CHECK(mu.blockNames == std::vector<std::string>{"m", "c", "k"});
+    // Fu(N, diag(t)) at the coordinates t of the point is G there.
+    Eigen::VectorXcd t(3);
+    for (int k = 0; k < 3; ++k) {
+        const auto& p = loop.parameters[k];
+        t[k] = p.normalization->inverse(kPoint.at(p.name));
+    }
+    const Index r = 3;
+    const Eigen::MatrixXcd& N = mu.N;
+    const Eigen::MatrixXcd Dt = t.asDiagonal();
+    const Eigen::MatrixXcd value =
+        N.bottomRightCorner(1, 1) +
+        N.bottomLeftCorner(1, r) * Dt *
+            (Eigen::MatrixXcd::Identity(r, r) - N.topLeftCorner(r, r) * Dt).lu().solve(N.topRightCorner(r, 1));
+    CHECK(std::abs(value(0, 0) - msdResponse(s, 0.9, 0.25, 4.5)) < 1e-12);
+    CHECK_THROWS_WITH(muProblem(realized(massSpringDamper(true)), s), Catch::Contains("needs the system normalized"));
+    CHECK_THROWS_AS(muProblem(loop), InputError);  // a dynamic system: N at a frequency
+}
+
 TEST_CASE("usubs, evaluation and the refusals of systems", "[system]") {
     const System G = realized(massSpringDamper(true), true);
     const System fixed = substitute(G, {{"m", 0.9}});

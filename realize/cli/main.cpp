@@ -165,7 +165,8 @@ void addSearchOptions(CLI::App& app, realize::SearchOptions& s) {
 void addOutputOptions(CLI::App& app, OutputOptions& o, const std::string& what) {
     app.add_option("--output,-o", o.files,
                    "write " + what +
-                       " to FILE, by its extension: .json (as --json), .m (MATLAB/Octave script), .mat (MAT-file v5); "
+                       " to FILE, by its extension: .json (as --json), .m (a MATLAB/Octave function named as the "
+                       "file), .mat (MAT-file v5); "
                        "repeatable");
     app.add_option("--format", o.format, "the format of every --output file: json, m, mat or mat73 (MAT-file v7.3)");
 }
@@ -281,8 +282,9 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
                 written.push_back(path + " (JSON)");
                 break;
             case realize::ExportFormat::Matlab:
-                realize::writeFileAtomically(path, realize::matlabScript(exported()));
-                written.push_back(path + " (MATLAB/Octave script)");
+                realize::writeFileAtomically(path,
+                                             realize::matlabFunction(exported(), realize::matlabFunctionName(path)));
+                written.push_back(path + " (MATLAB/Octave function " + realize::matlabFunctionName(path) + ")");
                 break;
             case realize::ExportFormat::Mat5:
             case realize::ExportFormat::Mat73:

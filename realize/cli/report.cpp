@@ -46,6 +46,14 @@ Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
 }
 
 namespace {
+// mussv's block structure: a row [-r 0] per parameter block.
+Json mussvBlocksJson(const Lfr& lfr) {
+    const Eigen::MatrixXi blk = mussvBlocks(lfr.blocks());
+    Json rows = Json::array();
+    for (Index i = 0; i < blk.rows(); ++i) rows.push_back({blk(i, 0), blk(i, 1)});
+    return rows;
+}
+
 // A try-hard search: candidates, how many were scored, why it stopped.
 Json searchJson(const realize::SearchSummary& search) {
     return Json{
@@ -112,6 +120,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
              {"normalized", result.normalized},
              {"order", lfr.order()},
              {"blocks", blocksJson(model, lfr, result.normalized)},
+             {"blk", mussvBlocksJson(lfr)},
              {"rows", lfr.rows()},
              {"cols", lfr.cols()},
              {"convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"},

@@ -38,7 +38,10 @@ ExportFormat exportFormat(const std::string& path, const std::string& format) {
                           : endsWith(".mat")  ? "mat"
                                               : "";
     if (f == "json") return ExportFormat::Json;
-    if (f == "m") return ExportFormat::Matlab;
+    if (f == "m") {
+        matlabFunctionName(path);  // refused now, before the work, when the file cannot be a function
+        return ExportFormat::Matlab;
+    }
     if (f == "mat") return ExportFormat::Mat5;
     if (f == "mat73") return ExportFormat::Mat73;
     if (format.empty())

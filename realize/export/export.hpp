@@ -37,13 +37,17 @@ ExportedLfr exportedLfr(const cas::Model& model, const Lfr& lfr, bool normalized
 
 enum class ExportFormat { Json, Matlab, Mat5, Mat73 };
 // From --format (json, m, mat, mat73) or, when it is empty, the file's extension (.json, .m, .mat);
-// InputError otherwise.
+// InputError otherwise, and for a .m file whose name is not a MATLAB function name.
 ExportFormat exportFormat(const std::string& path, const std::string& format);
 
-// A MATLAB/Octave script: M, A, B, C, D, the block list, Fu(p) (Fu(p, s) for descriptor models)
-// at physical parameter values, the check's points, and where the toolboxes exist the Robust
+// A MATLAB/Octave function file, `lfr = functionName()` returning a struct: M, A, B, C, D, the block
+// list, Fu(p) (Fu(p, s) for descriptor models) at physical parameter values (a vector or a struct by
+// name), blk and N(s) for mussv, the check's points, and where the toolboxes exist the Robust
 // Control Toolbox (ureal, lft) and LFR-toolbox objects.
-std::string matlabScript(const ExportedLfr& lfr);
+std::string matlabFunction(const ExportedLfr& lfr, const std::string& functionName);
+// The function's name of a .m file's path: its name without .m; InputError unless it is a MATLAB
+// identifier.
+std::string matlabFunctionName(const std::string& path);
 // The same variables in a MAT-file (v5, or v7.3 when libmatio has HDF5), written atomically and read
 // back (writeThroughTemporary); InputError with the library's own messages on failure.
 void writeMatFile(const std::string& path, const ExportedLfr& lfr, ExportFormat format);

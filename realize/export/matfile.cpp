@@ -87,6 +87,7 @@ std::vector<Variable> matVariables(const ExportedLfr& e) {
                : f == "alpha"   ? p.map.alpha
                                 : p.map.beta;
     };
+    variables.push_back(matrix("blk", mussvBlocks(blocks).cast<double>()));
     variables.push_back(structArray("blocks",
                                     {"name", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
                                     blocks.size(), [&](const std::string& f, std::size_t i) {

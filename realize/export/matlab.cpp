@@ -1,9 +1,13 @@
-// The MATLAB/Octave script of an exported LFR. Only what both understand: anonymous functions (a
-// script's local functions must come last in MATLAB and first in Octave), struct(), sparse().
+// The MATLAB/Octave function file of an exported LFR: `lfr = name()` returns a struct, so no variable of
+// the caller's is overwritten. Only what both understand: a function file with subfunctions after the
+// main one, anonymous handles to them, struct(), sparse().
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "lfrc/cas/error.hpp"
 #include "lfrc/realize/export/escape.hpp"
 #include "lfrc/realize/export/export.hpp"
 
@@ -57,20 +61,109 @@ std::string toolboxBlock(const ExportedLfr& e, const Block& b, const std::string
 
 }  // namespace
 
-std::string matlabScript(const ExportedLfr& e) {
+std::string matlabFunctionName(const std::string& path) {
+    std::string stem = path.substr(path.find_last_of('/') + 1);
+    if (stem.size() > 2 && stem.compare(stem.size() - 2, 2, ".m") == 0) stem.resize(stem.size() - 2);
+    const bool valid = !stem.empty() && stem.size() <= 63 && std::isalpha(static_cast<unsigned char>(stem[0])) &&
+                       std::all_of(stem.begin(), stem.end(),
+                                   [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    if (!valid)
+        throw InputError("a .m file is a MATLAB function named as the file, and '" + printable(stem) +
+                         "' is not a function name (letters, digits and _, a letter first, at most 63)");
+    return stem;
+}
+
+namespace {
+// The file's subfunctions: physical values (a vector in the order of `parameters`, or a struct by
+// name) to the blocks' coordinates, Delta, Fu, and N for mussv. Fixed text: nothing of the user's.
+constexpr const char* kSubfunctions = R"(
+function t = lfrc_coordinates(lfr, p)
+    names = {lfr.parameters.name};
+    if isstruct(p)
+        values = [lfr.parameters.nominal]';
+        given = fieldnames(p);
+        for k = 1:numel(given)
+            i = find(strcmp(names, given{k}));
+            if isempty(i)
+                error('lfrc:name', '''%s'' is not a parameter of this LFR', given{k});
+            end
+            values(i) = p.(given{k});
+        end
+    else
+        values = p(:);
+        if numel(values) ~= numel(names)
+            error('lfrc:values', 'Fu takes %d values (in the order of parameters) or a struct by name', numel(names));
+        end
+    end
+    if lfr.normalized
+        t = (values - [lfr.parameters.gamma]') ./ ([lfr.parameters.alpha]' - [lfr.parameters.beta]' .* values);
+    else
+        t = values;
+    end
+end
+
+function G = lfrc_fu(lfr, p, s)
+    if lfr.dynamic && nargin < 3
+        error('lfrc:s', 'this LFR has an integrator block: Fu(p, s)');
+    end
+    if lfr.dynamic
+        Delta = diag(lfr.pick * [1; lfrc_coordinates(lfr, p); 1 / s]);
+    else
+        Delta = diag(lfr.pick * [1; lfrc_coordinates(lfr, p)]);
+    end
+    G = lfr.D + lfr.C * Delta * ((eye(lfr.n) - lfr.A * Delta) \ lfr.B);
+end
+
+function N = lfrc_mussv(lfr, s)
+    if ~lfr.normalized
+        % mu wants |t| <= 1, and a constant block may not close without the parameter blocks
+        error('lfrc:normalized', 'N is for mu analysis of a normalized LFR: export it with --normalize');
+    end
+    closed = find(lfr.pick(:, 1));
+    value = ones(numel(closed), 1);
+    if lfr.dynamic
+        if nargin < 2
+            error('lfrc:s', 'this LFR has an integrator block: N(s) closes it at s');
+        end
+        integrator = find(lfr.pick(:, end));
+        closed = [closed; integrator];
+        value = [value; ones(numel(integrator), 1) / s];
+    end
+    open = setdiff((1:lfr.n)', closed);
+    rows = [open; lfr.n + (1:size(lfr.D, 1))'];
+    columns = [open; lfr.n + (1:size(lfr.D, 2))'];
+    Dc = diag(value);
+    N = lfr.M(rows, columns) + ...
+        lfr.M(rows, closed) * Dc * ((eye(numel(closed)) - lfr.M(closed, closed) * Dc) \ lfr.M(closed, columns));
+end
+)";
+}  // namespace
+
+std::string matlabFunction(const ExportedLfr& e, const std::string& functionName) {
     const Lfr& lfr = e.lfr;
     const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
     const std::size_t k = e.parameters.size();
     std::ostringstream os;
-    os << "% LFR of the model '" << printable(e.model) << "' written by lfrc (method " << printable(e.method)
+    os << "function result = " << functionName << "()\n"
+       << "% LFR of the model '" << printable(e.model) << "' written by lfrc (method " << printable(e.method)
        << (e.normalized ? ", normalized to [-1, 1]" : "") << ").\n"
-       << "% G = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D],\n"
-       << "% Delta = blkdiag(blocks(1).value*eye(blocks(1).size), ...): a parameter block holds "
+       << "% lfr = " << functionName << "() returns a struct; nothing of the caller's workspace is touched:\n"
+       << "%   M = [A B; C D], A, B, C, D, n: G = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, Delta n x n\n"
+       << "%   blocks: Delta = blkdiag(blocks(1).value*eye(blocks(1).size), ...); a parameter block holds "
        << (e.normalized ? "t = (p - gamma)/(alpha - beta*p) in [-1, 1]" : "the parameter p itself")
-       << ",\n% the block '1' the constant 1, the block '1/s' the integrator.\n"
-       << "% Run it (run('file.m') or source) to define M, A, B, C, D, blocks, parameters, normalized,\n"
-       << "% Fu (G at physical parameter values p, in the order of `parameters`" << (dynamic ? ", and s" : "")
-       << ") and check (points of lfrc's accuracy check with the model's values there).\n";
+       << ",\n%     the block '1' the constant 1, the block '1/s' the integrator\n"
+       << "%   parameters: name, min, max, nominal, gamma, alpha, beta\n"
+       << "%   Fu(p" << (dynamic ? ", s" : "")
+       << "): G at physical values p, a vector in the order of parameters or a struct by name\n"
+       << "%     (missing ones at their nominal value)\n"
+       << "%   blk, N(" << (dynamic ? "s" : "")
+       << "): for mu analysis (mussv(N, blk) with a performance block): N is M with the\n"
+       << "%     integrator closed at s and the constant block at 1, so that G = Fu(N, Delta) over the parameter\n"
+       << "%     blocks alone; blk has a row [-r 0] per parameter block (real, repeated r times)"
+       << (e.normalized ? "" : ";\n%     N needs the LFR normalized (--normalize): mu wants |t| <= 1") << "\n"
+       << "%   check: points of lfrc's accuracy check (values, " << (dynamic ? "s, " : "")
+       << "G: the model's values there), max_relative_error\n"
+       << "%   uss (with the Robust Control Toolbox): lft(Delta, M) of one ureal per parameter\n";
     if (e.proof && e.proof->proved)
         os << "% M is the rounding to doubles of an LFR with rational entries (up to " << e.proof->largestBits
            << " bits; lfrc --exact --json\n% prints them) proved equal to the model: Fu = G exactly at every point "
@@ -79,21 +172,16 @@ std::string matlabScript(const ExportedLfr& e) {
     else if (e.proof)
         os << "% M is the rounding to doubles of an LFR with rational entries, not proved: "
            << printable(e.proof->failure) << ".\n";
-    os << "M = " << matrixLiteral(lfr.M()) << ";\n";
-    os << "lfrc_n = " << lfr.n() << ";\n";
-    os << "A = M(1:lfrc_n, 1:lfrc_n); B = M(1:lfrc_n, lfrc_n+1:end);\n"
-       << "C = M(lfrc_n+1:end, 1:lfrc_n); D = M(lfrc_n+1:end, lfrc_n+1:end);\n";
-    os << "normalized = " << (e.normalized ? "true" : "false") << ";\n";
-    std::vector<double> gamma, alpha, beta;
-    for (const auto& p : e.parameters) {
-        gamma.push_back(p.map.gamma);
-        alpha.push_back(p.map.alpha);
-        beta.push_back(p.map.beta);
-    }
+    os << "result.M = " << matrixLiteral(lfr.M()) << ";\n";
+    os << "result.n = " << lfr.n() << ";\n";
+    os << "result.A = result.M(1:result.n, 1:result.n); result.B = result.M(1:result.n, result.n+1:end);\n"
+       << "result.C = result.M(result.n+1:end, 1:result.n); result.D = result.M(result.n+1:end, result.n+1:end);\n";
+    os << "result.normalized = " << (e.normalized ? "true" : "false") << ";\n";
+    os << "result.dynamic = " << (dynamic ? "true" : "false") << ";\n";
     auto field = [&](auto get) {
         return cellOf(e.parameters, [&](const ExportedParameter& p) { return number(get(p)); });
     };
-    os << "parameters = struct('name', "
+    os << "result.parameters = struct('name', "
        << cellOf(e.parameters, [](const ExportedParameter& p) { return matlabString(p.name); }) << ", ...\n    'min', "
        << field([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
        << field([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
@@ -107,7 +195,7 @@ std::string matlabScript(const ExportedLfr& e) {
         return cellOf(blocks,
                       [&](const Block& b) { return b.param >= 0 ? number(get(e.parameters[b.param])) : "NaN"; });
     };
-    os << "blocks = struct('name', " << cellOf(e.blockNames, matlabString) << ", ...\n    'size', "
+    os << "result.blocks = struct('name', " << cellOf(e.blockNames, matlabString) << ", ...\n    'size', "
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); }) << ", 'parameter', "
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.param >= 0 ? b.param + 1 : 0); })
        << ", ...\n    'min', " << blockField([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
@@ -116,53 +204,48 @@ std::string matlabScript(const ExportedLfr& e) {
        << blockField([](const ExportedParameter& p) { return p.map.gamma; }) << ", ...\n    'alpha', "
        << blockField([](const ExportedParameter& p) { return p.map.alpha; }) << ", 'beta', "
        << blockField([](const ExportedParameter& p) { return p.map.beta; }) << ");\n";
-    // Delta = diag(S * [1; t; 1/s]): S picks each coordinate's value.
+    // Delta = diag(pick * [1; t; 1/s]): pick chooses each coordinate's value.
     std::vector<long> pick;
     for (const auto& b : blocks)
         for (Index q = 0; q < b.size; ++q)
             pick.push_back(b.param == kConstantBlock     ? 1
                            : b.param == kIntegratorBlock ? static_cast<long>(k) + 2
                                                          : b.param + 2);
-    os << "lfrc_S = full(sparse(1:lfrc_n, "
+    os << "result.pick = full(sparse(1:result.n, "
        << (pick.empty() ? "zeros(1, 0)"
                         : "[" +
                               joined(
                                   pick, [](long x) { return std::to_string(x); }, " ") +
                               "]")
-       << ", 1, lfrc_n, " << k + (dynamic ? 2 : 1) << "));\n";
-    os << "lfrc_gamma = " << matrixLiteral(Eigen::Map<const Eigen::RowVectorXd>(gamma.data(), static_cast<Index>(k)))
-       << "'; lfrc_alpha = " << matrixLiteral(Eigen::Map<const Eigen::RowVectorXd>(alpha.data(), static_cast<Index>(k)))
-       << "'; lfrc_beta = " << matrixLiteral(Eigen::Map<const Eigen::RowVectorXd>(beta.data(), static_cast<Index>(k)))
-       << "';\n";
-    if (e.normalized) os << "lfrc_t = @(p) (p(:) - lfrc_gamma) ./ (lfrc_alpha - lfrc_beta .* p(:));\n";
-    else os << "lfrc_t = @(p) p(:);\n";
-    const std::string args = dynamic ? "(p, s)" : "(p)", extra = dynamic ? "; 1 ./ s" : "";
-    os << "lfrc_Delta = @" << args << " diag(lfrc_S * [1; lfrc_t(p)" << extra << "]);\n";
-    os << "Fu = @" << args << " D + C * lfrc_Delta" << args << " * ((eye(lfrc_n) - A * lfrc_Delta" << args
-       << ") \\ B);\n";
+       << ", 1, result.n, " << k + (dynamic ? 2 : 1) << "));\n";
+    const Eigen::MatrixXd blk = mussvBlocks(blocks).cast<double>();
+    os << "result.blk = " << (blk.rows() ? matrixLiteral(blk) : std::string("zeros(0, 2)")) << ";\n";
     // The check's points.
     const Index rows = lfr.rows(), cols = lfr.cols();
     const std::size_t count = e.samples.size();
-    os << "check = struct('max_relative_error', " << number(e.maxRelativeError) << ");\n";
+    os << "result.check = struct('max_relative_error', " << number(e.maxRelativeError) << ");\n";
     Eigen::MatrixXd values(static_cast<Index>(count), static_cast<Index>(k));
     Eigen::VectorXcd s(static_cast<Index>(count));
     for (std::size_t q = 0; q < count; ++q) {
         for (std::size_t i = 0; i < k; ++i) values(q, i) = static_cast<double>(e.samples[q].values[i]);
         s(q) = e.samples[q].inverseS == 0.0 ? 0.0 : 1.0 / e.samples[q].inverseS;
     }
-    os << "check.values = " << matrixLiteral(values) << ";\n";
+    os << "result.check.values = " << matrixLiteral(values) << ";\n";
     if (dynamic)
-        os << "check.s = complex(" << matrixLiteral(Eigen::VectorXd(s.real())) << ", "
+        os << "result.check.s = complex(" << matrixLiteral(Eigen::VectorXd(s.real())) << ", "
            << matrixLiteral(Eigen::VectorXd(s.imag())) << ");\n";
-    os << "check.G = zeros(" << rows << ", " << cols << ", " << count << ");\n";
+    os << "result.check.G = zeros(" << rows << ", " << cols << ", " << count << ");\n";
     for (std::size_t q = 0; q < count; ++q) {
         const Eigen::MatrixXcd& G = e.samples[q].model;
-        os << "check.G(:, :, " << q + 1 << ") = ";
+        os << "result.check.G(:, :, " << q + 1 << ") = ";
         if (dynamic)
             os << "complex(" << matrixLiteral(Eigen::MatrixXd(G.real())) << ", "
                << matrixLiteral(Eigen::MatrixXd(G.imag())) << ");\n";
         else os << matrixLiteral(Eigen::MatrixXd(G.real())) << ";\n";
     }
+    // The handles capture the struct as it is here (without themselves).
+    os << "result.Fu = @(varargin) lfrc_fu(result, varargin{:});\n"
+       << "result.N = @(varargin) lfrc_mussv(result, varargin{:});\n";
     // The toolbox objects, where the toolboxes exist (neither is part of Octave).
     os << "if exist('ureal') > 0  % Robust Control Toolbox: ureal per parameter, Delta, lft\n"
        << "    try\n";
@@ -171,8 +254,8 @@ std::string matlabScript(const ExportedLfr& e) {
         os << "        lfrc_ureal{" << i + 1 << "} = ureal(" << matlabString(p.name) << ", " << number(p.nominal)
            << ", 'Range', [" << number(p.min) << " " << number(p.max) << "]);\n";
     }
-    os << "        G_rct = lft(blkdiag("
-       << joined(blocks, [&](const Block& b) { return toolboxBlock(e, b, "lfrc_ureal"); }) << "), M);\n"
+    os << "        result.uss = lft(blkdiag("
+       << joined(blocks, [&](const Block& b) { return toolboxBlock(e, b, "lfrc_ureal"); }) << "), result.M);\n"
        << "    catch lfrc_error\n"
        << "        warning('lfrc:rct', 'the Robust Control Toolbox object was not built: %s', lfrc_error.message);\n"
        << "    end\n"
@@ -187,12 +270,14 @@ std::string matlabScript(const ExportedLfr& e) {
         }
         os << "        lfrc_D = blkdiag("
            << joined(blocks, [&](const Block& b) { return toolboxBlock(e, b, "lfrc_lfr"); }) << ");\n"
-           << "        G_lfr = minlfr(D + C * lfrc_D * inv(eye(lfrc_n) - A * lfrc_D) * B);\n"
+           << "        result.lfr_toolbox = minlfr(result.D + result.C * lfrc_D * inv(eye(result.n) - result.A * "
+              "lfrc_D) * result.B);\n"
            << "    catch lfrc_error\n"
            << "        warning('lfrc:lfr', 'the LFR-toolbox object was not built: %s', lfrc_error.message);\n"
            << "    end\n"
            << "end\n";
     }
+    os << "end\n" << kSubfunctions;
     return os.str();
 }
 

@@ -358,6 +358,16 @@ std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
     return labels;
 }
 
+Eigen::MatrixXi mussvBlocks(const std::vector<Block>& blocks) {
+    std::vector<Block> parameterBlocks;
+    std::copy_if(blocks.begin(), blocks.end(), std::back_inserter(parameterBlocks),
+                 [](const Block& b) { return b.param >= 0; });
+    Eigen::MatrixXi blk = Eigen::MatrixXi::Zero(static_cast<Index>(parameterBlocks.size()), 2);
+    for (std::size_t k = 0; k < parameterBlocks.size(); ++k)
+        blk(static_cast<Index>(k), 0) = -static_cast<int>(parameterBlocks[k].size);
+    return blk;
+}
+
 template <>
 Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const {
     Eigen::VectorXd d(n_);
@@ -398,6 +408,7 @@ Lfr rounded(const ExactLfr& a) { return Lfr(cas::toDouble(a.M()), a.blocks(), a.
     template BasicLfr<S> mergeBlocks<S>(const BasicLfr<S>&);
 LFRC_LFR_ALGEBRA(double)
 LFRC_LFR_ALGEBRA(cas::Rational)
+template class BasicLfr<std::complex<double>>;
 #undef LFRC_LFR_ALGEBRA
 
 namespace {
@@ -616,8 +627,8 @@ std::optional<BasicLfr<S>> closeCoordinates(const BasicLfr<S>& a, const std::vec
     const Matrix Acc = M(closed, closed);
     const Eigen::PartialPivLU<Matrix> lu(Matrix(identity<S>(Acc.rows()) - Acc * dc.asDiagonal()));
     bool singular;
-    if constexpr (std::is_same_v<S, double>) singular = !(lu.rcond() > 1e-15);
-    else singular = lu.determinant() == 0;
+    if constexpr (std::is_same_v<S, cas::Rational>) singular = lu.determinant() == 0;
+    else singular = !(lu.rcond() > 1e-15);
     if (singular) return std::nullopt;
     // K = Dc (I - Acc Dc)^-1, applied to [A_co B_c] at once.
     std::vector<int> openAndIn = open;
@@ -655,6 +666,8 @@ BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
 
 template Lfr closeBlocks<double>(const Lfr&, const std::function<std::optional<double>(int)>&);
 template ExactLfr closeBlocks<cas::Rational>(const ExactLfr&, const std::function<std::optional<cas::Rational>(int)>&);
+template ComplexLfr closeBlocks<std::complex<double>>(const ComplexLfr&,
+                                                      const std::function<std::optional<std::complex<double>>(int)>&);
 
 template <class S>
 BasicLfr<S> interconnect(const BasicLfr<S>& a, const MatrixOf<S>& F, const MatrixOf<S>& E, const MatrixOf<S>& select) {

@@ -63,11 +63,17 @@ private:
 };
 using Lfr = BasicLfr<double>;
 using ExactLfr = BasicLfr<cas::Rational>;
+// M complex: an LFR with its integrator block closed at a frequency (the hand-off to mu analysis).
+using ComplexLfr = BasicLfr<std::complex<double>>;
 template <>
 Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const;
 
 // The nearest double of every entry of an exact LFR.
 Lfr rounded(const ExactLfr& a);
+
+// The parameter blocks in mussv's convention, one row each: [-r 0] a real parameter repeated r times
+// (the constant and integrator blocks are not uncertainties: closed before mu analysis).
+Eigen::MatrixXi mussvBlocks(const std::vector<Block>& blocks);
 
 // The parameter of each coordinate of Delta, in order.
 std::vector<int> coordinateLabels(const std::vector<Block>& blocks);

@@ -283,6 +283,21 @@ System minimal(const System& a, double tolerance) {
     return {minimizeNd(a.lfr, tolerance, scale), a.parameters, a.inputs, a.outputs};
 }
 
+MuProblem muProblem(const System& a, std::optional<std::complex<double>> s) {
+    const std::complex<double> inverseS = inverseOf(a, s);
+    for (const auto& b : a.lfr.blocks())
+        if (b.param >= 0 && !a.parameters.at(b.param).normalization)
+            throw InputError("mu analysis needs the system normalized (its blocks in [-1, 1]); '" +
+                             a.parameters[b.param].name + "' is not");
+    const ComplexLfr complex(a.lfr.M().cast<std::complex<double>>(), a.lfr.blocks(), a.lfr.rows(), a.lfr.cols());
+    const ComplexLfr closed = closeBlocks<std::complex<double>>(complex, [&](int p) {
+        return p == kIntegratorBlock ? std::optional<std::complex<double>>(inverseS) : std::nullopt;
+    });
+    MuProblem out{closed.M(), mussvBlocks(closed.blocks()), {}};
+    for (const auto& b : closed.blocks()) out.blockNames.push_back(a.parameters.at(b.param).name);
+    return out;
+}
+
 Eigen::MatrixXcd evaluate(const System& a, const std::map<std::string, double>& values,
                           std::optional<std::complex<double>> s) {
     const std::complex<double> inverseS = inverseOf(a, s);

@@ -74,6 +74,18 @@ System substitute(const System& a, const std::map<std::string, double>& values);
 // The n-D reduction (minimizeNd, each parameter scaled by its magnitude unless normalized).
 System minimal(const System& a, double tolerance = cas::kRankTolerance);
 
+// The hand-off to mu analysis (mussv's convention): N is M with the integrator block closed at 1/s
+// (for a dynamic system; s refused for a static one) and the constant block at 1, so that G = Fu(N,
+// Delta) over the parameter blocks alone, in their order; blk one row per block (mussvBlocks). The
+// system must be normalized (mu wants |t| <= 1; a constant block may not close without the
+// parameter blocks): InputError otherwise; NumericalError where I - A Delta is singular at that s.
+struct MuProblem {
+    Eigen::MatrixXcd N;
+    Eigen::MatrixXi blk;
+    std::vector<std::string> blockNames;  // the parameter of each row of blk
+};
+MuProblem muProblem(const System& a, std::optional<std::complex<double>> s = std::nullopt);
+
 // G at physical parameter values by name (missing ones at their nominal), and at s for a dynamic
 // system (none for a static one): InputError otherwise, or for an unknown name.
 Eigen::MatrixXcd evaluate(const System& a, const std::map<std::string, double>& values,

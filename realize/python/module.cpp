@@ -99,7 +99,8 @@ struct Realization {
         auto exported = realize::exportedLfr(model, result.lfr, result.normalized, result.method,
                                              result.check.maxRelativeError, {});
         exported.proof = result.proof;
-        if (f == realize::ExportFormat::Matlab) realize::writeFileAtomically(path, realize::matlabScript(exported));
+        if (f == realize::ExportFormat::Matlab)
+            realize::writeFileAtomically(path, realize::matlabFunction(exported, realize::matlabFunctionName(path)));
         else realize::writeMatFile(path, exported, f);
     }
 };
@@ -295,6 +296,9 @@ PYBIND11_MODULE(lfrc, m) {
             [](const Realization& r) { return toPython(cli::blocksJson(r.model, r.result.lfr, r.result.normalized)); },
             "the blocks of Delta in order: name, size (normalized parameter blocks: gamma, alpha, beta)")
         .def_property_readonly(
+            "blk", [](const Realization& r) { return realize::mussvBlocks(r.result.lfr.blocks()); },
+            "the parameter blocks in mussv's convention, a row [-r 0] each (real, repeated r times)")
+        .def_property_readonly(
             "M_exact",
             [](const Realization& r) -> py::object {
                 if (!r.result.exact) return py::none();
@@ -364,6 +368,17 @@ PYBIND11_MODULE(lfrc, m) {
             },
             py::arg("s"), py::arg("at") = std::map<std::string, double>{},
             "G at each s (an array of len(s) x outputs x inputs), the parameters as in evaluate")
+        .def(
+            "mussv",
+            [](const realize::System& x, std::optional<std::complex<double>> s) {
+                const realize::MuProblem mu = realize::muProblem(x, s);
+                py::object N = x.dynamic() ? py::cast(mu.N) : py::cast(Eigen::MatrixXd(mu.N.real()));
+                return py::make_tuple(N, mu.blk, mu.blockNames);
+            },
+            py::arg("s") = py::none(),
+            "the hand-off to mu analysis: (N, blk, names): N is M with 1/s closed at s (dynamic systems) and the "
+            "constant block at 1, G = Fu(N, Delta) over the parameter blocks; blk mussv's rows ([-r 0] real "
+            "repeated); the system must be normalized")
         .def("minimal", &realize::minimal, py::arg("tolerance") = cas::kRankTolerance,
              "the n-D reduction of the LFR (after an interconnection)")
         .def(

@@ -94,8 +94,8 @@ lfrc::realize::ExportedLfr exported(const std::string& name) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace lfrc::realize;
     const std::string name(reinterpret_cast<const char*>(data), size);
-    static const std::size_t plainLines = lines(matlabScript(exported("plain")));
-    const std::string script = matlabScript(exported(name));
+    static const std::size_t plainLines = lines(matlabFunction(exported("plain"), "lfr_fuzz"));
+    const std::string script = matlabFunction(exported(name), "lfr_fuzz");
     if (lines(script) != plainLines) fail("the script's line count changed", name);
     if (hasControl(script, true)) fail("a control character in the script", name);
     const std::string literal = matlabString(name);

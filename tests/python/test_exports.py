@@ -86,7 +86,7 @@ class MatFileTest(unittest.TestCase):
 
 
 class OctaveTest(unittest.TestCase):
-    def test_octave_runs_the_script_and_fu_matches_the_model(self):
+    def test_octave_calls_the_function_and_fu_n_and_lft_match_the_model(self):
         octave = shutil.which("octave") or shutil.which("octave-cli")
         if octave is None:
             if REQUIRED:
@@ -100,6 +100,8 @@ class OctaveTest(unittest.TestCase):
             print(out.stdout)
             self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
             self.assertEqual(out.stdout.count("largest relative error"), len(paths))
+            if REQUIRED:  # the interop run has octave-control: lft/ss of the exported parts is checked
+                self.assertEqual(out.stdout.count("via lft/ss none"), 0, out.stdout)
 
 
 class HostileNamesTest(unittest.TestCase):
@@ -133,7 +135,8 @@ class HostileNamesTest(unittest.TestCase):
             with open(out["m"]) as f:
                 script = f.read()
             self.assertEqual(script.count("INJECTED"), 1)
-            self.assertTrue(script.splitlines()[0].startswith("% LFR of the model 'demo'\"\\ndisp("))
+            self.assertEqual(script.splitlines()[0], "function result = h()")
+            self.assertTrue(script.splitlines()[1].startswith("% LFR of the model 'demo'\"\\ndisp("))
             try:
                 from scipy.io import loadmat
                 self.assertIn("M", loadmat(out["mat"]))
@@ -146,7 +149,8 @@ class HostileNamesTest(unittest.TestCase):
                     self.fail("Octave is not installed (run.sh test installs it)")
                 return
             ran = subprocess.run([octave, "--no-gui", "--quiet", "--no-window-system", "--eval",
-                                  f"run('{out['m']}'); disp(size(M))"], capture_output=True, text=True)
+                                  f"addpath('{directory}'); lfr = h(); disp(size(lfr.M))"], capture_output=True,
+                                 text=True)
             self.assertEqual(ran.returncode, 0, ran.stdout + ran.stderr)
             self.assertNotIn("INJECTED CODE RAN", ran.stdout + ran.stderr)
             self.assertIn("6   7", ran.stdout)

@@ -238,21 +238,30 @@ class CompareTest(unittest.TestCase):
 
 
 class ReadmeTest(unittest.TestCase):
-    def test_the_readme_python_example_runs(self):
+    def test_the_readme_python_examples_run(self):
+        # Every python block of the README, in order, in one namespace, beside the README's model files.
         source = os.environ.get("LFRC_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
         with open(os.path.join(source, "README.md")) as f:
-            blocks = re.findall(r"```python\n(.*?)```", f.read(), re.S)
-        self.assertEqual(len(blocks), 1)
-        code = blocks[0].replace('"examples/', '"' + os.path.abspath(EXAMPLES) + "/")
+            readme = f.read()
+        blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
+        files = re.findall(r"```json ([\w.]+)\n(.*?)```", readme, re.S)
+        self.assertEqual(len(blocks), 2)
+        self.assertIn("msd_system.json", [name for name, _ in files])
         with tempfile.TemporaryDirectory() as directory:
             here = os.getcwd()
             os.chdir(directory)
             try:
-                exec(compile(code, "README.md", "exec"), {})
+                for name, text in files:
+                    with open(name, "w") as f:
+                        f.write(text)
+                namespace = {}
+                for code in blocks:
+                    code = code.replace('"examples/', '"' + os.path.abspath(EXAMPLES) + "/")
+                    exec(compile(code, "README.md", "exec"), namespace)
                 self.assertTrue(os.path.exists("demo.m"))
+                self.assertEqual(namespace["loop"].order, 3)
             finally:
                 os.chdir(here)
-
 
 if __name__ == "__main__":
     unittest.main()
