@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +48,18 @@ Forked forkWithPipe(const std::string& what) {
     return {pid, pipefd[pid == 0 ? 1 : 0]};
 }
 
+void reapWorker(pid_t pid) {
+    while (waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+}
+
+ssize_t readWorker(int fd, char* buffer, std::size_t size) {
+    ssize_t n;
+    do n = read(fd, buffer, size);
+    while (n < 0 && errno == EINTR);
+    return n;
+}
+
 void tuneProgramForWorkers() {
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
@@ -77,6 +90,18 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
     };
     std::vector<bool> started(count, false);
     std::vector<Running> running;
+    // A throw (a callback's, a failed fork) leaves no worker behind, not even a zombie: each is
+    // ended and reaped on the way out.
+    struct ReapOnExit {
+        std::vector<Running>& running;
+        ~ReapOnExit() {
+            for (const auto& r : running) {
+                kill(r.pid, SIGKILL);
+                close(r.fd);
+                reapWorker(r.pid);
+            }
+        }
+    } reap{running};
     bool forwarded = false, killed = false;
     std::chrono::steady_clock::time_point forwardedAt;
     long next = 0;
@@ -106,9 +131,10 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
                     }
                 _exit(0);
             }
+            running.push_back({next, child.pid, child.fd, {}});  // first: reaped even if onStart throws
             started[next] = true;
             if (onStart) onStart(next);
-            running.push_back({next++, child.pid, child.fd, {}});
+            ++next;
         }
         if (next < count && InterruptGuard::requested()) next = count;  // no more tasks after Ctrl-C
         if (InterruptGuard::requested() && !forwarded) {
@@ -129,7 +155,7 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
         for (std::size_t k = running.size(); k-- > 0;) {
             if (!(polls[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
             char buf[65536];
-            const ssize_t n = read(running[k].fd, buf, sizeof buf);
+            const ssize_t n = readWorker(running[k].fd, buf, sizeof buf);
             if (n > 0) {
                 std::string& text = running[k].text;
                 const bool first = text.empty();
@@ -140,7 +166,7 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
                 continue;
             }
             close(running[k].fd);
-            waitpid(running[k].pid, nullptr, 0);
+            reapWorker(running[k].pid);
             std::optional<std::string> result;
             std::string& text = running[k].text;
             const std::size_t newline = text.find('\n');
@@ -148,7 +174,7 @@ std::vector<bool> runForked(long count, int workers, const std::function<std::st
                 result = std::move(text.erase(0, newline + 1));
             const long done = running[k].task;
             running.erase(running.begin() + static_cast<long>(k));
-            onDone(done, std::move(result));
+            onDone(done, std::move(result));  // may throw: the others are reaped by `reap`
         }
     }
     return started;

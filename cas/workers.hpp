@@ -19,6 +19,11 @@ struct Forked {
     int fd;
 };
 Forked forkWithPipe(const std::string& what);
+// Waits for a worker's end, through the signals that interrupt the wait (Ctrl-C's handler has no
+// SA_RESTART): a worker not waited for stays a zombie child of its parent.
+void reapWorker(pid_t pid);
+// read() of a worker's pipe, again where a signal interrupted it: > 0 bytes, 0 at its end, < 0 an error.
+ssize_t readWorker(int fd, char* buffer, std::size_t size);
 
 // For a program (lfrc, lfrc-bench), not a host of the library such as Python, whose allocator and BLAS
 // are its own: glibc keeps large blocks in the heap (an order-1091 M is 10 MB, allocated again and

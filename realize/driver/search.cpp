@@ -110,22 +110,19 @@ class WorkerPool {
 public:
     WorkerPool(const reduce::SearchSpace& space, int workers) {
         std::fflush(nullptr);
-        for (int w = 0; w < workers; ++w) {
-            const cas::Forked child = cas::forkWithPipe("try-hard");
-            if (child.pid == 0) runWorker(space, w, workers, child.fd);
-            pids_.push_back(child.pid);
-            fds_.push_back(child.fd);
-        }
-    }
-    ~WorkerPool() {
-        for (std::size_t w = 0; w < pids_.size(); ++w) {
-            if (fds_[w] >= 0) {
-                kill(pids_[w], SIGTERM);  // still running: not needed any more
-                close(fds_[w]);
+        try {
+            for (int w = 0; w < workers; ++w) {
+                const cas::Forked child = cas::forkWithPipe("try-hard");
+                if (child.pid == 0) runWorker(space, w, workers, child.fd);
+                pids_.push_back(child.pid);
+                fds_.push_back(child.fd);
             }
-            waitpid(pids_[w], nullptr, 0);
+        } catch (...) {  // a fork that failed: the workers forked so far are ended (no destructor runs)
+            endWorkers();
+            throw;
         }
     }
+    ~WorkerPool() { endWorkers(); }
     WorkerPool(const WorkerPool&) = delete;
     WorkerPool& operator=(const WorkerPool&) = delete;
 
@@ -141,7 +138,7 @@ public:
             for (std::size_t w = 0; w < fds_.size(); ++w) {
                 if (fds_[w] < 0 || !(polls[w].revents & (POLLIN | POLLHUP))) continue;
                 char buf[4096];
-                const ssize_t n = read(fds_[w], buf, sizeof buf);
+                const ssize_t n = cas::readWorker(fds_[w], buf, sizeof buf);
                 if (n <= 0) {
                     close(fds_[w]);
                     fds_[w] = -1;
@@ -156,6 +153,15 @@ public:
     }
 
 private:
+    void endWorkers() {
+        for (std::size_t w = 0; w < pids_.size(); ++w) {
+            if (fds_[w] >= 0) {
+                kill(pids_[w], SIGTERM);  // still running: not needed any more
+                close(fds_[w]);
+            }
+            cas::reapWorker(pids_[w]);
+        }
+    }
     [[noreturn]] static void runWorker(const reduce::SearchSpace& space, int w, int workers, int fd) {
         // The worker has its own copy of every GiNaC object; Ctrl-C is its parent's to handle.
         signal(SIGINT, SIG_DFL);
