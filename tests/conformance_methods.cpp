@@ -8,7 +8,9 @@
 //  - the program prints the same bytes on three runs (GiNaC's term order changes with the address layout);
 //  - a method that promises never to be worse than `none` is not;
 //  - the exact column: a symbolic method with --exact (static matrices, realizations up to
-//    kExactColumnOrder) gives an order no higher than the double path's, and a proof.
+//    kExactColumnOrder) gives an order no higher than the double path's, and a proof;
+//  - the interconnection column: the LFR as a System in series, in feedback and in the star product
+//    with a scaled transpose of itself equals the same arithmetic on the model's values (1e-8).
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -18,9 +20,12 @@
 #include "tests/support.hpp"
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/realize/check/reference.hpp"
+#include "lfrc/realize/check/verify.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
 #include "lfrc/realize/driver/methods.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
+#include "lfrc/realize/lfr/system.hpp"
 
 using namespace lfrc;
 using namespace lfrc::realize;
@@ -65,6 +70,50 @@ double formError(const reduce::Form& form, const GiNaC::matrix& m, const cas::Mo
         }
     }
     return worst;
+}
+
+// Redheffer's star product of values, as lft(a, b, nu, ny) connects the systems: a's last nu inputs
+// from b's first nu outputs, b's first ny inputs from a's last ny outputs.
+Eigen::MatrixXcd starProduct(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, Index nu, Index ny) {
+    const Index pa = a.rows() - ny, ma = a.cols() - nu, pb = b.rows() - nu, mb = b.cols() - ny;
+    const Eigen::MatrixXcd A11 = a.topLeftCorner(pa, ma), A12 = a.topRightCorner(pa, nu),
+                           A21 = a.bottomLeftCorner(ny, ma), A22 = a.bottomRightCorner(ny, nu);
+    const Eigen::MatrixXcd B11 = b.topLeftCorner(nu, ny), B12 = b.topRightCorner(nu, mb),
+                           B21 = b.bottomLeftCorner(pb, ny), B22 = b.bottomRightCorner(pb, mb);
+    const Eigen::MatrixXcd loop = (Eigen::MatrixXcd::Identity(nu, nu) - B11 * A22).inverse();
+    const Eigen::MatrixXcd Wu1 = loop * B11 * A21, Wu2 = loop * B12;  // w = Wu1 u1 + Wu2 u2
+    Eigen::MatrixXcd out(pa + pb, ma + mb);
+    out << A11 + A12 * Wu1, A12 * Wu2, B21 * (A21 + A22 * Wu1), B21 * A22 * Wu2 + B22;
+    return out;
+}
+
+// The interconnection column: G (the method's LFR as a System) and back = kappa G^T, kappa small
+// enough for a well-posed loop, in series, feedback and the star product, at sample points.
+void checkInterconnections(const cas::Model& model, const RealizeResult& result) {
+    const System G = systemOf(model, result.lfr, result.normalized);
+    const auto points = samplePoints(model, modelReference(model), result.normalized, G.dynamic(), 3, 5).points;
+    REQUIRE(!points.empty());
+    double largest = 1;
+    for (const auto& p : points) largest = std::max(largest, p.model.norm());
+    const double kappa = 0.25 / (largest * largest);
+    const System back{scale(kappa, transpose(G.lfr)), G.parameters, G.outputs, G.inputs};
+    const System inSeries = series(G, back), closed = feedback(G, back), star = lft(G, back, 1, 1);
+    double worst = 0;
+    for (const auto& p : points) {
+        std::map<std::string, double> at;
+        for (std::size_t i = 0; i < model.parameters().size(); ++i)
+            at[model.parameters()[i].name] = static_cast<double>(p.values[i]);
+        const std::optional<std::complex<double>> s =
+            G.dynamic() ? std::optional<std::complex<double>>(1.0 / p.inverseS) : std::nullopt;
+        const Eigen::MatrixXcd& g = p.model;
+        const Eigen::MatrixXcd b = kappa * g.transpose();
+        const Eigen::MatrixXcd I = Eigen::MatrixXcd::Identity(g.rows(), g.rows());
+        const std::pair<const System*, Eigen::MatrixXcd> cases[] = {
+            {&inSeries, b * g}, {&closed, (I + g * b).inverse() * g}, {&star, starProduct(g, b, 1, 1)}};
+        for (const auto& [system, expected] : cases)
+            worst = std::max(worst, (evaluate(*system, at, s) - expected).norm() / std::max(1.0, expected.norm()));
+    }
+    CHECK(worst <= 1e-8);
 }
 
 // Beyond it the exact normalization (a dense rational LU) and the proof take seconds each.
@@ -120,6 +169,7 @@ TEST_CASE("every method conforms on every example", "[conformance]") {
             const Lfr minimized = minimizeLfr(result.lfr, "nd", options.rankTolerance, model, true);
             CHECK(minimized.order() <= result.lfr.order());
             CHECK(verify(minimized, model, modelReference(model), true, {200, 3, 1e-9}).passed);
+            checkInterconnections(model, result);
 
             if (method.rewrite && model.hasMatrix() && !model.hasSubstitutions() &&
                 result.lfr.order() <= kExactColumnOrder) {
