@@ -3,6 +3,7 @@
 // not be carried out: a singular matrix, no regular point, no worker process), and an internal
 // error (a broken invariant: a bug). Messages say where and why.
 #pragma once
+#include <cctype>
 #include <stdexcept>
 #include <string>
 
@@ -37,6 +38,21 @@ public:
     explicit InputError(const std::string& what) : Error(Kind::Input, what) {}
 };
 
+// A refused option: its message names the options as {name} (the command line's spelling without
+// the dashes, "time-limit"), and each API writes them as its users do: the program as --time-limit,
+// Python as its keyword time_limit, what() (C++) as the bare name.
+class OptionError : public InputError {
+public:
+    explicit OptionError(const std::string& text) : InputError(spelled(text, nullptr)), text_(text) {}
+    // The message with each {name} written spell(name).
+    std::string message(std::string (*spell)(const std::string& name)) const { return spelled(text_, spell); }
+    const std::string& text() const { return text_; }  // with the {name}s
+    static std::string spelled(const std::string& text, std::string (*spell)(const std::string& name));
+
+private:
+    std::string text_;
+};
+
 class NumericalError : public Error {
 public:
     explicit NumericalError(const std::string& what) : Error(Kind::Numerical, what) {}
@@ -46,6 +62,23 @@ class InternalError : public Error {
 public:
     explicit InternalError(const std::string& what) : Error(Kind::Internal, "internal error: " + what) {}
 };
+
+inline std::string OptionError::spelled(const std::string& text, std::string (*spell)(const std::string& name)) {
+    std::string out;
+    for (std::size_t at = 0; at < text.size();) {
+        const std::size_t close = text[at] == '{' ? text.find('}', at) : std::string::npos;
+        const std::string name = close == std::string::npos ? "" : text.substr(at + 1, close - at - 1);
+        const bool isName = !name.empty() && std::islower(static_cast<unsigned char>(name[0])) &&
+                            name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") == std::string::npos;
+        if (!isName) {
+            out += text[at++];
+            continue;
+        }
+        out += spell ? spell(name) : name;
+        at = close + 1;
+    }
+    return out;
+}
 
 inline int Error::exitStatus() const {
     switch (kind_) {

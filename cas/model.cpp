@@ -678,12 +678,12 @@ void checkReadOptions(const ReadOptions& options, const std::vector<std::string>
     };
     for (const auto& n : options.substitute)
         if (!listed(definitions, n))
-            throw InputError("--substitute: '" + n +
-                             "' is not a definition of the model (definitions: " + names(definitions) + ")");
+            throw OptionError("{substitute}: '" + n +
+                              "' is not a definition of the model (definitions: " + names(definitions) + ")");
     for (const auto& n : options.expand)
         if (n != "all" && !listed(substitutions, n))
-            throw InputError("--expand: '" + n +
-                             "' is not a substitution of the model (substitutions: " + names(substitutions) + ")");
+            throw OptionError("{expand}: '" + n +
+                              "' is not a substitution of the model (substitutions: " + names(substitutions) + ")");
 }
 
 // A descriptor system; E may be left out (the identity).

@@ -133,11 +133,11 @@ Linearization linearization(const Model& nonlinear, const std::vector<std::pair<
         int k = nonlinear.parameterIndex(name);
         if (k < 0 && isEquilibrium) k = nonlinear.parameterIndex(name.substr(0, name.size() - 3));
         if (k < 0 || !parameters[k].isSignal())
-            throw InputError("--at: '" + name + "' is not a state or an input of " + nonlinear.name());
+            throw OptionError("{at}: '" + name + "' is not a state or an input of " + nonlinear.name());
         for (const auto& [t, v] : system.trim)
-            if (t == k) throw InputError("--at: '" + name + "' is trimmed (its value is the trim expression)");
+            if (t == k) throw OptionError("{at}: '" + name + "' is trimmed (its value is the trim expression)");
         if (value < parameters[k].min || value > parameters[k].max)
-            throw InputError("--at: " + name + " = " + toText(value) + " lies outside its range");
+            throw OptionError("{at}: " + name + " = " + toText(value) + " lies outside its range");
         out.fixed[parameters[k].symbol] = value;
     }
     for (const auto& [k, value] : system.trim) out.trimmed[parameters[k].symbol] = value;

@@ -113,12 +113,12 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
     std::stringstream parts(text);
     for (std::string group; std::getline(parts, group, '/');) groups.push_back(group);
     if (text.find('/') == std::string::npos || text.back() == '/')
-        throw InputError("--split '" + text + "': write the factors' variables as a,b/c,d (or a chain a/b/c,d)");
+        throw OptionError("{split} '" + text + "': write the factors' variables as a,b/c,d (or a chain a/b/c,d)");
     for (std::size_t k = 0; k < groups.size(); ++k) {
         if (groups[k].find_first_not_of(',') == std::string::npos)
-            throw InputError("--split '" + text + "': factor " + std::to_string(k + 1) + " is empty");
+            throw OptionError("{split} '" + text + "': factor " + std::to_string(k + 1) + " is empty");
         if (groups[k].find(",,") != std::string::npos || groups[k].front() == ',' || groups[k].back() == ',')
-            throw InputError("--split '" + text + "': an empty name in factor " + std::to_string(k + 1));
+            throw OptionError("{split} '" + text + "': an empty name in factor " + std::to_string(k + 1));
     }
     Split split{std::vector<unsigned>(2 * parameters.size(), 0)};
     std::vector<bool> seen(parameters.size(), false);
@@ -134,11 +134,12 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
                 std::string base = reciprocal ? name.substr(0, name.size() - 2) : name;
                 auto it = std::find_if(parameters.begin(), parameters.end(),
                                        [&](const symbol& s) { return s.get_name() == base; });
-                if (it == parameters.end()) throw InputError("--split: '" + base + "' is not a parameter of the model");
+                if (it == parameters.end())
+                    throw OptionError("{split}: '" + base + "' is not a parameter of the model");
                 const std::size_t p = it - parameters.begin();
                 const std::size_t variable = 2 * p + (reciprocal ? 1 : 0);
                 if (placedOn[variable] >= 0 && placedOn[variable] != static_cast<int>(factor))
-                    throw InputError("--split: '" + name + "' is in two factors of '" + text + "'");
+                    throw OptionError("{split}: '" + name + "' is in two factors of '" + text + "'");
                 placedOn[variable] = static_cast<int>(factor);
                 split.factor[2 * p + 1] = factor;
                 if (!reciprocal) split.factor[2 * p] = factor;
@@ -146,7 +147,7 @@ Split parseSplit(const std::string& text, const std::vector<symbol>& parameters)
             }
         }
     for (std::size_t p = 0; p < parameters.size(); ++p)
-        if (!seen[p]) throw InputError("--split: parameter '" + parameters[p].get_name() + "' is in no factor");
+        if (!seen[p]) throw OptionError("{split}: parameter '" + parameters[p].get_name() + "' is in no factor");
     return split;
 }
 
@@ -181,9 +182,9 @@ SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals, const std::
     }
     const std::size_t variables = free_.size(), all = separateReciprocals ? 2 * parameters : parameters;
     if (variables > kMaxSplitVariables)
-        throw InputError("variable splitting over " + std::to_string(variables) + " variables would search 2^" +
-                         std::to_string(variables - 1) + " splits: give the split with --split (at most " +
-                         std::to_string(kMaxSplitVariables) + " variables are searched)");
+        throw OptionError("variable splitting over " + std::to_string(variables) + " variables would search 2^" +
+                          std::to_string(variables - 1) + " splits: give the split with {split} (at most " +
+                          std::to_string(kMaxSplitVariables) + " variables are searched)");
     // Mirror images give V U versus U^T V^T of the transpose: both orientations are tried anyway,
     // so the last variable stays on the v side (unless the factors' decomposition is not symmetric).
     const std::size_t fixed = withMirrors ? 0 : 1;

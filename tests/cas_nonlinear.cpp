@@ -81,7 +81,7 @@ TEST_CASE("substitutions: the method sees the parameter, the model means its def
     const Model a29 = readModelFile(lfrc::test::examplePath("hecker_rcam_a29"), {{"Cw"}, {}});
     CHECK(named(a29, "Cw").role == Role::Substituted);
     CHECK_THROWS_WITH(readModelFile(lfrc::test::examplePath("hecker_rcam_a29"), {{"Cx"}, {}}),
-                      Catch::Contains("--substitute: 'Cx' is not a definition") && Catch::Contains("Cw, at29"));
+                      Catch::Contains("substitute: 'Cx' is not a definition") && Catch::Contains("Cw, at29"));
 }
 
 TEST_CASE("nonlinear model files with errors say where and why", "[cas][nonlinear]") {

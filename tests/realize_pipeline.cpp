@@ -204,7 +204,7 @@ TEST_CASE("approx with a budget (--max-error): the lowest order whose estimated 
     CHECK_THAT(exact.approximationNote, Catch::Contains("the exact n-D minimization is kept"));
     RealizeOptions noBudget;
     noBudget.minimize = "approx";
-    CHECK_THROWS_WITH(realizeModel(m, noBudget), Catch::Contains("--max-error"));
+    CHECK_THROWS_WITH(realizeModel(m, noBudget), Catch::Contains("max-error") && !Catch::Contains("--"));
 }
 
 TEST_CASE("the worst-error estimate: local maximization from the worst samples finds more than sampling",

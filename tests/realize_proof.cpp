@@ -76,7 +76,8 @@ TEST_CASE("the proof refutes a wrong LFR and says when its grid is too large", "
 TEST_CASE("exactly: what cannot be done in rationals is refused by name", "[realize][exact]") {
     CHECK_THROWS_WITH(exactly("belcastro_generic", "nasa", false, "none"),
                       Catch::Contains("nasa is a numerical method"));
-    CHECK_THROWS_WITH(exactly("belcastro_generic", "vs_etd", false, "1d"), Catch::Contains("--minimize none or nd"));
+    CHECK_THROWS_WITH(exactly("belcastro_generic", "vs_etd", false, "1d"),
+                      Catch::Contains("exact takes minimize none or nd"));
 }
 
 TEST_CASE("descriptor systems exactly: proved in 1/s and the parameters, a wrong entry refuted", "[realize][exact]") {

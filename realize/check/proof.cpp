@@ -33,7 +33,7 @@ std::vector<ExactTerm> exactTerms(const GiNaC::ex& e, const std::vector<GiNaC::s
     std::vector<ExactTerm> out;
     for (const auto& t : cas::laurentTerms(e, parameters)) {
         if (!GiNaC::is_a<GiNaC::numeric>(t.coefficient))
-            throw InputError("--exact: a coefficient of the model is not a number");
+            throw OptionError("{exact}: a coefficient of the model is not a number");
         out.push_back({cas::rationalOf(GiNaC::ex_to<GiNaC::numeric>(t.coefficient)), t.exponents});
     }
     return out;

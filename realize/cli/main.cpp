@@ -564,6 +564,9 @@ int runLinearize(LinearizeCommand& c) {
 int guarded(const std::function<int()>& command) {
     try {
         return command();
+    } catch (const OptionError& e) {
+        std::cerr << "lfrc: error: " << cli::commandLineText(e.text()) << "\n";
+        return e.exitStatus();
     } catch (const Error& e) {
         std::cerr << "lfrc: error: " << e.what() << "\n";
         return e.exitStatus();

@@ -18,6 +18,10 @@
 
 namespace lfrc::cli {
 
+std::string commandLineText(const std::string& optionText) {
+    return OptionError::spelled(optionText, [](const std::string& name) { return "--" + name; });
+}
+
 std::string jsonText(const nlohmann::ordered_json& json, int indent) {
     return json.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
@@ -413,7 +417,7 @@ std::string comparisonText(const cas::Model& given, const Comparison& c, bool ti
         const auto& row = c.rows[k];
         const std::string name = row.label();
         if (!row.result) {
-            os << "  " << name << ": failed: " << row.failure << "\n";
+            os << "  " << name << ": failed: " << commandLineText(row.failure) << "\n";
             continue;
         }
         const auto& r = *row.result;
@@ -475,7 +479,7 @@ Json comparisonJson(const cas::Model& given, const Comparison& c, bool timing) {
         Json j{{"method", row.method}, {"tryhard", row.tryHard}, {"best", static_cast<int>(k) == c.best}};
         if (row.route) j["route"] = routeName(*row.route);
         if (!row.result) {
-            j["failure"] = row.failure;
+            j["failure"] = commandLineText(row.failure);
         } else {
             const auto& r = *row.result;
             j["verified"] = row.verified();

@@ -19,6 +19,8 @@ struct ReportOptions {
     bool showForm = false;
 };
 
+// A message of the library with its options ({name}, OptionError) written as the command line has them: --name.
+std::string commandLineText(const std::string& optionText);
 // The text of a JSON document; a string that is not UTF-8 (a model's name given from C++) has its
 // invalid bytes replaced by U+FFFD rather than failing the write.
 std::string jsonText(const nlohmann::ordered_json& json, int indent = 2);

@@ -42,6 +42,9 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Co
     if (method.multiStart && !o.tryHard) return row;
     try {
         row.result = route ? linearizeModel(model, *route, {}, o).result : realizeModel(model, o);
+    } catch (const OptionError& e) {
+        row.result.reset();
+        row.failure = e.text();  // each API spells the options its way
     } catch (const std::exception& e) {
         row.result.reset();
         row.failure = e.what();
@@ -287,18 +290,18 @@ Objective parseObjective(const std::string& text, const cas::Model& model) {
     }
     const std::string prefix = "weights:";
     if (text.rfind(prefix, 0) != 0)
-        throw InputError("--objective '" + text + "': not order, max-block or weights:NAME=W,...");
+        throw OptionError("{objective} '" + text + "': not order, max-block or weights:NAME=W,...");
     o.kind = Objective::Kind::Weighted;
     std::stringstream list(text.substr(prefix.size()));
     for (std::string item; std::getline(list, item, ',');) {
         const auto equals = item.find('=');
         const int p = equals == std::string::npos ? -1 : model.parameterIndex(item.substr(0, equals));
-        if (p < 0) throw InputError("--objective: '" + item + "' is not PARAMETER=WEIGHT of the model's parameters");
+        if (p < 0) throw OptionError("{objective}: '" + item + "' is not PARAMETER=WEIGHT of the model's parameters");
         char* end = nullptr;
         const std::string value = item.substr(equals + 1);
         const double w = std::strtod(value.c_str(), &end);
         if (value.empty() || *end != '\0' || !(w >= 0) || !std::isfinite(w))
-            throw InputError("--objective: the weight of " + item.substr(0, equals) + " must be a number >= 0");
+            throw OptionError("{objective}: the weight of " + item.substr(0, equals) + " must be a number >= 0");
         o.weights[p] = w;
     }
     return o;
@@ -307,7 +310,7 @@ Objective parseObjective(const std::string& text, const cas::Model& model) {
 Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
     model.checkComplete();
     checkSearchOptions(options.search);
-    if (options.quick && options.deep) throw InputError("choose one of --quick and --deep");
+    if (options.quick && options.deep) throw OptionError("choose one of {quick} and {deep}");
     Comparison out;
     if (options.linearize) out.linearization = cas::linearization(model);
     const cas::Model& compared = out.compared(model);

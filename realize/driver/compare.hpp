@@ -17,7 +17,7 @@ struct ComparisonRow {
     bool tryHard = false;
     std::optional<LinearizationRoute> route;  // compare --linearize: the route of this row
     std::optional<RealizeResult> result;      // empty when the method threw
-    std::string failure;                      // why the method threw
+    std::string failure;  // why the method threw; options as {name} (OptionError::spelled writes them)
     // A row counts (ranked, starred, compared with the bound) only when its LFR passed the check.
     bool verified() const { return result && result->check.passed; }
     // "horner (try-hard)", "lht / lft": the method, the route, and tryHardMark when it searched.

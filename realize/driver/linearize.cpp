@@ -11,7 +11,7 @@ namespace lfrc::realize {
 LinearizationRoute parseRoute(const std::string& name) {
     if (name == "symbolic") return LinearizationRoute::Symbolic;
     if (name == "lft") return LinearizationRoute::Lft;
-    throw InputError("--route takes symbolic or lft, not '" + name + "'");
+    throw OptionError("{route} takes symbolic or lft, not '" + name + "'");
 }
 
 const char* routeName(LinearizationRoute route) { return route == LinearizationRoute::Symbolic ? "symbolic" : "lft"; }
@@ -41,11 +41,11 @@ void checkDeltaPartSize(const GiNaC::matrix& L) {
     for (unsigned k = 0; k < L.nops(); ++k) terms += cas::expandedTermBound(L.op(k));
     const double work = terms * L.rows();
     if (work <= kLftRouteWork) return;
-    throw InputError("--route lft: L = dw/dv of the nonlinear LFT's Delta part has " + std::to_string(L.rows()) +
-                     " rows and about " + std::to_string(static_cast<long>(terms)) +
-                     " terms, above the route's limit of " + std::to_string(static_cast<long>(kLftRouteWork)) +
-                     " rows x terms (its realization would take minutes and gigabytes); --route symbolic "
-                     "realizes the same Jacobian directly");
+    throw OptionError("{route} lft: L = dw/dv of the nonlinear LFT's Delta part has " + std::to_string(L.rows()) +
+                      " rows and about " + std::to_string(static_cast<long>(terms)) +
+                      " terms, above the route's limit of " + std::to_string(static_cast<long>(kLftRouteWork)) +
+                      " rows x terms (its realization would take minutes and gigabytes); --route symbolic "
+                      "realizes the same Jacobian directly");
 }
 
 // The lft route [Marcos et al., Lemma 1, Appendix B].
@@ -54,10 +54,10 @@ LinearizeResult lftRoute(const cas::Model& model, LinearizeResult out, const Rea
     const cas::NonlinearSystem& system = *model.nonlinear();
     const Method& method = findMethod(options.method);
     if (method.numerical)
-        throw InputError("--route lft: " + std::string(method.name) +
-                         " is numerical: its nonlinear LFT has floating-point coefficients with round-off, which the "
-                         "symbolic derivative of Lemma 1 would take as exact (use a symbolic method, or --route "
-                         "symbolic)");
+        throw OptionError("{route} lft: " + std::string(method.name) +
+                          " is numerical: its nonlinear LFT has floating-point coefficients with round-off, which the "
+                          "symbolic derivative of Lemma 1 would take as exact (use a symbolic method, or {route} "
+                          "symbolic)");
     // Step 1: the nonlinear LFT of Eq. (11), its Delta holding parameters and signals.
     out.nonlinearLft = realizeModel(model, stepOptions(options));
     requireVerified(*out.nonlinearLft, "the nonlinear LFT");
@@ -118,14 +118,14 @@ LinearizeResult linearizeModel(const cas::Model& model, LinearizationRoute route
     // The nonlinear LFT holds states and inputs, which normalizing symbolically would map too, and
     // whose equilibrium values enter the Jacobian only after the derivative: not that route's order.
     if (options.normalizeFirst)
-        throw InputError(
-            "--normalize-first does not go with --route lft: the lft route realizes the nonlinear "
+        throw OptionError(
+            "{normalize-first} does not go with {route} lft: the lft route realizes the nonlinear "
             "model before the equilibrium is put in, so the Jacobian's parameters cannot be normalized "
-            "first; use --normalize (after the realization) or --route symbolic");
+            "first; use {normalize} (after the realization) or {route} symbolic");
     if (options.exact)
-        throw InputError(
-            "--exact does not go with --route lft: Eq. (3)'s M_bar is assembled from the nonlinear LFT in "
-            "doubles; --route symbolic realizes the exact Jacobian in rationals and proves it");
+        throw OptionError(
+            "{exact} does not go with {route} lft: Eq. (3)'s M_bar is assembled from the nonlinear LFT in "
+            "doubles; {route} symbolic realizes the exact Jacobian in rationals and proves it");
     if (options.normalize) out.linearization.model.checkNominalPoint();
     return lftRoute(model, std::move(out), options);
 }

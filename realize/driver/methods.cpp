@@ -59,12 +59,12 @@ const std::vector<Method>& methods() {
 
 const char* optionName(MethodOption option) {
     switch (option) {
-        case kTakesTryHard: return "--tryhard";
-        case kTakesSplit: return "--split";
-        case kTakesOrder: return "--order";
-        case kTakesCoefficients: return "--coefficients";
-        case kTakesBeam: return "--beam";
-        case kTakesExhaustive: return "--exhaustive";
+        case kTakesTryHard: return "tryhard";
+        case kTakesSplit: return "split";
+        case kTakesOrder: return "order";
+        case kTakesCoefficients: return "coefficients";
+        case kTakesBeam: return "beam";
+        case kTakesExhaustive: return "exhaustive";
     }
     LFRC_ASSERT(false, "unknown method option");
     return "";

@@ -22,7 +22,7 @@ enum MethodOption : unsigned {
     kTakesBeam = 1u << 4,          // --beam
     kTakesExhaustive = 1u << 5,    // --exhaustive
 };
-const char* optionName(MethodOption option);  // "--tryhard", ...
+const char* optionName(MethodOption option);  // "tryhard", ... (the command line's name without --)
 
 // A numerical method: the model's matrix (the descriptor matrix for systems) straight to an LFR,
 // without a symbolic form; --order is its parameter order, --tryhard searches the `search` space,

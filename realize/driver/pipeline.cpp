@@ -26,15 +26,15 @@ void checkMethodOptions(const Method& method, const RealizeOptions& options) {
         {kTakesBeam, options.beam != 1},          {kTakesExhaustive, options.exhaustive}};
     for (const auto& [option, present] : given)
         if (present && !method.accepts(option))
-            throw InputError(std::string(optionName(option)) + " applies to the methods " + methodsTaking(option) +
-                             ", not to " + method.name);
-    if (options.tryHard && !options.ordering.empty()) throw InputError("choose one of --order and --tryhard");
+            throw OptionError("{" + std::string(optionName(option)) + "} applies to the methods " +
+                              methodsTaking(option) + ", not to " + method.name);
+    if (options.tryHard && !options.ordering.empty()) throw OptionError("choose one of {order} and {tryhard}");
     if (options.reduceNodes && !method.rewrite)
-        throw InputError(
-            std::string("--reduce-nodes applies to the symbolic methods (their forms have nodes), not to ") +
+        throw OptionError(
+            std::string("{reduce-nodes} applies to the symbolic methods (their forms have nodes), not to ") +
             method.name);
     if (options.normalize && options.normalizeFirst)
-        throw InputError("choose one of --normalize and --normalize-first");
+        throw OptionError("choose one of {normalize} and {normalize-first}");
 }
 
 // A search of orders of one group stops at the model's lower bound [Hecker, §3.6]: no LFR is
@@ -183,9 +183,9 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
     out.parameters = model.symbols();
     for (const auto& name : options.ordering) {
         const int p = model.parameterIndex(name);
-        if (p < 0) throw InputError("--order: '" + name + "' is not a parameter of the model");
+        if (p < 0) throw OptionError("{order}: '" + name + "' is not a parameter of the model");
         if (std::count(options.ordering.begin(), options.ordering.end(), name) > 1)
-            throw InputError("--order: '" + name + "' is given more than once");
+            throw OptionError("{order}: '" + name + "' is given more than once");
         out.ordering.push_back(out.parameters[p]);
     }
     for (const auto& c : options.coefficients) out.coefficients.push_back(model.parse(c, "--coefficients"));
@@ -232,11 +232,11 @@ Minimization parseMinimization(const std::string& how) {
         } catch (const std::exception&) {
         }
         if (!(tolerance > 0 && tolerance < 1))
-            throw InputError("--minimize approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
+            throw OptionError("{minimize} approx:TOL needs a tolerance 0 < TOL < 1, not '" + how.substr(7) + "'");
         return {Minimization::Kind::Approximate, tolerance};
     }
-    throw InputError("--minimize takes none, 1d, nasa1d, nd, approx:TOL or approx (with --max-error), not '" + how +
-                     "'");
+    throw OptionError("{minimize} takes none, 1d, nasa1d, nd, approx:TOL or approx (with {max-error}), not '" + how +
+                      "'");
 }
 
 Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model,
@@ -269,40 +269,41 @@ void checkRealizeOptions(const RealizeOptions& options) {
     checkMethodOptions(method, options);
     checkVerifyOptions(options.verify);
     checkSearchOptions(options.search);
+    descriptorProcedure(options.descriptor);  // refused on every model, not only where it is used
     if (options.maxOrder < 1 || options.maxOrder > kLargestMaxOrder)
-        throw InputError("--max-order must be 1 to " + std::to_string(kLargestMaxOrder) + ", not " +
-                         std::to_string(options.maxOrder));
+        throw OptionError("{max-order} must be 1 to " + std::to_string(kLargestMaxOrder) + ", not " +
+                          std::to_string(options.maxOrder));
     const Minimization how = parseMinimization(options.minimize);
     if (how.kind == Minimization::Kind::Approximate && how.tolerance == 0 && options.approximationBudget == 0)
-        throw InputError("--minimize approx: give the error budget with --max-error (e.g. --max-error 1e-3)");
+        throw OptionError("{minimize} approx: give the error budget with {max-error} (e.g. {max-error} 1e-3)");
     if (options.approximationBudget != 0 && !(options.approximationBudget > 0 && options.approximationBudget < 1))
-        throw InputError("--max-error must be a number in (0, 1), not " + cas::shortest(options.approximationBudget));
+        throw OptionError("{max-error} must be a number in (0, 1), not " + cas::shortest(options.approximationBudget));
     if (!(options.rankTolerance > 0 && options.rankTolerance < 1))
-        throw InputError("--rank-tol must be a number in (0, 1), not " + cas::shortest(options.rankTolerance));
-    if (options.exhaustive && options.beam != 1) throw InputError("choose one of --beam and --exhaustive");
+        throw OptionError("{rank-tol} must be a number in (0, 1), not " + cas::shortest(options.rankTolerance));
+    if (options.exhaustive && options.beam != 1) throw OptionError("choose one of {beam} and {exhaustive}");
     if (options.beam < 1 || options.beam > kMaxBeam)
-        throw InputError("--beam must be 1 (the greedy ETD) to " + std::to_string(kMaxBeam) + ", not " +
-                         std::to_string(options.beam));
+        throw OptionError("{beam} must be 1 (the greedy ETD) to " + std::to_string(kMaxBeam) + ", not " +
+                          std::to_string(options.beam));
     if (!(options.svdTolerance > 0 && options.svdTolerance < 1))
-        throw InputError("--svd-tol must be a number in (0, 1), not " + cas::shortest(options.svdTolerance));
+        throw OptionError("{svd-tol} must be a number in (0, 1), not " + cas::shortest(options.svdTolerance));
     if (options.exact) {
         if (!method.rewrite)
-            throw InputError(std::string("--exact: ") + method.name +
-                             " is a numerical method (its LFR comes from floating-point ranks); --exact takes the "
-                             "symbolic methods");
-        if (options.reduceNodes) throw InputError("--exact: --reduce-nodes is a numerical reduction");
+            throw OptionError(std::string("{exact}: ") + method.name +
+                              " is a numerical method (its LFR comes from floating-point ranks); --exact takes the "
+                              "symbolic methods");
+        if (options.reduceNodes) throw OptionError("{exact}: {reduce-nodes} is a numerical reduction");
         if (how.kind != Minimization::Kind::None && how.kind != Minimization::Kind::Nd)
-            throw InputError("--exact takes --minimize none or nd (the n-D reduction in rationals), not " +
-                             options.minimize);
+            throw OptionError("{exact} takes {minimize} none or nd (the n-D reduction in rationals), not " +
+                              options.minimize);
     }
 }
 
 namespace {
 void checkExactModel(const cas::Model& model) {
     if (!model.hasMatrix() && !model.system())
-        throw InputError("--exact: a nonlinear model is not realized exactly (its Jacobian by `lfrc linearize` is)");
+        throw OptionError("{exact}: a nonlinear model is not realized exactly (its Jacobian by `lfrc linearize` is)");
     if (model.hasSubstitutions())
-        throw InputError("--exact: the model has substitutions (--expand all realizes it as one matrix)");
+        throw OptionError("{exact}: the model has substitutions ({expand} all realizes it as one matrix)");
 }
 
 // What an exact LFR is proved against, in the LFR's coordinates: the model's matrix, or a
@@ -335,10 +336,10 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given)
     const Method& method = findMethod(options.method);
     checkRealizeOptions(options);
     if (options.normalizeFirst && model.hasSubstitutions())
-        throw InputError(
-            "--normalize-first: the model has substitutions, which are realized in their own "
+        throw OptionError(
+            "{normalize-first}: the model has substitutions, which are realized in their own "
             "parameters and substituted before normalizing (normalization last [Marcos et al., §3, "
-            "guideline vi]): use --normalize, or --expand all");
+            "guideline vi]): use {normalize}, or {expand} all");
     if (options.normalize || options.normalizeFirst) model.checkNominalPoint();
     RealizeResult result;
     if (!options.allowPoles) result.wellPosedness = model.checkPolesInBox();

@@ -301,14 +301,14 @@ void scoreDistributed(const reduce::SearchSpace& space, const Distribution& d, c
 void checkSearchOptions(const SearchOptions& options) {
     const int most = kMaxWorkersPerCore * cas::cores();
     if (options.budget < 0)
-        throw InputError("--budget must be a number of candidates >= 0 (0: all), not " +
-                         std::to_string(options.budget));
+        throw OptionError("{budget} must be a number of candidates >= 0 (0: all), not " +
+                          std::to_string(options.budget));
     if (options.workers < 0 || options.workers > most)
-        throw InputError("--workers must be 0 (one per core) to " + std::to_string(most) + " (" +
-                         std::to_string(kMaxWorkersPerCore) + " per core), not " + std::to_string(options.workers));
+        throw OptionError("{workers} must be 0 (one per core) to " + std::to_string(most) + " (" +
+                          std::to_string(kMaxWorkersPerCore) + " per core), not " + std::to_string(options.workers));
     if (!(options.timeLimit > 0 && options.timeLimit <= 1e7))
-        throw InputError("--time-limit must be a number of seconds in (0, 1e7], not " +
-                         cas::shortest(options.timeLimit));
+        throw OptionError("{time-limit} must be a number of seconds in (0, 1e7], not " +
+                          cas::shortest(options.timeLimit));
 }
 
 SearchOptions withDeadline(SearchOptions options) {

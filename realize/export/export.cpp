@@ -46,7 +46,7 @@ ExportFormat exportFormat(const std::string& path, const std::string& format) {
     if (f == "mat73") return ExportFormat::Mat73;
     if (format.empty())
         throw InputError("output file '" + path + "': no format from its extension (.json, .m, .mat); give --format");
-    throw InputError("--format '" + format + "': not json, m, mat or mat73");
+    throw OptionError("{format} '" + format + "': not json, m, mat or mat73");
 }
 
 }  // namespace lfrc::realize

@@ -8,7 +8,7 @@ using namespace GiNaC;
 DescriptorProcedure descriptorProcedure(const std::string& name) {
     if (name == "general") return DescriptorProcedure::General;
     if (name == "invertible") return DescriptorProcedure::Invertible;
-    throw InputError("--descriptor takes general or invertible, not '" + name + "'");
+    throw OptionError("{descriptor} takes general or invertible, not '" + name + "'");
 }
 
 matrix descriptorMatrix(const cas::DescriptorSystem& s, DescriptorProcedure procedure) {

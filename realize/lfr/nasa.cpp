@@ -399,7 +399,7 @@ std::vector<int> completeOrder(const std::vector<int>& given, const std::vector<
     for (int p : given) {
         LFRC_ASSERT(p >= 0 && p < static_cast<int>(names.size()), "an order names parameters");
         if (std::find(order.begin(), order.end(), p) != order.end())
-            throw InputError("--order: " + names[p] + " is given twice");
+            throw OptionError("{order}: " + names[p] + " is given twice");
         order.push_back(p);
     }
     for (int p = 0; p < static_cast<int>(names.size()); ++p)

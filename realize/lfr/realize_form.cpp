@@ -188,8 +188,8 @@ BasicLfr<S> realizeNode(const reduce::Form& form, const LeafRealizerOf<S>& leaf,
 void checkWrittenOrder(const reduce::Form& form, const std::vector<symbol>& parameters, long maxOrder) {
     const long total = reduce::totalWrittenOrder(form, parameters);
     if (total > maxOrder)
-        throw InputError("the realization would have order " + std::to_string(total) + ", above the limit " +
-                         std::to_string(maxOrder) + " (--max-order)");
+        throw OptionError("the realization would have order " + std::to_string(total) + ", above the limit " +
+                          std::to_string(maxOrder) + " ({max-order})");
 }
 
 }  // namespace

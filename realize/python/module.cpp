@@ -11,6 +11,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -39,11 +40,21 @@ py::object toPython(const nlohmann::ordered_json& j) {
     return py::module_::import("json").attr("loads")(cli::jsonText(j, -1));
 }
 
+// An option as the keyword argument of the same meaning spells it (the command line's --minimize is
+// realize's reduce=, --rank-tol is rank_tol=).
+std::string keywordName(const std::string& option) {
+    if (option == "minimize") return "reduce";
+    std::string name = option;
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+}
+
 // Raises the Python exception of an lfrc error. Its message may quote bytes of the user's that are
 // not UTF-8 (a binary model file): they are kept as \xHH, where PyErr_SetString would lose the
 // whole message.
 void raise(const py::object& type, const Error& e) {
-    const std::string text = e.what();
+    const auto* option = dynamic_cast<const OptionError*>(&e);
+    const std::string text = option ? option->message(&keywordName) : std::string(e.what());
     py::handle message(PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "backslashreplace"));
     PyErr_SetObject(type.ptr(), message.ptr());
     message.dec_ref();
@@ -425,22 +436,47 @@ PYBIND11_MODULE(lfrc, m) {
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
            int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes,
-           long budget, bool exact) {
+           long budget, bool exact, bool normalizeFirst, bool allowPoles, double tolerance, const std::string& split,
+           const std::vector<std::string>& order, const std::string& descriptor,
+           const std::vector<std::string>& coefficients, long maxOrder, double rankTolerance, double svdTolerance,
+           double timeLimit) {
             realize::RealizeOptions o = realizeOptions(method, normalize, reduce, tryhard, samples, seed, workers,
                                                        maxError, beam, exhaustive, reduceNodes, exact);
             o.search.budget = budget;
+            o.normalizeFirst = normalizeFirst;
+            o.allowPoles = allowPoles;
+            o.verify.tolerance = tolerance;
+            o.split = split;
+            o.ordering = order;
+            o.descriptor = descriptor;
+            o.coefficients = coefficients;
+            o.maxOrder = maxOrder;
+            o.rankTolerance = rankTolerance;
+            o.svdTolerance = svdTolerance;
+            o.search.timeLimit = timeLimit;
             return interruptible([&] { return Realization{model, realize::realizeModel(model, o)}; });
         },
         py::arg("model"), py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false,
         py::arg("reduce") = "none", py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1,
         py::arg("workers") = 0, py::arg("max_error") = 0.0, py::arg("beam") = 1, py::arg("exhaustive") = false,
         py::arg("reduce_nodes") = false, py::arg("budget") = 0, py::arg("exact") = false,
+        py::arg("normalize_first") = false, py::arg("allow_poles") = false,
+        py::arg("tolerance") = cas::kVerifyTolerance, py::arg("split") = "",
+        py::arg("order") = std::vector<std::string>{}, py::arg("descriptor") = "invertible",
+        py::arg("coefficients") = std::vector<std::string>{}, py::arg("max_order") = realize::kDefaultMaxOrder,
+        py::arg("rank_tol") = cas::kRankTolerance, py::arg("svd_tol") = cas::kSvdTolerance,
+        py::arg("time_limit") = realize::SearchOptions{}.timeLimit,
         "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
         "nasa1d, approx:TOL, approx with max_error: the lowest order within it), verified at `samples` random "
-        "points; try-hard searches in worker processes; beam, exhaustive: the ETD's search (--beam, --exhaustive); "
-        "reduce_nodes: n-D reduction at every node of the form (--reduce-nodes); budget: candidates per group of "
-        "a try-hard search (--budget; 0: all); exact: M in rationals (M_exact) and a proof that it is the model "
-        "(proved; --exact: symbolic methods, reduce none or nd)");
+        "points within `tolerance` (relative); try-hard searches in worker processes within time_limit seconds; "
+        "beam, exhaustive: the ETD's search; reduce_nodes: n-D reduction at every node of the form; budget: "
+        "candidates per group of a try-hard search (0: all); exact: M in rationals (M_exact) and a proof that it is "
+        "the model (proved; symbolic methods, reduce none or nd); normalize_first: the parameters normalized in the "
+        "expressions before the method; allow_poles: a model whose denominators vanish in the box; split: vs_etd's "
+        "split (\"m,V/Xcg,Zcg\"); order: the parameter ordering of the scalar passes; descriptor: general or "
+        "invertible [Hecker, 2.4]; coefficients: morton's c_i as expressions; max_order: the largest order "
+        "realized; rank_tol, svd_tol: the rank decisions of the minimization and of the SVD factorizations. As "
+        "`lfrc realize`'s options of the same names");
     m.def(
         "linearize",
         [](const cas::Model& model, const std::string& route, const std::map<std::string, py::object>& at,

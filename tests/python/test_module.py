@@ -237,6 +237,37 @@ class CompareTest(unittest.TestCase):
         self.assertEqual([b["size"] for b in bound["blocks"]], [2, 4, 2, 1])
 
 
+class OptionsTest(unittest.TestCase):
+    def test_every_realize_option_is_a_keyword_and_refusals_name_the_keyword(self):
+        a29 = lfrc.read_model(example("hecker_rcam_a29"))
+        self.assertEqual(lfrc.realize(a29, method="vs_etd", split="m,V/Xcg,Zcg").order,
+                         command_line("realize", example("hecker_rcam_a29"), "-m", "vs_etd", "--split",
+                                      "m,V/Xcg,Zcg")["order"])
+        self.assertEqual(lfrc.realize(a29, method="horner", order=["V", "m", "Xcg", "Zcg"]).order,
+                         command_line("realize", example("hecker_rcam_a29"), "-m", "horner", "--order",
+                                      "V,m,Xcg,Zcg")["order"])
+        self.assertTrue(lfrc.realize(a29, normalize_first=True, tolerance=1e-6).verified)
+        self.assertEqual(lfrc.realize(a29, method="none", max_order=100, rank_tol=1e-9, svd_tol=1e-11,
+                                      time_limit=10).order, 69)
+        self.assertGreater(len(lfrc.realize(a29, descriptor="general").blocks), 0)
+        self.assertTrue(lfrc.realize(lfrc.read_model(example("hecker_ex3_7")), method="morton",
+                                     coefficients=[]).verified)
+        for kwargs, words in [({"time_limit": -1}, "time_limit must be"),
+                              ({"method": "horner", "split": "m/V"}, "split applies to the methods"),
+                              ({"reduce": "bogus"}, "reduce takes none"),
+                              ({"normalize": True, "normalize_first": True}, "choose one of normalize and normalize_first"),
+                              ({"rank_tol": 2.0}, "rank_tol must be"),
+                              ({"descriptor": "x"}, "descriptor takes general or invertible")]:
+            with self.assertRaises(lfrc.InputError) as caught:
+                lfrc.realize(a29, **kwargs)
+            self.assertIn(words, str(caught.exception))
+            self.assertNotIn("--", str(caught.exception))
+        # The command line keeps its own spelling of the same refusal.
+        out = subprocess.run([BINARY, "realize", example("hecker_rcam_a29"), "--time-limit", "-1"],
+                             capture_output=True, text=True)
+        self.assertIn("--time-limit must be", out.stderr)
+
+
 class ReadmeTest(unittest.TestCase):
     def test_the_readme_python_examples_run(self):
         # Every python block of the README, in order, in one namespace, beside the README's model files.
