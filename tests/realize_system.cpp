@@ -155,6 +155,9 @@ TEST_CASE("connect by signal names is feedback where the names say so", "[system
                       Catch::Contains("the input 'u' is driven by no output"));
     CHECK_THROWS_WITH(connect({plant, controller, junction, force}, {"r"}, {"yy"}),
                       Catch::Contains("did you mean 'y'"));
+    CHECK_THROWS_WITH(connect({plant, controller, junction, force}, {"r", "r"}, {"y"}), Catch::Contains("named twice"));
+    // A tolerance outside (0, 1) is refused: NaN would remove every direction (order 0, a wrong LFR).
+    for (double bad : {std::nan(""), 0.0, -1.0, 1.0}) CHECK_THROWS_AS(minimal(loop, bad), InputError);
 }
 
 TEST_CASE("the hand-off to mu analysis: N with 1/s closed, blk, and Fu(N, Delta) = G", "[system]") {

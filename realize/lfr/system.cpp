@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
 #include "lfrc/cas/suggest.hpp"
 #include "lfrc/realize/lfr/minimize.hpp"
 
@@ -44,7 +45,7 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
 }
 
 std::string rangeText(const UncertainParameter& p) {
-    return "[" + std::to_string(p.min) + ", " + std::to_string(p.max) + "] (nominal " + std::to_string(p.nominal) +
+    return "[" + cas::shortest(p.min) + ", " + cas::shortest(p.max) + "] (nominal " + cas::shortest(p.nominal) +
            (p.normalization ? ", normalized" : "") + ")";
 }
 
@@ -236,6 +237,8 @@ System connect(const std::vector<System>& systems, const std::vector<std::string
     MatrixXd F = MatrixXd::Zero(m, p), E = MatrixXd::Zero(m, static_cast<Index>(inputs.size())),
              select = MatrixXd::Zero(static_cast<Index>(outputs.size()), p);
     for (std::size_t e = 0; e < inputs.size(); ++e) {
+        if (position(inputs, inputs[e]) != static_cast<Index>(e))
+            throw InputError("connect: the input '" + inputs[e] + "' is named twice");
         if (position(all.inputs, inputs[e]) == m)
             throw InputError("connect: '" + inputs[e] + "' is not an input of the systems" +
                              cas::didYouMean(inputs[e], all.inputs));
@@ -276,6 +279,9 @@ System substitute(const System& a, const std::map<std::string, double>& values) 
 }
 
 System minimal(const System& a, double tolerance) {
+    // A tolerance that is not in (0, 1) (NaN removed every direction) would not be a reduction.
+    if (!(tolerance > 0 && tolerance < 1))
+        throw InputError("minimal: the rank tolerance must be a number in (0, 1), not " + cas::shortest(tolerance));
     const auto scale = [&a](int p) {
         const auto& q = a.parameters.at(p);
         return q.normalization ? 1.0 : std::max({std::abs(q.min), std::abs(q.max), 1e-300});
