@@ -2,7 +2,8 @@
 
 Each case builds a Model with calls whose arguments are drawn from hostile vocabularies (wrong
 types, NaN and infinities, 10**400, empty and control-character names, ragged matrices, ^1000000),
-then calls one of realize, linearize, compare, bound, read_model, evaluate or write; some cases
+then calls one of realize, linearize, compare, bound, read_model, evaluate or write (and on some
+results the System algebra: series, feedback, lft, connect, minimal, usubs, freqresp, mussv); some cases
 send SIGINT to the process during the call (an interrupted call, most of them a try-hard search).
 An lfrc error, TypeError, ValueError or OverflowError is a refusal with a message (the message
 must not be empty); a KeyboardInterrupt is the answer to the interruption only, within 10 s of it.
@@ -19,6 +20,8 @@ import subprocess
 import tempfile
 import time
 import warnings
+
+import numpy as np
 
 import lfrc
 
@@ -176,8 +179,44 @@ def long_call(r):
 def use(r, result, path):
     at = r.choice([{}, {"m": 0.5}, {"x": math.nan}, {"zz": 1}, {"m": 1e300}, {"x": math.inf}, {"p": 1.5}])
     result.evaluate(at) if r.random() < 0.5 else result.evaluate(at, s=r.choice([1j, 0, None]))
-    _ = (result.M, result.order, result.blocks, result.json())
+    _ = (result.M, result.order, result.blocks, result.json(), result.blk)
+    if r.random() < 0.3:
+        systems(r, result.system(), at)
     result.write(path + r.choice([".json", ".m", ".mat", ".txt", ""]), r.choice(["", "json", "m", "mat", "mat73", "x"]))
+
+
+def systems(r, G, at):
+    """The System algebra on a realization: hostile gains, sizes, signal names, tolerances and points."""
+    rows, cols = len(G.outputs), len(G.inputs)
+    entry = lambda: r.choice([0.0, 1.0, -2.5, 0.1, math.nan, math.inf, 1e300])
+    gain = lambda p, m: lfrc.gain(np.array([[entry() for _ in range(m)] for _ in range(p)]).reshape(p, m))
+    shape = lambda p, m: r.choice([(p, m), (p, m), (m, p), (p + 1, m), (0, m)])
+    op = r.randrange(9)
+    if op == 0:
+        x = lfrc.series(G, gain(*shape(r.choice([1, rows]), rows)))
+    elif op == 1:
+        x = lfrc.feedback(G, gain(*shape(cols, rows)), sign=r.choice([-1, 1, 0]))
+    elif op == 2:
+        x = lfrc.lft(G, G, r.choice([0, 1, -1, cols, 5]), r.choice([0, 1, -1, rows, 5]))
+    elif op == 3:
+        names = ["u1", "y1", "e", "", "u1", "r"]
+        x = lfrc.connect([G, lfrc.gain([[1.0, -1.0]], inputs=["r", "y1"], outputs=[r.choice(names)])],
+                         inputs=[r.choice(names) for _ in range(r.randint(0, 2))],
+                         outputs=[r.choice(names) for _ in range(r.randint(0, 2))])
+    elif op == 4:
+        x = G.minimal(tolerance=r.choice([1e-10, math.nan, 0.0, 2.0, 1e-300]))
+    elif op == 5:
+        x = G.substitute(r.choice([at, {"m": 1.0}, {"": 0.0}]))
+    elif op == 6:
+        x = G + G if r.random() < 0.5 else G * G
+    elif op == 7:
+        G.freqresp(r.choice([[1j, 2j], [], [0], [math.nan * 1j]]), at)
+        x = G
+    else:
+        G.mussv(s=r.choice([None, 1j, 0, math.inf]))
+        x = G.inverse()
+    _ = (x.M, x.order, x.blocks, x.parameters, repr(x))
+    x.evaluate(at) if r.random() < 0.5 else x.evaluate(at, s=r.choice([1j, None]))
 
 
 def children():
