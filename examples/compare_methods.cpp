@@ -28,7 +28,7 @@ int main() {
         options.minimize = "nd";
         const auto result = lfrc::realize::realizeModel(model, options);
         std::cout << method << ": order " << result.unminimized.order() << ", minimized " << result.lfr.order()
-                  << " {a " << result.lfr.blockSize(0) << ", b " << result.lfr.blockSize(1) << "}, max relative error "
+                  << " {a " << result.lfr.parameterSize(0) << ", b " << result.lfr.parameterSize(1) << "}, max relative error "
                   << result.check.maxRelativeError << "\n";
         verified = verified && result.check.maxRelativeError < 1e-9;
     }

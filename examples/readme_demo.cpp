@@ -18,8 +18,8 @@ int main() {
     options.minimize = "nd";   // exact n-D minimization
     const lfrc::realize::RealizeResult result = lfrc::realize::realizeModel(model, options);
 
-    std::cout << "order " << result.lfr.order() << " {m " << result.lfr.blockSize(0) << ", beta "
-              << result.lfr.blockSize(1) << "}, M is " << result.lfr.M().rows() << " x " << result.lfr.M().cols()
+    std::cout << "order " << result.lfr.order() << " {m " << result.lfr.parameterSize(0) << ", beta "
+              << result.lfr.parameterSize(1) << "}, M is " << result.lfr.M().rows() << " x " << result.lfr.M().cols()
               << ", max relative error " << result.check.maxRelativeError << " over " << result.check.samples
               << " points\n";
     return result.check.maxRelativeError < 1e-9 ? 0 : 1;

@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
         }
         std::string blocks = "{";
         for (std::size_t p = 0; p < m.parameters().size(); ++p)
-            blocks += (p ? "," : "") + std::to_string(result.lfr.blockSize(static_cast<int>(p)));
+            blocks += (p ? "," : "") + std::to_string(result.lfr.parameterSize(static_cast<int>(p)));
         blocks += result.check.passed ? "}" : "} FAILED";
         std::string name = std::string(row.method) + " " + row.model + (row.tryHard ? " try-hard" : "");
         if (!row.order.empty()) name += " order " + row.order[0] + ",..";
@@ -400,7 +400,7 @@ int main(int argc, char** argv) {
                 const auto& lfr = result->result.lfr;
                 std::string blocks = "{";
                 for (std::size_t p = 0; p < result->linearization.model.parameters().size(); ++p)
-                    blocks += (p ? "," : "") + std::to_string(lfr.blockSize(static_cast<int>(p)));
+                    blocks += (p ? "," : "") + std::to_string(lfr.parameterSize(static_cast<int>(p)));
                 blocks += result->result.check.passed ? "}" : "} FAILED";
                 std::string steps;
                 if (result->assembled)

@@ -61,8 +61,8 @@ TEST_CASE("vehicle models: Tables 6.3, 6.4, 6.5", "[realize][decompositions]") {
         CHECK(blockSizes(descriptor, none.lfr) == std::vector<Index>{1, 2, 6, 4});
         auto etd = run(descriptor, "etd", procedure);
         CHECK(etd.lfr.order() == 6);
-        CHECK(etd.lfr.blockSize(kIntegratorBlock) == 2);
-        CHECK(etd.lfr.blocks().front().param == kIntegratorBlock);
+        CHECK(etd.lfr.integratorSize() == 2);
+        CHECK(etd.lfr.blocks().front().isIntegrator());
     }
     auto roll = example("hecker_roll_descriptor");
     CHECK(run(roll, "etd").lfr.order() <= 12);

@@ -65,7 +65,7 @@ TEST_CASE("blocks print one way: {name size, ...} in the model's order, special 
     CHECK(blocksText(model, std::vector<long>{2, 0, 2, 0}, true) == "{m 2, Xcg 2}");
     const auto none = realizeExample(model, "none", false);
     CHECK(blocksText(model, none.lfr) == "{m 12, V 30, Xcg 18, Zcg 9} + constant block 1 of size 18");
-    CHECK(blockName(model, kIntegratorBlock) == "1/s");
+    CHECK(blockName(model, BlockLabel::integrator()) == "1/s");
 }
 
 TEST_CASE("export formats follow the extension or --format, anything else is refused", "[export]") {

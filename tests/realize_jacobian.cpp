@@ -78,9 +78,9 @@ TEST_CASE(
         const Lfr& ours = r.result.lfr;
         REQUIRE(r.result.check.passed);
         CHECK(ours.order() == 4);  // Delta^J = {cA_eq 1, cB_eq 1, q_eq 2}
-        CHECK(ours.blockSize(0) == 1);
-        CHECK(ours.blockSize(1) == 1);
-        CHECK(ours.blockSize(2) == 2);
+        CHECK(ours.parameterSize(0) == 1);
+        CHECK(ours.parameterSize(1) == 1);
+        CHECK(ours.parameterSize(2) == 2);
         CHECK(ours.constantSize() == 0);
         if (route == LinearizationRoute::Lft) {
             CHECK(r.nonlinearLft->lfr.order() == 2);  // Fig. 5: Delta = diag(cA, cB)
@@ -115,9 +115,9 @@ TEST_CASE("Examples 5 and 6: order 4 {rho8 2, rho9 1, rho10 1} before substituti
     REQUIRE(none.beforeSubstitution);
     const Lfr& before = *none.beforeSubstitution;
     CHECK(before.order() == 4);
-    CHECK(before.blockSize(model.parameterIndex("rho8")) == 2);
-    CHECK(before.blockSize(model.parameterIndex("rho9")) == 1);
-    CHECK(before.blockSize(model.parameterIndex("rho10")) == 1);
+    CHECK(before.parameterSize(model.parameterIndex("rho8")) == 2);
+    CHECK(before.parameterSize(model.parameterIndex("rho9")) == 1);
+    CHECK(before.parameterSize(model.parameterIndex("rho10")) == 1);
     REQUIRE(none.substitutions.size() == 2);
     CHECK(none.substitutions[0].by.order() == 3);  // rho9 = rho1 rho2 rho3
     CHECK(none.substitutions[1].by.order() == 4);  // rho10 = c2 (rho4 rho6 + rho5 rho7)
@@ -156,7 +156,7 @@ TEST_CASE("the missile short-period model: both routes verified, --at fixes the 
     // Fixed at alpha = 10, Mach = 3 stays a parameter: the numbers of the linear model at 10 degrees.
     const auto fixed = linearizeModel(model, LinearizationRoute::Lft, {{"alpha", 10}}, o);
     CHECK(fixed.result.check.passed);
-    CHECK(fixed.result.lfr.blockSize(2) == 0);
+    CHECK(fixed.result.lfr.parameterSize(2) == 0);
     CHECK_THROWS_AS(linearizeModel(model, LinearizationRoute::Lft, {}, withMethod("nasa")), InputError);
 }
 

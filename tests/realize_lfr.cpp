@@ -29,7 +29,7 @@ Lfr random(std::vector<Block> blocks, Index rows, Index cols, unsigned seed) {
 
 TEST_CASE("elementary LFRs and constants", "[realize][lfr]") {
     same(at(elementary(2)), MatrixXd::Constant(1, 1, valueOf(2)));
-    same(at(scalarIdentity(1, 3)), valueOf(1) * MatrixXd::Identity(3, 3));
+    same(at(scalarIdentity(BlockLabel::real(1), 3)), valueOf(1) * MatrixXd::Identity(3, 3));
     MatrixXd K(2, 3);
     K << 1, 2, 3, 4, 5, 6;
     same(at(constantLfr(K)), K);
@@ -91,11 +91,11 @@ TEST_CASE("concatenation, block diagonal, transpose", "[realize][lfr]") {
 }
 
 TEST_CASE("merging blocks orders Delta by parameter and keeps the matrix", "[realize][lfr]") {
-    Lfr a = random({{2, 1}, {0, 2}, {kConstantBlock, 1}, {2, 2}, {1, 1}, {0, 1}}, 2, 2, 16);
+    Lfr a = random({{2, 1}, {0, 2}, Block::constant(1), {2, 2}, {1, 1}, {0, 1}}, 2, 2, 16);
     Lfr merged = mergeBlocks(a);
     same(at(merged), at(a));
     REQUIRE(merged.blocks().size() == 4);
-    CHECK(merged.blocks()[0] == Block{kConstantBlock, 1});
+    CHECK(merged.blocks()[0] == Block::constant(1));
     CHECK(merged.blocks()[1] == Block{0, 3});
     CHECK(merged.blocks()[2] == Block{1, 1});
     CHECK(merged.blocks()[3] == Block{2, 3});
@@ -104,18 +104,18 @@ TEST_CASE("merging blocks orders Delta by parameter and keeps the matrix", "[rea
 
 TEST_CASE("closing blocks at values and nested substitution", "[realize][lfr]") {
     Lfr a = random({{0, 2}, {1, 2}, {2, 1}}, 2, 2, 17);
-    Lfr partial = closeBlocks(a, [](int p) -> std::optional<double> {
-        if (p == 1) return valueOf(1);
+    Lfr partial = closeBlocks(a, [](const BlockLabel& label) -> std::optional<double> {
+        if (label.isOf(1)) return valueOf(1);
         return std::nullopt;
     });
-    CHECK(partial.blockSize(1) == 0);
+    CHECK(partial.parameterSize(1) == 0);
     same(at(partial), at(a));
 
     // delta_1 := 2 + delta_0 * delta_2 substituted into a.
     Lfr by = add(constantLfr(MatrixXd::Constant(1, 1, 2.0)), multiply(elementary(0), elementary(2)));
     Lfr sub = substitute(a, 1, by);
-    CHECK(sub.blockSize(1) == 0);
-    CHECK(sub.blockSize(0) == 2 + 2);
+    CHECK(sub.parameterSize(1) == 0);
+    CHECK(sub.parameterSize(0) == 2 + 2);
     const double v1 = 2 + valueOf(0) * valueOf(2);
     MatrixXd expected = evaluate(a, [&](int p) { return p == 1 ? v1 : valueOf(p); });
     same(at(sub), expected);

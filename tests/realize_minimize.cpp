@@ -8,7 +8,7 @@ using namespace lfrc;
 using namespace lfrc::realize;
 
 namespace {
-double valueOf(int p) { return p == kConstantBlock ? 1.0 : 0.35 - 0.2 * p; }
+double valueOf(int p) { return 0.35 - 0.2 * p; }
 void sameMatrix(const Lfr& a, const Lfr& b) {
     for (double shift : {0.0, 0.13, -0.21}) {
         auto at = [&](const Lfr& x) { return evaluate(x, [&](int p) { return valueOf(p) + shift * (p + 1); }); };
@@ -35,8 +35,8 @@ TEST_CASE("a shared rational function of two parameters: 1-D leaves it, n-D redu
     CHECK(oneD.order() == 4);
     Lfr nD = minimizeNd(column);
     CHECK(nD.order() == 2);
-    CHECK(nD.blockSize(0) == 1);
-    CHECK(nD.blockSize(1) == 1);
+    CHECK(nD.parameterSize(0) == 1);
+    CHECK(nD.parameterSize(1) == 1);
     sameMatrix(column, nD);
     sameMatrix(column, oneD);
 }
@@ -61,8 +61,8 @@ TEST_CASE("an LFR with a known non-minimal part reduces to its minimal core", "[
     REQUIRE(extended.order() == 7);
     Lfr reduced = minimizeNd(extended);
     CHECK(reduced.order() == 5);
-    CHECK(reduced.blockSize(0) == 2);
-    CHECK(reduced.blockSize(1) == 3);
+    CHECK(reduced.parameterSize(0) == 2);
+    CHECK(reduced.parameterSize(1) == 3);
     sameMatrix(extended, reduced);
     Lfr halved = minimizeNd(redundant);
     CHECK(halved.order() == 5);
@@ -70,7 +70,7 @@ TEST_CASE("an LFR with a known non-minimal part reduces to its minimal core", "[
 }
 
 TEST_CASE("balancing keeps the represented matrix", "[realize][minimize]") {
-    Lfr a = randomLfr({{0, 3}, {kConstantBlock, 1}, {1, 2}}, 2, 3, 7);
+    Lfr a = randomLfr({{0, 3}, Block::constant(1), {1, 2}}, 2, 3, 7);
     MatrixXd M = a.M();
     M.row(0) *= 1e6;
     M.col(0) /= 1e6;

@@ -109,7 +109,7 @@ TEST_CASE("nasa: triple cross terms of three parameters need augmentation, and g
     CHECK(diagnostics.nilpotencyError <= 1e-12);
     CHECK(sampledError(lfr, S, xyz) <= 1e-11);
     // P is block upper-triangular: the blocks of z see nothing of x and y below the diagonal.
-    const Index nx = lfr.blockSize(0), ny = lfr.blockSize(1), nz = lfr.blockSize(2);
+    const Index nx = lfr.parameterSize(0), ny = lfr.parameterSize(1), nz = lfr.parameterSize(2);
     CHECK(lfr.A().block(nx, 0, ny + nz, nx).norm() == 0);
     CHECK(lfr.A().block(nx + ny, nx, nz, ny).norm() == 0);
 
@@ -132,7 +132,7 @@ TEST_CASE("nasa: Laurent entries through reciprocals, rational matrices through 
     CHECK(r.lfr.order() <= 7);  // the order metric of `none`: a + 1/a 2, a^-2 b 3, b^2 2
     CHECK(r.note.find("maxtest") != std::string::npos);
     auto at = [](const Lfr& l, double av, double bv) {
-        return evaluate(l, [&](int p) { return p == kConstantBlock ? 1.0 : p == 0 ? av : bv; });
+        return evaluate(l, [&](int p) { return p == 0 ? av : bv; });
     };
     const MatrixXd G = at(r.lfr, 1.5, -0.5);
     CHECK(std::abs(G(0, 0) - (1.5 + 1 / 1.5)) <= 1e-12);
@@ -240,7 +240,7 @@ TEST_CASE("nasa: the place of a parameter in no cross term changes nothing (what
         options.order = order;
         const Lfr lfr = nasaLaurent(S, xyz, options, d);
         CHECK(sampledError(lfr, S, xyz) <= 1e-11);
-        const std::vector<Index> these{lfr.blockSize(0), lfr.blockSize(1), lfr.blockSize(2)};
+        const std::vector<Index> these{lfr.parameterSize(0), lfr.parameterSize(1), lfr.parameterSize(2)};
         if (sizes.empty()) sizes = these;
         CHECK(these == sizes);
     }
@@ -260,7 +260,7 @@ TEST_CASE("nasa on the thesis' RCAM S is normalized (its S at the nominal point 
     o.normalize = true;
     const RealizeResult r = realizeModel(model, o);
     CHECK(r.normalized);
-    CHECK(r.lfr.blockSize(kConstantBlock) == 0);
+    CHECK(r.lfr.constantSize() == 0);
     CHECK(r.check.passed);
     CHECK(r.lfr.order() <= 102);
 }

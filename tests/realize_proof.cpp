@@ -86,7 +86,7 @@ TEST_CASE("descriptor systems exactly: proved in 1/s and the parameters, a wrong
             INFO(example << " normalized " << normalize);
             const RealizeResult r = exactly(example, "vs_etd", normalize, "nd");
             REQUIRE(r.exact);
-            CHECK(r.exact->blockSize(kIntegratorBlock) > 0);
+            CHECK(r.exact->integratorSize() > 0);
             CHECK(r.proof->proved);
             CHECK(r.check.passed);
             CHECK(r.lfr.M() == cas::toDouble(r.exact->M()));

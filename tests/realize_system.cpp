@@ -57,7 +57,7 @@ TEST_CASE("the mass-spring-damper in feedback: order 3 after one call", "[system
     CHECK(G.inputs == std::vector<std::string>{"u1"});
     const System loop = minimal(feedback(G, gain(MatrixXd::Constant(1, 1, 2.0))));
     CHECK(loop.order() == 3);
-    CHECK(loop.lfr.blockSize(kIntegratorBlock) == 2);
+    CHECK(loop.lfr.integratorSize() == 2);
     // y = G / (1 + 2 G) = 1 / (m s^2 + c s + k + 2), at 20 frequencies.
     std::vector<std::complex<double>> s;
     for (int k = 0; k < 20; ++k) s.emplace_back(0.0, 0.1 * (k + 1));
@@ -133,7 +133,7 @@ TEST_CASE("interconnections equal the same arithmetic on the values", "[system]"
     CHECK(std::abs(G(1, 1) - (S(1, 1) + S(1, 0) * A(1, 1) * S(0, 1) / loop)) < 1e-10);
     // The parameters are joined by name: p1 is one parameter of the series.
     CHECK(series(a, b).parameters.size() == 3);
-    CHECK(series(a, b).lfr.blockSize(1) == 3);
+    CHECK(series(a, b).lfr.parameterSize(1) == 3);
 }
 
 TEST_CASE("connect by signal names is feedback where the names say so", "[system]") {

@@ -67,7 +67,7 @@ inline cas::Model example(const std::string& name) {
 // Block sizes of an LFR in the model's parameter order.
 inline std::vector<realize::Index> blockSizes(const cas::Model& m, const realize::Lfr& l) {
     std::vector<realize::Index> out;
-    for (std::size_t i = 0; i < m.parameters().size(); ++i) out.push_back(l.blockSize(static_cast<int>(i)));
+    for (std::size_t i = 0; i < m.parameters().size(); ++i) out.push_back(l.parameterSize(static_cast<int>(i)));
     return out;
 }
 

@@ -47,7 +47,7 @@ std::vector<long> degreeBounds(const ExactLfr& lfr, const GiNaC::matrix& expecte
         const std::vector<long> floors = reduce::entryOrderFloors(expected.op(k), parameters);
         for (std::size_t i = 0; i < parameters.size(); ++i) bounds[i] = std::max(bounds[i], floors[i]);
     }
-    for (std::size_t i = 0; i < parameters.size(); ++i) bounds[i] += lfr.blockSize(static_cast<int>(i));
+    for (std::size_t i = 0; i < parameters.size(); ++i) bounds[i] += lfr.parameterSize(static_cast<int>(i));
     return bounds;
 }
 
@@ -156,7 +156,7 @@ struct GridWalk {
             if (!G) return Outcome::Singular;
             // Every parameter closed (and the constant block with the first): Fu is D.
             ExactLfr closed = lfr;
-            if (closed.n() > 0) closed = closeBlocks(lfr, [](int) { return std::optional<Rational>(); });
+            if (closed.n() > 0) closed = closeBlocks(lfr, [](const BlockLabel&) { return std::optional<Rational>(); });
             return closed.D() == *G ? Outcome::Equal : Outcome::Different;
         }
         const int param = closingOrder[level];
@@ -165,7 +165,7 @@ struct GridWalk {
             const Rational v = t;
             ExactLfr rest;
             try {
-                rest = closeBlocks(lfr, [&](int p) { return p == param ? std::optional<Rational>(v) : std::nullopt; });
+                rest = closeBlocks(lfr, [&](const BlockLabel& label) { return label.isOf(param) ? std::optional<Rational>(v) : std::nullopt; });
             } catch (const NumericalError&) {
                 return Outcome::Singular;
             }
@@ -182,7 +182,7 @@ double walkWork(const ExactLfr& lfr, const std::vector<int>& closingOrder, const
     double work = 0, closings = 1;
     auto open = static_cast<double>(lfr.n() - lfr.constantSize() + std::max(lfr.rows(), lfr.cols()));
     for (int param : closingOrder) {
-        const auto r = static_cast<double>(lfr.blockSize(param));
+        const auto r = static_cast<double>(lfr.parameterSize(param));
         closings *= static_cast<double>(bounds[static_cast<std::size_t>(param)] + 1);
         work += closings * open * open * std::max(r, 1.0);
         open -= r;
@@ -194,7 +194,7 @@ double walkWork(const ExactLfr& lfr, const std::vector<int>& closingOrder, const
 ExactLfr integratorAsParameter(const ExactLfr& lfr, int index) {
     std::vector<Block> blocks = lfr.blocks();
     for (auto& b : blocks)
-        if (b.param == kIntegratorBlock) b.param = index;
+        if (b.isIntegrator()) static_cast<BlockLabel&>(b) = BlockLabel::real(index);
     return mergeBlocks(ExactLfr(lfr.M(), blocks, lfr.rows(), lfr.cols()));
 }
 
@@ -204,8 +204,8 @@ Proof proveEqual(const ExactLfr& given, const GiNaC::matrix& expected, const std
                  double maxWork) {
     const auto start = std::chrono::steady_clock::now();
     LFRC_ASSERT(given.rows() == expected.rows() && given.cols() == expected.cols(), "the LFR has the model's size");
-    LFRC_ASSERT(!parameters.empty() || given.blockSize(kIntegratorBlock) == 0, "1/s has a symbol");
-    const ExactLfr lfr = given.blockSize(kIntegratorBlock) > 0
+    LFRC_ASSERT(!parameters.empty() || given.integratorSize() == 0, "1/s has a symbol");
+    const ExactLfr lfr = given.integratorSize() > 0
                              ? integratorAsParameter(given, static_cast<int>(parameters.size()) - 1)
                              : given;
     Proof proof;
@@ -214,7 +214,7 @@ Proof proveEqual(const ExactLfr& given, const GiNaC::matrix& expected, const std
     std::vector<int> closingOrder(parameters.size());
     std::iota(closingOrder.begin(), closingOrder.end(), 0);
     std::stable_sort(closingOrder.begin(), closingOrder.end(),
-                     [&](int x, int y) { return lfr.blockSize(x) > lfr.blockSize(y); });
+                     [&](int x, int y) { return lfr.parameterSize(x) > lfr.parameterSize(y); });
     double points = 1;
     for (long D : bounds) {
         proof.gridSizes.push_back(D + 1);

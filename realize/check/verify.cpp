@@ -79,13 +79,13 @@ Eigen::MatrixXcd evaluateAtSample(const Evaluator& lfr, bool dynamic, const Samp
 }
 
 Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point) {
-    return evaluateAtSample(Evaluator(lfr), lfr.blockSize(kIntegratorBlock) > 0, point);
+    return evaluateAtSample(Evaluator(lfr), lfr.integratorSize() > 0, point);
 }
 
 Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<NormalizationMap>& maps,
                                   const std::vector<double>& values, std::optional<std::complex<double>> s) {
     auto coordinate = [&](int p) { return maps.empty() ? values.at(p) : maps.at(p).inverse(values.at(p)); };
-    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
+    const bool dynamic = lfr.integratorSize() > 0;
     if (dynamic != s.has_value())
         throw InputError(dynamic ? "a descriptor LFR is evaluated at a frequency s"
                                  : "a static LFR has no frequency s");
@@ -147,13 +147,13 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
         return check;
     }
     check.set =
-        samplePoints(model, reference, normalized, lfr.blockSize(kIntegratorBlock) > 0, options.samples, options.seed);
+        samplePoints(model, reference, normalized, lfr.integratorSize() > 0, options.samples, options.seed);
     result.replaced = check.set.replaced;
     const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
                              : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples
                                                               : 0;
     const Evaluator evaluator(lfr);
-    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
+    const bool dynamic = lfr.integratorSize() > 0;
     for (const auto& point : check.set.points) {
         ++result.samples;
         const auto [absolute, relative] = errorAt(evaluator, dynamic, point);
@@ -209,7 +209,7 @@ Verification worstError(const Lfr& lfr, const cas::Model& model, const Reference
     std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     const auto maps = coordinateMaps(model, normalized);
     const Evaluator evaluator(lfr);
-    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
+    const bool dynamic = lfr.integratorSize() > 0;
     for (int start = 0; start < std::min<int>(starts, static_cast<int>(ranked.size())); ++start) {
         SamplePoint point = set.points[ranked[start].second];
         std::vector<double> t = boxCoordinatesOf(model, point);

@@ -32,9 +32,9 @@ Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
     const auto maps = coordinateMaps(model, normalized);
     Json blocks = Json::array();
     for (const auto& b : lfr.blocks()) {
-        Json block{{"name", blockName(model, b.param)}, {"size", b.size}};
-        if (b.param >= 0) block["role"] = cas::toString(model.parameters()[b.param].role);
-        if (normalized && b.param >= 0) {
+        Json block{{"name", blockName(model, b)}, {"kind", kindInfo(b.kind).word}, {"size", b.size}};
+        if (b.ofParameter()) block["role"] = cas::toString(model.parameters()[b.param].role);
+        if (normalized && b.ofParameter()) {
             // The range with its map: a file read back (eval --lfr) is checked and evaluated by them.
             const auto& p = model.parameters()[b.param];
             block["min"] = p.min.to_double();
@@ -143,7 +143,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
     if (result.beforeSubstitution) {
         Json steps = Json::array();
         for (const auto& s : result.substitutions)
-            steps.push_back(Json{{"name", blockName(model, s.parameter)},
+            steps.push_back(Json{{"name", model.parameters()[s.parameter].name},
                                  {"definition", cas::toText(model.parameters()[s.parameter].definition)},
                                  {"occurrences", s.occurrences},
                                  {"order", s.by.order()},
@@ -211,7 +211,7 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
            << blocksText(model, parameterBlockSizes(model, *result.beforeSubstitution), true)
            << " [Marcos et al., Lemma 2]:\n";
         for (const auto& s : result.substitutions)
-            os << "  " << blockName(model, s.parameter) << " = "
+            os << "  " << model.parameters()[s.parameter].name << " = "
                << cas::toText(model.parameters()[s.parameter].definition) << ": order " << s.by.order() << " "
                << blocksText(model, parameterBlockSizes(model, s.by), true) << " x " << s.occurrences
                << (s.occurrences == 1 ? " occurrence\n" : " occurrences\n");
@@ -512,8 +512,8 @@ std::string matrixText(const cas::Model& model, const Lfr& lfr) {
     std::vector<std::string> rowLabels, colLabels;
     for (const auto& b : lfr.blocks())
         for (Index k = 0; k < b.size; ++k) {
-            rowLabels.push_back(blockName(model, b.param));
-            colLabels.push_back(blockName(model, b.param));
+            rowLabels.push_back(blockName(model, b));
+            colLabels.push_back(blockName(model, b));
         }
     for (Index i = 0; i < lfr.rows(); ++i) rowLabels.push_back("y" + std::to_string(i + 1));
     for (Index j = 0; j < lfr.cols(); ++j) colLabels.push_back("u" + std::to_string(j + 1));
@@ -599,14 +599,16 @@ LoadedLfr readLfrFile(const std::string& path, const cas::Model& model) {
         for (const auto& b : j.at("blocks")) {
             const auto name = b.at("name").get<std::string>();
             const long size = count(b.at("size"), "the size of block '" + name + "'");
-            const int param = name == "1"     ? kConstantBlock
-                              : name == "1/s" ? kIntegratorBlock
-                                              : model.parameterIndex(name);
-            if (param == -1 && name != "1")
-                throw InputError(where("block '" + name + "' is not a parameter of the model"));
-            blocks.push_back({param, size});
+            const std::optional<BlockKind> fixed = fixedBlockKindOfName(name);
+            const int param = fixed ? -1 : model.parameterIndex(name);
+            if (!fixed && param == -1) throw InputError(where("block '" + name + "' is not a parameter of the model"));
+            blocks.emplace_back(fixed ? BlockLabel{*fixed, -1} : BlockLabel::real(param), size);
+            // "kind" must agree with the name (files written before blocks had kinds have none).
+            if (b.contains("kind") && b.at("kind") != kindInfo(blocks.back().kind).word)
+                throw InputError(where("block '" + name + "' is of kind " + kindInfo(blocks.back().kind).word +
+                                       ", not " + b.at("kind").dump()));
             n += size;
-            if (param < 0) continue;
+            if (!blocks.back().ofParameter()) continue;
             if (b.contains("min") || b.contains("max"))
                 out.ranges[param] = std::pair{b.at("min").get<double>(), b.at("max").get<double>()};
             if (!out.normalized) continue;

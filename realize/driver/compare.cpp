@@ -75,7 +75,7 @@ public:
         integer(a.rows());
         integer(a.cols());
         integer(static_cast<long long>(a.blocks().size()));
-        for (const auto& b : a.blocks()) integer(b.param), integer(b.size);
+        for (const auto& b : a.blocks()) integer(static_cast<int>(b.kind)), integer(b.param), integer(b.size);
         // M as its bytes: exact, and the worker is a fork of the reader (the same layout). In hexadecimal
         // text an order-1091 row took a tenth of its time to write and read.
         bytes(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size());
@@ -113,6 +113,7 @@ public:
         std::vector<Block> blocks(static_cast<std::size_t>(integer()));
         Index n = 0;
         for (auto& b : blocks) {
+            b.kind = static_cast<BlockKind>(integer());
             b.param = static_cast<int>(integer());
             b.size = integer();
             n += b.size;
@@ -272,7 +273,7 @@ std::string ComparisonRow::label(const std::string& tryHardMark) const {
 double Objective::score(const Lfr& lfr) const {
     double total = 0, largest = 0;
     for (std::size_t p = 0; p < std::max<std::size_t>(weights.size(), 1); ++p) {
-        const double size = static_cast<double>(lfr.blockSize(static_cast<int>(p)));
+        const double size = static_cast<double>(lfr.parameterSize(static_cast<int>(p)));
         largest = std::max(largest, size);
         total += (kind == Kind::Weighted ? weights[p] : 1.0) * size;
     }

@@ -154,7 +154,7 @@ Lfr substituteDefinitions(const Method& method, const cas::Model& model, const R
         if (parameters[k].role != cas::Role::Substituted) continue;
         RealizeResult scratch;
         const Lfr by = methodLfr(method, GiNaC::matrix{{parameters[k].definition}}, model, own, scratch);
-        result.substitutions.push_back({k, lfr.blockSize(k), by});
+        result.substitutions.push_back({k, lfr.parameterSize(k), by});
         lfr = substitute(lfr, k, by);
     }
     std::reverse(result.substitutions.begin(), result.substitutions.end());

@@ -2,15 +2,14 @@
 
 namespace lfrc::realize {
 
-std::string blockName(const cas::Model& model, int param) {
-    if (param == kConstantBlock) return "1";
-    if (param == kIntegratorBlock) return "1/s";
-    return model.parameters().at(param).name;
+std::string blockName(const cas::Model& model, const BlockLabel& label) {
+    if (label.ofParameter()) return model.parameters().at(label.param).name;
+    return kindInfo(label.kind).name;
 }
 
 std::vector<long> parameterBlockSizes(const cas::Model& model, const Lfr& lfr) {
     std::vector<long> sizes;
-    for (std::size_t i = 0; i < model.parameters().size(); ++i) sizes.push_back(lfr.blockSize(static_cast<int>(i)));
+    for (std::size_t i = 0; i < model.parameters().size(); ++i) sizes.push_back(lfr.parameterSize(static_cast<int>(i)));
     return sizes;
 }
 
@@ -29,8 +28,8 @@ std::string blocksText(const cas::Model& model, const std::vector<long>& sizes, 
 
 std::string blocksText(const cas::Model& model, const Lfr& lfr) {
     std::string out = blocksText(model, parameterBlockSizes(model, lfr));
-    if (lfr.blockSize(kIntegratorBlock) > 0)
-        out += " + integrator block 1/s of size " + std::to_string(lfr.blockSize(kIntegratorBlock));
+    if (lfr.integratorSize() > 0)
+        out += " + integrator block 1/s of size " + std::to_string(lfr.integratorSize());
     if (lfr.constantSize() > 0) out += " + constant block 1 of size " + std::to_string(lfr.constantSize());
     return out;
 }

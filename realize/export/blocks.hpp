@@ -10,7 +10,7 @@
 
 namespace lfrc::realize {
 
-std::string blockName(const cas::Model& model, int param);
+std::string blockName(const cas::Model& model, const BlockLabel& label);
 // The total block size of each parameter of the model, in its order.
 std::vector<long> parameterBlockSizes(const cas::Model& model, const Lfr& lfr);
 // "{m 2, V 3}" from the sizes per parameter (fewer sizes than parameters: those only); with

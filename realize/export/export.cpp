@@ -14,7 +14,7 @@ ExportedLfr exportedLfr(const cas::Model& model, const Lfr& lfr, bool normalized
     out.normalized = normalized;
     out.lfr = lfr;
     out.maxRelativeError = maxRelativeError;
-    for (const auto& b : lfr.blocks()) out.blockNames.push_back(blockName(model, b.param));
+    for (const auto& b : lfr.blocks()) out.blockNames.push_back(blockName(model, b));
     // An LFR in the parameters themselves has the identity map t = p (gamma 0, alpha 1, beta 0).
     const auto maps =
         normalized ? normalizationMaps(model) : std::vector<NormalizationMap>(model.parameters().size(), {0, 1, 0});
@@ -22,7 +22,7 @@ ExportedLfr exportedLfr(const cas::Model& model, const Lfr& lfr, bool normalized
         const auto& p = model.parameters()[i];
         out.parameters.push_back({p.name, p.min.to_double(), p.max.to_double(), p.nominal.to_double(), maps[i]});
     }
-    out.samples = samplePoints(model, modelReference(model), normalized, lfr.blockSize(kIntegratorBlock) > 0, samples,
+    out.samples = samplePoints(model, modelReference(model), normalized, lfr.integratorSize() > 0, samples,
                                verify.seed)
                       .points;
     return out;

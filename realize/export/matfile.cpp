@@ -65,7 +65,7 @@ Variable structArray(const char* name, const std::vector<const char*>& fields, s
 // The variables of the file, in the order of the .m script.
 std::vector<Variable> matVariables(const ExportedLfr& e) {
     const Lfr& lfr = e.lfr;
-    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
+    const bool dynamic = lfr.integratorSize() > 0;
     std::vector<Variable> variables;
     variables.push_back(matrix("M", lfr.M()));
     variables.push_back(matrix("A", lfr.A()));
@@ -89,12 +89,13 @@ std::vector<Variable> matVariables(const ExportedLfr& e) {
     };
     variables.push_back(matrix("blk", mussvBlocks(blocks).cast<double>()));
     variables.push_back(structArray("blocks",
-                                    {"name", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
+                                    {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
                                     blocks.size(), [&](const std::string& f, std::size_t i) {
                                         const Block& b = blocks[i];
                                         if (f == "name") return text(nullptr, e.blockNames[i]);
+                                        if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
                                         if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
-                                        if (f == "parameter") return scalar(nullptr, b.param >= 0 ? b.param + 1 : 0);
+                                        if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
                                         return scalar(nullptr, parameterValue(f, b.param));
                                     }));
     variables.push_back(structArray("parameters", {"name", "min", "max", "nominal", "gamma", "alpha", "beta"},

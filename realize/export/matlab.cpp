@@ -50,8 +50,11 @@ std::string cellOf(const std::vector<T>& items, Show show) {
 // The value of one block in a toolbox's Delta, given how a parameter is written there.
 std::string toolboxBlock(const ExportedLfr& e, const Block& b, const std::string& parameterObject) {
     const std::string size = std::to_string(b.size);
-    if (b.param == kConstantBlock) return "eye(" + size + ")";
-    if (b.param == kIntegratorBlock) return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
+    switch (b.kind) {
+    case BlockKind::Constant: return "eye(" + size + ")";
+    case BlockKind::Integrator: return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
+    case BlockKind::Real: break;
+    }
     const std::string p = parameterObject + "{" + std::to_string(b.param + 1) + "}";
     if (!e.normalized) return p + " * eye(" + size + ")";
     const auto& m = e.parameters[b.param].map;
@@ -141,7 +144,7 @@ end
 
 std::string matlabFunction(const ExportedLfr& e, const std::string& functionName) {
     const Lfr& lfr = e.lfr;
-    const bool dynamic = lfr.blockSize(kIntegratorBlock) > 0;
+    const bool dynamic = lfr.integratorSize() > 0;
     const std::size_t k = e.parameters.size();
     std::ostringstream os;
     os << "function result = " << functionName << "()\n"
@@ -193,11 +196,12 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
     std::vector<Block> blocks = lfr.blocks();
     auto blockField = [&](auto get) {
         return cellOf(blocks,
-                      [&](const Block& b) { return b.param >= 0 ? number(get(e.parameters[b.param])) : "NaN"; });
+                      [&](const Block& b) { return b.ofParameter() ? number(get(e.parameters[b.param])) : "NaN"; });
     };
-    os << "result.blocks = struct('name', " << cellOf(e.blockNames, matlabString) << ", ...\n    'size', "
+    os << "result.blocks = struct('name', " << cellOf(e.blockNames, matlabString) << ", 'kind', "
+       << cellOf(blocks, [](const Block& b) { return matlabString(kindInfo(b.kind).word); }) << ", ...\n    'size', "
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); }) << ", 'parameter', "
-       << cellOf(blocks, [](const Block& b) { return std::to_string(b.param >= 0 ? b.param + 1 : 0); })
+       << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
        << ", ...\n    'min', " << blockField([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
        << blockField([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
        << blockField([](const ExportedParameter& p) { return p.nominal; }) << ", 'gamma', "
@@ -208,9 +212,7 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
     std::vector<long> pick;
     for (const auto& b : blocks)
         for (Index q = 0; q < b.size; ++q)
-            pick.push_back(b.param == kConstantBlock     ? 1
-                           : b.param == kIntegratorBlock ? static_cast<long>(k) + 2
-                                                         : b.param + 2);
+            pick.push_back(b.isConstant() ? 1 : b.isIntegrator() ? static_cast<long>(k) + 2 : b.param + 2);
     os << "result.pick = full(sparse(1:result.n, "
        << (pick.empty() ? "zeros(1, 0)"
                         : "[" +

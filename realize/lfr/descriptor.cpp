@@ -53,8 +53,8 @@ BasicLfr<S> closeDescriptorLoops(const BasicLfr<S>& inner, Index n, DescriptorPr
     const Index rows = inner.rows() - loops, cols = inner.cols() - loops;
     LFRC_ASSERT(rows >= 0 && cols >= 0, "descriptor matrix too small");
     std::vector<Block> blocks = inner.blocks();
-    blocks.push_back({kIntegratorBlock, n});
-    if (procedure == DescriptorProcedure::General) blocks.push_back({kConstantBlock, n});
+    blocks.push_back(Block::integrator(n));
+    if (procedure == DescriptorProcedure::General) blocks.push_back(Block::constant(n));
     return mergeBlocks(BasicLfr<S>(inner.M(), blocks, rows, cols));
 }
 template Lfr closeDescriptorLoops(const Lfr&, Index, DescriptorProcedure);

@@ -8,10 +8,10 @@ namespace lfrc::realize {
 using GiNaC::ex;
 
 Lfr derivative(const Lfr& a, int param) {
-    const std::vector<int> labels = coordinateLabels(a.blocks());
+    const std::vector<BlockLabel> labels = coordinateLabels(a.blocks());
     std::vector<Index> coordinates;
     for (std::size_t k = 0; k < labels.size(); ++k)
-        if (labels[k] == param) coordinates.push_back(static_cast<Index>(k));
+        if (labels[k].isOf(param)) coordinates.push_back(static_cast<Index>(k));
     const Index n = a.n(), r = static_cast<Index>(coordinates.size());
     if (r == 0) return constantLfr(MatrixXd::Zero(a.rows(), a.cols()));
     MatrixXd S = MatrixXd::Zero(n, r);  // the selection of p's coordinates
@@ -53,11 +53,11 @@ GiNaC::matrix deltaPartDerivative(const Lfr& nonlinear, const std::function<ex(i
                                   const GiNaC::matrix& v, const std::vector<GiNaC::symbol>& variables) {
     const Index n = nonlinear.n();
     LFRC_ASSERT(static_cast<Index>(v.rows()) == nonlinear.cols(), "v has one entry per column of the LFT");
-    const std::vector<int> labels = coordinateLabels(nonlinear.blocks());
+    const std::vector<BlockLabel> labels = coordinateLabels(nonlinear.blocks());
     GiNaC::matrix deltaA(n, n), deltaBv(n, 1), unknowns(n, 1);
     for (Index i = 0; i < n; ++i) {
-        LFRC_ASSERT(labels[i] != kIntegratorBlock, "a nonlinear LFT is static");
-        const ex delta = labels[i] == kConstantBlock ? ex(1) : blockValue(labels[i]);
+        LFRC_ASSERT(!labels[i].isIntegrator(), "a nonlinear LFT is static");
+        const ex delta = labels[i].isConstant() ? ex(1) : blockValue(labels[i].param);
         ex bv = 0;
         for (Index j = 0; j < nonlinear.cols(); ++j) bv += exactCoefficient(nonlinear.B()(i, j)) * v(j, 0);
         deltaBv(i, 0) = delta * bv;

@@ -32,11 +32,11 @@ std::vector<Block> concatBlocks(const std::vector<BasicLfr<S>>& parts) {
     return out;
 }
 
-std::vector<Block> blocksOfLabels(const std::vector<int>& labels) {
+std::vector<Block> blocksOfLabels(const std::vector<BlockLabel>& labels) {
     std::vector<Block> out;
-    for (int label : labels) {
-        if (!out.empty() && out.back().param == label) ++out.back().size;
-        else out.push_back({label, 1});
+    for (const BlockLabel& label : labels) {
+        if (!out.empty() && static_cast<const BlockLabel&>(out.back()) == label) ++out.back().size;
+        else out.emplace_back(label, 1);
     }
     return out;
 }
@@ -62,15 +62,23 @@ template <class S>
 Index BasicLfr<S>::order() const {
     Index r = 0;
     for (const auto& b : blocks_)
-        if (b.param >= 0) r += b.size;
+        if (b.ofParameter()) r += b.size;
     return r;
 }
 
 template <class S>
-Index BasicLfr<S>::blockSize(int param) const {
+Index BasicLfr<S>::blockSize(const BlockLabel& label) const {
     Index r = 0;
     for (const auto& b : blocks_)
-        if (b.param == param) r += b.size;
+        if (static_cast<const BlockLabel&>(b) == label) r += b.size;
+    return r;
+}
+
+template <class S>
+Index BasicLfr<S>::parameterSize(int param) const {
+    Index r = 0;
+    for (const auto& b : blocks_)
+        if (b.isOf(param)) r += b.size;
     return r;
 }
 
@@ -80,16 +88,11 @@ BasicLfr<S> constantLfr(const MatrixOf<S>& D) {
 }
 
 template <class S>
-BasicLfr<S> elementary(int param) {
-    return scalarIdentity<S>(param, 1);
-}
-
-template <class S>
-BasicLfr<S> scalarIdentity(int param, Index size) {
+BasicLfr<S> scalarIdentity(const BlockLabel& label, Index size) {
     MatrixOf<S> M = MatrixOf<S>::Zero(2 * size, 2 * size);
     M.topRightCorner(size, size).setIdentity();
     M.bottomLeftCorner(size, size).setIdentity();
-    return BasicLfr<S>(M, {{param, size}}, size, size);
+    return BasicLfr<S>(M, {Block(label, size)}, size, size);
 }
 
 template <class S>
@@ -266,7 +269,7 @@ BasicLfr<S> inverse(const BasicLfr<S>& a) {
     M.block(p, 0, n, p) = a.B();
     M.block(p, p, n, n) = a.A();
     M.block(p + n, 0, p, p) = -identity<S>(p);
-    std::vector<Block> blocks{{kConstantBlock, p}};
+    std::vector<Block> blocks{Block::constant(p)};
     blocks.insert(blocks.end(), a.blocks().begin(), a.blocks().end());
     return BasicLfr<S>(std::move(M), blocks, p, p);
 }
@@ -283,7 +286,7 @@ BasicLfr<S> leftFraction(const BasicLfr<S>& ND, Index p) {
     M.block(p, p, n, n) = ND.A();
     M.block(p, p + n, n, m) = ND.B().leftCols(m);
     M.block(p + n, 0, p, p) = -identity<S>(p);
-    std::vector<Block> blocks{{kConstantBlock, p}};
+    std::vector<Block> blocks{Block::constant(p)};
     blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
     return BasicLfr<S>(std::move(M), blocks, p, m);
 }
@@ -300,7 +303,7 @@ BasicLfr<S> rightFraction(const BasicLfr<S>& ND, Index p) {
     M.block(p, p, n, n) = ND.A();
     M.block(p + n, 0, q, p) = ND.D().topRows(q);
     M.block(p + n, p, q, n) = ND.C().topRows(q);
-    std::vector<Block> blocks{{kConstantBlock, p}};
+    std::vector<Block> blocks{Block::constant(p)};
     blocks.insert(blocks.end(), ND.blocks().begin(), ND.blocks().end());
     return BasicLfr<S>(std::move(M), blocks, q, p);
 }
@@ -338,7 +341,7 @@ BasicLfr<S> permuteDelta(const BasicLfr<S>& a, const std::vector<Index>& order) 
         M = a.M()(indices, colIndices);
     }
     auto labels = coordinateLabels(a.blocks());
-    std::vector<int> permuted(n);
+    std::vector<BlockLabel> permuted(n);
     for (Index k = 0; k < n; ++k) permuted[k] = labels[order[k]];
     return BasicLfr<S>(std::move(M), blocksOfLabels(permuted), a.rows(), a.cols());
 }
@@ -352,29 +355,55 @@ BasicLfr<S> mergeBlocks(const BasicLfr<S>& a) {
     return permuteDelta(a, order);
 }
 
-std::vector<int> coordinateLabels(const std::vector<Block>& blocks) {
-    std::vector<int> labels;
-    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b.param);
+std::vector<BlockLabel> coordinateLabels(const std::vector<Block>& blocks) {
+    std::vector<BlockLabel> labels;
+    for (const auto& b : blocks) labels.insert(labels.end(), b.size, b);
     return labels;
+}
+
+const BlockKindInfo& kindInfo(BlockKind kind) {
+    static const BlockKindInfo kinds[] = {
+#define LFRC_BLOCK_KIND(kind, word, ofParameter, name, mussvSign) {word, ofParameter, name, mussvSign},
+#include "lfrc/realize/lfr/block_kinds.inc"
+#undef LFRC_BLOCK_KIND
+    };
+    return kinds[static_cast<int>(kind)];
+}
+
+std::optional<BlockKind> blockKindOfWord(const std::string& word) {
+#define LFRC_BLOCK_KIND(kind, kindWord, ofParameter, name, mussvSign) \
+    if (word == kindWord) return BlockKind::kind;
+#include "lfrc/realize/lfr/block_kinds.inc"
+#undef LFRC_BLOCK_KIND
+    return std::nullopt;
+}
+
+std::optional<BlockKind> fixedBlockKindOfName(const std::string& blockName) {
+#define LFRC_BLOCK_KIND(kind, word, ofParameter, name, mussvSign) \
+    if (!(ofParameter) && blockName == name) return BlockKind::kind;
+#include "lfrc/realize/lfr/block_kinds.inc"
+#undef LFRC_BLOCK_KIND
+    return std::nullopt;
 }
 
 Eigen::MatrixXi mussvBlocks(const std::vector<Block>& blocks) {
     std::vector<Block> parameterBlocks;
     std::copy_if(blocks.begin(), blocks.end(), std::back_inserter(parameterBlocks),
-                 [](const Block& b) { return b.param >= 0; });
+                 [](const Block& b) { return kindInfo(b.kind).mussvSign != 0; });
     Eigen::MatrixXi blk = Eigen::MatrixXi::Zero(static_cast<Index>(parameterBlocks.size()), 2);
     for (std::size_t k = 0; k < parameterBlocks.size(); ++k)
-        blk(static_cast<Index>(k), 0) = -static_cast<int>(parameterBlocks[k].size);
+        blk(static_cast<Index>(k), 0) =
+            kindInfo(parameterBlocks[k].kind).mussvSign * static_cast<int>(parameterBlocks[k].size);
     return blk;
 }
 
 template <>
-Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const {
+Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf, std::optional<double> inverseS) const {
     Eigen::VectorXd d(n_);
     Index k = 0;
     for (const auto& b : blocks_) {
-        double v = b.param == kConstantBlock ? 1.0 : valueOf(b.param);
-        d.segment(k, b.size).setConstant(v);
+        LFRC_ASSERT(inverseS || !b.isIntegrator(), "a dynamic LFR's Delta needs 1/s");
+        d.segment(k, b.size).setConstant(blockValue<double>(b, valueOf, inverseS.value_or(0.0)));
         k += b.size;
     }
     return d;
@@ -386,8 +415,7 @@ Lfr rounded(const ExactLfr& a) { return Lfr(cas::toDouble(a.M()), a.blocks(), a.
 #define LFRC_LFR_ALGEBRA(S)                                                              \
     template class BasicLfr<S>;                                                          \
     template BasicLfr<S> constantLfr<S>(const MatrixOf<S>&);                             \
-    template BasicLfr<S> elementary<S>(int);                                             \
-    template BasicLfr<S> scalarIdentity<S>(int, Index);                                  \
+    template BasicLfr<S> scalarIdentity<S>(const BlockLabel&, Index);                    \
     template BasicLfr<S> sum<S>(const std::vector<BasicLfr<S>>&);                        \
     template BasicLfr<S> add<S>(const BasicLfr<S>&, const BasicLfr<S>&);                 \
     template BasicLfr<S> subtract<S>(const BasicLfr<S>&, const BasicLfr<S>&);            \
@@ -502,9 +530,7 @@ Eigen::VectorXcd complexDeltaDiagonal(const Lfr& a, const std::function<double(i
     Eigen::VectorXcd d(a.n());
     Index k = 0;
     for (const auto& b : a.blocks()) {
-        d.segment(k, b.size).setConstant(b.param == kIntegratorBlock ? inverseS
-                                         : b.param == kConstantBlock ? 1.0
-                                                                     : parameterValue(b.param));
+        d.segment(k, b.size).setConstant(blockValue(b, parameterValue, inverseS));
         k += b.size;
     }
     return d;
@@ -605,7 +631,7 @@ DenseSolve evaluateByDenseSolve(const Lfr& a, const std::function<double(int)>& 
                                 std::complex<double> inverseS) {
     if (a.n() == 0) return {a.D().cast<std::complex<double>>(), 1.0};
     // Real where Delta is (a static model), as a user's code would have it.
-    if (a.blockSize(kIntegratorBlock) == 0) return denseSolveAtDiagonal<MatrixXd>(a, a.deltaDiagonal(parameterValue));
+    if (a.integratorSize() == 0) return denseSolveAtDiagonal<MatrixXd>(a, a.deltaDiagonal(parameterValue));
     return denseSolveAtDiagonal<Eigen::MatrixXcd>(a, complexDeltaDiagonal(a, parameterValue, inverseS));
 }
 
@@ -615,7 +641,7 @@ namespace {
 template <class S>
 std::optional<BasicLfr<S>> closeCoordinates(const BasicLfr<S>& a, const std::vector<int>& closed,
                                             const std::vector<S>& values, const std::vector<int>& open,
-                                            const std::vector<int>& openLabels) {
+                                            const std::vector<BlockLabel>& openLabels) {
     using Matrix = MatrixOf<S>;
     const Index n = a.n();
     std::vector<int> outRows(a.rows()), outCols(a.cols());
@@ -643,12 +669,13 @@ std::optional<BasicLfr<S>> closeCoordinates(const BasicLfr<S>& a, const std::vec
 
 template <class S>
 BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
-                        const std::function<std::optional<typename BasicLfr<S>::Scalar>(int)>& valueOf) {
+                        const std::function<std::optional<typename BasicLfr<S>::Scalar>(const BlockLabel&)>& valueOf) {
     auto labels = coordinateLabels(a.blocks());
-    std::vector<int> closed, open, openLabels;
+    std::vector<int> closed, open;
+    std::vector<BlockLabel> openLabels;
     std::vector<S> values;
     for (std::size_t k = 0; k < labels.size(); ++k) {
-        std::optional<S> v = labels[k] == kConstantBlock ? std::optional<S>(S(1)) : std::nullopt;
+        std::optional<S> v = labels[k].isConstant() ? std::optional<S>(S(1)) : std::nullopt;
         if (auto given = valueOf(labels[k])) v = given;
         if (v) {
             closed.push_back(static_cast<int>(k));
@@ -664,10 +691,11 @@ BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
     return std::move(*out);
 }
 
-template Lfr closeBlocks<double>(const Lfr&, const std::function<std::optional<double>(int)>&);
-template ExactLfr closeBlocks<cas::Rational>(const ExactLfr&, const std::function<std::optional<cas::Rational>(int)>&);
-template ComplexLfr closeBlocks<std::complex<double>>(const ComplexLfr&,
-                                                      const std::function<std::optional<std::complex<double>>(int)>&);
+template Lfr closeBlocks<double>(const Lfr&, const std::function<std::optional<double>(const BlockLabel&)>&);
+template ExactLfr closeBlocks<cas::Rational>(const ExactLfr&,
+                                             const std::function<std::optional<cas::Rational>(const BlockLabel&)>&);
+template ComplexLfr closeBlocks<std::complex<double>>(
+    const ComplexLfr&, const std::function<std::optional<std::complex<double>>(const BlockLabel&)>&);
 
 template <class S>
 BasicLfr<S> interconnect(const BasicLfr<S>& a, const MatrixOf<S>& F, const MatrixOf<S>& E, const MatrixOf<S>& select) {
@@ -684,14 +712,14 @@ BasicLfr<S> interconnect(const BasicLfr<S>& a, const MatrixOf<S>& F, const Matri
     M.block(m, m, n, n) = a.A();
     M.bottomLeftCorner(outputs, m) = select * a.D();
     M.block(m + n, m, outputs, n) = select * a.C();
-    std::vector<Block> blocks{{kConstantBlock, m}};
+    std::vector<Block> blocks{Block::constant(m)};
     blocks.insert(blocks.end(), a.blocks().begin(), a.blocks().end());
     const BasicLfr<S> open(std::move(M), std::move(blocks), outputs, inputs);
     // Only the loop is closed (a's own constant blocks may need its parameter blocks to be invertible).
     std::vector<int> loop(static_cast<std::size_t>(m)), rest(static_cast<std::size_t>(n));
     std::iota(loop.begin(), loop.end(), 0);
     std::iota(rest.begin(), rest.end(), static_cast<int>(m));
-    const std::vector<int> restLabels = coordinateLabels(a.blocks());
+    const std::vector<BlockLabel> restLabels = coordinateLabels(a.blocks());
     auto closed = closeCoordinates(open, loop, std::vector<S>(static_cast<std::size_t>(m), S(1)), rest, restLabels);
     if (!closed)
         throw NumericalError(
@@ -707,9 +735,9 @@ Lfr substitute(const Lfr& a, int param, const Lfr& by) {
     if (by.rows() != 1 || by.cols() != 1) throw InputError("substitution needs a scalar LFR");
     auto labels = coordinateLabels(a.blocks());
     std::vector<int> rest, replaced;
-    std::vector<int> restLabels;
+    std::vector<BlockLabel> restLabels;
     for (std::size_t k = 0; k < labels.size(); ++k) {
-        if (labels[k] == param) replaced.push_back(static_cast<int>(k));
+        if (labels[k].isOf(param)) replaced.push_back(static_cast<int>(k));
         else {
             rest.push_back(static_cast<int>(k));
             restLabels.push_back(labels[k]);
@@ -745,8 +773,8 @@ Lfr substitute(const Lfr& a, int param, const Lfr& by) {
     out.block(nR + r, nR, r * nb, r) = IB;
     out.block(nR + r, nR + r, r * nb, r * nb) = IA;
     place(outRows, nNew);
-    std::vector<int> newLabels = restLabels;
-    newLabels.insert(newLabels.end(), r, kConstantBlock);
+    std::vector<BlockLabel> newLabels = restLabels;
+    newLabels.insert(newLabels.end(), r, BlockLabel::constant());
     auto byLabels = coordinateLabels(by.blocks());
     for (Index k = 0; k < r; ++k) newLabels.insert(newLabels.end(), byLabels.begin(), byLabels.end());
     return mergeBlocks(Lfr(std::move(out), blocksOfLabels(newLabels), p, m));

@@ -18,14 +18,66 @@ namespace lfrc::realize {
 using Eigen::Index;
 using Eigen::MatrixXd;
 
-constexpr int kIntegratorBlock = -2;  // 1/s, first in Delta (2.52)
-constexpr int kConstantBlock = -1;    // the constant identity block of (2.37)
-
-struct Block {
-    int param;  // parameter index (>= 0), kConstantBlock or kIntegratorBlock
-    Index size;
-    bool operator==(const Block& o) const { return param == o.param && size == o.size; }
+// The kinds of block, from realize/lfr/block_kinds.inc.
+enum class BlockKind {
+#define LFRC_BLOCK_KIND(kind, word, ofParameter, name, mussvSign) kind,
+#include "lfrc/realize/lfr/block_kinds.inc"
+#undef LFRC_BLOCK_KIND
 };
+struct BlockKindInfo {
+    const char* word;
+    bool ofParameter;
+    const char* name;  // of a fixed kind's blocks ("1/s", "1"); a parameter's are named by it
+    int mussvSign;
+};
+const BlockKindInfo& kindInfo(BlockKind kind);
+std::optional<BlockKind> blockKindOfWord(const std::string& word);
+std::optional<BlockKind> fixedBlockKindOfName(const std::string& name);  // "1/s" -> Integrator
+
+// What one coordinate of Delta is: a kind, and for the kinds of a parameter its index.
+struct BlockLabel {
+    BlockKind kind = BlockKind::Constant;
+    int param = -1;  // the parameter's index (>= 0) for the kinds ofParameter, -1 otherwise
+
+    static BlockLabel integrator() { return {BlockKind::Integrator, -1}; }
+    static BlockLabel constant() { return {BlockKind::Constant, -1}; }
+    static BlockLabel real(int param) { return {BlockKind::Real, param}; }
+    bool ofParameter() const { return kindInfo(kind).ofParameter; }
+    bool isIntegrator() const { return kind == BlockKind::Integrator; }
+    bool isConstant() const { return kind == BlockKind::Constant; }
+    bool isOf(int parameter) const { return ofParameter() && param == parameter; }
+    bool operator==(const BlockLabel& o) const { return kind == o.kind && param == o.param; }
+    bool operator!=(const BlockLabel& o) const { return !(*this == o); }
+    // mergeBlocks' order: the fixed kinds in list order, then the parameters' blocks by parameter.
+    bool operator<(const BlockLabel& o) const {
+        const auto rank = [](const BlockLabel& l) { return l.ofParameter() ? 1 << 20 : static_cast<int>(l.kind); };
+        return rank(*this) != rank(o) ? rank(*this) < rank(o) : param < o.param;
+    }
+};
+
+// A block of Delta: `size` coordinates of one label.
+struct Block : BlockLabel {
+    Index size = 0;
+
+    Block() = default;
+    Block(BlockLabel label, Index size) : BlockLabel(label), size(size) {}
+    Block(int realParameter, Index size) : BlockLabel(BlockLabel::real(realParameter)), size(size) {}
+    static Block integrator(Index size) { return {BlockLabel::integrator(), size}; }
+    static Block constant(Index size) { return {BlockLabel::constant(), size}; }
+    static Block real(int param, Index size) { return {BlockLabel::real(param), size}; }
+    bool operator==(const Block& o) const { return BlockLabel::operator==(o) && size == o.size; }
+};
+
+// The value a block takes: the parameter's (for the kinds of a parameter), 1, or 1/s.
+template <class S, class ParameterValue>
+S blockValue(const BlockLabel& label, const ParameterValue& parameterValue, const S& inverseS) {
+    switch (label.kind) {
+    case BlockKind::Integrator: return inverseS;
+    case BlockKind::Constant: return S(1);
+    case BlockKind::Real: return S(parameterValue(label.param));
+    }
+    return S(0);
+}
 
 // Scalar double, or cas::Rational for an exact LFR (--exact): the algebra below is one template for both.
 template <class ScalarType>
@@ -50,11 +102,15 @@ public:
 
     // Total order: parameter blocks only (neither the constant nor the integrator block).
     Index order() const;
-    Index blockSize(int param) const;  // total size of that parameter's blocks
-    Index constantSize() const { return blockSize(kConstantBlock); }
+    Index blockSize(const BlockLabel& label) const;  // total size of the blocks of that label
+    Index parameterSize(int param) const;            // of that parameter's blocks, of any kind
+    Index constantSize() const { return blockSize(BlockLabel::constant()); }
+    Index integratorSize() const { return blockSize(BlockLabel::integrator()); }
 
-    // The diagonal of Delta for given parameter values (constant block 1, integrator 1/s; double only).
-    Eigen::VectorXd deltaDiagonal(const std::function<double(int)>& valueOf) const;
+    // The diagonal of Delta for given parameter values (constant block 1, integrator inverseS, which a
+    // dynamic LFR needs; double only).
+    Eigen::VectorXd deltaDiagonal(const std::function<double(int)>& valueOf,
+                                  std::optional<double> inverseS = std::nullopt) const;
 
 private:
     Matrix M_;
@@ -66,7 +122,7 @@ using ExactLfr = BasicLfr<cas::Rational>;
 // M complex: an LFR with its integrator block closed at a frequency (the hand-off to mu analysis).
 using ComplexLfr = BasicLfr<std::complex<double>>;
 template <>
-Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf) const;
+Eigen::VectorXd Lfr::deltaDiagonal(const std::function<double(int)>& valueOf, std::optional<double> inverseS) const;
 
 // The nearest double of every entry of an exact LFR.
 Lfr rounded(const ExactLfr& a);
@@ -75,8 +131,8 @@ Lfr rounded(const ExactLfr& a);
 // (the constant and integrator blocks are not uncertainties: closed before mu analysis).
 Eigen::MatrixXi mussvBlocks(const std::vector<Block>& blocks);
 
-// The parameter of each coordinate of Delta, in order.
-std::vector<int> coordinateLabels(const std::vector<Block>& blocks);
+// The label of each coordinate of Delta, in order.
+std::vector<BlockLabel> coordinateLabels(const std::vector<Block>& blocks);
 
 // The operations take both scalars; where nothing names the scalar (a braced list of LFRs, a
 // matrix expression) it is double.
@@ -87,9 +143,15 @@ using MatrixOf = typename BasicLfr<S>::Matrix;
 template <class S = double>
 BasicLfr<S> constantLfr(const MatrixOf<S>& D);
 template <class S = double>
-BasicLfr<S> elementary(int param);  // delta = Fu([0 1; 1 0], delta)
+BasicLfr<S> scalarIdentity(const BlockLabel& label, Index size);  // delta * I_size
 template <class S = double>
-BasicLfr<S> scalarIdentity(int param, Index size);  // delta * I_size
+BasicLfr<S> elementary(const BlockLabel& label) {  // delta = Fu([0 1; 1 0], delta)
+    return scalarIdentity<S>(label, 1);
+}
+template <class S = double>
+BasicLfr<S> elementary(int param) {  // a real parameter
+    return elementary<S>(BlockLabel::real(param));
+}
 
 // --- [Hecker, Lemma 2.1] ---
 template <class S = double>
@@ -205,7 +267,7 @@ Eigen::SparseMatrix<Scalar> identityMinus(const MatrixXd& A, const Eigen::Matrix
 // Closes the blocks for which valueOf returns a value, leaving an LFR in the other blocks.
 template <class S>
 BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
-                        const std::function<std::optional<typename BasicLfr<S>::Scalar>(int)>& valueOf);
+                        const std::function<std::optional<typename BasicLfr<S>::Scalar>(const BlockLabel&)>& valueOf);
 // Nested substitution of parameter `param` by the scalar LFR `by`
 // [Marcos et al., Lemma 2]; the interconnection is kept in a constant block, so nothing is inverted.
 Lfr substitute(const Lfr& a, int param, const Lfr& by);

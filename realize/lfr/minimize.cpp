@@ -32,8 +32,8 @@ double scaleOf(const Lfr& a) { return std::max({1e-300, a.A().norm(), a.B().norm
 // Which blocks are reduced: all of them (n-D), or the blocks of one parameter (1-D).
 struct Reduced {
     bool all;
-    int param;
-    bool operator()(int p) const { return all || p == param; }
+    BlockLabel label;
+    bool operator()(const BlockLabel& l) const { return all || l == label; }
 };
 
 // The subspaces of the reduction: orthonormal bases whose rank the threshold decides (double), or
@@ -55,7 +55,7 @@ BasicLfr<S> controllablePart(const BasicLfr<S>& a, double tolerance, Reduced red
     if constexpr (std::is_same_v<S, double>) threshold = tolerance * scaleOf(a);
     std::vector<Matrix> basis(spans.size());
     for (std::size_t b = 0; b < spans.size(); ++b)
-        basis[b] = !reduced(a.blocks()[b].param)
+        basis[b] = !reduced(a.blocks()[b])
                        ? Matrix(Matrix::Identity(spans[b].size, spans[b].size))
                        : spanBasis(Matrix(a.B().middleRows(spans[b].offset, spans[b].size)), threshold);
     // Only the directions added in the last round are multiplied by A: the images of the older
@@ -98,7 +98,7 @@ BasicLfr<S> controllablePart(const BasicLfr<S>& a, double tolerance, Reduced red
     std::vector<Index> at;  // column of block b in the kept coordinates
     Index c = 0;
     for (std::size_t b = 0; b < spans.size(); ++b) {
-        blocks.push_back({a.blocks()[b].param, basis[b].cols()});
+        blocks.emplace_back(a.blocks()[b], basis[b].cols());
         at.push_back(c);
         c += basis[b].cols();
     }
@@ -126,7 +126,7 @@ BasicLfr<S> structuredPart(const BasicLfr<S>& a, double tolerance, Reduced reduc
 
 // Fu(M, Delta) = Fu(M', Delta / c) with the block columns of A and C multiplied by c.
 Lfr rescaled(const Lfr& a, const ParameterScale& scale, bool inverse) {
-    Eigen::VectorXd c = a.deltaDiagonal([&](int p) { return p >= 0 ? scale(p) : 1.0; });  // constant block: 1
+    Eigen::VectorXd c = a.deltaDiagonal(scale, 1.0);  // the fixed blocks keep their scale
     if (inverse) c = c.cwiseInverse();
     MatrixXd M = a.M();
     M.leftCols(a.n()) = M.leftCols(a.n()) * c.asDiagonal();
@@ -173,13 +173,13 @@ Lfr balance(const Lfr& a) {
 double unitScale(int) { return 1.0; }
 
 Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
-    return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, 0}); });
+    return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, {}}); });
 }
 
 ExactLfr minimizeNd(const ExactLfr& a) {
     ExactLfr x = mergeBlocks(a);
     for (;;) {
-        ExactLfr next = structuredPart(x, 0, Reduced{true, 0});
+        ExactLfr next = structuredPart(x, 0, Reduced{true, {}});
         if (next.n() == x.n()) return next;
         x = std::move(next);
     }
@@ -190,7 +190,7 @@ Lfr minimizeNdChecked(const Lfr& a, const std::vector<std::pair<double, double>>
     Lfr reduced = minimizeNd(a, cas::kRankTolerance, scale);
     if (reduced.order() == a.order()) return reduced;
     for (const auto& b : a.blocks())
-        if (b.param >= static_cast<int>(box.size())) return reduced;  // a parameter outside the box: not checked
+        if (b.ofParameter() && b.param >= static_cast<int>(box.size())) return reduced;  // a parameter outside the box: not checked
     const std::complex<double> inverseS(0.5, 0.5);                    // an integrator block: one s off both axes
     std::mt19937_64 gen(1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -212,9 +212,8 @@ namespace {
 
 // Each block in turn reduced as the single dimension, all other coordinates kept whole.
 Lfr oneDimensionalSweep(Lfr x, double tolerance) {
-    std::vector<int> params;
-    for (const auto& b : x.blocks()) params.push_back(b.param);
-    for (int p : params) x = structuredPart(balance(x), tolerance, Reduced{false, p});
+    const std::vector<Block> blocks = x.blocks();
+    for (const BlockLabel& label : blocks) x = structuredPart(balance(x), tolerance, Reduced{false, label});
     return x;
 }
 
@@ -291,7 +290,7 @@ Lfr approximate(const Lfr& a, double tolerance, const ParameterScale& scale) {
     for (std::size_t b = 0; b < spans.size(); ++b) {
         left.block(c, spans[b].offset, counts[b], spans[b].size) = blocks[b].left.topRows(counts[b]);
         right.block(spans[b].offset, c, spans[b].size, counts[b]) = blocks[b].right.leftCols(counts[b]);
-        newBlocks.push_back({x.blocks()[b].param, counts[b]});
+        newBlocks.emplace_back(x.blocks()[b], counts[b]);
         c += counts[b];
     }
     MatrixXd M(kept + x.rows(), kept + x.cols());

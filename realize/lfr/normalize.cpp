@@ -51,8 +51,8 @@ Diagonals<S> diagonals(const BasicLfr<S>& a, Map map) {
                    {}};
     Index k = 0;
     for (const auto& b : a.blocks()) {
-        const bool constant = b.param == kConstantBlock;
-        const std::array<S, 3> m = b.param >= 0 ? map(b.param) : std::array<S, 3>{S(0), S(1), S(0)};
+        const bool constant = b.isConstant();
+        const std::array<S, 3> m = b.ofParameter() ? map(b.param) : std::array<S, 3>{S(0), S(1), S(0)};
         const S& gamma = m[0];
         const S& alpha = m[1];
         const S& beta = m[2];

@@ -32,7 +32,7 @@ std::vector<std::string> signalNames(std::vector<std::string> names, const std::
 Lfr reindexed(const Lfr& a, const std::vector<int>& newIndex) {
     std::vector<Block> blocks = a.blocks();
     for (auto& b : blocks)
-        if (b.param >= 0) b.param = newIndex.at(b.param);
+        if (b.ofParameter()) b.param = newIndex.at(b.param);
     return Lfr(a.M(), std::move(blocks), a.rows(), a.cols());
 }
 
@@ -271,8 +271,8 @@ System substitute(const System& a, const std::map<std::string, double>& values) 
         newIndex.push_back(values.count(p.name) ? -1 : static_cast<int>(kept.size()));
         if (!values.count(p.name)) kept.push_back(p);
     }
-    const Lfr closed = closeBlocks<double>(a.lfr, [&](int p) -> std::optional<double> {
-        if (p >= 0 && newIndex.at(p) < 0) return coordinate(p);
+    const Lfr closed = closeBlocks<double>(a.lfr, [&](const BlockLabel& label) -> std::optional<double> {
+        if (label.ofParameter() && newIndex.at(label.param) < 0) return coordinate(label.param);
         return std::nullopt;
     });
     return {reindexed(closed, newIndex), kept, a.inputs, a.outputs};
@@ -292,12 +292,12 @@ System minimal(const System& a, double tolerance) {
 MuProblem muProblem(const System& a, std::optional<std::complex<double>> s) {
     const std::complex<double> inverseS = inverseOf(a, s);
     for (const auto& b : a.lfr.blocks())
-        if (b.param >= 0 && !a.parameters.at(b.param).normalization)
+        if (b.ofParameter() && !a.parameters.at(b.param).normalization)
             throw InputError("mu analysis needs the system normalized (its blocks in [-1, 1]); '" +
                              a.parameters[b.param].name + "' is not");
     const ComplexLfr complex(a.lfr.M().cast<std::complex<double>>(), a.lfr.blocks(), a.lfr.rows(), a.lfr.cols());
-    const ComplexLfr closed = closeBlocks<std::complex<double>>(complex, [&](int p) {
-        return p == kIntegratorBlock ? std::optional<std::complex<double>>(inverseS) : std::nullopt;
+    const ComplexLfr closed = closeBlocks<std::complex<double>>(complex, [&](const BlockLabel& label) {
+        return label.isIntegrator() ? std::optional<std::complex<double>>(inverseS) : std::nullopt;
     });
     MuProblem out{closed.M(), mussvBlocks(closed.blocks()), {}};
     for (const auto& b : closed.blocks()) out.blockNames.push_back(a.parameters.at(b.param).name);

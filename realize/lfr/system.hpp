@@ -31,7 +31,7 @@ struct System {
     std::vector<std::string> inputs, outputs;    // one name per column and row of G
 
     Index order() const { return lfr.order(); }
-    bool dynamic() const { return lfr.blockSize(kIntegratorBlock) > 0; }
+    bool dynamic() const { return lfr.integratorSize() > 0; }
     int parameterIndex(const std::string& name) const;  // -1 when it has none of that name
 };
 

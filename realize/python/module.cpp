@@ -97,7 +97,7 @@ struct Realization {
         // evaluateAtValues refuses a missing s (a descriptor model), an s where there is none, and s = 0.
         const Eigen::MatrixXcd G =
             realize::evaluateAtValues(result.lfr, realize::coordinateMaps(model, result.normalized), values, s);
-        if (result.lfr.blockSize(realize::kIntegratorBlock) > 0) return py::cast(G);
+        if (result.lfr.integratorSize() > 0) return py::cast(G);
         return py::cast(Eigen::MatrixXd(G.real()));
     }
 
@@ -121,9 +121,8 @@ py::list systemBlocks(const realize::System& system) {
     py::list out;
     for (const auto& b : system.lfr.blocks()) {
         py::dict block;
-        block["name"] = b.param == realize::kConstantBlock     ? std::string("1")
-                        : b.param == realize::kIntegratorBlock ? std::string("1/s")
-                                                               : system.parameters.at(b.param).name;
+        block["name"] = b.ofParameter() ? system.parameters.at(b.param).name : std::string(kindInfo(b.kind).name);
+        block["kind"] = kindInfo(b.kind).word;
         block["size"] = b.size;
         out.append(block);
     }
@@ -407,8 +406,8 @@ PYBIND11_MODULE(lfrc, m) {
             std::ostringstream os;
             os << "<lfrc.System " << x.lfr.rows() << " x " << x.lfr.cols() << ", order " << x.order();
             for (const auto& b : x.lfr.blocks())
-                if (b.param >= 0) os << ", " << x.parameters.at(b.param).name << " " << b.size;
-            if (x.dynamic()) os << ", 1/s " << x.lfr.blockSize(realize::kIntegratorBlock);
+                if (b.ofParameter()) os << ", " << x.parameters.at(b.param).name << " " << b.size;
+            if (x.dynamic()) os << ", 1/s " << x.lfr.integratorSize();
             os << ">";
             return os.str();
         });
