@@ -100,7 +100,7 @@ void checkInterconnections(const cas::Model& model, const RealizeResult& result)
     const System inSeries = series(G, back), closed = feedback(G, back), star = lft(G, back, 1, 1);
     double worst = 0;
     for (const auto& p : points) {
-        std::map<std::string, double> at;
+        ParameterValues at;
         for (std::size_t i = 0; i < model.parameters().size(); ++i)
             at[model.parameters()[i].name] = static_cast<double>(p.values[i]);
         const std::optional<std::complex<double>> s =

@@ -34,7 +34,7 @@ System realized(const cas::Model& model, bool normalize = false) {
     return systemOf(model, r.lfr, r.normalized);
 }
 
-const std::map<std::string, double> kPoint{{"m", 0.9}, {"c", 0.25}, {"k", 2.5}};
+const ParameterValues kPoint{{"m", 0.9}, {"c", 0.25}, {"k", 2.5}};
 
 std::complex<double> msdResponse(std::complex<double> s, double m = 0.9, double c = 0.25, double k = 2.5) {
     return 1.0 / (m * s * s + c * s + k);
@@ -100,7 +100,7 @@ TEST_CASE("the closed-loop matrix A - B K C of the matrices [A B; C 0]: order 3 
 TEST_CASE("interconnections equal the same arithmetic on the values", "[system]") {
     const System a = randomSystem({{0, 2}, {1, 1}}, 2, 2, 3), b = randomSystem({{1, 2}, {2, 1}}, 2, 2, 4);
     const System small = randomSystem({{2, 1}}, 2, 2, 5);
-    const std::map<std::string, double> at{{"p0", 0.3}, {"p1", -0.4}, {"p2", 0.7}};
+    const ParameterValues at{{"p0", 0.3}, {"p1", -0.4}, {"p2", 0.7}};
     const Eigen::MatrixXcd A = evaluate(a, at), B = evaluate(b, at), I = Eigen::MatrixXcd::Identity(2, 2);
     const Eigen::MatrixXcd S = evaluate(small, at);
     auto near = [](const Eigen::MatrixXcd& x, const Eigen::MatrixXcd& y) {
@@ -173,7 +173,7 @@ TEST_CASE("the hand-off to mu analysis: N with 1/s closed, blk, and Fu(N, Delta)
     Eigen::VectorXcd t(3);
     for (int k = 0; k < 3; ++k) {
         const auto& p = loop.parameters[k];
-        t[k] = p.normalization->inverse(kPoint.at(p.name));
+        t[k] = p.normalization->inverse(kPoint.at(p.name).real());
     }
     const Index r = 3;
     const Eigen::MatrixXcd& N = mu.N;
@@ -204,4 +204,41 @@ TEST_CASE("usubs, evaluation and the refusals of systems", "[system]") {
     CHECK_THROWS_WITH(series(G, other), Catch::Contains("the parameter 'm'"));
     // An algebraic loop of gain 1 is not well-posed.
     CHECK_THROWS_AS(feedback(gain(MatrixXd::Identity(1, 1)), gain(MatrixXd::Identity(1, 1)), +1), NumericalError);
+}
+
+TEST_CASE("a complex parameter (ucomplex): its kind in Delta, blk, evaluation at complex values", "[system]") {
+    const System d = uncertainComplex("d", 2.0, 0.5);
+    REQUIRE(d.lfr.blocks().size() == 1);
+    CHECK(d.lfr.blocks()[0].kind == BlockKind::Complex);
+    CHECK(d.parameters[0].kind == BlockKind::Complex);
+    // 3 / (1 + 3 d) and d^2 at a complex d inside the disc, by the LFR of each loop.
+    const std::complex<double> at(2.1, -0.3);
+    const System loop = feedback(gain(MatrixXd::Constant(1, 1, 3.0)), d);
+    CHECK(std::abs(evaluate(loop, {{"d", at}})(0, 0) - 3.0 / (1.0 + 3.0 * at)) < 1e-12);
+    const System square = minimal(d * d);
+    CHECK(square.order() == 2);
+    CHECK(std::abs(evaluate(square, {{"d", at}})(0, 0) - at * at) < 1e-12);
+    // mussv's row of a repeated complex scalar is [r 0]; Fu(N, t I) = d^2 at t = (d - 2) / 0.5.
+    const MuProblem mu = muProblem(square);
+    REQUIRE(mu.blk.rows() == 1);
+    CHECK(mu.blk(0, 0) == 2);
+    CHECK(mu.blk(0, 1) == 0);
+    const std::complex<double> t = (at - 2.0) / 0.5;
+    const Eigen::MatrixXcd& N = mu.N;
+    const Eigen::MatrixXcd I = Eigen::MatrixXcd::Identity(2, 2);
+    const std::complex<double> value =
+        (N.bottomRightCorner(1, 1) +
+         N.bottomLeftCorner(1, 2) * t * (I - N.topLeftCorner(2, 2) * t).lu().solve(N.topRightCorner(2, 1)))(0, 0);
+    CHECK(std::abs(value - at * at) < 1e-12);
+    // usubs at a real value closes the block; a real parameter takes no complex value; the kinds of
+    // one name must agree.
+    CHECK(std::abs(evaluate(substitute(loop, {{"d", 2.2}}), {})(0, 0) - 3.0 / 7.6) < 1e-12);
+    const System real = realized(massSpringDamper(false), true);
+    CHECK_THROWS_WITH(evaluate(real, {{"m", std::complex<double>(1, 0.1)}}), Catch::Contains("is a real parameter"));
+    System named = d;
+    named.parameters[0].name = "m";
+    CHECK_THROWS_WITH(append(named, real), Catch::Contains("the parameter 'm' is complex"));
+    CHECK_THROWS_AS(uncertainComplex("e", 1.0, 0.0), InputError);
+    CHECK_THROWS_AS(uncertainComplex("", 1.0, 1.0), InputError);
+    CHECK_THROWS_AS(uncertainComplex("e", std::nan(""), 1.0), InputError);
 }

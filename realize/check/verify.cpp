@@ -85,13 +85,9 @@ Eigen::MatrixXcd evaluateAtSample(const Lfr& lfr, const SamplePoint& point) {
 Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<NormalizationMap>& maps,
                                   const std::vector<double>& values, std::optional<std::complex<double>> s) {
     auto coordinate = [&](int p) { return maps.empty() ? values.at(p) : maps.at(p).inverse(values.at(p)); };
-    const bool dynamic = lfr.integratorSize() > 0;
-    if (dynamic != s.has_value())
-        throw InputError(dynamic ? "a descriptor LFR is evaluated at a frequency s"
-                                 : "a static LFR has no frequency s");
-    if (!dynamic) return evaluate(lfr, coordinate).cast<std::complex<double>>();
-    if (*s == 0.0) throw InputError("s = 0 is the pole of the integrator block 1/s");
-    return evaluate(lfr, coordinate, 1.0 / *s);
+    const std::complex<double> inverseS = integratorValue(lfr, s);
+    if (!s) return evaluate(lfr, coordinate).cast<std::complex<double>>();
+    return evaluate(lfr, coordinate, inverseS);
 }
 
 namespace {

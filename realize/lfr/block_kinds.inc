@@ -12,3 +12,4 @@
 LFRC_BLOCK_KIND(Integrator, "integrator", false, "1/s", 0)
 LFRC_BLOCK_KIND(Constant, "constant", false, "1", 0)
 LFRC_BLOCK_KIND(Real, "real", true, "", -1)
+LFRC_BLOCK_KIND(Complex, "complex", true, "", 1)  // a complex scalar, repeated (RCT's ucomplex)

@@ -525,7 +525,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Evaluator::atDiagonal(
 
 namespace {
 // The diagonal of Delta at real parameter values and complex 1/s.
-Eigen::VectorXcd complexDeltaDiagonal(const Lfr& a, const std::function<double(int)>& parameterValue,
+Eigen::VectorXcd complexDeltaDiagonal(const Lfr& a, const ComplexParameterValue& parameterValue,
                                       std::complex<double> inverseS) {
     Eigen::VectorXcd d(a.n());
     Index k = 0;
@@ -541,7 +541,7 @@ MatrixXd Evaluator::at(const std::function<double(int)>& valueOf, Conditioning c
     return atDiagonal<double>(lfr_.deltaDiagonal(valueOf), conditioning);
 }
 
-Eigen::MatrixXcd Evaluator::at(const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+Eigen::MatrixXcd Evaluator::at(const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                                Conditioning conditioning) const {
     return atDiagonal<std::complex<double>>(complexDeltaDiagonal(lfr_, parameterValue, inverseS), conditioning);
 }
@@ -550,7 +550,17 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
     return Evaluator(a).at(valueOf, conditioning);
 }
 
-Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+std::complex<double> integratorValue(const Lfr& a, std::optional<std::complex<double>> s) {
+    const bool dynamic = a.integratorSize() > 0;
+    if (dynamic != s.has_value())
+        throw InputError(dynamic ? "a dynamic LFR (with the integrator block 1/s) is evaluated at a frequency s"
+                                 : "a static LFR has no frequency s");
+    if (!s) return 0.0;
+    if (*s == 0.0) throw InputError("s = 0 is the pole of the integrator block 1/s");
+    return 1.0 / *s;
+}
+
+Eigen::MatrixXcd evaluate(const Lfr& a, const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning) {
     return Evaluator(a).at(parameterValue, inverseS, conditioning);
 }

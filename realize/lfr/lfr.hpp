@@ -42,6 +42,7 @@ struct BlockLabel {
     static BlockLabel integrator() { return {BlockKind::Integrator, -1}; }
     static BlockLabel constant() { return {BlockKind::Constant, -1}; }
     static BlockLabel real(int param) { return {BlockKind::Real, param}; }
+    static BlockLabel complex(int param) { return {BlockKind::Complex, param}; }
     bool ofParameter() const { return kindInfo(kind).ofParameter; }
     bool isIntegrator() const { return kind == BlockKind::Integrator; }
     bool isConstant() const { return kind == BlockKind::Constant; }
@@ -74,10 +75,15 @@ S blockValue(const BlockLabel& label, const ParameterValue& parameterValue, cons
     switch (label.kind) {
     case BlockKind::Integrator: return inverseS;
     case BlockKind::Constant: return S(1);
-    case BlockKind::Real: return S(parameterValue(label.param));
+    case BlockKind::Real:
+    case BlockKind::Complex: return S(parameterValue(label.param));
     }
     return S(0);
 }
+
+// Each parameter's value where an LFR is evaluated in complex arithmetic (a complex parameter's may
+// be complex; real parameters' real ones convert).
+using ComplexParameterValue = std::function<std::complex<double>(int)>;
 
 // Scalar double, or cas::Rational for an exact LFR (--exact): the algebra below is one template for both.
 template <class ScalarType>
@@ -211,9 +217,12 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf);
 // exact); only a non-finite value throws.
 enum class Conditioning { Checked, Unchecked };
 MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Conditioning conditioning);
-// At complex s (the integrator block 1/s given as inverseS), the parameters real.
-Eigen::MatrixXcd evaluate(const Lfr& a, const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+// At complex s (the integrator block 1/s given as inverseS), a complex parameter's value complex.
+Eigen::MatrixXcd evaluate(const Lfr& a, const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning = Conditioning::Checked);
+// 1/s where `a` is evaluated at s: 0 (unused) for a static LFR; InputError when a dynamic LFR has
+// no s, a static one has one, or s = 0 (the integrator's pole).
+std::complex<double> integratorValue(const Lfr& a, std::optional<std::complex<double>> s);
 // The same evaluations of one LFR at many points (the accuracy check's samples): what does not
 // depend on the point (A as a sparse matrix and its LU's pattern, B, C, D) is made once. The LFR
 // must outlive it.
@@ -224,7 +233,7 @@ public:
     Evaluator(const Evaluator&) = delete;
     Evaluator& operator=(const Evaluator&) = delete;
     MatrixXd at(const std::function<double(int)>& valueOf, Conditioning conditioning = Conditioning::Checked) const;
-    Eigen::MatrixXcd at(const std::function<double(int)>& parameterValue, std::complex<double> inverseS,
+    Eigen::MatrixXcd at(const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                         Conditioning conditioning = Conditioning::Checked) const;
 
 private:

@@ -40,11 +40,14 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
     auto close = [](double u, double v) {
         return std::abs(u - v) <= 1e-12 * std::max({1.0, std::abs(u), std::abs(v)});
     };
-    return close(x.min, y.min) && close(x.max, y.max) && close(x.nominal, y.nominal) &&
+    return x.kind == y.kind && close(x.min, y.min) && close(x.max, y.max) && close(x.nominal, y.nominal) &&
            x.normalization.has_value() == y.normalization.has_value();
 }
 
 std::string rangeText(const UncertainParameter& p) {
+    if (p.kind == BlockKind::Complex)
+        return "complex, in the disc of radius " + cas::shortest((p.max - p.min) / 2) + " about " +
+               cas::shortest(p.nominal);
     return "[" + cas::shortest(p.min) + ", " + cas::shortest(p.max) + "] (nominal " + cas::shortest(p.nominal) +
            (p.normalization ? ", normalized" : "") + ")";
 }
@@ -87,28 +90,25 @@ void requireSize(bool fits, const std::string& what) {
 std::string sizeText(const System& a) { return std::to_string(a.lfr.rows()) + " x " + std::to_string(a.lfr.cols()); }
 
 // The LFR's value at each parameter's coordinate (t for a normalized one) of given physical values.
-std::function<double(int)> coordinates(const System& a, const std::map<std::string, double>& values) {
-    std::vector<double> at;
-    for (const auto& p : a.parameters) at.push_back(p.nominal);
+ComplexParameterValue coordinates(const System& a, const ParameterValues& values) {
+    std::vector<std::complex<double>> at;
+    for (const auto& p : a.parameters) at.emplace_back(p.nominal);
     std::vector<std::string> names;
     for (const auto& p : a.parameters) names.push_back(p.name);
     for (const auto& [name, value] : values) {
         const int k = a.parameterIndex(name);
         if (k < 0) throw InputError("'" + name + "' is not a parameter of the system" + cas::didYouMean(name, names));
-        if (!std::isfinite(value)) throw InputError("the value of '" + name + "' is not a finite number");
+        if (!std::isfinite(value.real()) || !std::isfinite(value.imag()))
+            throw InputError("the value of '" + name + "' is not a finite number");
+        if (value.imag() != 0 && a.parameters[k].kind != BlockKind::Complex)
+            throw InputError("'" + name + "' is a real parameter; its value " + cas::shortest(value.real()) + " + " +
+                             cas::shortest(value.imag()) + "i is not real");
         at[k] = value;
     }
     for (std::size_t k = 0; k < at.size(); ++k)
-        if (const auto& map = a.parameters[k].normalization) at[k] = map->inverse(at[k]);
+        if (const auto& map = a.parameters[k].normalization)
+            at[k] = (at[k] - map->gamma) / (map->alpha - map->beta * at[k]);  // map.inverse, in complex numbers
     return [at](int p) { return at.at(p); };
-}
-
-std::complex<double> inverseOf(const System& a, std::optional<std::complex<double>> s) {
-    if (a.dynamic() != s.has_value())
-        throw InputError(a.dynamic() ? "a dynamic system is evaluated at a frequency s" : "a static system has no s");
-    if (!s) return 0.0;
-    if (*s == 0.0) throw InputError("s = 0 is the pole of the integrator block 1/s");
-    return 1.0 / *s;
 }
 
 }  // namespace
@@ -139,6 +139,22 @@ System gain(const MatrixXd& D, std::vector<std::string> inputs, std::vector<std:
             {},
             signalNames(std::move(inputs), "u", D.cols(), "input"),
             signalNames(std::move(outputs), "y", D.rows(), "output")};
+}
+
+System uncertainComplex(const std::string& name, double nominal, double radius, const std::string& input,
+                        const std::string& output) {
+    if (name.empty()) throw InputError("ucomplex: the parameter needs a name");
+    if (!std::isfinite(nominal)) throw InputError("ucomplex '" + name + "': the nominal value is not a finite number");
+    if (!(radius > 0 && std::isfinite(radius)))
+        throw InputError("ucomplex '" + name + "': the radius must be a positive number, not " + cas::shortest(radius));
+    // delta = nominal + radius t: [Hecker, Example 2.1]'s elementary LFR, scaled and shifted.
+    MatrixXd M(2, 2);
+    M << 0, 1, radius, nominal;
+    return {Lfr(std::move(M), {Block(BlockLabel::complex(0), 1)}, 1, 1),
+            {{name, nominal - radius, nominal + radius, nominal, NormalizationMap{nominal, radius, 0},
+              BlockKind::Complex}},
+            {input},
+            {output}};
 }
 
 System series(const System& a, const System& b) {
@@ -264,7 +280,7 @@ System connect(const std::vector<System>& systems, const std::vector<std::string
 }
 
 System substitute(const System& a, const std::map<std::string, double>& values) {
-    const auto coordinate = coordinates(a, values);
+    const auto coordinate = coordinates(a, ParameterValues(values.begin(), values.end()));
     std::vector<int> newIndex;
     std::vector<UncertainParameter> kept;
     for (const auto& p : a.parameters) {
@@ -272,7 +288,7 @@ System substitute(const System& a, const std::map<std::string, double>& values) 
         if (!values.count(p.name)) kept.push_back(p);
     }
     const Lfr closed = closeBlocks<double>(a.lfr, [&](const BlockLabel& label) -> std::optional<double> {
-        if (label.ofParameter() && newIndex.at(label.param) < 0) return coordinate(label.param);
+        if (label.ofParameter() && newIndex.at(label.param) < 0) return coordinate(label.param).real();
         return std::nullopt;
     });
     return {reindexed(closed, newIndex), kept, a.inputs, a.outputs};
@@ -290,7 +306,7 @@ System minimal(const System& a, double tolerance) {
 }
 
 MuProblem muProblem(const System& a, std::optional<std::complex<double>> s) {
-    const std::complex<double> inverseS = inverseOf(a, s);
+    const std::complex<double> inverseS = integratorValue(a.lfr, s);
     for (const auto& b : a.lfr.blocks())
         if (b.ofParameter() && !a.parameters.at(b.param).normalization)
             throw InputError("mu analysis needs the system normalized (its blocks in [-1, 1]); '" +
@@ -304,20 +320,17 @@ MuProblem muProblem(const System& a, std::optional<std::complex<double>> s) {
     return out;
 }
 
-Eigen::MatrixXcd evaluate(const System& a, const std::map<std::string, double>& values,
-                          std::optional<std::complex<double>> s) {
-    const std::complex<double> inverseS = inverseOf(a, s);
-    const auto coordinate = coordinates(a, values);
-    if (!a.dynamic()) return evaluate(a.lfr, coordinate).cast<std::complex<double>>();
-    return evaluate(a.lfr, coordinate, inverseS);
+Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values, std::optional<std::complex<double>> s) {
+    const std::complex<double> inverseS = integratorValue(a.lfr, s);
+    return evaluate(a.lfr, coordinates(a, values), inverseS);
 }
 
 std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
-                                                const std::map<std::string, double>& values) {
+                                                const ParameterValues& values) {
     const auto coordinate = coordinates(a, values);
     const Evaluator evaluator(a.lfr);
     std::vector<Eigen::MatrixXcd> response;
-    for (const auto& at : s) response.push_back(evaluator.at(coordinate, inverseOf(a, at)));
+    for (const auto& at : s) response.push_back(evaluator.at(coordinate, integratorValue(a.lfr, at)));
     return response;
 }
 

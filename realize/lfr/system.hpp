@@ -19,10 +19,13 @@
 
 namespace lfrc::realize {
 
+// A real parameter in [min, max], or a complex one in the disc of radius (max - min) / 2 about its
+// (real) nominal; its blocks are of that kind.
 struct UncertainParameter {
     std::string name;
     double min = -1, max = 1, nominal = 0;
     std::optional<NormalizationMap> normalization;  // set: the parameter's blocks hold t = map.inverse(value)
+    BlockKind kind = BlockKind::Real;
 };
 
 struct System {
@@ -41,6 +44,10 @@ System systemOf(const cas::Model& model, const Lfr& lfr, bool normalized, std::v
                 std::vector<std::string> outputs = {});
 // A constant gain D (a controller, a sum junction [1 -1]), with its signals' names (default u*, y*).
 System gain(const MatrixXd& D, std::vector<std::string> inputs = {}, std::vector<std::string> outputs = {});
+// RCT's ucomplex: the complex parameter delta = nominal + radius t, |t| <= 1, as a 1 x 1 system
+// (normalized: its block holds t). The nominal is real (a complex one would need a complex M).
+System uncertainComplex(const std::string& name, double nominal, double radius, const std::string& input = "u1",
+                        const std::string& output = "y1");
 
 // b after a (MATLAB's series(a, b) = b * a): a's outputs drive b's inputs.
 System series(const System& a, const System& b);
@@ -69,7 +76,7 @@ System operator-(const System& a);
 System connect(const std::vector<System>& systems, const std::vector<std::string>& inputs,
                const std::vector<std::string>& outputs);
 
-// usubs: the named parameters fixed at (physical) values, their blocks closed.
+// usubs: the named parameters fixed at (physical, real) values, their blocks closed.
 System substitute(const System& a, const std::map<std::string, double>& values);
 // The n-D reduction (minimizeNd, each parameter scaled by its magnitude unless normalized).
 System minimal(const System& a, double tolerance = cas::kRankTolerance);
@@ -86,12 +93,14 @@ struct MuProblem {
 };
 MuProblem muProblem(const System& a, std::optional<std::complex<double>> s = std::nullopt);
 
-// G at physical parameter values by name (missing ones at their nominal), and at s for a dynamic
-// system (none for a static one): InputError otherwise, or for an unknown name.
-Eigen::MatrixXcd evaluate(const System& a, const std::map<std::string, double>& values,
+// G at physical parameter values by name (missing ones at their nominal; a real parameter's value
+// real), and at s for a dynamic system (none for a static one): InputError otherwise, or for an
+// unknown name.
+using ParameterValues = std::map<std::string, std::complex<double>>;
+Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values,
                           std::optional<std::complex<double>> s = std::nullopt);
 // The frequency response at each s, the parameters as in evaluate.
 std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
-                                                const std::map<std::string, double>& values = {});
+                                                const ParameterValues& values = {});
 
 }  // namespace lfrc::realize

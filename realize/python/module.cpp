@@ -138,16 +138,23 @@ py::list systemParameters(const realize::System& system) {
         d["max"] = p.max;
         d["nominal"] = p.nominal;
         d["normalized"] = p.normalization.has_value();
+        d["kind"] = kindInfo(p.kind).word;
+        if (p.kind == realize::BlockKind::Complex) d["radius"] = (p.max - p.min) / 2;
         out.append(d);
     }
     return out;
 }
 
-// G at a point: real for a static system, complex at s for a dynamic one.
-py::object systemValue(const realize::System& system, const std::map<std::string, double>& at,
+bool hasComplexParameter(const realize::System& system) {
+    return std::any_of(system.parameters.begin(), system.parameters.end(),
+                       [](const auto& p) { return p.kind == realize::BlockKind::Complex; });
+}
+
+// G at a point: real for a static system of real parameters, complex otherwise.
+py::object systemValue(const realize::System& system, const realize::ParameterValues& at,
                        std::optional<std::complex<double>> s) {
     const Eigen::MatrixXcd G = realize::evaluate(system, at, s);
-    if (system.dynamic()) return py::cast(G);
+    if (system.dynamic() || hasComplexParameter(system)) return py::cast(G);
     return py::cast(Eigen::MatrixXd(G.real()));
 }
 
@@ -354,17 +361,19 @@ PYBIND11_MODULE(lfrc, m) {
         .def_property_readonly("D", [](const realize::System& x) { return Eigen::MatrixXd(x.lfr.D()); })
         .def_property_readonly("order", &realize::System::order)
         .def_property_readonly("dynamic", &realize::System::dynamic)
-        .def_property_readonly("blocks", &systemBlocks, "the blocks of Delta in order: name, size")
+        .def_property_readonly("blocks", &systemBlocks, "the blocks of Delta in order: name, kind, size")
         .def_property_readonly("parameters", &systemParameters,
-                               "name, min, max, nominal, normalized (its blocks hold t in [-1, 1])")
+                               "name, kind (real or complex), min, max, nominal, normalized (its blocks hold t, |t| <= 1); a "
+                               "complex parameter's radius")
         .def_readonly("inputs", &realize::System::inputs)
         .def_readonly("outputs", &realize::System::outputs)
-        .def("evaluate", &systemValue, py::arg("at") = std::map<std::string, double>{}, py::arg("s") = py::none(),
-             "G at physical parameter values by name (missing: nominal) and, for a dynamic system, at s")
+        .def("evaluate", &systemValue, py::arg("at") = realize::ParameterValues{}, py::arg("s") = py::none(),
+             "G at physical parameter values by name (missing: nominal; a complex parameter's may be complex) and, "
+             "for a dynamic system, at s")
         .def(
             "freqresp",
             [](const realize::System& x, const std::vector<std::complex<double>>& s,
-               const std::map<std::string, double>& at) {
+               const realize::ParameterValues& at) {
                 const auto response = realize::frequencyResponse(x, s, at);
                 py::array_t<std::complex<double>> out({static_cast<py::ssize_t>(response.size()),
                                                        static_cast<py::ssize_t>(x.lfr.rows()),
@@ -376,7 +385,7 @@ PYBIND11_MODULE(lfrc, m) {
                             view(static_cast<py::ssize_t>(k), i, j) = response[k](i, j);
                 return out;
             },
-            py::arg("s"), py::arg("at") = std::map<std::string, double>{},
+            py::arg("s"), py::arg("at") = realize::ParameterValues{},
             "G at each s (an array of len(s) x outputs x inputs), the parameters as in evaluate")
         .def(
             "mussv",
@@ -388,7 +397,7 @@ PYBIND11_MODULE(lfrc, m) {
             py::arg("s") = py::none(),
             "the hand-off to mu analysis: (N, blk, names): N is M with 1/s closed at s (dynamic systems) and the "
             "constant block at 1, G = Fu(N, Delta) over the parameter blocks; blk mussv's rows ([-r 0] real "
-            "repeated); the system must be normalized")
+            "repeated, [r 0] complex repeated); the system must be normalized")
         .def("minimal", &realize::minimal, py::arg("tolerance") = cas::kRankTolerance,
              "the n-D reduction of the LFR (after an interconnection)")
         .def(
@@ -411,6 +420,9 @@ PYBIND11_MODULE(lfrc, m) {
             os << ">";
             return os.str();
         });
+    m.def("ucomplex", &realize::uncertainComplex, py::arg("name"), py::arg("nominal"), py::arg("radius"),
+          py::arg("input") = "u1", py::arg("output") = "y1",
+          "RCT's ucomplex: the complex parameter nominal + radius t, |t| <= 1, as a 1 x 1 system (normalized)");
     m.def(
         "gain",
         [](const Eigen::MatrixXd& D, std::vector<std::string> inputs, std::vector<std::string> outputs) {

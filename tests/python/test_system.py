@@ -74,6 +74,30 @@ class SystemTest(unittest.TestCase):
         with self.assertRaises(lfrc.NumericalError):
             lfrc.feedback(lfrc.gain([[1.0]]), lfrc.gain([[1.0]]), sign=1)
 
+    def test_complex_parameter_feedback_and_mussv(self):
+        d = lfrc.ucomplex("d", nominal=2.0, radius=0.5)
+        self.assertEqual(d.blocks, [{"name": "d", "kind": "complex", "size": 1}])
+        self.assertEqual(d.parameters[0]["kind"], "complex")
+        self.assertEqual(d.parameters[0]["radius"], 0.5)
+        loop = lfrc.feedback(lfrc.gain([[3.0]]), d)
+        at = 2.1 - 0.3j
+        value = loop.evaluate({"d": at})
+        self.assertEqual(value.dtype, np.complex128)  # a complex parameter: complex values
+        self.assertAlmostEqual(value[0, 0], 3 / (1 + 3 * at), places=12)
+        square = (d * d).minimal()
+        self.assertEqual(square.order, 2)
+        N, blk, names = square.mussv()
+        np.testing.assert_array_equal(blk, [[2, 0]])  # mussv's repeated complex scalar
+        self.assertEqual(names, ["d"])
+        t = (at - 2.0) / 0.5
+        Dt = t * np.eye(2)
+        fu = N[2:, 2:] + N[2:, :2] @ Dt @ np.linalg.solve(np.eye(2) - N[:2, :2] @ Dt, N[:2, 2:])
+        self.assertAlmostEqual(fu[0, 0], at * at, places=12)
+        with self.assertRaisesRegex(lfrc.InputError, "is a real parameter"):
+            msd("B").evaluate({"m": 1 + 0.1j})
+        with self.assertRaisesRegex(lfrc.InputError, "radius must be a positive number"):
+            lfrc.ucomplex("e", 1.0, -1.0)
+
     @staticmethod
     def descriptor_model():
         model = lfrc.Model("msd_system")
