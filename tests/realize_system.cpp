@@ -242,3 +242,32 @@ TEST_CASE("a complex parameter (ucomplex): its kind in Delta, blk, evaluation at
     CHECK_THROWS_AS(uncertainComplex("", 1.0, 1.0), InputError);
     CHECK_THROWS_AS(uncertainComplex("e", std::nan(""), 1.0), InputError);
 }
+
+TEST_CASE("a full complex block (ultidyn): not reduced, blk [r r], evaluated with its matrix", "[system]") {
+    const System D = uncertainFull("D", 2, 0.5);
+    CHECK(D.lfr.blocks()[0].kind == BlockKind::Full);
+    // Multiplicative uncertainty on a 2 x 2 gain in feedback: K (I + Delta), ||Delta|| <= 0.5, closed by -I.
+    MatrixXd K(2, 2);
+    K << 1.0, 0.3, -0.2, 0.8;
+    const System plant = gain(K) * (gain(MatrixXd::Identity(2, 2)) + D);
+    const System loop = minimal(feedback(plant, gain(MatrixXd::Identity(2, 2))));
+    CHECK(loop.order() == 2);  // the full block is kept whole
+    Eigen::MatrixXcd delta(2, 2);
+    delta << std::complex<double>(0.3, 0.1), -0.2, std::complex<double>(0, 0.25), 0.1;
+    const Eigen::MatrixXcd open = K.cast<std::complex<double>>() * (Eigen::MatrixXcd::Identity(2, 2) + delta);
+    const Eigen::MatrixXcd expected = (Eigen::MatrixXcd::Identity(2, 2) + open).inverse() * open;
+    CHECK((evaluate(loop, {}, std::nullopt, {{"D", delta}}) - expected).norm() < 1e-12);
+    CHECK((evaluate(loop, {}) - (MatrixXd::Identity(2, 2) + K).inverse() * K).norm() < 1e-12);  // nominal 0
+    // mussv: [2 2] per occurrence; D used twice is two blocks.
+    CHECK(muProblem(loop).blk == (Eigen::MatrixXi(1, 2) << 2, 2).finished());
+    const System twice = D * D;
+    REQUIRE(twice.lfr.blocks().size() == 2);
+    CHECK(muProblem(twice).blk == (Eigen::MatrixXi(2, 2) << 2, 2, 2, 2).finished());
+    CHECK((evaluate(twice, {}, std::nullopt, {{"D", delta}}) - delta * delta).norm() < 1e-12);  // Delta itself, of norm <= 0.5
+    CHECK(minimal(twice).order() == 4);
+    CHECK_THROWS_WITH(evaluate(loop, {{"D", 0.1}}), Catch::Contains("is a full block"));
+    CHECK_THROWS_WITH(evaluate(loop, {}, std::nullopt, {{"D", Eigen::MatrixXcd::Zero(3, 3)}}),
+                      Catch::Contains("must be 2 x 2"));
+    CHECK_THROWS_AS(substitute(loop, {{"D", 0.0}}), InputError);
+    CHECK_THROWS_AS(uncertainFull("E", 0), InputError);
+}

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <map>
 #include <numeric>
 #include <random>
 #include <type_traits>
@@ -53,6 +54,10 @@ BasicLfr<S>::BasicLfr(Matrix M, std::vector<Block> blocks, Index rows, Index col
     : M_(std::move(M)), blocks_(std::move(blocks)), n_(totalSize(blocks_)), rows_(rows), cols_(cols) {
     blocks_.erase(std::remove_if(blocks_.begin(), blocks_.end(), [](const Block& b) { return b.size == 0; }),
                   blocks_.end());
+    // Each occurrence of a full block is a block of its own (concatenated LFRs may bring the same one twice).
+    std::map<int, int> occurrences;
+    for (auto& b : blocks_)
+        if (!b.scalar()) b.copy = occurrences[b.param]++;
     if (M_.rows() != n_ + rows_ || M_.cols() != n_ + cols_)
         throw InputError("LFR matrix of size " + std::to_string(M_.rows()) + "x" + std::to_string(M_.cols()) +
                          " does not fit Delta of size " + std::to_string(n_));
@@ -72,6 +77,11 @@ Index BasicLfr<S>::blockSize(const BlockLabel& label) const {
     for (const auto& b : blocks_)
         if (static_cast<const BlockLabel&>(b) == label) r += b.size;
     return r;
+}
+
+template <class S>
+bool BasicLfr<S>::hasFullBlocks() const {
+    return std::any_of(blocks_.begin(), blocks_.end(), [](const Block& b) { return !b.scalar(); });
 }
 
 template <class S>
@@ -363,7 +373,7 @@ std::vector<BlockLabel> coordinateLabels(const std::vector<Block>& blocks) {
 
 const BlockKindInfo& kindInfo(BlockKind kind) {
     static const BlockKindInfo kinds[] = {
-#define LFRC_BLOCK_KIND(kind, word, ofParameter, name, mussvSign) {word, ofParameter, name, mussvSign},
+#define LFRC_BLOCK_KIND(kind, word, ofParameter, scalar, name, mussvSign) {word, ofParameter, scalar, name, mussvSign},
 #include "lfrc/realize/lfr/block_kinds.inc"
 #undef LFRC_BLOCK_KIND
     };
@@ -371,7 +381,7 @@ const BlockKindInfo& kindInfo(BlockKind kind) {
 }
 
 std::optional<BlockKind> blockKindOfWord(const std::string& word) {
-#define LFRC_BLOCK_KIND(kind, kindWord, ofParameter, name, mussvSign) \
+#define LFRC_BLOCK_KIND(kind, kindWord, ofParameter, scalar, name, mussvSign) \
     if (word == kindWord) return BlockKind::kind;
 #include "lfrc/realize/lfr/block_kinds.inc"
 #undef LFRC_BLOCK_KIND
@@ -379,7 +389,7 @@ std::optional<BlockKind> blockKindOfWord(const std::string& word) {
 }
 
 std::optional<BlockKind> fixedBlockKindOfName(const std::string& blockName) {
-#define LFRC_BLOCK_KIND(kind, word, ofParameter, name, mussvSign) \
+#define LFRC_BLOCK_KIND(kind, word, ofParameter, scalar, name, mussvSign) \
     if (!(ofParameter) && blockName == name) return BlockKind::kind;
 #include "lfrc/realize/lfr/block_kinds.inc"
 #undef LFRC_BLOCK_KIND
@@ -391,9 +401,11 @@ Eigen::MatrixXi mussvBlocks(const std::vector<Block>& blocks) {
     std::copy_if(blocks.begin(), blocks.end(), std::back_inserter(parameterBlocks),
                  [](const Block& b) { return kindInfo(b.kind).mussvSign != 0; });
     Eigen::MatrixXi blk = Eigen::MatrixXi::Zero(static_cast<Index>(parameterBlocks.size()), 2);
-    for (std::size_t k = 0; k < parameterBlocks.size(); ++k)
-        blk(static_cast<Index>(k), 0) =
-            kindInfo(parameterBlocks[k].kind).mussvSign * static_cast<int>(parameterBlocks[k].size);
+    for (std::size_t k = 0; k < parameterBlocks.size(); ++k) {
+        const Block& b = parameterBlocks[k];
+        const int r = static_cast<int>(b.size);
+        blk.row(static_cast<Index>(k)) << kindInfo(b.kind).mussvSign * r, b.scalar() ? 0 : r;
+    }
     return blk;
 }
 
@@ -550,6 +562,23 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
     return Evaluator(a).at(valueOf, conditioning);
 }
 
+Eigen::MatrixXcd evaluateWithFullBlocks(const Lfr& a, const ComplexParameterValue& parameterValue,
+                                        std::complex<double> inverseS, const FullBlockValue& fullValue) {
+    Eigen::MatrixXcd Delta = Eigen::MatrixXcd::Zero(a.n(), a.n());
+    Index k = 0;
+    for (const auto& b : a.blocks()) {
+        if (b.scalar()) Delta.diagonal().segment(k, b.size).setConstant(blockValue(b, parameterValue, inverseS));
+        else Delta.block(k, k, b.size, b.size) = fullValue(b.param);
+        k += b.size;
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Eigen::MatrixXcd::Identity(a.n(), a.n()) - a.A() * Delta);
+    if (a.n() > 0 && !(lu.rcond() > kSingularRcond))
+        throw NumericalError("I - A Delta is singular at the given values and full blocks");
+    const Eigen::MatrixXcd G = a.D() + a.C() * Delta * lu.solve(a.B().cast<std::complex<double>>());
+    if (!G.allFinite()) throw NumericalError("the LFR's value is not finite at the given values and full blocks");
+    return G;
+}
+
 std::complex<double> integratorValue(const Lfr& a, std::optional<std::complex<double>> s) {
     const bool dynamic = a.integratorSize() > 0;
     if (dynamic != s.has_value())
@@ -686,7 +715,10 @@ BasicLfr<S> closeBlocks(const BasicLfr<S>& a,
     std::vector<S> values;
     for (std::size_t k = 0; k < labels.size(); ++k) {
         std::optional<S> v = labels[k].isConstant() ? std::optional<S>(S(1)) : std::nullopt;
-        if (auto given = valueOf(labels[k])) v = given;
+        if (auto given = valueOf(labels[k])) {
+            if (!labels[k].scalar()) throw InputError("a full block is closed by a matrix, not a value");
+            v = given;
+        }
         if (v) {
             closed.push_back(static_cast<int>(k));
             values.push_back(*v);

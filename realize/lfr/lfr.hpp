@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lfrc/cas/error.hpp"
 #include "lfrc/cas/rational.hpp"
 
 namespace lfrc::realize {
@@ -20,13 +21,14 @@ using Eigen::MatrixXd;
 
 // The kinds of block, from realize/lfr/block_kinds.inc.
 enum class BlockKind {
-#define LFRC_BLOCK_KIND(kind, word, ofParameter, name, mussvSign) kind,
+#define LFRC_BLOCK_KIND(kind, word, ofParameter, scalar, name, mussvSign) kind,
 #include "lfrc/realize/lfr/block_kinds.inc"
 #undef LFRC_BLOCK_KIND
 };
 struct BlockKindInfo {
     const char* word;
     bool ofParameter;
+    bool scalar;
     const char* name;  // of a fixed kind's blocks ("1/s", "1"); a parameter's are named by it
     int mussvSign;
 };
@@ -34,25 +36,30 @@ const BlockKindInfo& kindInfo(BlockKind kind);
 std::optional<BlockKind> blockKindOfWord(const std::string& word);
 std::optional<BlockKind> fixedBlockKindOfName(const std::string& name);  // "1/s" -> Integrator
 
-// What one coordinate of Delta is: a kind, and for the kinds of a parameter its index.
+// What one coordinate of Delta is: a kind, for the kinds of a parameter its index, and for a full
+// block which occurrence of it (the coordinates of one occurrence form one block).
 struct BlockLabel {
     BlockKind kind = BlockKind::Constant;
     int param = -1;  // the parameter's index (>= 0) for the kinds ofParameter, -1 otherwise
+    int copy = 0;    // a full block's occurrence
 
     static BlockLabel integrator() { return {BlockKind::Integrator, -1}; }
     static BlockLabel constant() { return {BlockKind::Constant, -1}; }
     static BlockLabel real(int param) { return {BlockKind::Real, param}; }
     static BlockLabel complex(int param) { return {BlockKind::Complex, param}; }
+    static BlockLabel full(int param, int copy = 0) { return {BlockKind::Full, param, copy}; }
     bool ofParameter() const { return kindInfo(kind).ofParameter; }
+    bool scalar() const { return kindInfo(kind).scalar; }
     bool isIntegrator() const { return kind == BlockKind::Integrator; }
     bool isConstant() const { return kind == BlockKind::Constant; }
     bool isOf(int parameter) const { return ofParameter() && param == parameter; }
-    bool operator==(const BlockLabel& o) const { return kind == o.kind && param == o.param; }
+    bool operator==(const BlockLabel& o) const { return kind == o.kind && param == o.param && copy == o.copy; }
     bool operator!=(const BlockLabel& o) const { return !(*this == o); }
     // mergeBlocks' order: the fixed kinds in list order, then the parameters' blocks by parameter.
     bool operator<(const BlockLabel& o) const {
         const auto rank = [](const BlockLabel& l) { return l.ofParameter() ? 1 << 20 : static_cast<int>(l.kind); };
-        return rank(*this) != rank(o) ? rank(*this) < rank(o) : param < o.param;
+        if (rank(*this) != rank(o)) return rank(*this) < rank(o);
+        return param != o.param ? param < o.param : copy < o.copy;
     }
 };
 
@@ -77,7 +84,9 @@ S blockValue(const BlockLabel& label, const ParameterValue& parameterValue, cons
     case BlockKind::Constant: return S(1);
     case BlockKind::Real:
     case BlockKind::Complex: return S(parameterValue(label.param));
+    case BlockKind::Full: break;  // a matrix, not a value per coordinate: evaluateWithDelta
     }
+    LFRC_ASSERT(false, "a full block is evaluated with its matrix");
     return S(0);
 }
 
@@ -112,6 +121,7 @@ public:
     Index parameterSize(int param) const;            // of that parameter's blocks, of any kind
     Index constantSize() const { return blockSize(BlockLabel::constant()); }
     Index integratorSize() const { return blockSize(BlockLabel::integrator()); }
+    bool hasFullBlocks() const;
 
     // The diagonal of Delta for given parameter values (constant block 1, integrator inverseS, which a
     // dynamic LFR needs; double only).
@@ -220,6 +230,11 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
 // At complex s (the integrator block 1/s given as inverseS), a complex parameter's value complex.
 Eigen::MatrixXcd evaluate(const Lfr& a, const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning = Conditioning::Checked);
+// G with Delta a matrix: the scalar blocks as above, each full block the r x r matrix fullValue(its
+// parameter); NumericalError where I - A Delta is singular.
+using FullBlockValue = std::function<Eigen::MatrixXcd(int)>;
+Eigen::MatrixXcd evaluateWithFullBlocks(const Lfr& a, const ComplexParameterValue& parameterValue,
+                                        std::complex<double> inverseS, const FullBlockValue& fullValue);
 // 1/s where `a` is evaluated at s: 0 (unused) for a static LFR; InputError when a dynamic LFR has
 // no s, a static one has one, or s = 0 (the integrator's pole).
 std::complex<double> integratorValue(const Lfr& a, std::optional<std::complex<double>> s);

@@ -29,11 +29,12 @@ std::vector<Span> coordinateSpans(const BasicLfr<S>& a) {
 
 double scaleOf(const Lfr& a) { return std::max({1e-300, a.A().norm(), a.B().norm(), a.C().norm()}); }
 
-// Which blocks are reduced: all of them (n-D), or the blocks of one parameter (1-D).
+// Which blocks are reduced: all of them (n-D), or the blocks of one parameter (1-D); never a full
+// block (T^-1 Delta T is no full block of the same norm bound unless T is unitary and Delta's own).
 struct Reduced {
     bool all;
     BlockLabel label;
-    bool operator()(const BlockLabel& l) const { return all || l == label; }
+    bool operator()(const BlockLabel& l) const { return (all || l == label) && l.scalar(); }
 };
 
 // The subspaces of the reduction: orthonormal bases whose rank the threshold decides (double), or
@@ -126,7 +127,13 @@ BasicLfr<S> structuredPart(const BasicLfr<S>& a, double tolerance, Reduced reduc
 
 // Fu(M, Delta) = Fu(M', Delta / c) with the block columns of A and C multiplied by c.
 Lfr rescaled(const Lfr& a, const ParameterScale& scale, bool inverse) {
-    Eigen::VectorXd c = a.deltaDiagonal(scale, 1.0);  // the fixed blocks keep their scale
+    // Each parameter's coordinates scaled as one (a full block's too), the fixed blocks not.
+    Eigen::VectorXd c(a.n());
+    Index k = 0;
+    for (const auto& b : a.blocks()) {
+        c.segment(k, b.size).setConstant(b.ofParameter() ? scale(b.param) : 1.0);
+        k += b.size;
+    }
     if (inverse) c = c.cwiseInverse();
     MatrixXd M = a.M();
     M.leftCols(a.n()) = M.leftCols(a.n()) * c.asDiagonal();
@@ -148,10 +155,12 @@ Lfr untilStable(const Lfr& original, const ParameterScale& scale, Step step) {
 
 Lfr balance(const Lfr& a) {
     const Index n = a.n();
+    const std::vector<BlockLabel> labels = coordinateLabels(a.blocks());
     MatrixXd M = a.M();
     for (int sweep = 0; sweep < 30; ++sweep) {
         bool changed = false;
         for (Index k = 0; k < n; ++k) {
+            if (!labels[k].scalar()) continue;  // a full block's coordinates are not scaled apart
             // Coordinate k scaled by s: column k of [A; C] times s, row k of [A B] divided by s.
             double column = 0, row = 0;
             for (Index i = 0; i < M.rows(); ++i)
@@ -252,6 +261,7 @@ MatrixXd squareRoot(const MatrixXd& X) {
 }  // namespace
 
 Lfr approximate(const Lfr& a, double tolerance, const ParameterScale& scale) {
+    if (a.hasFullBlocks()) throw InputError("the approximation (balanced truncation) does not apply to an LFR with a full block");
     Lfr exact = minimizeNd(a, cas::kRankTolerance, scale);
     Lfr x = rescaled(exact, scale, false);
     Eigen::EigenSolver<MatrixXd> spectrum(x.A());

@@ -40,11 +40,13 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
     auto close = [](double u, double v) {
         return std::abs(u - v) <= 1e-12 * std::max({1.0, std::abs(u), std::abs(v)});
     };
-    return x.kind == y.kind && close(x.min, y.min) && close(x.max, y.max) && close(x.nominal, y.nominal) &&
+    return x.kind == y.kind && x.size == y.size && close(x.min, y.min) && close(x.max, y.max) && close(x.nominal, y.nominal) &&
            x.normalization.has_value() == y.normalization.has_value();
 }
 
 std::string rangeText(const UncertainParameter& p) {
+    if (p.kind == BlockKind::Full)
+        return "a full block of size " + std::to_string(p.size) + " with norm at most " + cas::shortest(p.max);
     if (p.kind == BlockKind::Complex)
         return "complex, in the disc of radius " + cas::shortest((p.max - p.min) / 2) + " about " +
                cas::shortest(p.nominal);
@@ -100,6 +102,8 @@ ComplexParameterValue coordinates(const System& a, const ParameterValues& values
         if (k < 0) throw InputError("'" + name + "' is not a parameter of the system" + cas::didYouMean(name, names));
         if (!std::isfinite(value.real()) || !std::isfinite(value.imag()))
             throw InputError("the value of '" + name + "' is not a finite number");
+        if (a.parameters[k].kind == BlockKind::Full)
+            throw InputError("'" + name + "' is a full block: its value is a matrix, not a number");
         if (value.imag() != 0 && a.parameters[k].kind != BlockKind::Complex)
             throw InputError("'" + name + "' is a real parameter; its value " + cas::shortest(value.real()) + " + " +
                              cas::shortest(value.imag()) + "i is not real");
@@ -108,6 +112,29 @@ ComplexParameterValue coordinates(const System& a, const ParameterValues& values
     for (std::size_t k = 0; k < at.size(); ++k)
         if (const auto& map = a.parameters[k].normalization)
             at[k] = (at[k] - map->gamma) / (map->alpha - map->beta * at[k]);  // map.inverse, in complex numbers
+    return [at](int p) { return at.at(p); };
+}
+
+// Each full block's value (Delta / bound where normalized), 0 where none is given.
+FullBlockValue fullBlockValues(const System& a, const FullBlockValues& values) {
+    std::vector<Eigen::MatrixXcd> at;
+    std::vector<std::string> names;
+    for (const auto& p : a.parameters) {
+        at.push_back(Eigen::MatrixXcd::Zero(p.size, p.size));
+        if (p.kind == BlockKind::Full) names.push_back(p.name);
+    }
+    for (const auto& [name, value] : values) {
+        const int k = a.parameterIndex(name);
+        if (k < 0 || a.parameters[k].kind != BlockKind::Full)
+            throw InputError("'" + name + "' is not a full block of the system" + cas::didYouMean(name, names));
+        const auto& p = a.parameters[k];
+        if (value.rows() != p.size || value.cols() != p.size)
+            throw InputError("the value of the full block '" + name + "' must be " + std::to_string(p.size) + " x " +
+                             std::to_string(p.size) + ", not " + std::to_string(value.rows()) + " x " +
+                             std::to_string(value.cols()));
+        if (!value.allFinite()) throw InputError("the value of the full block '" + name + "' is not finite");
+        at[k] = p.normalization ? Eigen::MatrixXcd(value / p.normalization->alpha) : value;
+    }
     return [at](int p) { return at.at(p); };
 }
 
@@ -155,6 +182,22 @@ System uncertainComplex(const std::string& name, double nominal, double radius, 
               BlockKind::Complex}},
             {input},
             {output}};
+}
+
+System uncertainFull(const std::string& name, Index size, double bound, std::vector<std::string> inputs,
+                     std::vector<std::string> outputs) {
+    if (name.empty()) throw InputError("ultidyn: the block needs a name");
+    if (size < 1 || size > 100000) throw InputError("ultidyn '" + name + "': the size must be from 1 to 100000");
+    if (!(bound > 0 && std::isfinite(bound)))
+        throw InputError("ultidyn '" + name + "': the bound must be a positive number, not " + cas::shortest(bound));
+    // G = bound * Delta_n: z = u, y = bound * w.
+    MatrixXd M = MatrixXd::Zero(2 * size, 2 * size);
+    M.topRightCorner(size, size).setIdentity();
+    M.bottomLeftCorner(size, size) = bound * MatrixXd::Identity(size, size);
+    return {Lfr(std::move(M), {Block(BlockLabel::full(0), size)}, size, size),
+            {{name, 0.0, bound, 0.0, NormalizationMap{0, bound, 0}, BlockKind::Full, size}},
+            signalNames(std::move(inputs), "u", size, "input"),
+            signalNames(std::move(outputs), "y", size, "output")};
 }
 
 System series(const System& a, const System& b) {
@@ -280,6 +323,9 @@ System connect(const std::vector<System>& systems, const std::vector<std::string
 }
 
 System substitute(const System& a, const std::map<std::string, double>& values) {
+    for (const auto& [name, value] : values)
+        if (const int k = a.parameterIndex(name); k >= 0 && a.parameters[k].kind == BlockKind::Full)
+            throw InputError("usubs: the full block '" + name + "' is not fixed by a number");
     const auto coordinate = coordinates(a, ParameterValues(values.begin(), values.end()));
     std::vector<int> newIndex;
     std::vector<UncertainParameter> kept;
@@ -320,16 +366,25 @@ MuProblem muProblem(const System& a, std::optional<std::complex<double>> s) {
     return out;
 }
 
-Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values, std::optional<std::complex<double>> s) {
+Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values, std::optional<std::complex<double>> s,
+                          const FullBlockValues& fullValues) {
     const std::complex<double> inverseS = integratorValue(a.lfr, s);
+    const auto full = fullBlockValues(a, fullValues);
+    if (a.lfr.hasFullBlocks()) return evaluateWithFullBlocks(a.lfr, coordinates(a, values), inverseS, full);
     return evaluate(a.lfr, coordinates(a, values), inverseS);
 }
 
 std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
-                                                const ParameterValues& values) {
+                                                const ParameterValues& values, const FullBlockValues& fullValues) {
     const auto coordinate = coordinates(a, values);
-    const Evaluator evaluator(a.lfr);
+    const auto full = fullBlockValues(a, fullValues);
     std::vector<Eigen::MatrixXcd> response;
+    if (a.lfr.hasFullBlocks()) {
+        for (const auto& at : s)
+            response.push_back(evaluateWithFullBlocks(a.lfr, coordinate, integratorValue(a.lfr, at), full));
+        return response;
+    }
+    const Evaluator evaluator(a.lfr);
     for (const auto& at : s) response.push_back(evaluator.at(coordinate, integratorValue(a.lfr, at)));
     return response;
 }

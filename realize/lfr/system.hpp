@@ -19,13 +19,15 @@
 
 namespace lfrc::realize {
 
-// A real parameter in [min, max], or a complex one in the disc of radius (max - min) / 2 about its
-// (real) nominal; its blocks are of that kind.
+// A real parameter in [min, max], a complex one in the disc of radius (max - min) / 2 about its (real)
+// nominal, or a full complex block of `size` with ||Delta|| <= max (min 0, nominal 0); its blocks are
+// of that kind.
 struct UncertainParameter {
     std::string name;
     double min = -1, max = 1, nominal = 0;
     std::optional<NormalizationMap> normalization;  // set: the parameter's blocks hold t = map.inverse(value)
     BlockKind kind = BlockKind::Real;
+    Index size = 1;  // of each of a full parameter's blocks
 };
 
 struct System {
@@ -48,6 +50,11 @@ System gain(const MatrixXd& D, std::vector<std::string> inputs = {}, std::vector
 // (normalized: its block holds t). The nominal is real (a complex one would need a complex M).
 System uncertainComplex(const std::string& name, double nominal, double radius, const std::string& input = "u1",
                         const std::string& output = "y1");
+// RCT's ultidyn: a full complex block Delta (size x size, unmodelled dynamics) with ||Delta|| <= bound,
+// as a size x size system (normalized: its block holds Delta / bound). Two occurrences of it in a
+// system are two blocks of mu analysis (independent: an upper bound on the repeated one).
+System uncertainFull(const std::string& name, Index size, double bound = 1.0, std::vector<std::string> inputs = {},
+                     std::vector<std::string> outputs = {});
 
 // b after a (MATLAB's series(a, b) = b * a): a's outputs drive b's inputs.
 System series(const System& a, const System& b);
@@ -96,11 +103,14 @@ MuProblem muProblem(const System& a, std::optional<std::complex<double>> s = std
 // G at physical parameter values by name (missing ones at their nominal; a real parameter's value
 // real), and at s for a dynamic system (none for a static one): InputError otherwise, or for an
 // unknown name.
+// A full block's value is a matrix (fullValues; missing: 0, its nominal).
 using ParameterValues = std::map<std::string, std::complex<double>>;
+using FullBlockValues = std::map<std::string, Eigen::MatrixXcd>;
 Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values,
-                          std::optional<std::complex<double>> s = std::nullopt);
+                          std::optional<std::complex<double>> s = std::nullopt, const FullBlockValues& fullValues = {});
 // The frequency response at each s, the parameters as in evaluate.
 std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
-                                                const ParameterValues& values = {});
+                                                const ParameterValues& values = {},
+                                                const FullBlockValues& fullValues = {});
 
 }  // namespace lfrc::realize

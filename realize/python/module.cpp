@@ -140,6 +140,7 @@ py::list systemParameters(const realize::System& system) {
         d["normalized"] = p.normalization.has_value();
         d["kind"] = kindInfo(p.kind).word;
         if (p.kind == realize::BlockKind::Complex) d["radius"] = (p.max - p.min) / 2;
+        if (p.kind == realize::BlockKind::Full) d["size"] = p.size;
         out.append(d);
     }
     return out;
@@ -147,13 +148,13 @@ py::list systemParameters(const realize::System& system) {
 
 bool hasComplexParameter(const realize::System& system) {
     return std::any_of(system.parameters.begin(), system.parameters.end(),
-                       [](const auto& p) { return p.kind == realize::BlockKind::Complex; });
+                       [](const auto& p) { return p.kind != realize::BlockKind::Real; });
 }
 
 // G at a point: real for a static system of real parameters, complex otherwise.
 py::object systemValue(const realize::System& system, const realize::ParameterValues& at,
-                       std::optional<std::complex<double>> s) {
-    const Eigen::MatrixXcd G = realize::evaluate(system, at, s);
+                       std::optional<std::complex<double>> s, const realize::FullBlockValues& full) {
+    const Eigen::MatrixXcd G = realize::evaluate(system, at, s, full);
     if (system.dynamic() || hasComplexParameter(system)) return py::cast(G);
     return py::cast(Eigen::MatrixXd(G.real()));
 }
@@ -368,13 +369,14 @@ PYBIND11_MODULE(lfrc, m) {
         .def_readonly("inputs", &realize::System::inputs)
         .def_readonly("outputs", &realize::System::outputs)
         .def("evaluate", &systemValue, py::arg("at") = realize::ParameterValues{}, py::arg("s") = py::none(),
-             "G at physical parameter values by name (missing: nominal; a complex parameter's may be complex) and, "
-             "for a dynamic system, at s")
+             py::arg("full") = realize::FullBlockValues{},
+             "G at physical parameter values by name (missing: nominal; a complex parameter's may be complex), "
+             "for a dynamic system at s, and with each full block (ultidyn) the matrix full[name] (missing: 0)")
         .def(
             "freqresp",
             [](const realize::System& x, const std::vector<std::complex<double>>& s,
-               const realize::ParameterValues& at) {
-                const auto response = realize::frequencyResponse(x, s, at);
+               const realize::ParameterValues& at, const realize::FullBlockValues& full) {
+                const auto response = realize::frequencyResponse(x, s, at, full);
                 py::array_t<std::complex<double>> out({static_cast<py::ssize_t>(response.size()),
                                                        static_cast<py::ssize_t>(x.lfr.rows()),
                                                        static_cast<py::ssize_t>(x.lfr.cols())});
@@ -385,7 +387,7 @@ PYBIND11_MODULE(lfrc, m) {
                             view(static_cast<py::ssize_t>(k), i, j) = response[k](i, j);
                 return out;
             },
-            py::arg("s"), py::arg("at") = realize::ParameterValues{},
+            py::arg("s"), py::arg("at") = realize::ParameterValues{}, py::arg("full") = realize::FullBlockValues{},
             "G at each s (an array of len(s) x outputs x inputs), the parameters as in evaluate")
         .def(
             "mussv",
@@ -397,7 +399,7 @@ PYBIND11_MODULE(lfrc, m) {
             py::arg("s") = py::none(),
             "the hand-off to mu analysis: (N, blk, names): N is M with 1/s closed at s (dynamic systems) and the "
             "constant block at 1, G = Fu(N, Delta) over the parameter blocks; blk mussv's rows ([-r 0] real "
-            "repeated, [r 0] complex repeated); the system must be normalized")
+            "repeated, [r 0] complex repeated, [r r] full); the system must be normalized")
         .def("minimal", &realize::minimal, py::arg("tolerance") = cas::kRankTolerance,
              "the n-D reduction of the LFR (after an interconnection)")
         .def(
@@ -423,6 +425,16 @@ PYBIND11_MODULE(lfrc, m) {
     m.def("ucomplex", &realize::uncertainComplex, py::arg("name"), py::arg("nominal"), py::arg("radius"),
           py::arg("input") = "u1", py::arg("output") = "y1",
           "RCT's ucomplex: the complex parameter nominal + radius t, |t| <= 1, as a 1 x 1 system (normalized)");
+    m.def(
+        "ultidyn",
+        [](const std::string& name, Eigen::Index size, double bound, std::vector<std::string> inputs,
+           std::vector<std::string> outputs) {
+            return realize::uncertainFull(name, size, bound, std::move(inputs), std::move(outputs));
+        },
+        py::arg("name"), py::arg("size") = 1, py::arg("bound") = 1.0, py::arg("inputs") = std::vector<std::string>{},
+        py::arg("outputs") = std::vector<std::string>{},
+        "RCT's ultidyn: a full complex block Delta (size x size, unmodelled dynamics), ||Delta|| <= bound, as a "
+        "system (normalized); evaluate it with full={name: matrix}");
     m.def(
         "gain",
         [](const Eigen::MatrixXd& D, std::vector<std::string> inputs, std::vector<std::string> outputs) {

@@ -134,8 +134,27 @@ def keywords(r, names):
     return {name: anything(r) if r.random() < 0.15 else value() for name, value in names.items()}
 
 
+def sane_system(r):
+    """A realized mass-spring-damper (matrices or descriptor), the start of the System algebra."""
+    model = lfrc.Model("msd")
+    model.add_parameter("m", "0.8", "1.2")
+    model.add_parameter("c", "0.1", "0.3")
+    model.add_parameter("k", 1, 3)
+    if r.random() < 0.5:
+        model.set_matrix([["0", "1", "0"], ["-k/m", "-c/m", "1/m"], ["1", "0", "0"]])
+    else:
+        model.set_system(E=[["1", "0"], ["0", "m"]], A=[["0", "1"], ["-k", "-c"]], B=[["0"], ["1"]],
+                         C=[["1", "0"]], D=[["0"]])
+    return lfrc.realize(model, method=r.choice(["none", "etd"]), normalize=r.random() < 0.5, samples=5).system()
+
+
 def one_call(r, model, path):
-    op = r.randrange(8)
+    op = r.randrange(9)
+    if op == 8:
+        G = sane_system(r)
+        for _ in range(r.randint(1, 3)):
+            systems(r, G, r.choice([{}, {"m": 0.9, "k": 2.5}, {"m": math.nan}, {"zz": 1.0}, {"c": 1e300}]))
+        return
     if op == 0:
         kw = keywords(r, {"method": lambda: r.choice(METHODS), "normalize": lambda: r.random() < 0.5,
                           "reduce": lambda: r.choice(REDUCTIONS), "tryhard": lambda: r.random() < 0.1,
@@ -192,10 +211,16 @@ def systems(r, G, at):
     gain = lambda p, m: lfrc.gain(np.array([[entry() for _ in range(m)] for _ in range(p)]).reshape(p, m))
     shape = lambda p, m: r.choice([(p, m), (p, m), (m, p), (p + 1, m), (0, m)])
     if r.random() < 0.2:  # a complex parameter in the loop, at hostile values and ranges
-        d = lfrc.ucomplex(r.choice(["d", "m", ""]), r.choice([0.0, 2.0, math.nan, -1e300]),
-                          r.choice([0.5, 0.0, -1.0, math.inf, 1e-300]))
+        d = lfrc.ucomplex(r.choice(["d", "d", "d", "m", ""]), r.choice([2.0, 2.0, 0.0, math.nan, -1e300]),
+                          r.choice([0.5, 0.5, 0.5, 0.0, -1.0, math.inf, 1e-300]))
         G = lfrc.feedback(G, lfrc.series(lfrc.gain(np.ones((1, rows))), lfrc.series(d, lfrc.gain(np.ones((cols, 1))))))
         at = dict(at, d=r.choice([2.1 - 0.3j, math.nan * 1j, 1e300 + 1e300j, 0]))
+    if r.random() < 0.2:  # a full block (ultidyn) on the inputs, evaluated at hostile matrices
+        n = r.choice([cols, cols, cols, 1, 0, -1])
+        D = lfrc.ultidyn(r.choice(["D", "D", "D", "m", "d"]), n, r.choice([1.0, 1.0, 0.5, 0.0, math.nan, 1e300]))
+        G = G * (lfrc.gain(np.eye(cols)) + D) if r.random() < 0.7 else G * D
+        value = r.choice([np.eye(cols) * 0.3j, np.full((cols, cols), math.nan), np.eye(cols + 1), 1.0])
+        G.evaluate(at, s=r.choice([1j, None]), full={"D": value})
     op = r.randrange(9)
     if op == 0:
         x = lfrc.series(G, gain(*shape(r.choice([1, rows]), rows)))

@@ -98,6 +98,23 @@ class SystemTest(unittest.TestCase):
         with self.assertRaisesRegex(lfrc.InputError, "radius must be a positive number"):
             lfrc.ucomplex("e", 1.0, -1.0)
 
+    def test_full_block_in_the_loop_and_mussv(self):
+        D = lfrc.ultidyn("D", size=2, bound=0.5)
+        self.assertEqual(D.blocks, [{"name": "D", "kind": "full", "size": 2}])
+        K = np.array([[1.0, 0.3], [-0.2, 0.8]])
+        loop = lfrc.feedback(lfrc.gain(K) * (lfrc.gain(np.eye(2)) + D), lfrc.gain(np.eye(2))).minimal()
+        self.assertEqual(loop.order, 2)
+        delta = np.array([[0.3 + 0.1j, -0.2], [0.25j, 0.1]])
+        open_loop = K @ (np.eye(2) + delta)
+        np.testing.assert_allclose(loop.evaluate(full={"D": delta}), np.linalg.solve(np.eye(2) + open_loop, open_loop),
+                                   atol=1e-12)
+        N, blk, names = loop.mussv()
+        np.testing.assert_array_equal(blk, [[2, 2]])  # mussv's full block
+        with self.assertRaisesRegex(lfrc.InputError, "must be 2 x 2"):
+            loop.evaluate(full={"D": np.eye(3)})
+        with self.assertRaisesRegex(lfrc.InputError, "not a full block"):
+            loop.evaluate(full={"E": np.eye(2)})
+
     @staticmethod
     def descriptor_model():
         model = lfrc.Model("msd_system")
