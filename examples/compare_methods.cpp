@@ -28,8 +28,8 @@ int main() {
         options.minimize = "nd";
         const auto result = lfrc::realize::realizeModel(model, options);
         std::cout << method << ": order " << result.unminimized.order() << ", minimized " << result.lfr.order()
-                  << " {a " << result.lfr.parameterSize(0) << ", b " << result.lfr.parameterSize(1) << "}, max relative error "
-                  << result.check.maxRelativeError << "\n";
+                  << " {a " << result.lfr.parameterSize(0) << ", b " << result.lfr.parameterSize(1)
+                  << "}, max relative error " << result.check.maxRelativeError << "\n";
         verified = verified && result.check.maxRelativeError < 1e-9;
     }
     return verified ? 0 : 1;

@@ -16,7 +16,8 @@ int main() {
     const double expected[] = {values[0] + 1 / values[1], values[0] * values[1]};
     const double error = std::max(std::abs(G(0, 0) - expected[0]), std::abs(G(0, 1) - expected[1]));
 
-    std::cout << "order " << g.order() << " {d0 " << g.parameterSize(0) << ", d1 " << g.parameterSize(1) << "}, constant block "
-              << g.constantSize() << ", G = [" << G(0, 0) << ", " << G(0, 1) << "], error " << error << "\n";
+    std::cout << "order " << g.order() << " {d0 " << g.parameterSize(0) << ", d1 " << g.parameterSize(1)
+              << "}, constant block " << g.constantSize() << ", G = [" << G(0, 0) << ", " << G(0, 1) << "], error "
+              << error << "\n";
     return error < 1e-12 ? 0 : 1;
 }

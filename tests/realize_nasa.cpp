@@ -131,9 +131,7 @@ TEST_CASE("nasa: Laurent entries through reciprocals, rational matrices through 
     const NumericalRealization r = nasaRealization(laurent, {a, b}, {{}, {2.0, 1.0}, cas::kSvdTolerance});
     CHECK(r.lfr.order() <= 7);  // the order metric of `none`: a + 1/a 2, a^-2 b 3, b^2 2
     CHECK(r.note.find("maxtest") != std::string::npos);
-    auto at = [](const Lfr& l, double av, double bv) {
-        return evaluate(l, [&](int p) { return p == 0 ? av : bv; });
-    };
+    auto at = [](const Lfr& l, double av, double bv) { return evaluate(l, [&](int p) { return p == 0 ? av : bv; }); };
     const MatrixXd G = at(r.lfr, 1.5, -0.5);
     CHECK(std::abs(G(0, 0) - (1.5 + 1 / 1.5)) <= 1e-12);
     CHECK(std::abs(G(1, 0) - (-0.5 / 2.25)) <= 1e-12);

@@ -34,7 +34,9 @@ TEST_CASE("an integrator block is kept by normalization", "[realize][normalize]"
     CHECK(n.integratorSize() == 1);
     CHECK(n.constantSize() == 0);
     auto value = [&](double s, double t) {
-        return evaluate(n, [&](int) { return t; }, 1 / s)(0, 0).real();
+        return evaluate(
+                   n, [&](int) { return t; }, 1 / s)(0, 0)
+            .real();
     };
     double d = maps[0](0.4);
     CHECK(value(3.0, 0.4) == Approx((d + 1 / d) / 3.0));
@@ -43,7 +45,8 @@ TEST_CASE("an integrator block is kept by normalization", "[realize][normalize]"
 TEST_CASE("evaluation at physical values takes s itself, and only where the LFR has an integrator",
           "[realize][normalize]") {
     // (d + 1/d) / s, normalized: at d = 2.2 and s = 3 + 1i.
-    const Lfr a = mergeBlocks(multiply(elementary(BlockLabel::integrator()), add(elementary(0), inverse(elementary(0)))));
+    const Lfr a =
+        mergeBlocks(multiply(elementary(BlockLabel::integrator()), add(elementary(0), inverse(elementary(0)))));
     const std::vector<NormalizationMap> maps{{2.0, 0.5, 0.0}};
     const Lfr n = normalize(a, maps);
     const std::complex<double> s(3.0, 1.0);

@@ -263,7 +263,8 @@ TEST_CASE("a full complex block (ultidyn): not reduced, blk [r r], evaluated wit
     const System twice = D * D;
     REQUIRE(twice.lfr.blocks().size() == 2);
     CHECK(muProblem(twice).blk == (Eigen::MatrixXi(2, 2) << 2, 2, 2, 2).finished());
-    CHECK((evaluate(twice, {}, std::nullopt, {{"D", delta}}) - delta * delta).norm() < 1e-12);  // Delta itself, of norm <= 0.5
+    CHECK((evaluate(twice, {}, std::nullopt, {{"D", delta}}) - delta * delta).norm() <
+          1e-12);  // Delta itself, of norm <= 0.5
     CHECK(minimal(twice).order() == 4);
     CHECK_THROWS_WITH(evaluate(loop, {{"D", 0.1}}), Catch::Contains("is a full block"));
     CHECK_THROWS_WITH(evaluate(loop, {}, std::nullopt, {{"D", Eigen::MatrixXcd::Zero(3, 3)}}),

@@ -165,7 +165,9 @@ struct GridWalk {
             const Rational v = t;
             ExactLfr rest;
             try {
-                rest = closeBlocks(lfr, [&](const BlockLabel& label) { return label.isOf(param) ? std::optional<Rational>(v) : std::nullopt; });
+                rest = closeBlocks(lfr, [&](const BlockLabel& label) {
+                    return label.isOf(param) ? std::optional<Rational>(v) : std::nullopt;
+                });
             } catch (const NumericalError&) {
                 return Outcome::Singular;
             }
@@ -205,9 +207,8 @@ Proof proveEqual(const ExactLfr& given, const GiNaC::matrix& expected, const std
     const auto start = std::chrono::steady_clock::now();
     LFRC_ASSERT(given.rows() == expected.rows() && given.cols() == expected.cols(), "the LFR has the model's size");
     LFRC_ASSERT(!parameters.empty() || given.integratorSize() == 0, "1/s has a symbol");
-    const ExactLfr lfr = given.integratorSize() > 0
-                             ? integratorAsParameter(given, static_cast<int>(parameters.size()) - 1)
-                             : given;
+    const ExactLfr lfr =
+        given.integratorSize() > 0 ? integratorAsParameter(given, static_cast<int>(parameters.size()) - 1) : given;
     Proof proof;
     proof.largestBits = cas::largestBits(lfr.M());
     const std::vector<long> bounds = degreeBounds(lfr, expected, parameters);

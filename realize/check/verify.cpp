@@ -142,8 +142,7 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
         result.failure = "M has entries that are not finite (the model's numbers exceed double precision)";
         return check;
     }
-    check.set =
-        samplePoints(model, reference, normalized, lfr.integratorSize() > 0, options.samples, options.seed);
+    check.set = samplePoints(model, reference, normalized, lfr.integratorSize() > 0, options.samples, options.seed);
     result.replaced = check.set.replaced;
     const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
                              : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples

@@ -28,8 +28,7 @@ std::string blocksText(const cas::Model& model, const std::vector<long>& sizes, 
 
 std::string blocksText(const cas::Model& model, const Lfr& lfr) {
     std::string out = blocksText(model, parameterBlockSizes(model, lfr));
-    if (lfr.integratorSize() > 0)
-        out += " + integrator block 1/s of size " + std::to_string(lfr.integratorSize());
+    if (lfr.integratorSize() > 0) out += " + integrator block 1/s of size " + std::to_string(lfr.integratorSize());
     if (lfr.constantSize() > 0) out += " + constant block 1 of size " + std::to_string(lfr.constantSize());
     return out;
 }

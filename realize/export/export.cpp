@@ -22,9 +22,8 @@ ExportedLfr exportedLfr(const cas::Model& model, const Lfr& lfr, bool normalized
         const auto& p = model.parameters()[i];
         out.parameters.push_back({p.name, p.min.to_double(), p.max.to_double(), p.nominal.to_double(), maps[i]});
     }
-    out.samples = samplePoints(model, modelReference(model), normalized, lfr.integratorSize() > 0, samples,
-                               verify.seed)
-                      .points;
+    out.samples =
+        samplePoints(model, modelReference(model), normalized, lfr.integratorSize() > 0, samples, verify.seed).points;
     return out;
 }
 

@@ -88,16 +88,16 @@ std::vector<Variable> matVariables(const ExportedLfr& e) {
                                 : p.map.beta;
     };
     variables.push_back(matrix("blk", mussvBlocks(blocks).cast<double>()));
-    variables.push_back(structArray("blocks",
-                                    {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
-                                    blocks.size(), [&](const std::string& f, std::size_t i) {
-                                        const Block& b = blocks[i];
-                                        if (f == "name") return text(nullptr, e.blockNames[i]);
-                                        if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
-                                        if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
-                                        if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
-                                        return scalar(nullptr, parameterValue(f, b.param));
-                                    }));
+    variables.push_back(
+        structArray("blocks", {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
+                    blocks.size(), [&](const std::string& f, std::size_t i) {
+                        const Block& b = blocks[i];
+                        if (f == "name") return text(nullptr, e.blockNames[i]);
+                        if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
+                        if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
+                        if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
+                        return scalar(nullptr, parameterValue(f, b.param));
+                    }));
     variables.push_back(structArray("parameters", {"name", "min", "max", "nominal", "gamma", "alpha", "beta"},
                                     e.parameters.size(), [&](const std::string& f, std::size_t i) {
                                         if (f == "name") return text(nullptr, e.parameters[i].name);

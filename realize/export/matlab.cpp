@@ -51,9 +51,9 @@ std::string cellOf(const std::vector<T>& items, Show show) {
 std::string toolboxBlock(const ExportedLfr& e, const Block& b, const std::string& parameterObject) {
     const std::string size = std::to_string(b.size);
     switch (b.kind) {
-    case BlockKind::Constant: return "eye(" + size + ")";
-    case BlockKind::Integrator: return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
-    case BlockKind::Real: break;
+        case BlockKind::Constant: return "eye(" + size + ")";
+        case BlockKind::Integrator: return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
+        case BlockKind::Real: break;
     }
     const std::string p = parameterObject + "{" + std::to_string(b.param + 1) + "}";
     if (!e.normalized) return p + " * eye(" + size + ")";

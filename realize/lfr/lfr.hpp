@@ -80,11 +80,11 @@ struct Block : BlockLabel {
 template <class S, class ParameterValue>
 S blockValue(const BlockLabel& label, const ParameterValue& parameterValue, const S& inverseS) {
     switch (label.kind) {
-    case BlockKind::Integrator: return inverseS;
-    case BlockKind::Constant: return S(1);
-    case BlockKind::Real:
-    case BlockKind::Complex: return S(parameterValue(label.param));
-    case BlockKind::Full: break;  // a matrix, not a value per coordinate: evaluateWithDelta
+        case BlockKind::Integrator: return inverseS;
+        case BlockKind::Constant: return S(1);
+        case BlockKind::Real:
+        case BlockKind::Complex: return S(parameterValue(label.param));
+        case BlockKind::Full: break;  // a matrix, not a value per coordinate: evaluateWithDelta
     }
     LFRC_ASSERT(false, "a full block is evaluated with its matrix");
     return S(0);

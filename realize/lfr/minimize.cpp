@@ -182,7 +182,9 @@ Lfr balance(const Lfr& a) {
 double unitScale(int) { return 1.0; }
 
 Lfr minimizeNd(const Lfr& a, double tolerance, const ParameterScale& scale) {
-    return untilStable(a, scale, [&](const Lfr& x) { return structuredPart(balance(x), tolerance, Reduced{true, {}}); });
+    return untilStable(a, scale, [&](const Lfr& x) {
+        return structuredPart(balance(x), tolerance, Reduced{true, {}});
+    });
 }
 
 ExactLfr minimizeNd(const ExactLfr& a) {
@@ -199,8 +201,9 @@ Lfr minimizeNdChecked(const Lfr& a, const std::vector<std::pair<double, double>>
     Lfr reduced = minimizeNd(a, cas::kRankTolerance, scale);
     if (reduced.order() == a.order()) return reduced;
     for (const auto& b : a.blocks())
-        if (b.ofParameter() && b.param >= static_cast<int>(box.size())) return reduced;  // a parameter outside the box: not checked
-    const std::complex<double> inverseS(0.5, 0.5);                    // an integrator block: one s off both axes
+        if (b.ofParameter() && b.param >= static_cast<int>(box.size()))
+            return reduced;                         // a parameter outside the box: not checked
+    const std::complex<double> inverseS(0.5, 0.5);  // an integrator block: one s off both axes
     std::mt19937_64 gen(1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int sample = 0; sample < samples; ++sample) {
@@ -261,7 +264,8 @@ MatrixXd squareRoot(const MatrixXd& X) {
 }  // namespace
 
 Lfr approximate(const Lfr& a, double tolerance, const ParameterScale& scale) {
-    if (a.hasFullBlocks()) throw InputError("the approximation (balanced truncation) does not apply to an LFR with a full block");
+    if (a.hasFullBlocks())
+        throw InputError("the approximation (balanced truncation) does not apply to an LFR with a full block");
     Lfr exact = minimizeNd(a, cas::kRankTolerance, scale);
     Lfr x = rescaled(exact, scale, false);
     Eigen::EigenSolver<MatrixXd> spectrum(x.A());
