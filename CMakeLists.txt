@@ -190,7 +190,7 @@ if(LFRC_TESTS)
   endforeach()
   # Python's unittest: the module against the command line; the exports read by SciPy and run by Octave.
   if(pybind11_FOUND)
-    foreach(suite module system exports fuzz)
+    foreach(suite module system exports interconnection fuzz)
       add_test(NAME python_${suite} COMMAND ${Python_EXECUTABLE} -m unittest -v test_${suite}
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
       set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT

@@ -11,6 +11,7 @@
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/expression.hpp"
 #include "lfrc/cas/format.hpp"
+#include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/nonlinear.hpp"
 #include "lfrc/cas/poles.hpp"
 #include "lfrc/cas/suggest.hpp"
@@ -755,7 +756,9 @@ Model readModelText(const std::string& text, const std::string& origin, const Re
     }
 }
 
-Model readModelFile(const std::string& path, const ReadOptions& options) {
+namespace {
+
+std::string modelFileText(const std::string& path) {
     std::error_code error;
     if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a model file");
     const auto size = std::filesystem::file_size(path, error);
@@ -766,7 +769,170 @@ Model readModelFile(const std::string& path, const ReadOptions& options) {
     if (!in) throw InputError(path + ": cannot open the file (does it exist?)");
     std::stringstream buffer;
     buffer << in.rdbuf();
-    return readModelText(buffer.str(), path, options);
+    return buffer.str();
+}
+
+// --- Interconnection files (cas/interconnection.hpp) ---
+
+const std::vector<std::string> kInterconnectionKeys{"name",       "source", "format", "uncertainties",
+                                                    "subsystems", "inputs", "outputs"};
+const std::vector<std::string> kUncertaintyKeys{"name", "kind", "nominal", "radius", "size", "bound"};
+const std::vector<std::string> kSubsystemKeys{"name", "model", "gain", "uncertainty", "inputs", "outputs"};
+
+std::string nameOf(const Json& j, const std::string& where) {
+    if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty())
+        throw InputError(where + " needs a \"name\" (a string)");
+    return j["name"].get<std::string>();
+}
+
+std::vector<std::string> signalList(const Json& j, const std::string& key, const std::string& where) {
+    if (!j.contains(key)) throw InputError(where + ": '" + key + "' is missing (a list of signal names)");
+    const Json& list = j[key];
+    if (!list.is_array()) throw InputError(where + ": '" + key + "' must be a list of signal names");
+    std::vector<std::string> names;
+    for (const auto& name : list) {
+        if (!name.is_string() || name.get<std::string>().empty())
+            throw InputError(where + ": '" + key + "' holds " + name.dump().substr(0, 40) + ", not a signal name");
+        names.push_back(name.get<std::string>());
+    }
+    return names;
+}
+
+double finiteNumber(const Json& j, const std::string& key, const std::string& where, std::optional<double> fallback) {
+    if (!j.contains(key)) {
+        if (fallback) return *fallback;
+        throw InputError(where + ": '" + key + "' is missing");
+    }
+    if (!j[key].is_number() || !std::isfinite(j[key].get<double>()))
+        throw InputError(where + ": '" + key + "' must be a finite number, not " + j[key].dump().substr(0, 40));
+    return j[key].get<double>();
+}
+
+UncertaintyDeclaration readUncertainty(const Json& j) {
+    if (!j.is_object()) throw InputError("an uncertainty must be an object, not " + j.dump().substr(0, 40));
+    UncertaintyDeclaration u;
+    u.name = nameOf(j, "an uncertainty");
+    const std::string where = "uncertainty '" + u.name + "'";
+    checkKeys(j, kUncertaintyKeys, where);
+    u.kind = j.value("kind", std::string());
+    if (u.kind == "complex") {
+        u.nominal = finiteNumber(j, "nominal", where, std::nullopt);
+        u.radius = finiteNumber(j, "radius", where, std::nullopt);
+        if (!(u.radius > 0)) throw InputError(where + ": 'radius' must be positive");
+    } else if (u.kind == "full") {
+        if (!j.contains("size") || !j["size"].is_number_integer() || j["size"].get<long long>() < 1 ||
+            j["size"].get<long long>() > 1000)
+            throw InputError(where + ": 'size' must be an integer from 1 to 1000");
+        u.size = static_cast<long>(j["size"].get<long long>());
+        u.bound = finiteNumber(j, "bound", where, 1.0);
+        if (!(u.bound > 0)) throw InputError(where + ": 'bound' must be positive");
+    } else {
+        throw InputError(where +
+                         ": 'kind' must be \"complex\" or \"full\" (real parameters belong to the models), not " +
+                         (j.contains("kind") ? j["kind"].dump().substr(0, 40) : std::string("missing")));
+    }
+    return u;
+}
+
+Subsystem readSubsystem(const Json& j, const Interconnection& whole) {
+    if (!j.is_object()) throw InputError("a subsystem must be an object, not " + j.dump().substr(0, 40));
+    Subsystem part;
+    part.name = nameOf(j, "a subsystem");
+    const std::string where = "subsystem '" + part.name + "'";
+    checkKeys(j, kSubsystemKeys, where);
+    if (int(j.contains("model")) + int(j.contains("gain")) + int(j.contains("uncertainty")) != 1)
+        throw InputError(where + " needs exactly one of 'model', 'gain' and 'uncertainty'");
+    try {
+        if (j.contains("model") && j["model"].is_string()) {
+            // Relative to the interconnection file's folder.
+            const std::filesystem::path file = j["model"].get<std::string>();
+            const std::filesystem::path folder = std::filesystem::path(whole.origin).parent_path();
+            part.model = readModelFile((file.is_absolute() ? file : folder / file).string());
+        } else if (j.contains("model")) {
+            part.model = readModelObject(j["model"], whole.origin, {});
+        } else if (j.contains("gain")) {
+            Model gain(part.name);
+            gain.setMatrix(stringMatrix(j["gain"], "gain"));
+            part.model = std::move(gain);
+        } else {
+            if (!j["uncertainty"].is_string()) throw InputError("'uncertainty' must be the name of one");
+            part.uncertainty = j["uncertainty"].get<std::string>();
+            std::vector<std::string> declared;
+            for (const auto& u : whole.uncertainties) declared.push_back(u.name);
+            if (std::find(declared.begin(), declared.end(), part.uncertainty) == declared.end())
+                throw InputError("'" + part.uncertainty + "' is not a declared uncertainty" +
+                                 didYouMean(part.uncertainty, declared));
+        }
+    } catch (const Error& e) {
+        throw InputError(where + ": " + e.what());
+    }
+    part.inputs = signalList(j, "inputs", where);
+    part.outputs = signalList(j, "outputs", where);
+    return part;
+}
+
+Interconnection readInterconnectionObject(const Json& j, const std::string& origin) {
+    checkKeys(j, kInterconnectionKeys, "the interconnection");
+    Interconnection out;
+    out.origin = origin;
+    out.name = j.value("name", std::string("interconnection"));
+    if (j.contains("format") && j["format"] != 3)
+        throw InputError("'format' is 3 for an interconnection, not " + j["format"].dump().substr(0, 40));
+    if (j.contains("uncertainties")) {
+        if (!j["uncertainties"].is_array()) throw InputError("'uncertainties' must be a list");
+        for (const auto& u : j["uncertainties"]) {
+            out.uncertainties.push_back(readUncertainty(u));
+            for (std::size_t k = 0; k + 1 < out.uncertainties.size(); ++k)
+                if (out.uncertainties[k].name == out.uncertainties.back().name)
+                    throw InputError("two uncertainties are named '" + out.uncertainties.back().name + "'");
+        }
+    }
+    if (!j["subsystems"].is_array() || j["subsystems"].empty())
+        throw InputError("'subsystems' must be a non-empty list");
+    for (const auto& part : j["subsystems"]) {
+        out.subsystems.push_back(readSubsystem(part, out));
+        for (std::size_t k = 0; k + 1 < out.subsystems.size(); ++k)
+            if (out.subsystems[k].name == out.subsystems.back().name)
+                throw InputError("two subsystems are named '" + out.subsystems.back().name + "'");
+    }
+    out.inputs = signalList(j, "inputs", "the interconnection");
+    out.outputs = signalList(j, "outputs", "the interconnection");
+    return out;
+}
+
+// Errors of a file start with its name.
+template <class Read>
+auto withOrigin(const std::string& origin, Read read) {
+    try {
+        return read();
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        if (what.rfind(origin + ":", 0) == 0) throw;
+        throw InputError(origin + ": " + what);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(origin + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+Model readModelFile(const std::string& path, const ReadOptions& options) {
+    return readModelText(modelFileText(path), path, options);
+}
+
+std::variant<Model, Interconnection> readModelOrInterconnection(const std::string& path, const ReadOptions& options) {
+    const std::string text = modelFileText(path);
+    const Json j = parseJson(text, path);
+    if (!j.is_object() || !j.contains("subsystems")) return readModelText(text, path, options);
+    if (!options.substitute.empty() || !options.expand.empty())
+        throw InputError(path + ": an interconnection takes no --substitute or --expand (give them in its models)");
+    return withOrigin(path, [&] { return readInterconnectionObject(j, path); });
+}
+
+Interconnection readInterconnectionFile(const std::string& path, const ReadOptions& options) {
+    auto read = readModelOrInterconnection(path, options);
+    if (auto* x = std::get_if<Interconnection>(&read)) return std::move(*x);
+    throw InputError(path + ": not an interconnection (it names no 'subsystems')");
 }
 
 double Parameter::magnitude() const { return std::max({std::abs(min.to_double()), std::abs(max.to_double()), 1e-300}); }

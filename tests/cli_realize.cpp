@@ -226,3 +226,24 @@ TEST_CASE("realize --exact prints M in rationals and the proof; refuses what it 
     CHECK(numerical.status == 1);
     CHECK_THAT(numerical.output, Catch::Contains("nasa is a numerical method"));
 }
+
+TEST_CASE("realize of an interconnection file: the connected system, its check, JSON out", "[cli][interconnection]") {
+    const std::string loop = std::string(LFRC_EXAMPLES) + "/systems/uncertain_loop.json";
+    const Run text = program("realize " + loop + " --normalize --no-timing");
+    CHECK(text.status == 0);
+    CHECK_THAT(text.output,
+               Catch::Contains("order     6  {m 1, c 1, k 1, d 1 (complex), D 2 (full)} + integrator block "
+                               "1/s of size 2"));
+    CHECK_THAT(text.output, Catch::Contains("check     200 points (100 at s = j omega)"));
+    CHECK_THAT(text.output, Catch::Contains("verified"));
+    const Run json = program("realize " + loop + " --json --no-timing");
+    CHECK(json.status == 0);
+    CHECK_THAT(json.output, Catch::Contains("\"connected_order\": 6"));
+    CHECK_THAT(json.output, Catch::Contains("\"kind\": \"full\""));
+    const Run m = program("realize " + loop + " -o /tmp/lfrc_loop.m");
+    CHECK(m.status == 1);
+    CHECK_THAT(m.output, Catch::Contains("written as JSON (.json) only"));
+    const Run tree = program("realize " + loop + " --tree /tmp/lfrc_loop.svg");
+    CHECK(tree.status == 1);
+    CHECK_THAT(tree.output, Catch::Contains("takes no --tree"));
+}

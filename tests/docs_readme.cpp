@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/realize/driver/methods.hpp"
 #include "tests/support.hpp"
@@ -76,12 +77,27 @@ TEST_CASE("the README's C++ is the code of the examples", "[docs]") {
     }
 }
 
-TEST_CASE("the README's model is a model", "[docs]") {
+TEST_CASE("the README's model is a model, its interconnection the worked example", "[docs]") {
     const auto blocks = fencedBlocks(readme(), "json");
-    REQUIRE(blocks.size() == 1);
+    REQUIRE(blocks.size() == 2);
     const auto model = lfrc::cas::readModelText(blocks[0], "README");
     CHECK(model.parameters().size() == 2);
     CHECK(model.matrix().rows() == 2);
+    // Beside the example's plant, the README's interconnection reads as the example file does.
+    const std::string path = std::string(LFRC_EXAMPLES) + "/systems/.readme_interconnection.json";
+    std::ofstream(path) << blocks[1];
+    const auto readme = lfrc::cas::readInterconnectionFile(path);
+    std::filesystem::remove(path);
+    const auto example =
+        lfrc::cas::readInterconnectionFile(std::string(LFRC_EXAMPLES) + "/systems/uncertain_loop.json");
+    CHECK(readme.name == example.name);
+    REQUIRE(readme.subsystems.size() == example.subsystems.size());
+    for (std::size_t k = 0; k < readme.subsystems.size(); ++k) {
+        CHECK(readme.subsystems[k].name == example.subsystems[k].name);
+        CHECK(readme.subsystems[k].inputs == example.subsystems[k].inputs);
+        CHECK(readme.subsystems[k].outputs == example.subsystems[k].outputs);
+    }
+    CHECK(readme.uncertainties.size() == example.uncertainties.size());
 }
 
 TEST_CASE("the README's exit statuses are the program's", "[docs]") {

@@ -12,6 +12,7 @@
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/format.hpp"
+#include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/cas/suggest.hpp"
 #include "lfrc/cas/workers.hpp"
@@ -326,8 +327,39 @@ void prepare(RealizeCommand& c) {
     realize::checkDistinctOutputs(outputPaths(c.output, {{"--tree", c.tree}}));
 }
 
+// `lfrc realize` of an interconnection file: its parts realized by the options, connected,
+// minimized and checked; JSON is its only file format yet.
+int runInterconnection(const RealizeCommand& c, const cas::Interconnection& x) {
+    if (!c.tree.empty() || c.printMatrix || c.options.exact || c.report.showForm)
+        throw InputError("an interconnection takes no --tree, --print-matrix, --exact or --show-form");
+    for (const auto& path : c.output.files)
+        if (realize::exportFormat(path, c.output.format) != realize::ExportFormat::Json)
+            throw InputError("--output " + path + ": an interconnection is written as JSON (.json) only, yet");
+    const auto result = realize::realizeInterconnection(x, c.options);
+    if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;
+    const std::string json = cli::jsonText(cli::interconnectionJson(x, result, c.report));
+    if (result.check.passed)
+        for (const auto& path : c.output.files) realize::writeFileAtomically(path, json + "\n");
+    if (c.json) std::cout << json << "\n";
+    else {
+        std::cout << cli::interconnectionText(x, result, c.report);
+        if (result.check.passed)
+            for (const auto& path : c.output.files) std::cout << "written   " << path << " (JSON)\n";
+    }
+    if (!result.check.passed) {
+        std::cerr << "lfrc: verification failed: " << result.check.failure
+                  << (c.output.files.empty() ? "" : kNothingWritten) << "\n";
+        return kExitVerificationFailed;
+    }
+    return kExitSuccess;
+}
+
 int runRealize(RealizeCommand& c) {
     prepare(c);
+    if (!c.modelPath.empty() && c.expression.empty()) {
+        auto read = cas::readModelOrInterconnection(c.modelPath, c.read.options());
+        if (auto* x = std::get_if<cas::Interconnection>(&read)) return runInterconnection(c, *x);
+    }
     const cas::Model model = commandModel(c);
     const auto result = realize::realizeModel(model, c.options);
     if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;

@@ -710,6 +710,104 @@ std::string evaluationText(const cas::Model& model, const std::vector<long doubl
     return os.str();
 }
 
+namespace {
+Json parameterOfBlockJson(const UncertainParameter& p) {
+    Json out{{"min", p.min}, {"max", p.max}, {"nominal", p.nominal}};
+    if (p.normalization) {
+        out["gamma"] = p.normalization->gamma;
+        out["alpha"] = p.normalization->alpha;
+        out["beta"] = p.normalization->beta;
+    }
+    return out;
+}
+
+Json complexJson(std::complex<double> z) { return Json{z.real(), z.imag()}; }
+
+Json pointJson(const InterconnectionPoint& point) {
+    Json values = Json::object(), full = Json::object();
+    for (const auto& [name, value] : point.values) values[name] = complexJson(value);
+    for (const auto& [name, value] : point.full) full[name] = complexMatrixJson(value, true);
+    return Json{{"values", values},
+                {"full", full},
+                {"s", point.s ? complexJson(*point.s) : Json(nullptr)},
+                {"G", complexMatrixJson(point.expected, true)}};
+}
+}  // namespace
+
+Json interconnectionJson(const cas::Interconnection& x, const InterconnectionResult& r, const ReportOptions& options) {
+    const System& system = r.system;
+    Json blocks = Json::array();
+    for (const auto& b : system.lfr.blocks()) {
+        Json block{{"name", b.ofParameter() ? system.parameters.at(b.param).name : std::string(kindInfo(b.kind).name)},
+                   {"kind", kindInfo(b.kind).word},
+                   {"size", b.size}};
+        if (b.ofParameter()) block.update(parameterOfBlockJson(system.parameters.at(b.param)));
+        blocks.push_back(block);
+    }
+    Json parts = Json::array();
+    for (const auto& [name, part] : r.parts)
+        parts.push_back(Json{{"name", name},
+                             {"method", part.method},
+                             {"order", part.lfr.order()},
+                             {"max_relative_error", part.check.maxRelativeError}});
+    Json points = Json::array();
+    for (const auto& point : r.check.points) points.push_back(pointJson(point));
+    return Json{{"interconnection", x.name},
+                {"normalized", std::all_of(system.parameters.begin(), system.parameters.end(),
+                                           [](const auto& p) { return p.normalization.has_value(); })},
+                {"order", system.order()},
+                {"connected_order", r.connectedOrder},
+                {"blocks", blocks},
+                {"blk", mussvBlocksJson(system.lfr)},
+                {"inputs", system.inputs},
+                {"outputs", system.outputs},
+                {"rows", system.lfr.rows()},
+                {"cols", system.lfr.cols()},
+                {"convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"},
+                {"M", complexMatrixJson(system.lfr.M().cast<std::complex<double>>(), false)},
+                {"parts", parts},
+                {"max_relative_error", r.check.maxRelativeError},
+                {"samples", r.check.samples},
+                {"frequencies", r.check.frequencies},
+                {"tolerance", r.check.tolerance},
+                {"verified", r.check.passed},
+                {"seconds", options.timing ? Json(r.seconds) : Json(nullptr)},
+                {"check", points}};
+}
+
+std::string interconnectionText(const cas::Interconnection& x, const InterconnectionResult& r,
+                                const ReportOptions& options) {
+    const System& system = r.system;
+    std::ostringstream os;
+    os << "interconnection " << x.name << ": " << x.subsystems.size() << " subsystems\n";
+    for (const auto& [name, part] : r.parts)
+        os << "  " << name << ": order " << part.lfr.order() << " by " << part.method << ", relative error "
+           << cas::scientific(part.check.maxRelativeError) << "\n";
+    std::string blocks;
+    for (const auto& b : system.lfr.blocks())
+        if (b.ofParameter())
+            blocks += (blocks.empty() ? "" : ", ") + system.parameters.at(b.param).name + " " + std::to_string(b.size) +
+                      (b.kind == BlockKind::Real ? "" : std::string(" (") + kindInfo(b.kind).word + ")");
+    os << "order     " << system.order() << "  {" << blocks << "}";
+    if (system.dynamic()) os << " + integrator block 1/s of size " << system.lfr.integratorSize();
+    if (system.lfr.constantSize() > 0) os << " + constant block 1 of size " << system.lfr.constantSize();
+    os << "\nconnected order " << r.connectedOrder << ", after the n-D reduction " << system.order() << "\n";
+    const auto list = [](const std::vector<std::string>& names) {
+        std::string out;
+        for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+        return out;
+    };
+    os << "inputs    " << list(system.inputs) << "; outputs " << list(system.outputs) << "\n";
+    os << "check     " << r.check.samples << " points";
+    if (r.check.frequencies > 0) os << " (" << r.check.frequencies << " at s = j omega)";
+    os << " against the connected models: relative error " << cas::scientific(r.check.maxRelativeError) << "\n";
+    if (r.check.passed)
+        os << "verified  relative error within the tolerance " << cas::scientific(r.check.tolerance) << "\n";
+    else os << "FAILED    " << r.check.failure << "\n";
+    if (options.timing) os << "time      " << seconds(r.seconds) << " s\n";
+    return os.str();
+}
+
 }  // namespace lfrc::cli
 
 namespace lfrc::cli {

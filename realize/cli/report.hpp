@@ -8,6 +8,7 @@
 #include "lfrc/cas/model.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/realize/driver/interconnection.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
@@ -21,6 +22,15 @@ struct ReportOptions {
 
 // A message of the library with its options ({name}, OptionError) written as the command line has them: --name.
 std::string commandLineText(const std::string& optionText);
+
+// An interconnection realized: the system's M, blocks (name, kind, size; parameters with range,
+// nominal and map), blk, the parts and the check with every point (physical values, full blocks,
+// s, the models' connected value; complex numbers as [re, im]): what Octave and SciPy need to
+// evaluate Fu(M, Delta) themselves.
+nlohmann::ordered_json interconnectionJson(const cas::Interconnection& x, const realize::InterconnectionResult& r,
+                                           const ReportOptions& options);
+std::string interconnectionText(const cas::Interconnection& x, const realize::InterconnectionResult& r,
+                                const ReportOptions& options);
 // The text of a JSON document; a string that is not UTF-8 (a model's name given from C++) has its
 // invalid bytes replaced by U+FFFD rather than failing the write.
 std::string jsonText(const nlohmann::ordered_json& json, int indent = 2);

@@ -40,8 +40,8 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
     auto close = [](double u, double v) {
         return std::abs(u - v) <= 1e-12 * std::max({1.0, std::abs(u), std::abs(v)});
     };
-    return x.kind == y.kind && x.size == y.size && close(x.min, y.min) && close(x.max, y.max) && close(x.nominal, y.nominal) &&
-           x.normalization.has_value() == y.normalization.has_value();
+    return x.kind == y.kind && x.size == y.size && close(x.min, y.min) && close(x.max, y.max) &&
+           close(x.nominal, y.nominal) && x.normalization.has_value() == y.normalization.has_value();
 }
 
 std::string rangeText(const UncertainParameter& p) {
@@ -177,11 +177,11 @@ System uncertainComplex(const std::string& name, double nominal, double radius, 
     // delta = nominal + radius t: [Hecker, Example 2.1]'s elementary LFR, scaled and shifted.
     MatrixXd M(2, 2);
     M << 0, 1, radius, nominal;
-    return {Lfr(std::move(M), {Block(BlockLabel::complex(0), 1)}, 1, 1),
-            {{name, nominal - radius, nominal + radius, nominal, NormalizationMap{nominal, radius, 0},
-              BlockKind::Complex}},
-            {input},
-            {output}};
+    return {
+        Lfr(std::move(M), {Block(BlockLabel::complex(0), 1)}, 1, 1),
+        {{name, nominal - radius, nominal + radius, nominal, NormalizationMap{nominal, radius, 0}, BlockKind::Complex}},
+        {input},
+        {output}};
 }
 
 System uncertainFull(const std::string& name, Index size, double bound, std::vector<std::string> inputs,
@@ -281,45 +281,51 @@ System lft(const System& a, const System& b, Index nu, Index ny) {
     return {interconnect(both.lfr, F, E, select), both.parameters, in, out};
 }
 
+Wiring connectionWiring(const std::vector<std::string>& partInputs, const std::vector<std::string>& partOutputs,
+                        const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
+    const Index m = static_cast<Index>(partInputs.size()), p = static_cast<Index>(partOutputs.size());
+    auto position = [](const std::vector<std::string>& names, const std::string& name) {
+        return static_cast<Index>(std::find(names.begin(), names.end(), name) - names.begin());
+    };
+    for (Index i = 0; i < p; ++i)
+        if (position(partOutputs, partOutputs[i]) != i)
+            throw InputError("connect: two outputs are named '" + partOutputs[i] + "' (an output drives a signal)");
+    Wiring w{MatrixXd::Zero(m, p), MatrixXd::Zero(m, static_cast<Index>(inputs.size())),
+             MatrixXd::Zero(static_cast<Index>(outputs.size()), p)};
+    for (std::size_t e = 0; e < inputs.size(); ++e) {
+        if (position(inputs, inputs[e]) != static_cast<Index>(e))
+            throw InputError("connect: the input '" + inputs[e] + "' is named twice");
+        if (position(partInputs, inputs[e]) == m)
+            throw InputError("connect: '" + inputs[e] + "' is not an input of the systems" +
+                             cas::didYouMean(inputs[e], partInputs));
+        if (position(partOutputs, inputs[e]) < p)
+            throw InputError("connect: '" + inputs[e] + "' is an output of a system, not an input of the whole");
+    }
+    for (Index j = 0; j < m; ++j) {
+        const Index driver = position(partOutputs, partInputs[j]), external = position(inputs, partInputs[j]);
+        if (driver < p) w.F(j, driver) = 1;
+        else if (external < static_cast<Index>(inputs.size())) w.E(j, external) = 1;
+        else
+            throw InputError("connect: the input '" + partInputs[j] +
+                             "' is driven by no output and is not an input of the whole");
+    }
+    for (std::size_t o = 0; o < outputs.size(); ++o) {
+        const Index i = position(partOutputs, outputs[o]);
+        if (i == p)
+            throw InputError("connect: '" + outputs[o] + "' is not an output of the systems" +
+                             cas::didYouMean(outputs[o], partOutputs));
+        w.select(static_cast<Index>(o), i) = 1;
+    }
+    return w;
+}
+
 System connect(const std::vector<System>& systems, const std::vector<std::string>& inputs,
                const std::vector<std::string>& outputs) {
     if (systems.empty()) throw InputError("connect: no systems");
     System all = systems[0];
     for (std::size_t k = 1; k < systems.size(); ++k) all = append(all, systems[k]);
-    const Index m = all.lfr.cols(), p = all.lfr.rows();
-    auto position = [](const std::vector<std::string>& names, const std::string& name) {
-        return static_cast<Index>(std::find(names.begin(), names.end(), name) - names.begin());
-    };
-    for (Index i = 0; i < p; ++i)
-        if (position(all.outputs, all.outputs[i]) != i)
-            throw InputError("connect: two outputs are named '" + all.outputs[i] + "' (an output drives a signal)");
-    MatrixXd F = MatrixXd::Zero(m, p), E = MatrixXd::Zero(m, static_cast<Index>(inputs.size())),
-             select = MatrixXd::Zero(static_cast<Index>(outputs.size()), p);
-    for (std::size_t e = 0; e < inputs.size(); ++e) {
-        if (position(inputs, inputs[e]) != static_cast<Index>(e))
-            throw InputError("connect: the input '" + inputs[e] + "' is named twice");
-        if (position(all.inputs, inputs[e]) == m)
-            throw InputError("connect: '" + inputs[e] + "' is not an input of the systems" +
-                             cas::didYouMean(inputs[e], all.inputs));
-        if (position(all.outputs, inputs[e]) < p)
-            throw InputError("connect: '" + inputs[e] + "' is an output of a system, not an input of the whole");
-    }
-    for (Index j = 0; j < m; ++j) {
-        const Index driver = position(all.outputs, all.inputs[j]), external = position(inputs, all.inputs[j]);
-        if (driver < p) F(j, driver) = 1;
-        else if (external < static_cast<Index>(inputs.size())) E(j, external) = 1;
-        else
-            throw InputError("connect: the input '" + all.inputs[j] +
-                             "' is driven by no output and is not an input of the whole");
-    }
-    for (std::size_t o = 0; o < outputs.size(); ++o) {
-        const Index i = position(all.outputs, outputs[o]);
-        if (i == p)
-            throw InputError("connect: '" + outputs[o] + "' is not an output of the systems" +
-                             cas::didYouMean(outputs[o], all.outputs));
-        select(static_cast<Index>(o), i) = 1;
-    }
-    return {interconnect(all.lfr, F, E, select), all.parameters, inputs, outputs};
+    const Wiring w = connectionWiring(all.inputs, all.outputs, inputs, outputs);
+    return {interconnect(all.lfr, w.F, w.E, w.select), all.parameters, inputs, outputs};
 }
 
 System substitute(const System& a, const std::map<std::string, double>& values) {

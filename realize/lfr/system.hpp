@@ -82,6 +82,13 @@ System operator-(const System& a);
 // inputs of one name share it), and `outputs` names outputs of the systems, in order.
 System connect(const std::vector<System>& systems, const std::vector<std::string>& inputs,
                const std::vector<std::string>& outputs);
+// connect's wiring of systems side by side whose inputs and outputs have the names given: their
+// inputs u = F y + E r, the outputs picked select * y (InputError for names that do not connect).
+struct Wiring {
+    MatrixXd F, E, select;
+};
+Wiring connectionWiring(const std::vector<std::string>& partInputs, const std::vector<std::string>& partOutputs,
+                        const std::vector<std::string>& inputs, const std::vector<std::string>& outputs);
 
 // usubs: the named parameters fixed at (physical, real) values, their blocks closed.
 System substitute(const System& a, const std::map<std::string, double>& values);

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/interrupt.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/cas/rational.hpp"
@@ -363,9 +364,10 @@ PYBIND11_MODULE(lfrc, m) {
         .def_property_readonly("order", &realize::System::order)
         .def_property_readonly("dynamic", &realize::System::dynamic)
         .def_property_readonly("blocks", &systemBlocks, "the blocks of Delta in order: name, kind, size")
-        .def_property_readonly("parameters", &systemParameters,
-                               "name, kind (real or complex), min, max, nominal, normalized (its blocks hold t, |t| <= 1); a "
-                               "complex parameter's radius")
+        .def_property_readonly(
+            "parameters", &systemParameters,
+            "name, kind (real or complex), min, max, nominal, normalized (its blocks hold t, |t| <= 1); a "
+            "complex parameter's radius")
         .def_readonly("inputs", &realize::System::inputs)
         .def_readonly("outputs", &realize::System::outputs)
         .def("evaluate", &systemValue, py::arg("at") = realize::ParameterValues{}, py::arg("s") = py::none(),
@@ -374,8 +376,8 @@ PYBIND11_MODULE(lfrc, m) {
              "for a dynamic system at s, and with each full block (ultidyn) the matrix full[name] (missing: 0)")
         .def(
             "freqresp",
-            [](const realize::System& x, const std::vector<std::complex<double>>& s,
-               const realize::ParameterValues& at, const realize::FullBlockValues& full) {
+            [](const realize::System& x, const std::vector<std::complex<double>>& s, const realize::ParameterValues& at,
+               const realize::FullBlockValues& full) {
                 const auto response = realize::frequencyResponse(x, s, at, full);
                 py::array_t<std::complex<double>> out({static_cast<py::ssize_t>(response.size()),
                                                        static_cast<py::ssize_t>(x.lfr.rows()),
@@ -455,6 +457,21 @@ PYBIND11_MODULE(lfrc, m) {
     m.def("connect", &realize::connect, py::arg("systems"), py::arg("inputs"), py::arg("outputs"),
           "interconnection by signal names (RCT's connect): an input named as an output is driven by it");
 
+    m.def(
+        "realize_interconnection",
+        [](const std::string& path, const std::string& method, bool normalize, int samples, std::uint64_t seed) {
+            const cas::Interconnection x = cas::readInterconnectionFile(path);
+            const realize::RealizeOptions o = realizeOptions(method, normalize, "none", false, samples, seed, 1);
+            return interruptible([&] { return realize::realizeInterconnection(x, o); },
+                                 [&](const realize::InterconnectionResult& r) {
+                                     return py::make_tuple(r.system, toPython(cli::interconnectionJson(x, r, {})));
+                                 });
+        },
+        py::arg("path"), py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false,
+        py::arg("samples") = 200, py::arg("seed") = 1,
+        "an interconnection file (format 3): its model subsystems realized by the method, connected with its "
+        "uncertainties by signal names and reduced; (System, report): the report as realize --json gives it, "
+        "with the check's points");
     m.def(
         "realize",
         [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,

@@ -1,0 +1,46 @@
+// Interconnection files (the model format's third form, beside a matrix and a descriptor or
+// nonlinear system): subsystems (model files, inline models, constant gains) and the uncertainties no
+// model holds (complex parameters, full blocks), connected by signal names as the Robust Control
+// Toolbox's connect does. cas/ reads and checks the file; realize/driver/interconnection builds it.
+#pragma once
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "lfrc/cas/model.hpp"
+
+namespace lfrc::cas {
+
+// A complex parameter nominal + radius t (|t| <= 1) or a full complex block of `size` with norm at
+// most `bound`, named to be a subsystem.
+struct UncertaintyDeclaration {
+    std::string name;
+    std::string kind;  // "complex" or "full"
+    double nominal = 0, radius = 0;
+    long size = 1;
+    double bound = 1;
+};
+
+struct Subsystem {
+    std::string name;
+    std::optional<Model> model;  // a model (file, inline, or a gain: a model without parameters)
+    std::string uncertainty;     // or the name of an uncertainty
+    std::vector<std::string> inputs, outputs;
+};
+
+struct Interconnection {
+    std::string name, origin;
+    std::vector<UncertaintyDeclaration> uncertainties;
+    std::vector<Subsystem> subsystems;
+    std::vector<std::string> inputs, outputs;  // of the whole: external inputs, outputs picked
+};
+
+// A file that names "subsystems" is an interconnection; any other is a model (readModelFile). Model
+// files of subsystems are found relative to the interconnection's folder. InputError naming the
+// file, the subsystem and the key otherwise.
+std::variant<Model, Interconnection> readModelOrInterconnection(const std::string& path,
+                                                                const ReadOptions& options = {});
+Interconnection readInterconnectionFile(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace lfrc::cas
