@@ -82,7 +82,7 @@ fuzz_readers() {
     cmake --build build/fuzz -j"$(nproc)" --target lfrc-fuzz-reader >/dev/null
     local corpus=build/fuzz/corpus
     rm -rf "$corpus" && mkdir -p "$corpus"
-    for f in examples/*.json; do { printf '\001'; cat "$f"; } >"$corpus/$(basename "$f")"; done
+    for f in examples/*.json examples/systems/*.json; do { printf '\001'; cat "$f"; } >"$corpus/$(basename "$f")"; done
     for f in tests/fuzz/seeds/*; do { printf '\000'; cat "$f"; } >"$corpus/$(basename "$f")"; done
     LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" ./build/fuzz/lfrc-fuzz-reader -runs="$FUZZ_RUNS" \
         -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/ "$corpus" 2>build/fuzz/log ||

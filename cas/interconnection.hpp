@@ -42,5 +42,8 @@ struct Interconnection {
 std::variant<Model, Interconnection> readModelOrInterconnection(const std::string& path,
                                                                 const ReadOptions& options = {});
 Interconnection readInterconnectionFile(const std::string& path, const ReadOptions& options = {});
+// The same of a text; model files relative to the folder of `origin`.
+std::variant<Model, Interconnection> readModelOrInterconnectionText(const std::string& text, const std::string& origin,
+                                                                    const ReadOptions& options = {});
 
 }  // namespace lfrc::cas

@@ -920,13 +920,17 @@ Model readModelFile(const std::string& path, const ReadOptions& options) {
     return readModelText(modelFileText(path), path, options);
 }
 
-std::variant<Model, Interconnection> readModelOrInterconnection(const std::string& path, const ReadOptions& options) {
-    const std::string text = modelFileText(path);
-    const Json j = parseJson(text, path);
-    if (!j.is_object() || !j.contains("subsystems")) return readModelText(text, path, options);
+std::variant<Model, Interconnection> readModelOrInterconnectionText(const std::string& text, const std::string& origin,
+                                                                    const ReadOptions& options) {
+    const Json j = parseJson(text, origin);
+    if (!j.is_object() || !j.contains("subsystems")) return readModelText(text, origin, options);
     if (!options.substitute.empty() || !options.expand.empty())
-        throw InputError(path + ": an interconnection takes no --substitute or --expand (give them in its models)");
-    return withOrigin(path, [&] { return readInterconnectionObject(j, path); });
+        throw InputError(origin + ": an interconnection takes no --substitute or --expand (give them in its models)");
+    return withOrigin(origin, [&] { return readInterconnectionObject(j, origin); });
+}
+
+std::variant<Model, Interconnection> readModelOrInterconnection(const std::string& path, const ReadOptions& options) {
+    return readModelOrInterconnectionText(modelFileText(path), path, options);
 }
 
 Interconnection readInterconnectionFile(const std::string& path, const ReadOptions& options) {

@@ -1,5 +1,6 @@
 // libFuzzer harness of the readers: the first byte chooses the expression reader (with a small
-// name table) or the model reader (JSON); every other byte is the text. A clear lfrc::Error is
+// name table) or the model reader (JSON: a model or an interconnection, whose model files are
+// looked for beside the fuzzer); every other byte is the text. A clear lfrc::Error is
 // the expected answer to bad input; any other exception, a crash, a hang or a sanitizer report is
 // a bug. Seeded with examples/*.json (see run.sh).
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/cas/parser.hpp"
 
@@ -21,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             static const lfrc::cas::NameTable names{{"x", x}, {"y", y}, {"c", GiNaC::numeric(3, 7)}};
             lfrc::cas::parseExpression(text, names);
         } else {
-            lfrc::cas::readModelText(text, "fuzz");
+            lfrc::cas::readModelOrInterconnectionText(text, "fuzz");
         }
     } catch (const lfrc::Error&) {
         // the reader refused the input with a message: fine
