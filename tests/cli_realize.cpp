@@ -242,7 +242,7 @@ TEST_CASE("realize of an interconnection file: the connected system, its check, 
     CHECK_THAT(json.output, Catch::Contains("\"kind\": \"full\""));
     const Run m = program("realize " + loop + " -o /tmp/lfrc_loop.m");
     CHECK(m.status == 1);
-    CHECK_THAT(m.output, Catch::Contains("written as JSON (.json) only"));
+    CHECK_THAT(m.output, Catch::Contains("not yet as a .m function"));
     const Run tree = program("realize " + loop + " --tree /tmp/lfrc_loop.svg");
     CHECK(tree.status == 1);
     CHECK_THAT(tree.output, Catch::Contains("takes no --tree"));

@@ -282,11 +282,12 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
                 realize::writeFileAtomically(path, cli::jsonText(cli::resultJson(model, result, report)) + "\n");
                 written.push_back(path + " (JSON)");
                 break;
-            case realize::ExportFormat::Matlab:
-                realize::writeFileAtomically(path,
-                                             realize::matlabFunction(exported(), realize::matlabFunctionName(path)));
-                written.push_back(path + " (MATLAB/Octave function " + realize::matlabFunctionName(path) + ")");
+            case realize::ExportFormat::Matlab: {
+                const std::string function = realize::matlabFunctionName(path);
+                realize::writeFileAtomically(path, realize::matlabFunction(exported(), function));
+                written.push_back(path + " (MATLAB/Octave function " + function + ")");
                 break;
+            }
             case realize::ExportFormat::Mat5:
             case realize::ExportFormat::Mat73:
                 realize::writeMatFile(path, exported(), format);
@@ -328,23 +329,34 @@ void prepare(RealizeCommand& c) {
 }
 
 // `lfrc realize` of an interconnection file: its parts realized by the options, connected,
-// minimized and checked; JSON is its only file format yet.
+// minimized and checked; written as JSON or a MAT-file (the .m function is for models yet).
 int runInterconnection(const RealizeCommand& c, const cas::Interconnection& x) {
     if (!c.tree.empty() || c.printMatrix || c.options.exact || c.report.showForm)
         throw InputError("an interconnection takes no --tree, --print-matrix, --exact or --show-form");
     for (const auto& path : c.output.files)
-        if (realize::exportFormat(path, c.output.format) != realize::ExportFormat::Json)
-            throw InputError("--output " + path + ": an interconnection is written as JSON (.json) only, yet");
+        if (realize::exportFormat(path, c.output.format) == realize::ExportFormat::Matlab)
+            throw InputError("--output " + path +
+                             ": an interconnection is written as JSON or a MAT-file (.json, "
+                             ".mat), not yet as a .m function");
     const auto result = realize::realizeInterconnection(x, c.options);
     if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;
     const std::string json = cli::jsonText(cli::interconnectionJson(x, result, c.report));
-    if (result.check.passed)
-        for (const auto& path : c.output.files) realize::writeFileAtomically(path, json + "\n");
+    std::vector<std::string> written;
+    for (const auto& path : c.output.files) {
+        if (!result.check.passed) break;
+        const auto format = realize::exportFormat(path, c.output.format);
+        if (format == realize::ExportFormat::Json) {
+            realize::writeFileAtomically(path, json + "\n");
+            written.push_back(path + " (JSON)");
+        } else {
+            realize::writeSystemMatFile(path, x.name, result.system, result.check, format);
+            written.push_back(path + (format == realize::ExportFormat::Mat5 ? " (MAT-file v5)" : " (MAT-file v7.3)"));
+        }
+    }
     if (c.json) std::cout << json << "\n";
     else {
         std::cout << cli::interconnectionText(x, result, c.report);
-        if (result.check.passed)
-            for (const auto& path : c.output.files) std::cout << "written   " << path << " (JSON)\n";
+        for (const auto& w : written) std::cout << "written   " << w << "\n";
     }
     if (!result.check.passed) {
         std::cerr << "lfrc: verification failed: " << result.check.failure

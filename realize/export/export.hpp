@@ -9,6 +9,7 @@
 #include "lfrc/cas/model.hpp"
 #include "lfrc/realize/check/proof.hpp"
 #include "lfrc/realize/check/verify.hpp"
+#include "lfrc/realize/driver/interconnection.hpp"
 #include "lfrc/realize/lfr/lfr.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
 
@@ -51,5 +52,12 @@ std::string matlabFunctionName(const std::string& path);
 // The same variables in a MAT-file (v5, or v7.3 when libmatio has HDF5), written atomically and read
 // back (writeThroughTemporary); InputError with the library's own messages on failure.
 void writeMatFile(const std::string& path, const ExportedLfr& lfr, ExportFormat format);
+// An uncertain system (an interconnection realized) in a MAT-file: M, A, B, C, D, blk, the blocks
+// (name, kind, size, parameter, min, max, nominal, gamma, alpha, beta), the parameters (name, kind,
+// size, min, max, nominal, gamma, alpha, beta), and the check's points: check_values (points x
+// parameters, complex; NaN for a full block), check_full (a struct array: name, value of size x size
+// x points), check_s and check_G (rows x cols x points), all complex.
+void writeSystemMatFile(const std::string& path, const std::string& name, const System& system,
+                        const InterconnectionCheck& check, ExportFormat format);
 
 }  // namespace lfrc::realize

@@ -167,28 +167,115 @@ private:
 };
 
 // Reads the file back as a user's reader would: every variable there, M of the size written.
-void checkMatFile(const std::string& file, const std::string& path, const ExportedLfr& e, std::size_t count) {
+void checkMatFile(const std::string& file, const std::string& path, const Eigen::MatrixXd& M, std::size_t count) {
     std::unique_ptr<mat_t, int (*)(mat_t*)> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY), Mat_Close);
     auto bad = [&](const std::string& why) { return InputError("cannot write the MAT-file '" + path + "': " + why); };
     if (!mat) throw bad("the file written cannot be read back");
     std::size_t found = 0;
     for (matvar_t* v; (v = Mat_VarReadNextInfo(mat.get())) != nullptr; ++found) {
         const Variable info(v);
-        if (std::string(info->name) == "M" &&
-            (info->rank != 2 || info->dims[0] != static_cast<std::size_t>(e.lfr.M().rows()) ||
-             info->dims[1] != static_cast<std::size_t>(e.lfr.M().cols())))
+        if (std::string(info->name) == "M" && (info->rank != 2 || info->dims[0] != static_cast<std::size_t>(M.rows()) ||
+                                               info->dims[1] != static_cast<std::size_t>(M.cols())))
             throw bad("M read back is not of the size written");
     }
     if (found != count)
         throw bad("read back " + std::to_string(found) + " of the " + std::to_string(count) + " variables written");
 }
 
-}  // namespace
+// The variables of an uncertain system's file.
+std::vector<Variable> systemMatVariables(const std::string& name, const System& system,
+                                         const InterconnectionCheck& check) {
+    const Lfr& lfr = system.lfr;
+    std::vector<Variable> variables;
+    variables.push_back(matrix("M", lfr.M()));
+    variables.push_back(matrix("A", lfr.A()));
+    variables.push_back(matrix("B", lfr.B()));
+    variables.push_back(matrix("C", lfr.C()));
+    variables.push_back(matrix("D", lfr.D()));
+    variables.push_back(text("name", name));
+    variables.push_back(text("convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"));
+    variables.push_back(matrix("blk", mussvBlocks(lfr.blocks()).cast<double>()));
+    const auto mapField = [](const UncertainParameter& p, const std::string& f) {
+        const NormalizationMap m = p.normalization.value_or(NormalizationMap{0, 1, 0});
+        return f == "min"       ? p.min
+               : f == "max"     ? p.max
+               : f == "nominal" ? p.nominal
+               : f == "gamma"   ? m.gamma
+               : f == "alpha"   ? m.alpha
+                                : m.beta;
+    };
+    const auto& blocks = lfr.blocks();
+    variables.push_back(structArray(
+        "blocks", {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
+        blocks.size(), [&](const std::string& f, std::size_t i) {
+            const Block& b = blocks[i];
+            if (f == "name")
+                return text(nullptr, b.ofParameter() ? system.parameters.at(b.param).name : kindInfo(b.kind).name);
+            if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
+            if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
+            if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
+            return scalar(nullptr, b.ofParameter() ? mapField(system.parameters.at(b.param), f) : NAN);
+        }));
+    const auto& parameters = system.parameters;
+    variables.push_back(structArray("parameters",
+                                    {"name", "kind", "size", "min", "max", "nominal", "gamma", "alpha", "beta"},
+                                    parameters.size(), [&](const std::string& f, std::size_t i) {
+                                        if (f == "name") return text(nullptr, parameters[i].name);
+                                        if (f == "kind") return text(nullptr, kindInfo(parameters[i].kind).word);
+                                        if (f == "size")
+                                            return scalar(nullptr, static_cast<double>(parameters[i].size));
+                                        return scalar(nullptr, mapField(parameters[i], f));
+                                    }));
+    // The check's points, complex: values (points x parameters), each full block's matrices, s, G.
+    const std::size_t count = check.points.size(), k = parameters.size();
+    const auto rows = static_cast<std::size_t>(lfr.rows()), cols = static_cast<std::size_t>(lfr.cols());
+    std::vector<double> vRe(count * k, NAN), vIm(count * k, NAN), sRe(count, NAN), sIm(count, NAN), gRe, gIm;
+    for (std::size_t q = 0; q < count; ++q) {
+        const auto& point = check.points[q];
+        for (std::size_t i = 0; i < k; ++i)
+            if (auto at = point.values.find(parameters[i].name); at != point.values.end()) {
+                vRe[i * count + q] = at->second.real();
+                vIm[i * count + q] = at->second.imag();
+            }
+        if (point.s) {
+            sRe[q] = point.s->real();
+            sIm[q] = point.s->imag();
+        }
+        for (std::size_t j = 0; j < cols; ++j)
+            for (std::size_t i = 0; i < rows; ++i) {
+                gRe.push_back(point.expected(i, j).real());
+                gIm.push_back(point.expected(i, j).imag());
+            }
+    }
+    std::vector<std::size_t> full;
+    for (std::size_t i = 0; i < k; ++i)
+        if (parameters[i].kind == BlockKind::Full) full.push_back(i);
+    variables.push_back(
+        structArray("check_full", {"name", "value"}, full.size(), [&](const std::string& f, std::size_t i) {
+            const UncertainParameter& p = parameters[full[i]];
+            if (f == "name") return text(nullptr, p.name);
+            const auto n = static_cast<std::size_t>(p.size);
+            std::vector<double> re, im;
+            for (const auto& point : check.points)
+                for (std::size_t c = 0; c < n; ++c)
+                    for (std::size_t r = 0; r < n; ++r) {
+                        re.push_back(point.full.at(p.name)(r, c).real());
+                        im.push_back(point.full.at(p.name)(r, c).imag());
+                    }
+            return complexArray(nullptr, {n, n, count}, re, im);
+        }));
+    variables.push_back(complexArray("check_values", {count, k}, vRe, vIm));
+    variables.push_back(complexArray("check_s", {count, 1}, sRe, sIm));
+    variables.push_back(complexArray("check_G", {rows, cols, count}, gRe, gIm));
+    variables.push_back(scalar("check_max_relative_error", check.maxRelativeError));
+    return variables;
+}
 
-void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat format) {
+// The variables written atomically in the format, read back and checked (M of its size).
+void writeVariables(const std::string& path, const std::vector<Variable>& variables, const Eigen::MatrixXd& M,
+                    ExportFormat format) {
     LFRC_ASSERT(format == ExportFormat::Mat5 || format == ExportFormat::Mat73, "a MAT-file format");
     const mat_ft version = format == ExportFormat::Mat73 ? MAT_FT_MAT73 : MAT_FT_MAT5;
-    const std::vector<Variable> variables = matVariables(e);
     auto write = [&](const std::string& file) {
         CapturedStderr library;
         auto fail = [&](const std::string& what) {
@@ -210,7 +297,7 @@ void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat fo
     };
     auto writeChecked = [&] {
         writeThroughTemporary(path, write,
-                              [&](const std::string& file) { checkMatFile(file, path, e, variables.size()); });
+                              [&](const std::string& file) { checkMatFile(file, path, M, variables.size()); });
     };
     if (format == ExportFormat::Mat5) return writeChecked();
     // HDF5 prints a stack on its errors and again when it closes with a file left open (at exit):
@@ -229,6 +316,17 @@ void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat fo
         [&](long, std::optional<std::string> text) { outcome = std::move(text); });
     if (!outcome) throw InputError("cannot write the MAT-file '" + path + "': its writer process died");
     if (!outcome->empty()) throw InputError(*outcome);
+}
+
+}  // namespace
+
+void writeMatFile(const std::string& path, const ExportedLfr& e, ExportFormat format) {
+    writeVariables(path, matVariables(e), e.lfr.M(), format);
+}
+
+void writeSystemMatFile(const std::string& path, const std::string& name, const System& system,
+                        const InterconnectionCheck& check, ExportFormat format) {
+    writeVariables(path, systemMatVariables(name, system, check), system.lfr.M(), format);
 }
 
 }  // namespace lfrc::realize

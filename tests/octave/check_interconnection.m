@@ -1,47 +1,83 @@
-% An interconnection's JSON (lfrc realize FILE -o OUT.json), checked in Octave: at every point of
-% lfrc's check, Delta is built from the blocks (the real and complex parameters' coordinates by their
-% maps, each full block its matrix over its bound, 1/s, 1) and Fu(M, Delta) is compared with the
-% connection of the models' values written beside it.
-%   octave --no-gui --quiet tests/octave/check_interconnection.m OUT.json [OUT.json ...]
+% An interconnection's export (lfrc realize FILE -o OUT.json or -o OUT.mat), checked in Octave: at
+% every point of lfrc's check, Delta is built from the blocks (the real and complex parameters'
+% coordinates by their maps, each full block its matrix over its bound, 1/s, 1) and Fu(M, Delta) is
+% compared with the connection of the models' values written beside it.
+%   octave --no-gui --quiet tests/octave/check_interconnection.m OUT.json OUT.mat ...
 1;
-function z = complex_of(pair)
-    % [re, im] pairs (the JSON's last dimension) as complex numbers
-    pair = squeeze(pair);
-    if isvector(pair) && numel(pair) == 2
-        z = pair(1) + 1i * pair(2);
-    else
-        z = pair(:, :, 1) + 1i * pair(:, :, 2);
-    end
-end
-
 function z = matrix_of(rows, n, m)
     % a JSON matrix of [re, im] pairs, n x m
     a = reshape(rows, n, m, 2);
     z = a(:, :, 1) + 1i * a(:, :, 2);
 end
 
-files = argv();
-if isempty(files)
-    error('usage: check_interconnection.m OUT.json ...');
-end
-failed = 0;
-for f = 1:numel(files)
-    x = jsondecode(fileread(files{f}));
+function [M, blocks, points] = read_json(file)
+    % the blocks as a cell of structs; each point: values (a struct by name), full, s, G
+    x = jsondecode(fileread(file));
+    M = x.M;
     blocks = x.blocks;
     if ~iscell(blocks)
         blocks = num2cell(blocks);
+    end
+    raw = x.check;
+    if ~iscell(raw)
+        raw = num2cell(raw);
+    end
+    points = cell(size(raw));
+    for p = 1:numel(raw)
+        q = raw{p};
+        point = struct('values', struct(), 'full', struct(), 's', [], 'G', matrix_of(q.G, x.rows, x.cols));
+        for name = fieldnames(q.values)'
+            v = q.values.(name{1});
+            point.values.(name{1}) = v(1) + 1i * v(2);
+        end
+        for name = fieldnames(q.full)'
+            r = sqrt(numel(q.full.(name{1})) / 2);
+            point.full.(name{1}) = matrix_of(q.full.(name{1}), r, r);
+        end
+        if ~isempty(q.s)
+            point.s = q.s(1) + 1i * q.s(2);
+        end
+        points{p} = point;
+    end
+end
+
+function [M, blocks, points] = read_mat(file)
+    x = load(file);
+    M = x.M;
+    blocks = num2cell(x.blocks);
+    names = {x.parameters.name};
+    count = size(x.check_G, 3);
+    points = cell(count, 1);
+    for p = 1:count
+        point = struct('values', struct(), 'full', struct(), 's', x.check_s(p), 'G', x.check_G(:, :, p));
+        for k = 1:numel(names)
+            point.values.(names{k}) = x.check_values(p, k);
+        end
+        for k = 1:numel(x.check_full)
+            point.full.(x.check_full(k).name) = x.check_full(k).value(:, :, p);
+        end
+        points{p} = point;
+    end
+end
+
+files = argv();
+if isempty(files)
+    error('usage: check_interconnection.m OUT.json|OUT.mat ...');
+end
+failed = 0;
+for f = 1:numel(files)
+    [~, ~, extension] = fileparts(files{f});
+    if strcmp(extension, '.mat')
+        [M, blocks, points] = read_mat(files{f});
+    else
+        [M, blocks, points] = read_json(files{f});
     end
     n = 0;
     for k = 1:numel(blocks)
         n = n + blocks{k}.size;
     end
-    M = x.M;
     A = M(1:n, 1:n); B = M(1:n, n+1:end); C = M(n+1:end, 1:n); D = M(n+1:end, n+1:end);
     worst = 0; frequencies = 0;
-    points = x.check;
-    if ~iscell(points)
-        points = num2cell(points);
-    end
     for p = 1:numel(points)
         point = points{p};
         Delta = zeros(n);
@@ -51,17 +87,15 @@ for f = 1:numel(files)
             r = b.size;
             switch b.kind
                 case 'integrator'
-                    s = complex_of(point.s);
-                    frequencies = frequencies + (real(s) == 0);
-                    Delta(at+1:at+r, at+1:at+r) = eye(r) / s;
+                    frequencies = frequencies + (real(point.s) == 0);
+                    Delta(at+1:at+r, at+1:at+r) = eye(r) / point.s;
                 case 'constant'
                     Delta(at+1:at+r, at+1:at+r) = eye(r);
                 case 'full'
-                    value = matrix_of(point.full.(b.name), r, r);
-                    Delta(at+1:at+r, at+1:at+r) = value / b.alpha;
+                    Delta(at+1:at+r, at+1:at+r) = point.full.(b.name) / b.alpha;
                 otherwise  % a real or complex parameter: its coordinate t of the physical value
-                    delta = complex_of(point.values.(b.name));
-                    if isfield(b, 'gamma')
+                    delta = point.values.(b.name);
+                    if isfield(b, 'gamma') && ~isnan(b.gamma)
                         delta = (delta - b.gamma) / (b.alpha - b.beta * delta);
                     end
                     Delta(at+1:at+r, at+1:at+r) = delta * eye(r);
@@ -69,8 +103,7 @@ for f = 1:numel(files)
             at = at + r;
         end
         G = D + C * Delta * ((eye(n) - A * Delta) \ B);
-        expected = matrix_of(point.G, x.rows, x.cols);
-        worst = max(worst, norm(G - expected) / max(1, norm(expected)));
+        worst = max(worst, norm(G - point.G) / max(1, norm(point.G)));
     end
     printf('%s: largest relative error %.2e at %d points (%d at s = j omega)\n', files{f}, worst, numel(points), ...
            frequencies);

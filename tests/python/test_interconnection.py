@@ -88,6 +88,46 @@ class InterconnectionTest(unittest.TestCase):
                 self.assertGreaterEqual(frequencies, 20)
                 self.assertLess(worst, 1e-12, options)
 
+    def test_scipy_reads_the_mat_file_and_evaluates_it_at_every_check_point(self):
+        try:
+            import scipy.io
+            import scipy.linalg
+        except ImportError:
+            if REQUIRED:
+                self.fail("SciPy is not installed (run.sh test installs it)")
+            self.skipTest("SciPy is not installed")
+        with tempfile.TemporaryDirectory() as directory:
+            path = os.path.join(directory, "loop.mat")
+            run = subprocess.run([BINARY, "realize", LOOP, "--normalize", "-o", path], capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+            x = scipy.io.loadmat(path)
+            blocks = [{f: b[f].squeeze() for f in x["blocks"].dtype.names} for b in x["blocks"][0]]
+            names = [str(p["name"][0]) for p in x["parameters"][0]]
+            full = {str(f["name"][0]): f["value"] for f in x["check_full"][0]}
+            M, n = x["M"], int(sum(b["size"] for b in blocks))
+            A, B, C, D = M[:n, :n], M[:n, n:], M[n:, :n], M[n:, n:]
+            np.testing.assert_array_equal(x["blk"], [[-1, 0], [-1, 0], [-1, 0], [1, 0], [2, 2]])
+            worst = 0.0
+            for q in range(x["check_G"].shape[2]):
+                parts = []
+                for b in blocks:
+                    r, kind = int(b["size"]), str(b["kind"])
+                    if kind == "integrator":
+                        parts.append(np.eye(r) / x["check_s"][q, 0])
+                    elif kind == "constant":
+                        parts.append(np.eye(r))
+                    elif kind == "full":
+                        parts.append(full[str(b["name"])][:, :, q] / b["alpha"])
+                    else:
+                        value = x["check_values"][q, names.index(str(b["name"]))]
+                        parts.append((value - b["gamma"]) / (b["alpha"] - b["beta"] * value) * np.eye(r))
+                Delta = scipy.linalg.block_diag(*parts)
+                G = D + C @ Delta @ scipy.linalg.solve(np.eye(n) - A @ Delta, B)
+                expected = x["check_G"][:, :, q]
+                worst = max(worst, np.linalg.norm(G - expected, 2) / max(1.0, np.linalg.norm(expected, 2)))
+            self.assertEqual(x["check_G"].shape[2], 200)
+            self.assertLess(worst, 1e-12)
+
     def test_octave_evaluates_the_exported_lfr_at_every_check_point(self):
         octave = shutil.which("octave") or shutil.which("octave-cli")
         if octave is None:
@@ -96,12 +136,14 @@ class InterconnectionTest(unittest.TestCase):
             self.skipTest("Octave is not installed")
         with tempfile.TemporaryDirectory() as directory:
             path, _ = realized(directory, "--normalize")
+            mat = os.path.join(directory, "loop.mat")
+            subprocess.run([BINARY, "realize", LOOP, "--normalize", "-o", mat], check=True, capture_output=True)
             out = subprocess.run([octave, "--no-gui", "--quiet", "--no-window-system",
-                                  os.path.join(SOURCE, "tests", "octave", "check_interconnection.m"), path],
+                                  os.path.join(SOURCE, "tests", "octave", "check_interconnection.m"), path, mat],
                                  capture_output=True, text=True)
             print(out.stdout)
             self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
-            self.assertIn("at 200 points (100 at s = j omega)", out.stdout)
+            self.assertEqual(out.stdout.count("at 200 points (100 at s = j omega)"), 2, out.stdout)
 
     def test_the_python_system_gives_the_same_values(self):
         system, report = lfrc.realize_interconnection(LOOP, normalize=True)
