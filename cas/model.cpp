@@ -743,10 +743,12 @@ Model readModelObject(const Json& j, const std::string& origin, const ReadOption
 
 }  // namespace
 
-Model readModelText(const std::string& text, const std::string& origin, const ReadOptions& options) {
-    const Json j = parseJson(text, origin);
+namespace {
+// Errors of a file start with its name.
+template <class Read>
+auto withOrigin(const std::string& origin, Read read) {
     try {
-        return readModelObject(j, origin, options);
+        return read();
     } catch (const Error& e) {
         const std::string what = e.what();
         if (what.rfind(origin + ":", 0) == 0) throw;
@@ -754,6 +756,13 @@ Model readModelText(const std::string& text, const std::string& origin, const Re
     } catch (const nlohmann::json::exception& e) {
         throw InputError(origin + ": " + e.what());
     }
+}
+
+}  // namespace
+
+Model readModelText(const std::string& text, const std::string& origin, const ReadOptions& options) {
+    const Json j = parseJson(text, origin);
+    return withOrigin(origin, [&] { return readModelObject(j, origin, options); });
 }
 
 namespace {
@@ -898,20 +907,6 @@ Interconnection readInterconnectionObject(const Json& j, const std::string& orig
     out.inputs = signalList(j, "inputs", "the interconnection");
     out.outputs = signalList(j, "outputs", "the interconnection");
     return out;
-}
-
-// Errors of a file start with its name.
-template <class Read>
-auto withOrigin(const std::string& origin, Read read) {
-    try {
-        return read();
-    } catch (const Error& e) {
-        const std::string what = e.what();
-        if (what.rfind(origin + ":", 0) == 0) throw;
-        throw InputError(origin + ": " + what);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(origin + ": " + e.what());
-    }
 }
 
 }  // namespace

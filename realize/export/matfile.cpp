@@ -62,16 +62,22 @@ Variable structArray(const char* name, const std::vector<const char*>& fields, s
     return s;
 }
 
-// The variables of the file, in the order of the .m script.
-std::vector<Variable> matVariables(const ExportedLfr& e) {
-    const Lfr& lfr = e.lfr;
-    const bool dynamic = lfr.integratorSize() > 0;
+// M and its parts [A B; C D].
+std::vector<Variable> partitionVariables(const Lfr& lfr) {
     std::vector<Variable> variables;
     variables.push_back(matrix("M", lfr.M()));
     variables.push_back(matrix("A", lfr.A()));
     variables.push_back(matrix("B", lfr.B()));
     variables.push_back(matrix("C", lfr.C()));
     variables.push_back(matrix("D", lfr.D()));
+    return variables;
+}
+
+// The variables of the file, in the order of the .m script.
+std::vector<Variable> matVariables(const ExportedLfr& e) {
+    const Lfr& lfr = e.lfr;
+    const bool dynamic = lfr.integratorSize() > 0;
+    std::vector<Variable> variables = partitionVariables(lfr);
     variables.push_back(scalar("normalized", e.normalized ? 1 : 0));
     variables.push_back(text("model", e.model));
     variables.push_back(text("method", e.method));
@@ -186,12 +192,7 @@ void checkMatFile(const std::string& file, const std::string& path, const Eigen:
 std::vector<Variable> systemMatVariables(const std::string& name, const System& system,
                                          const InterconnectionCheck& check) {
     const Lfr& lfr = system.lfr;
-    std::vector<Variable> variables;
-    variables.push_back(matrix("M", lfr.M()));
-    variables.push_back(matrix("A", lfr.A()));
-    variables.push_back(matrix("B", lfr.B()));
-    variables.push_back(matrix("C", lfr.C()));
-    variables.push_back(matrix("D", lfr.D()));
+    std::vector<Variable> variables = partitionVariables(lfr);
     variables.push_back(text("name", name));
     variables.push_back(text("convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"));
     variables.push_back(matrix("blk", mussvBlocks(lfr.blocks()).cast<double>()));

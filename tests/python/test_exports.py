@@ -12,10 +12,7 @@ import unittest
 
 import numpy as np
 
-BINARY = os.environ.get("LFRC_BINARY", "build/lfrc")
-EXAMPLES = os.environ.get("LFRC_EXAMPLES", "examples")
-SOURCE = os.environ.get("LFRC_SOURCE_DIR", ".")
-REQUIRED = os.environ.get("LFRC_REQUIRE_INTEROP") == "1"
+from interop import BINARY, EXAMPLES, REQUIRED, SOURCE, octave_or_skip, scipy_or_skip
 
 # (model, method, extra options): static and descriptor, normalized or not, with a constant block;
 # the last a Jacobian's LFR by the lft route of linearize (its parameters include alpha_eq).
@@ -60,12 +57,7 @@ def fu(M, blocks, values, s, normalized, parameters):
 
 class MatFileTest(unittest.TestCase):
     def test_scipy_reads_and_fu_matches_the_model(self):
-        try:
-            from scipy.io import loadmat
-        except ImportError:
-            if REQUIRED:
-                raise
-            self.skipTest("SciPy is not installed")
+        loadmat = scipy_or_skip(self).io.loadmat
         with tempfile.TemporaryDirectory() as directory:
             for path in write(directory, "mat"):
                 data = loadmat(path, squeeze_me=True, struct_as_record=False)
@@ -87,11 +79,7 @@ class MatFileTest(unittest.TestCase):
 
 class OctaveTest(unittest.TestCase):
     def test_octave_calls_the_function_and_fu_n_and_lft_match_the_model(self):
-        octave = shutil.which("octave") or shutil.which("octave-cli")
-        if octave is None:
-            if REQUIRED:
-                self.fail("Octave is not installed (run.sh test installs it)")
-            self.skipTest("Octave is not installed")
+        octave = octave_or_skip(self)
         with tempfile.TemporaryDirectory() as directory:
             paths = write(directory, "m")
             out = subprocess.run([octave, "--no-gui", "--quiet", "--no-window-system",

@@ -7,7 +7,6 @@ beside them), and the Python API's System gives the same values.
 """
 import json
 import os
-import shutil
 import subprocess
 import tempfile
 import unittest
@@ -15,11 +14,7 @@ import unittest
 import numpy as np
 
 import lfrc
-
-BINARY = os.environ.get("LFRC_BINARY", "build/lfrc")
-EXAMPLES = os.environ.get("LFRC_EXAMPLES", "examples")
-SOURCE = os.environ.get("LFRC_SOURCE_DIR", ".")
-REQUIRED = os.environ.get("LFRC_REQUIRE_INTEROP") == "1"
+from interop import BINARY, EXAMPLES, SOURCE, octave_or_skip, scipy_or_skip
 LOOP = os.path.join(EXAMPLES, "systems", "uncertain_loop.json")
 
 
@@ -60,12 +55,7 @@ def realized(directory, *options):
 
 class InterconnectionTest(unittest.TestCase):
     def test_scipy_evaluates_the_exported_lfr_at_every_check_point(self):
-        try:
-            import scipy.linalg
-        except ImportError:
-            if REQUIRED:
-                self.fail("SciPy is not installed (run.sh test installs it)")
-            self.skipTest("SciPy is not installed")
+        scipy = scipy_or_skip(self)
         with tempfile.TemporaryDirectory() as directory:
             for options in ([], ["--normalize"]):
                 _, x = realized(directory, *options)
@@ -89,13 +79,7 @@ class InterconnectionTest(unittest.TestCase):
                 self.assertLess(worst, 1e-12, options)
 
     def test_scipy_reads_the_mat_file_and_evaluates_it_at_every_check_point(self):
-        try:
-            import scipy.io
-            import scipy.linalg
-        except ImportError:
-            if REQUIRED:
-                self.fail("SciPy is not installed (run.sh test installs it)")
-            self.skipTest("SciPy is not installed")
+        scipy = scipy_or_skip(self)
         with tempfile.TemporaryDirectory() as directory:
             path = os.path.join(directory, "loop.mat")
             run = subprocess.run([BINARY, "realize", LOOP, "--normalize", "-o", path], capture_output=True, text=True)
@@ -129,11 +113,7 @@ class InterconnectionTest(unittest.TestCase):
             self.assertLess(worst, 1e-12)
 
     def test_octave_evaluates_the_exported_lfr_at_every_check_point(self):
-        octave = shutil.which("octave") or shutil.which("octave-cli")
-        if octave is None:
-            if REQUIRED:
-                self.fail("Octave is not installed (run.sh test installs it)")
-            self.skipTest("Octave is not installed")
+        octave = octave_or_skip(self)
         with tempfile.TemporaryDirectory() as directory:
             path, _ = realized(directory, "--normalize")
             mat = os.path.join(directory, "loop.mat")
