@@ -822,6 +822,8 @@ UncertaintyDeclaration readUncertainty(const Json& j) {
     UncertaintyDeclaration u;
     u.name = nameOf(j, "an uncertainty");
     const std::string where = "uncertainty '" + u.name + "'";
+    // A parameter of the system, named as the models' parameters are (the exports use it as a field).
+    if (!isIdentifier(u.name)) throw InputError(where + ": the name is not an identifier");
     checkKeys(j, kUncertaintyKeys, where);
     u.kind = j.value("kind", std::string());
     if (u.kind == "complex") {

@@ -63,6 +63,9 @@ TEST_CASE("broken interconnection files are refused where and why", "[cas][inter
     CHECK_THAT(
         refusal(R"({"subsystems": [{"name": "a", "uncertainty": "q", "inputs": ["u"], "outputs": ["y"]}])" + tail),
         Catch::Contains("subsystem 'a': 'q' is not a declared uncertainty"));
+    CHECK_THAT(refusal(R"({"uncertainties": [{"name": "a b", "kind": "full", "size": 1}], "subsystems": [)" + kPlant +
+                       "]" + tail),
+               Catch::Contains("not an identifier"));
     CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "real"}], "subsystems": [)" + kPlant + "]" + tail),
                Catch::Contains("'kind' must be \"complex\" or \"full\""));
     CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "complex", "nominal": 1, "radius": -1}],

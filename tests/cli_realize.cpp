@@ -241,8 +241,11 @@ TEST_CASE("realize of an interconnection file: the connected system, its check, 
     CHECK_THAT(json.output, Catch::Contains("\"connected_order\": 6"));
     CHECK_THAT(json.output, Catch::Contains("\"kind\": \"full\""));
     const Run m = program("realize " + loop + " -o /tmp/lfrc_loop.m");
-    CHECK(m.status == 1);
-    CHECK_THAT(m.output, Catch::Contains("not yet as a .m function"));
+    CHECK(m.status == 0);
+    CHECK_THAT(m.output, Catch::Contains("(MATLAB/Octave function lfrc_loop)"));
+    const Run badName = program("realize " + loop + " -o /tmp/lfrc-loop.m");
+    CHECK(badName.status == 1);
+    CHECK_THAT(badName.output, Catch::Contains("is not a function name"));
     const Run tree = program("realize " + loop + " --tree /tmp/lfrc_loop.svg");
     CHECK(tree.status == 1);
     CHECK_THAT(tree.output, Catch::Contains("takes no --tree"));

@@ -329,15 +329,10 @@ void prepare(RealizeCommand& c) {
 }
 
 // `lfrc realize` of an interconnection file: its parts realized by the options, connected,
-// minimized and checked; written as JSON or a MAT-file (the .m function is for models yet).
+// minimized and checked; written as JSON, a .m function or a MAT-file.
 int runInterconnection(const RealizeCommand& c, const cas::Interconnection& x) {
     if (!c.tree.empty() || c.printMatrix || c.options.exact || c.report.showForm)
         throw InputError("an interconnection takes no --tree, --print-matrix, --exact or --show-form");
-    for (const auto& path : c.output.files)
-        if (realize::exportFormat(path, c.output.format) == realize::ExportFormat::Matlab)
-            throw InputError("--output " + path +
-                             ": an interconnection is written as JSON or a MAT-file (.json, "
-                             ".mat), not yet as a .m function");
     const auto result = realize::realizeInterconnection(x, c.options);
     if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;
     const std::string json = cli::jsonText(cli::interconnectionJson(x, result, c.report));
@@ -348,6 +343,11 @@ int runInterconnection(const RealizeCommand& c, const cas::Interconnection& x) {
         if (format == realize::ExportFormat::Json) {
             realize::writeFileAtomically(path, json + "\n");
             written.push_back(path + " (JSON)");
+        } else if (format == realize::ExportFormat::Matlab) {
+            const std::string function = realize::matlabFunctionName(path);
+            realize::writeFileAtomically(path,
+                                         realize::matlabSystemFunction(x.name, result.system, result.check, function));
+            written.push_back(path + " (MATLAB/Octave function " + function + ")");
         } else {
             realize::writeSystemMatFile(path, x.name, result.system, result.check, format);
             written.push_back(path + (format == realize::ExportFormat::Mat5 ? " (MAT-file v5)" : " (MAT-file v7.3)"));

@@ -46,6 +46,13 @@ ExportFormat exportFormat(const std::string& path, const std::string& format);
 // name), blk and N(s) for mussv, the check's points, and where the toolboxes exist the Robust
 // Control Toolbox (ureal, lft) and LFR-toolbox objects.
 std::string matlabFunction(const ExportedLfr& lfr, const std::string& functionName);
+// The same for an uncertain system (an interconnection realized): M and its parts, blk, the blocks
+// (name, kind, size, parameter, min, max, nominal, gamma, alpha, beta), Fu(values, s, full) with
+// values a struct of physical (complex for a complex parameter) values by name and full a struct of
+// the full blocks' matrices (missing ones: nominal, 0), the check's points, and with the Robust
+// Control Toolbox uss = lft(Delta, M) of ureal, ucomplex and ultidyn objects.
+std::string matlabSystemFunction(const std::string& name, const System& system, const InterconnectionCheck& check,
+                                 const std::string& functionName);
 // The function's name of a .m file's path: its name without .m; InputError unless it is a MATLAB
 // identifier.
 std::string matlabFunctionName(const std::string& path);

@@ -283,4 +283,172 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
     return os.str();
 }
 
+namespace {
+// A complex matrix literal (real where it is real).
+std::string complexLiteral(const Eigen::MatrixXcd& m) {
+    if (m.imag().isZero(0)) return matrixLiteral(Eigen::MatrixXd(m.real()));
+    return "complex(" + matrixLiteral(Eigen::MatrixXd(m.real())) + ", " + matrixLiteral(Eigen::MatrixXd(m.imag())) +
+           ")";
+}
+
+// A system's subfunctions: Delta from the blocks at physical values by name, and Fu. Fixed text.
+constexpr const char* kSystemSubfunctions = R"(
+function value = lfrc_value(p, name, nominal)
+    if isstruct(p) && isfield(p, name)
+        value = p.(name);
+    else
+        value = nominal;
+    end
+end
+
+function G = lfrc_system_fu(sys, p, s, full)
+    if nargin < 2, p = struct(); end
+    if nargin < 4, full = struct(); end
+    if sys.dynamic && (nargin < 3 || isempty(s))
+        error('lfrc:s', 'this system has an integrator block: Fu(p, s)');
+    end
+    names = [fieldnames(p); fieldnames(full)];
+    for k = 1:numel(names)
+        if ~any(strcmp({sys.parameters.name}, names{k}))
+            error('lfrc:name', '''%s'' is not a parameter of this system', names{k});
+        end
+    end
+    Delta = zeros(sys.n);
+    at = 0;
+    for k = 1:numel(sys.blocks)
+        b = sys.blocks(k);
+        r = b.size;
+        switch b.kind
+            case 'integrator'
+                value = eye(r) / s;
+            case 'constant'
+                value = eye(r);
+            case 'full'
+                value = lfrc_value(full, b.name, zeros(r)) / b.alpha;
+            otherwise
+                delta = lfrc_value(p, b.name, b.nominal);
+                value = (delta - b.gamma) / (b.alpha - b.beta * delta) * eye(r);
+        end
+        Delta(at+1:at+r, at+1:at+r) = value;
+        at = at + r;
+    end
+    G = sys.D + sys.C * Delta * ((eye(sys.n) - sys.A * Delta) \ sys.B);
+end
+)";
+}  // namespace
+
+std::string matlabSystemFunction(const std::string& name, const System& system, const InterconnectionCheck& check,
+                                 const std::string& functionName) {
+    const Lfr& lfr = system.lfr;
+    const auto& blocks = lfr.blocks();
+    std::ostringstream os;
+    os << "function result = " << functionName << "()\n"
+       << "% The uncertain system '" << printable(name) << "' written by lfrc (an interconnection, connected and "
+       << "reduced).\n"
+       << "% sys = " << functionName << "() returns a struct; nothing of the caller's workspace is touched:\n"
+       << "%   M = [A B; C D], A, B, C, D, n: G = Fu(M, Delta) = D + C*Delta*(I - A*Delta)^-1*B, Delta n x n\n"
+       << "%   blocks: name, kind (real, complex, full, integrator, constant), size, parameter, min, max,\n"
+       << "%     nominal, gamma, alpha, beta: a parameter's block holds t = (p - gamma)/(alpha - beta*p), a full\n"
+       << "%     block Delta/alpha (alpha its bound)\n"
+       << "%   Fu(p, s, full): G at physical values p (a struct by name, complex for a complex parameter),\n"
+       << "%     s for a dynamic system, full a struct of the full blocks' matrices (missing ones: nominal, 0)\n"
+       << "%   blk: mussv's block structure ([-r 0] real, [r 0] complex, [r r] full)\n"
+       << "%   check: points of lfrc's check (values, full, s, G: the connected models' values there)\n"
+       << "%   uss (with the Robust Control Toolbox): lft(Delta, M) of ureal, ucomplex and ultidyn objects\n";
+    os << "result.M = " << matrixLiteral(lfr.M()) << ";\n"
+       << "result.n = " << lfr.n() << ";\n"
+       << "result.A = result.M(1:result.n, 1:result.n); result.B = result.M(1:result.n, result.n+1:end);\n"
+       << "result.C = result.M(result.n+1:end, 1:result.n); result.D = result.M(result.n+1:end, result.n+1:end);\n"
+       << "result.dynamic = " << (system.dynamic() ? "true" : "false") << ";\n";
+    const auto& parameters = system.parameters;
+    const auto mapOf = [](const UncertainParameter& p) { return p.normalization.value_or(NormalizationMap{0, 1, 0}); };
+    auto parameterField = [&](auto get) {
+        return cellOf(parameters, [&](const UncertainParameter& p) { return number(get(p)); });
+    };
+    os << "result.parameters = struct('name', "
+       << cellOf(parameters, [](const UncertainParameter& p) { return matlabString(p.name); }) << ", 'kind', "
+       << cellOf(parameters, [](const UncertainParameter& p) { return matlabString(kindInfo(p.kind).word); })
+       << ", ...\n    'size', " << parameterField([](const UncertainParameter& p) { return double(p.size); })
+       << ", 'min', " << parameterField([](const UncertainParameter& p) { return p.min; }) << ", 'max', "
+       << parameterField([](const UncertainParameter& p) { return p.max; }) << ", ...\n    'nominal', "
+       << parameterField([](const UncertainParameter& p) { return p.nominal; }) << ");\n";
+    auto blockField = [&](auto get) {
+        return cellOf(blocks, [&](const Block& b) {
+            return b.ofParameter() ? number(get(parameters.at(b.param))) : std::string("NaN");
+        });
+    };
+    os << "result.blocks = struct('name', "
+       << cellOf(blocks,
+                 [&](const Block& b) {
+                     return matlabString(b.ofParameter() ? parameters.at(b.param).name
+                                                         : std::string(kindInfo(b.kind).name));
+                 })
+       << ", 'kind', " << cellOf(blocks, [](const Block& b) { return matlabString(kindInfo(b.kind).word); })
+       << ", ...\n    'size', " << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); })
+       << ", 'parameter', "
+       << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
+       << ", ...\n    'min', " << blockField([](const UncertainParameter& p) { return p.min; }) << ", 'max', "
+       << blockField([](const UncertainParameter& p) { return p.max; }) << ", 'nominal', "
+       << blockField([](const UncertainParameter& p) { return p.nominal; }) << ", ...\n    'gamma', "
+       << blockField([&](const UncertainParameter& p) { return mapOf(p).gamma; }) << ", 'alpha', "
+       << blockField([&](const UncertainParameter& p) { return mapOf(p).alpha; }) << ", 'beta', "
+       << blockField([&](const UncertainParameter& p) { return mapOf(p).beta; }) << ");\n";
+    const Eigen::MatrixXd blk = mussvBlocks(blocks).cast<double>();
+    os << "result.blk = " << (blk.rows() ? matrixLiteral(blk) : std::string("zeros(0, 2)")) << ";\n";
+    // The check's points, one struct each (a full block's matrix in a cell, so struct() keeps it whole).
+    os << "result.check.max_relative_error = " << number(check.maxRelativeError) << ";\n"
+       << "result.check.points = cell(" << check.points.size() << ", 1);\n";
+    for (std::size_t q = 0; q < check.points.size(); ++q) {
+        const auto& point = check.points[q];
+        std::vector<std::string> values, full;
+        for (const auto& [parameter, value] : point.values)
+            if (parameters.at(static_cast<std::size_t>(system.parameterIndex(parameter))).kind != BlockKind::Full)
+                values.push_back(matlabString(parameter) + ", " +
+                                 complexLiteral(Eigen::MatrixXcd::Constant(1, 1, value)));
+        for (const auto& [parameter, value] : point.full)
+            full.push_back(matlabString(parameter) + ", {" + complexLiteral(value) + "}");
+        const auto list = [](const std::string& x) { return x; };
+        os << "result.check.points{" << q + 1 << "} = struct('values', struct(" << joined(values, list)
+           << "), 'full', struct(" << joined(full, list) << "), 's', "
+           << (point.s ? complexLiteral(Eigen::MatrixXcd::Constant(1, 1, *point.s)) : std::string("[]")) << ", 'G', "
+           << complexLiteral(point.expected) << ");\n";
+    }
+    os << "result.Fu = @(varargin) lfrc_system_fu(result, varargin{:});\n";
+    os << "if exist('ureal') > 0  % Robust Control Toolbox: ureal, ucomplex, ultidyn per parameter, Delta, lft\n"
+       << "    try\n";
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        const auto& p = parameters[i];
+        os << "        lfrc_u{" << i + 1 << "} = ";
+        if (p.kind == BlockKind::Full)
+            os << "ultidyn(" << matlabString(p.name) << ", [" << p.size << " " << p.size << "], 'Bound', "
+               << number(p.max) << ");\n";
+        else if (p.kind == BlockKind::Complex)
+            os << "ucomplex(" << matlabString(p.name) << ", " << number(p.nominal) << ", 'Radius', "
+               << number((p.max - p.min) / 2) << ");\n";
+        else
+            os << "ureal(" << matlabString(p.name) << ", " << number(p.nominal) << ", 'Range', [" << number(p.min)
+               << " " << number(p.max) << "]);\n";
+    }
+    os << "        result.uss = lft(blkdiag("
+       << joined(blocks,
+                 [&](const Block& b) {
+                     const std::string size = std::to_string(b.size);
+                     if (b.isConstant()) return "eye(" + size + ")";
+                     if (b.isIntegrator()) return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
+                     const std::string u = "lfrc_u{" + std::to_string(b.param + 1) + "}";
+                     const NormalizationMap m = mapOf(parameters.at(b.param));
+                     if (b.kind == BlockKind::Full) return u + " / " + number(m.alpha);
+                     return "((" + u + " - " + number(m.gamma) + ") / (" + number(m.alpha) + " - " + number(m.beta) +
+                            " * " + u + ")) * eye(" + size + ")";
+                 })
+       << "), result.M);\n"
+       << "    catch lfrc_error\n"
+       << "        warning('lfrc:rct', 'the Robust Control Toolbox object was not built: %s', lfrc_error.message);\n"
+       << "    end\n"
+       << "end\n"
+       << "end\n"
+       << kSystemSubfunctions;
+    return os.str();
+}
+
 }  // namespace lfrc::realize

@@ -1,8 +1,9 @@
-% An interconnection's export (lfrc realize FILE -o OUT.json or -o OUT.mat), checked in Octave: at
+% An interconnection's export (lfrc realize FILE -o OUT.json, OUT.mat or OUT.m), checked in Octave: at
 % every point of lfrc's check, Delta is built from the blocks (the real and complex parameters'
 % coordinates by their maps, each full block its matrix over its bound, 1/s, 1) and Fu(M, Delta) is
-% compared with the connection of the models' values written beside it.
-%   octave --no-gui --quiet tests/octave/check_interconnection.m OUT.json OUT.mat ...
+% compared with the connection of the models' values written beside it; a .m function is evaluated by
+% its own Fu at its own check points.
+%   octave --no-gui --quiet tests/octave/check_interconnection.m OUT.json OUT.mat OUT.m ...
 1;
 function z = matrix_of(rows, n, m)
     % a JSON matrix of [re, im] pairs, n x m
@@ -60,6 +61,21 @@ function [M, blocks, points] = read_mat(file)
     end
 end
 
+function [worst, count, frequencies] = check_function(file)
+    % the exported function: its own Fu at each of its check points, by name
+    [directory, name] = fileparts(file);
+    addpath(directory);
+    sys = feval(name);
+    worst = 0; frequencies = 0;
+    count = numel(sys.check.points);
+    for p = 1:count
+        point = sys.check.points{p};
+        G = sys.Fu(point.values, point.s, point.full);
+        worst = max(worst, norm(G - point.G) / max(1, norm(point.G)));
+        frequencies = frequencies + (~isempty(point.s) && real(point.s) == 0);
+    end
+end
+
 files = argv();
 if isempty(files)
     error('usage: check_interconnection.m OUT.json|OUT.mat ...');
@@ -67,6 +83,15 @@ end
 failed = 0;
 for f = 1:numel(files)
     [~, ~, extension] = fileparts(files{f});
+    if strcmp(extension, '.m')
+        [worst, count, frequencies] = check_function(files{f});
+        printf('%s: largest relative error %.2e at %d points (%d at s = j omega), by its Fu\n', files{f}, worst, ...
+               count, frequencies);
+        if ~(worst < 1e-8) || count < 200 || frequencies < 20
+            failed = failed + 1;
+        end
+        continue
+    end
     if strcmp(extension, '.mat')
         [M, blocks, points] = read_mat(files{f});
     else

@@ -116,14 +116,15 @@ class InterconnectionTest(unittest.TestCase):
         octave = octave_or_skip(self)
         with tempfile.TemporaryDirectory() as directory:
             path, _ = realized(directory, "--normalize")
-            mat = os.path.join(directory, "loop.mat")
-            subprocess.run([BINARY, "realize", LOOP, "--normalize", "-o", mat], check=True, capture_output=True)
+            mat, function = os.path.join(directory, "loop.mat"), os.path.join(directory, "uncertain_loop.m")
+            subprocess.run([BINARY, "realize", LOOP, "--normalize", "-o", mat, "-o", function], check=True,
+                           capture_output=True)
             out = subprocess.run([octave, "--no-gui", "--quiet", "--no-window-system",
-                                  os.path.join(SOURCE, "tests", "octave", "check_interconnection.m"), path, mat],
-                                 capture_output=True, text=True)
+                                  os.path.join(SOURCE, "tests", "octave", "check_interconnection.m"), path, mat,
+                                  function], capture_output=True, text=True)
             print(out.stdout)
             self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
-            self.assertEqual(out.stdout.count("at 200 points (100 at s = j omega)"), 2, out.stdout)
+            self.assertEqual(out.stdout.count("at 200 points (100 at s = j omega)"), 3, out.stdout)
 
     def test_the_python_system_gives_the_same_values(self):
         system, report = lfrc.realize_interconnection(LOOP, normalize=True)
