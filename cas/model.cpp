@@ -870,7 +870,7 @@ Subsystem readSubsystem(const Json& j, const Interconnection& whole) {
             part.uncertainty = j["uncertainty"].get<std::string>();
             std::vector<std::string> declared;
             for (const auto& u : whole.uncertainties) declared.push_back(u.name);
-            if (std::find(declared.begin(), declared.end(), part.uncertainty) == declared.end())
+            if (!whole.uncertainty(part.uncertainty))
                 throw InputError("'" + part.uncertainty + "' is not a declared uncertainty" +
                                  didYouMean(part.uncertainty, declared));
         }
@@ -912,6 +912,12 @@ Interconnection readInterconnectionObject(const Json& j, const std::string& orig
 }
 
 }  // namespace
+
+const UncertaintyDeclaration* Interconnection::uncertainty(const std::string& name) const {
+    for (const auto& u : uncertainties)
+        if (u.name == name) return &u;
+    return nullptr;
+}
 
 Model readModelFile(const std::string& path, const ReadOptions& options) {
     return readModelText(modelFileText(path), path, options);

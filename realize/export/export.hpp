@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "lfrc/cas/model.hpp"
+#include "lfrc/realize/check/interconnection_check.hpp"
 #include "lfrc/realize/check/proof.hpp"
 #include "lfrc/realize/check/verify.hpp"
-#include "lfrc/realize/driver/interconnection.hpp"
 #include "lfrc/realize/lfr/lfr.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/realize/lfr/system.hpp"
 
 namespace lfrc::realize {
 
