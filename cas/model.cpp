@@ -825,7 +825,7 @@ UncertaintyDeclaration readUncertainty(const Json& j) {
     // A parameter of the system, named as the models' parameters are (the exports use it as a field).
     if (!isIdentifier(u.name)) throw InputError(where + ": the name is not an identifier");
     checkKeys(j, kUncertaintyKeys, where);
-    u.kind = j.value("kind", std::string());
+    u.kind = j.contains("kind") && j["kind"].is_string() ? j["kind"].get<std::string>() : std::string();
     if (u.kind == "complex") {
         u.nominal = finiteNumber(j, "nominal", where, std::nullopt);
         u.radius = finiteNumber(j, "radius", where, std::nullopt);
@@ -886,6 +886,8 @@ Interconnection readInterconnectionObject(const Json& j, const std::string& orig
     checkKeys(j, kInterconnectionKeys, "the interconnection");
     Interconnection out;
     out.origin = origin;
+    if (j.contains("name") && !j["name"].is_string())
+        throw InputError("'name' must be a string, not " + j["name"].dump().substr(0, 40));
     out.name = j.value("name", std::string("interconnection"));
     if (j.contains("format") && j["format"] != 3)
         throw InputError("'format' is 3 for an interconnection, not " + j["format"].dump().substr(0, 40));

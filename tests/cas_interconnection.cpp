@@ -75,6 +75,10 @@ TEST_CASE("broken interconnection files are refused where and why", "[cas][inter
     CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "full", "size": 0}], "subsystems": [)" + kPlant +
                        "]" + tail),
                Catch::Contains("'size' must be an integer"));
+    CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": 3}], "subsystems": [)" + kPlant + "]" + tail),
+               Catch::Contains("'kind' must be"));
+    CHECK_THAT(refusal(R"({"name": 7, "subsystems": [)" + kPlant + "]" + tail),
+               Catch::Contains("'name' must be a string"));
     CHECK_THAT(refusal(R"({"subsystems": [)" + kPlant + ", " + kPlant + "]" + tail),
                Catch::Contains("two subsystems are named 'plant'"));
     CHECK_THAT(

@@ -11,6 +11,7 @@ Anything else (InternalError, MemoryError, another exception, a crash, a hang, a
 behind) is a bug: the harness exits 1 naming the case. Before each case its number is written to
 stderr, so a crash names its case too. test_fuzz.py runs this under a memory and a time limit.
 """
+import json
 import math
 import os
 import random
@@ -148,8 +149,55 @@ def sane_system(r):
     return lfrc.realize(model, method=r.choice(["none", "etd"]), normalize=r.random() < 0.5, samples=5).system()
 
 
+def interconnection_file(r, path):
+    """The worked example's interconnection with hostile changes: signal names and counts, kinds,
+    sizes, bounds, gains, missing or repeated parts, models inline or by a missing path."""
+    with open(os.path.join(EXAMPLES, "systems", "uncertain_loop.json")) as f:
+        x = json.load(f)
+    plant = os.path.join(EXAMPLES, "systems", "msd_plant.json")
+    signals = ["r", "u", "F", "x", "v", "wx", "wv", "xm", "vm", "e", ""]
+    for _ in range(r.randint(0, 4)):
+        if not x["subsystems"]:
+            break
+        op = r.randrange(8)
+        part = r.choice(x["subsystems"])
+        if op == 0:
+            part["inputs"] = [r.choice(signals) for _ in range(r.randint(0, 4))]
+        elif op == 1:
+            part["outputs"] = [r.choice(signals) for _ in range(r.randint(0, 3))]
+        elif op == 2:
+            u = r.choice(x["uncertainties"])
+            u[r.choice(["kind", "size", "bound", "radius", "nominal", "name"])] = r.choice(
+                ["full", "complex", "real", 0, -1, 2, 3, 1e300, math.nan, "D", "d", "x y", None])
+        elif op == 3:
+            x["subsystems"].append(dict(r.choice(x["subsystems"])))
+        elif op == 4:
+            x["subsystems"].remove(part)
+        elif op == 5:
+            part.pop("model", None), part.pop("uncertainty", None)
+            part["gain"] = r.choice([[[1, 2]], [["x"]], [[math.inf]], [], [[1], [2, 3]], [["1/0"]]])
+        elif op == 6:
+            x[r.choice(["inputs", "outputs"])] = [r.choice(signals) for _ in range(r.randint(0, 2))]
+        else:
+            part.pop("gain", None), part.pop("uncertainty", None)
+            part["model"] = r.choice(["missing.json", plant, {"parameters": ["m"], "matrix": [["m"]]}, 3])
+    for part in x["subsystems"]:  # the example's plant by its absolute path (the file is written elsewhere)
+        if part.get("model") == "msd_plant.json":
+            part["model"] = plant
+    if r.random() < 0.1:  # the file's structure itself
+        x[r.choice(["format", "subsystems", "uncertainties", "extra"])] = r.choice([2, 3, [], {}, "x"])
+    with open(path + ".json", "w") as f:
+        json.dump(x, f)
+    system, report = lfrc.realize_interconnection(path + ".json", normalize=r.random() < 0.5,
+                                                  samples=r.choice([5, 20, 0, -1]))
+    _ = (system.M, system.blocks, system.order, report["check"][:1])
+
+
 def one_call(r, model, path):
-    op = r.randrange(9)
+    op = r.randrange(10)
+    if op == 9:
+        interconnection_file(r, path)
+        return
     if op == 8:
         G = sane_system(r)
         for _ in range(r.randint(1, 3)):
