@@ -762,6 +762,10 @@ auto withOrigin(const std::string& origin, Read read) {
 
 Model readModelText(const std::string& text, const std::string& origin, const ReadOptions& options) {
     const Json j = parseJson(text, origin);
+    if (j.is_object() && j.contains("subsystems"))
+        throw InputError(origin +
+                         ": an interconnection (it names 'subsystems'), not a model: lfrc realize (or Python's "
+                         "realize_interconnection) builds it; this command takes a model file");
     return withOrigin(origin, [&] { return readModelObject(j, origin, options); });
 }
 

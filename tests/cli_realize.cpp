@@ -246,6 +246,11 @@ TEST_CASE("realize of an interconnection file: the connected system, its check, 
     const Run badName = program("realize " + loop + " -o /tmp/lfrc-loop.m");
     CHECK(badName.status == 1);
     CHECK_THAT(badName.output, Catch::Contains("is not a function name"));
+    for (const char* command : {"compare", "bound", "metrics"}) {
+        const Run other = program(std::string(command) + " " + loop);
+        CHECK(other.status == 1);
+        CHECK_THAT(other.output, Catch::Contains("an interconnection (it names 'subsystems'), not a model"));
+    }
     const Run tree = program("realize " + loop + " --tree /tmp/lfrc_loop.svg");
     CHECK(tree.status == 1);
     CHECK_THAT(tree.output, Catch::Contains("takes no --tree"));
