@@ -18,7 +18,7 @@ struct UncertaintyDeclaration {
     std::string name;
     std::string kind;  // "complex" or "full"
     double nominal = 0, radius = 0;
-    long size = 1;
+    long rows = 1, cols = 1;  // a full block's ("size": n, or [rows, cols])
     double bound = 1;
 };
 

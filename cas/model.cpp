@@ -835,10 +835,17 @@ UncertaintyDeclaration readUncertainty(const Json& j) {
         u.radius = finiteNumber(j, "radius", where, std::nullopt);
         if (!(u.radius > 0)) throw InputError(where + ": 'radius' must be positive");
     } else if (u.kind == "full") {
-        if (!j.contains("size") || !j["size"].is_number_integer() || j["size"].get<long long>() < 1 ||
-            j["size"].get<long long>() > 1000)
-            throw InputError(where + ": 'size' must be an integer from 1 to 1000");
-        u.size = static_cast<long>(j["size"].get<long long>());
+        const auto dimension = [&](const Json& n) {
+            if (!n.is_number_integer() || n.get<long long>() < 1 || n.get<long long>() > 1000)
+                throw InputError(where + ": 'size' must be an integer from 1 to 1000 or [rows, cols] of them");
+            return static_cast<long>(n.get<long long>());
+        };
+        if (!j.contains("size")) throw InputError(where + ": 'size' is missing (n, or [rows, cols])");
+        const Json& size = j["size"];
+        if (size.is_array() && size.size() != 2)
+            throw InputError(where + ": 'size' must be an integer from 1 to 1000 or [rows, cols] of them");
+        u.rows = dimension(size.is_array() ? size[0] : size);
+        u.cols = dimension(size.is_array() ? size[1] : size);
         u.bound = finiteNumber(j, "bound", where, 1.0);
         if (!(u.bound > 0)) throw InputError(where + ": 'bound' must be positive");
     } else {

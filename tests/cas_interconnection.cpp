@@ -43,7 +43,8 @@ TEST_CASE("the worked example reads as an interconnection; a model file stays a 
     CHECK(x.name == "uncertain_loop");
     REQUIRE(x.uncertainties.size() == 2);
     CHECK(x.uncertainties[0].kind == "complex");
-    CHECK(x.uncertainties[1].size == 2);
+    CHECK(x.uncertainties[1].rows == 2);
+    CHECK(x.uncertainties[1].cols == 2);
     REQUIRE(x.subsystems.size() == 5);
     CHECK(x.subsystems[0].model->parameters().size() == 3);
     CHECK(x.subsystems[1].uncertainty == "d");
@@ -75,6 +76,9 @@ TEST_CASE("broken interconnection files are refused where and why", "[cas][inter
     CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "full", "size": 0}], "subsystems": [)" + kPlant +
                        "]" + tail),
                Catch::Contains("'size' must be an integer"));
+    CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "full", "size": [1]}], "subsystems": [)" + kPlant +
+                       "]" + tail),
+               Catch::Contains("[rows, cols]"));
     CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": 3}], "subsystems": [)" + kPlant + "]" + tail),
                Catch::Contains("'kind' must be"));
     CHECK_THAT(refusal(R"({"name": 7, "subsystems": [)" + kPlant + "]" + tail),
@@ -93,4 +97,15 @@ TEST_CASE("broken interconnection files are refused where and why", "[cas][inter
     CHECK_THAT(refusal(R"({"subsystems": [)" + kPlant + "], \"inputs\": [\"r\"]}"),
                Catch::Contains("'outputs' is missing"));
     CHECK_THAT(refusal("{\"subsystems\": [" + kPlant), Catch::Contains("invalid JSON"));
+}
+
+TEST_CASE("a full uncertainty's size is n or [rows, cols]", "[cas][interconnection]") {
+    const std::string path = written(R"({"uncertainties": [{"name": "W", "kind": "full", "size": [1, 2]}],
+        "subsystems": [{"name": "w", "uncertainty": "W", "inputs": ["x", "v"], "outputs": ["y"]}],
+        "inputs": ["x", "v"], "outputs": ["y"]})");
+    const cas::Interconnection x = cas::readInterconnectionFile(path);
+    std::filesystem::remove(path);
+    CHECK(x.uncertainties[0].rows == 1);
+    CHECK(x.uncertainties[0].cols == 2);
+    CHECK(x.uncertainties[0].bound == 1);
 }

@@ -244,7 +244,7 @@ TEST_CASE("a complex parameter (ucomplex): its kind in Delta, blk, evaluation at
 }
 
 TEST_CASE("a full complex block (ultidyn): not reduced, blk [r r], evaluated with its matrix", "[system]") {
-    const System D = uncertainFull("D", 2, 0.5);
+    const System D = uncertainFull("D", 2, 2, 0.5);
     CHECK(D.lfr.blocks()[0].kind == BlockKind::Full);
     // Multiplicative uncertainty on a 2 x 2 gain in feedback: K (I + Delta), ||Delta|| <= 0.5, closed by -I.
     MatrixXd K(2, 2);
@@ -270,5 +270,28 @@ TEST_CASE("a full complex block (ultidyn): not reduced, blk [r r], evaluated wit
     CHECK_THROWS_WITH(evaluate(loop, {}, std::nullopt, {{"D", Eigen::MatrixXcd::Zero(3, 3)}}),
                       Catch::Contains("must be 2 x 2"));
     CHECK_THROWS_AS(substitute(loop, {{"D", 0.0}}), InputError);
-    CHECK_THROWS_AS(uncertainFull("E", 0), InputError);
+    CHECK_THROWS_AS(uncertainFull("E", 0, 1), InputError);
+}
+
+TEST_CASE("a full block that is not square sits in a square one: same values, blk [k k]", "[system]") {
+    // y = K1 u + W (K2 u), W 1 x 2 with ||W|| <= 0.3.
+    const System W = uncertainFull("W", 1, 2, 0.3);
+    CHECK(W.lfr.rows() == 1);
+    CHECK(W.lfr.cols() == 2);
+    MatrixXd K1(1, 1), K2(2, 1);
+    K1 << 1.5;
+    K2 << 1.0, -2.0;
+    const System G = minimal(gain(K1) + W * gain(K2));
+    CHECK(G.order() == 2);
+    Eigen::MatrixXcd w(1, 2);
+    w << std::complex<double>(0.1, 0.2), -0.15;
+    const std::complex<double> expected = 1.5 + (w * K2.cast<std::complex<double>>())(0, 0);
+    CHECK(std::abs(evaluate(G, {}, std::nullopt, {{"W", w}})(0, 0) - expected) < 1e-12);
+    Eigen::MatrixXcd padded = Eigen::MatrixXcd::Zero(2, 2);
+    padded.topRows(1) = w;
+    padded(1, 0) = 7.0;  // the added row meets zeros of M
+    CHECK(std::abs(evaluate(G, {}, std::nullopt, {{"W", padded}})(0, 0) - expected) < 1e-12);
+    CHECK(muProblem(G).blk == (Eigen::MatrixXi(1, 2) << 2, 2).finished());
+    CHECK_THROWS_WITH(evaluate(G, {}, std::nullopt, {{"W", Eigen::MatrixXcd::Zero(2, 1)}}),
+                      Catch::Contains("must be 1 x 2"));
 }

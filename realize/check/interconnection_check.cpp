@@ -13,10 +13,10 @@ namespace lfrc::realize {
 namespace {
 
 // A random complex matrix of norm up to `bound` (uniform in norm, the direction of a Gaussian matrix).
-Eigen::MatrixXcd randomFullBlock(long size, double bound, std::mt19937_64& gen) {
+Eigen::MatrixXcd randomFullBlock(Index rows, Index cols, double bound, std::mt19937_64& gen) {
     std::normal_distribution<double> normal;
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    Eigen::MatrixXcd Z(size, size);
+    Eigen::MatrixXcd Z(rows, cols);
     for (Index i = 0; i < Z.size(); ++i) Z(i) = {normal(gen), normal(gen)};
     const double norm = Eigen::JacobiSVD<Eigen::MatrixXcd>(Z).singularValues()(0);
     return Z * (bound * unit(gen) / norm);
@@ -48,7 +48,7 @@ InterconnectionCheck checkInterconnection(const cas::Interconnection& x, const S
         ParameterValues values;
         FullBlockValues full;
         for (const auto& q : system.parameters) {
-            if (q.kind == BlockKind::Full) full[q.name] = randomFullBlock(q.size, q.max, gen);
+            if (q.kind == BlockKind::Full) full[q.name] = randomFullBlock(q.rows, q.cols, q.max, gen);
             else if (q.kind == BlockKind::Complex)
                 values[q.name] =
                     q.nominal + std::polar((q.max - q.min) / 2 * std::sqrt(unit(gen)), 2 * M_PI * unit(gen));
@@ -92,6 +92,13 @@ InterconnectionCheck checkInterconnection(const cas::Interconnection& x, const S
         }
         check.maxRelativeError = std::max(check.maxRelativeError, error);
         ++check.samples;
+        // A point's full blocks padded to their square blocks, as the exports' Delta holds them.
+        for (auto& [name, value] : full) {
+            const Index k = system.parameters.at(static_cast<std::size_t>(system.parameterIndex(name))).size;
+            Eigen::MatrixXcd padded = Eigen::MatrixXcd::Zero(k, k);
+            padded.topLeftCorner(value.rows(), value.cols()) = value;
+            value = std::move(padded);
+        }
         check.points.push_back({std::move(values), std::move(full), s, expected});
     }
     check.passed = check.samples > 0 && check.maxRelativeError <= tolerance;

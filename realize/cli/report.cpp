@@ -778,6 +778,13 @@ Json interconnectionJson(const cas::Interconnection& x, const InterconnectionRes
 std::string interconnectionText(const cas::Interconnection& x, const InterconnectionResult& r,
                                 const ReportOptions& options) {
     const System& system = r.system;
+    // " 1 x 2" for a full block that is not square (it sits in a square one).
+    const auto fullShape = [&](const Block& b) {
+        const auto& p = system.parameters.at(b.param);
+        return b.kind == BlockKind::Full && p.rows != p.cols
+                   ? " " + std::to_string(p.rows) + " x " + std::to_string(p.cols)
+                   : std::string();
+    };
     std::ostringstream os;
     os << "interconnection " << x.name << ": " << x.subsystems.size() << " subsystems\n";
     for (const auto& [name, part] : r.parts)
@@ -787,7 +794,7 @@ std::string interconnectionText(const cas::Interconnection& x, const Interconnec
     for (const auto& b : system.lfr.blocks())
         if (b.ofParameter())
             blocks += (blocks.empty() ? "" : ", ") + system.parameters.at(b.param).name + " " + std::to_string(b.size) +
-                      (b.kind == BlockKind::Real ? "" : std::string(" (") + kindInfo(b.kind).word + ")");
+                      (b.kind == BlockKind::Real ? "" : std::string(" (") + kindInfo(b.kind).word + fullShape(b) + ")");
     os << "order     " << system.order() << "  {" << blocks << "}";
     if (system.dynamic()) os << " + integrator block 1/s of size " << system.lfr.integratorSize();
     if (system.lfr.constantSize() > 0) os << " + constant block 1 of size " << system.lfr.constantSize();

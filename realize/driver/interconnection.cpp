@@ -21,7 +21,7 @@ const cas::UncertaintyDeclaration& declaration(const cas::Interconnection& x, co
 }
 
 System uncertaintySystem(const cas::UncertaintyDeclaration& u, const cas::Subsystem& part) {
-    if (u.kind == "full") return uncertainFull(u.name, u.size, u.bound, part.inputs, part.outputs);
+    if (u.kind == "full") return uncertainFull(u.name, u.rows, u.cols, u.bound, part.inputs, part.outputs);
     if (part.inputs.size() != 1 || part.outputs.size() != 1)
         throw InputError("a complex parameter is a 1 x 1 system: one input and one output");
     return uncertainComplex(u.name, u.nominal, u.radius, part.inputs[0], part.outputs[0]);

@@ -420,7 +420,7 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
         const auto& p = parameters[i];
         os << "        lfrc_u{" << i + 1 << "} = ";
         if (p.kind == BlockKind::Full)
-            os << "ultidyn(" << matlabString(p.name) << ", [" << p.size << " " << p.size << "], 'Bound', "
+            os << "ultidyn(" << matlabString(p.name) << ", [" << p.rows << " " << p.cols << "], 'Bound', "
                << number(p.max) << ");\n";
         else if (p.kind == BlockKind::Complex)
             os << "ucomplex(" << matlabString(p.name) << ", " << number(p.nominal) << ", 'Radius', "
@@ -437,7 +437,13 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
                      if (b.isIntegrator()) return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
                      const std::string u = "lfrc_u{" + std::to_string(b.param + 1) + "}";
                      const NormalizationMap m = mapOf(parameters.at(b.param));
-                     if (b.kind == BlockKind::Full) return u + " / " + number(m.alpha);
+                     if (b.kind == BlockKind::Full) {  // rows x cols in its square block
+                         const auto& p = parameters.at(b.param);
+                         if (p.rows == p.cols) return u + " / " + number(m.alpha);
+                         return "[" + u + " / " + number(m.alpha) + ", zeros(" + std::to_string(p.rows) + ", " +
+                                std::to_string(b.size - p.cols) + "); zeros(" + std::to_string(b.size - p.rows) + ", " +
+                                size + ")]";
+                     }
                      return "((" + u + " - " + number(m.gamma) + ") / (" + number(m.alpha) + " - " + number(m.beta) +
                             " * " + u + ")) * eye(" + size + ")";
                  })

@@ -40,13 +40,15 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
     auto close = [](double u, double v) {
         return std::abs(u - v) <= 1e-12 * std::max({1.0, std::abs(u), std::abs(v)});
     };
-    return x.kind == y.kind && x.size == y.size && close(x.min, y.min) && close(x.max, y.max) &&
-           close(x.nominal, y.nominal) && x.normalization.has_value() == y.normalization.has_value();
+    return x.kind == y.kind && x.size == y.size && x.rows == y.rows && x.cols == y.cols && close(x.min, y.min) &&
+           close(x.max, y.max) && close(x.nominal, y.nominal) &&
+           x.normalization.has_value() == y.normalization.has_value();
 }
 
 std::string rangeText(const UncertainParameter& p) {
     if (p.kind == BlockKind::Full)
-        return "a full block of size " + std::to_string(p.size) + " with norm at most " + cas::shortest(p.max);
+        return "a full " + std::to_string(p.rows) + " x " + std::to_string(p.cols) + " block with norm at most " +
+               cas::shortest(p.max);
     if (p.kind == BlockKind::Complex)
         return "complex, in the disc of radius " + cas::shortest((p.max - p.min) / 2) + " about " +
                cas::shortest(p.nominal);
@@ -128,12 +130,14 @@ FullBlockValue fullBlockValues(const System& a, const FullBlockValues& values) {
         if (k < 0 || a.parameters[k].kind != BlockKind::Full)
             throw InputError("'" + name + "' is not a full block of the system" + cas::didYouMean(name, names));
         const auto& p = a.parameters[k];
-        if (value.rows() != p.size || value.cols() != p.size)
-            throw InputError("the value of the full block '" + name + "' must be " + std::to_string(p.size) + " x " +
-                             std::to_string(p.size) + ", not " + std::to_string(value.rows()) + " x " +
+        const bool physical = value.rows() == p.rows && value.cols() == p.cols;
+        if (!physical && !(value.rows() == p.size && value.cols() == p.size))
+            throw InputError("the value of the full block '" + name + "' must be " + std::to_string(p.rows) + " x " +
+                             std::to_string(p.cols) + ", not " + std::to_string(value.rows()) + " x " +
                              std::to_string(value.cols()));
         if (!value.allFinite()) throw InputError("the value of the full block '" + name + "' is not finite");
-        at[k] = p.normalization ? Eigen::MatrixXcd(value / p.normalization->alpha) : value;
+        at[k].topLeftCorner(value.rows(), value.cols()) = value;
+        if (p.normalization) at[k] /= p.normalization->alpha;
     }
     return [at](int p) { return at.at(p); };
 }
@@ -184,20 +188,25 @@ System uncertainComplex(const std::string& name, double nominal, double radius, 
         {output}};
 }
 
-System uncertainFull(const std::string& name, Index size, double bound, std::vector<std::string> inputs,
+System uncertainFull(const std::string& name, Index rows, Index cols, double bound, std::vector<std::string> inputs,
                      std::vector<std::string> outputs) {
     if (name.empty()) throw InputError("ultidyn: the block needs a name");
-    if (size < 1 || size > 100000) throw InputError("ultidyn '" + name + "': the size must be from 1 to 100000");
+    if (rows < 1 || rows > 100000 || cols < 1 || cols > 100000)
+        throw InputError("ultidyn '" + name + "': the rows and columns must be from 1 to 100000");
     if (!(bound > 0 && std::isfinite(bound)))
         throw InputError("ultidyn '" + name + "': the bound must be a positive number, not " + cas::shortest(bound));
-    // G = bound * Delta_n: z = u, y = bound * w.
-    MatrixXd M = MatrixXd::Zero(2 * size, 2 * size);
-    M.topRightCorner(size, size).setIdentity();
-    M.bottomLeftCorner(size, size) = bound * MatrixXd::Identity(size, size);
-    return {Lfr(std::move(M), {Block(BlockLabel::full(0), size)}, size, size),
-            {{name, 0.0, bound, 0.0, NormalizationMap{0, bound, 0}, BlockKind::Full, size}},
-            signalNames(std::move(inputs), "u", size, "input"),
-            signalNames(std::move(outputs), "y", size, "output")};
+    // G = bound * [I 0] Delta_n [I; 0]: z = [u; 0], y = bound * w's first rows (Delta_n k x k).
+    const Index k = std::max(rows, cols);
+    MatrixXd M = MatrixXd::Zero(k + rows, k + cols);
+    M.block(0, k, cols, cols).setIdentity();
+    M.block(k, 0, rows, rows) = bound * MatrixXd::Identity(rows, rows);
+    UncertainParameter p{name, 0.0, bound, 0.0, NormalizationMap{0, bound, 0}, BlockKind::Full, k};
+    p.rows = rows;
+    p.cols = cols;
+    return {Lfr(std::move(M), {Block(BlockLabel::full(0), k)}, rows, cols),
+            {p},
+            signalNames(std::move(inputs), "u", cols, "input"),
+            signalNames(std::move(outputs), "y", rows, "output")};
 }
 
 System series(const System& a, const System& b) {

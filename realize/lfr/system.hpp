@@ -27,7 +27,8 @@ struct UncertainParameter {
     double min = -1, max = 1, nominal = 0;
     std::optional<NormalizationMap> normalization;  // set: the parameter's blocks hold t = map.inverse(value)
     BlockKind kind = BlockKind::Real;
-    Index size = 1;  // of each of a full parameter's blocks
+    Index size = 1;            // of each of a full parameter's blocks, max(rows, cols)
+    Index rows = 1, cols = 1;  // a full block's Delta, embedded in the square block (the rest multiplies zeros of M)
 };
 
 struct System {
@@ -50,11 +51,13 @@ System gain(const MatrixXd& D, std::vector<std::string> inputs = {}, std::vector
 // (normalized: its block holds t). The nominal is real (a complex one would need a complex M).
 System uncertainComplex(const std::string& name, double nominal, double radius, const std::string& input = "u1",
                         const std::string& output = "y1");
-// RCT's ultidyn: a full complex block Delta (size x size, unmodelled dynamics) with ||Delta|| <= bound,
-// as a size x size system (normalized: its block holds Delta / bound). Two occurrences of it in a
-// system are two blocks of mu analysis (independent: an upper bound on the repeated one).
-System uncertainFull(const std::string& name, Index size, double bound = 1.0, std::vector<std::string> inputs = {},
-                     std::vector<std::string> outputs = {});
+// RCT's ultidyn: a full complex block Delta (rows x cols, unmodelled dynamics) with ||Delta|| <= bound,
+// as a rows x cols system (normalized: its block holds Delta / bound). A block that is not square is
+// embedded in a square one of max(rows, cols) (mussv's [k k]: mu is the same, the rows and columns
+// added meet zeros of M). Two occurrences of it in a system are two blocks of mu analysis
+// (independent: an upper bound on the repeated one).
+System uncertainFull(const std::string& name, Index rows, Index cols, double bound = 1.0,
+                     std::vector<std::string> inputs = {}, std::vector<std::string> outputs = {});
 
 // b after a (MATLAB's series(a, b) = b * a): a's outputs drive b's inputs.
 System series(const System& a, const System& b);
@@ -110,7 +113,8 @@ MuProblem muProblem(const System& a, std::optional<std::complex<double>> s = std
 // G at physical parameter values by name (missing ones at their nominal; a real parameter's value
 // real), and at s for a dynamic system (none for a static one): InputError otherwise, or for an
 // unknown name.
-// A full block's value is a matrix (fullValues; missing: 0, its nominal).
+// A full block's value is a matrix (fullValues; missing: 0, its nominal), rows x cols, or padded to
+// its square block.
 using ParameterValues = std::map<std::string, std::complex<double>>;
 using FullBlockValues = std::map<std::string, Eigen::MatrixXcd>;
 Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values,

@@ -141,7 +141,7 @@ py::list systemParameters(const realize::System& system) {
         d["normalized"] = p.normalization.has_value();
         d["kind"] = kindInfo(p.kind).word;
         if (p.kind == realize::BlockKind::Complex) d["radius"] = (p.max - p.min) / 2;
-        if (p.kind == realize::BlockKind::Full) d["size"] = p.size;
+        if (p.kind == realize::BlockKind::Full) d["size"] = py::make_tuple(p.rows, p.cols);
         out.append(d);
     }
     return out;
@@ -429,14 +429,18 @@ PYBIND11_MODULE(lfrc, m) {
           "RCT's ucomplex: the complex parameter nominal + radius t, |t| <= 1, as a 1 x 1 system (normalized)");
     m.def(
         "ultidyn",
-        [](const std::string& name, Eigen::Index size, double bound, std::vector<std::string> inputs,
+        [](const std::string& name, const py::object& size, double bound, std::vector<std::string> inputs,
            std::vector<std::string> outputs) {
-            return realize::uncertainFull(name, size, bound, std::move(inputs), std::move(outputs));
+            // size: n (square) or (rows, cols)
+            const bool pair = py::isinstance<py::tuple>(size) || py::isinstance<py::list>(size);
+            const auto dims = pair ? size.cast<std::pair<Eigen::Index, Eigen::Index>>()
+                                   : std::pair{size.cast<Eigen::Index>(), size.cast<Eigen::Index>()};
+            return realize::uncertainFull(name, dims.first, dims.second, bound, std::move(inputs), std::move(outputs));
         },
         py::arg("name"), py::arg("size") = 1, py::arg("bound") = 1.0, py::arg("inputs") = std::vector<std::string>{},
         py::arg("outputs") = std::vector<std::string>{},
-        "RCT's ultidyn: a full complex block Delta (size x size, unmodelled dynamics), ||Delta|| <= bound, as a "
-        "system (normalized); evaluate it with full={name: matrix}");
+        "RCT's ultidyn: a full complex block Delta (size n or (rows, cols): unmodelled dynamics), ||Delta|| <= "
+        "bound, as a system (normalized); evaluate it with full={name: matrix}");
     m.def(
         "gain",
         [](const Eigen::MatrixXd& D, std::vector<std::string> inputs, std::vector<std::string> outputs) {

@@ -168,7 +168,7 @@ def interconnection_file(r, path):
         elif op == 2:
             u = r.choice(x["uncertainties"])
             u[r.choice(["kind", "size", "bound", "radius", "nominal", "name"])] = r.choice(
-                ["full", "complex", "real", 0, -1, 2, 3, 1e300, math.nan, "D", "d", "x y", None])
+                ["full", "complex", "real", 0, -1, 2, 3, 1e300, math.nan, "D", "d", "x y", None, [1, 2], [2, 1, 1]])
         elif op == 3:
             x["subsystems"].append(dict(r.choice(x["subsystems"])))
         elif op == 4:

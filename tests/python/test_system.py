@@ -114,6 +114,13 @@ class SystemTest(unittest.TestCase):
             loop.evaluate(full={"D": np.eye(3)})
         with self.assertRaisesRegex(lfrc.InputError, "not a full block"):
             loop.evaluate(full={"E": np.eye(2)})
+        # A 1 x 2 block in a square one: y = 1.5 u + W (K2 u).
+        W = lfrc.ultidyn("W", size=(1, 2), bound=0.3)
+        self.assertEqual(W.parameters[0]["size"], (1, 2))
+        G = (lfrc.gain([[1.5]]) + W * lfrc.gain([[1.0], [-2.0]])).minimal()
+        w = np.array([[0.1 + 0.2j, -0.15]])
+        self.assertAlmostEqual(G.evaluate(full={"W": w})[0, 0], 1.5 + (w @ [[1.0], [-2.0]])[0, 0], places=12)
+        np.testing.assert_array_equal(G.mussv()[1], [[2, 2]])
 
     @staticmethod
     def descriptor_model():
