@@ -36,7 +36,7 @@ struct Interconnection {
     std::vector<std::string> inputs, outputs;  // of the whole: external inputs, outputs picked
 
     // The declared uncertainty of that name; nullptr where there is none.
-    const UncertaintyDeclaration* uncertainty(const std::string& name) const;
+    const UncertaintyDeclaration* uncertainty(const std::string& wanted) const;
 };
 
 // A file that names "subsystems" is an interconnection; any other is a model (readModelFile). Model

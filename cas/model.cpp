@@ -926,9 +926,9 @@ Interconnection readInterconnectionObject(const Json& j, const std::string& orig
 
 }  // namespace
 
-const UncertaintyDeclaration* Interconnection::uncertainty(const std::string& name) const {
+const UncertaintyDeclaration* Interconnection::uncertainty(const std::string& wanted) const {
     for (const auto& u : uncertainties)
-        if (u.name == name) return &u;
+        if (u.name == wanted) return &u;
     return nullptr;
 }
 

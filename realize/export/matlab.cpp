@@ -54,6 +54,8 @@ std::string toolboxBlock(const ExportedLfr& e, const Block& b, const std::string
         case BlockKind::Constant: return "eye(" + size + ")";
         case BlockKind::Integrator: return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
         case BlockKind::Real: break;
+        case BlockKind::Complex:
+        case BlockKind::Full: LFRC_ASSERT(false, "a model's LFR has real parameter blocks only"); break;
     }
     const std::string p = parameterObject + "{" + std::to_string(b.param + 1) + "}";
     if (!e.normalized) return p + " * eye(" + size + ")";
@@ -401,10 +403,8 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
     for (std::size_t q = 0; q < check.points.size(); ++q) {
         const auto& point = check.points[q];
         std::vector<std::string> values, full;
-        for (const auto& [parameter, value] : point.values)
-            if (parameters.at(static_cast<std::size_t>(system.parameterIndex(parameter))).kind != BlockKind::Full)
-                values.push_back(matlabString(parameter) + ", " +
-                                 complexLiteral(Eigen::MatrixXcd::Constant(1, 1, value)));
+        for (const auto& [parameter, value] : point.values)  // the scalars (full blocks are in point.full)
+            values.push_back(matlabString(parameter) + ", " + complexLiteral(Eigen::MatrixXcd::Constant(1, 1, value)));
         for (const auto& [parameter, value] : point.full)
             full.push_back(matlabString(parameter) + ", {" + complexLiteral(value) + "}");
         const auto list = [](const std::string& x) { return x; };

@@ -68,11 +68,11 @@ struct Block : BlockLabel {
     Index size = 0;
 
     Block() = default;
-    Block(BlockLabel label, Index size) : BlockLabel(label), size(size) {}
-    Block(int realParameter, Index size) : BlockLabel(BlockLabel::real(realParameter)), size(size) {}
-    static Block integrator(Index size) { return {BlockLabel::integrator(), size}; }
-    static Block constant(Index size) { return {BlockLabel::constant(), size}; }
-    static Block real(int param, Index size) { return {BlockLabel::real(param), size}; }
+    Block(BlockLabel label, Index coordinates) : BlockLabel(label), size(coordinates) {}
+    Block(int realParameter, Index coordinates) : BlockLabel(BlockLabel::real(realParameter)), size(coordinates) {}
+    static Block integrator(Index coordinates) { return {BlockLabel::integrator(), coordinates}; }
+    static Block constant(Index coordinates) { return {BlockLabel::constant(), coordinates}; }
+    static Block real(int param, Index coordinates) { return {BlockLabel::real(param), coordinates}; }
     bool operator==(const Block& o) const { return BlockLabel::operator==(o) && size == o.size; }
 };
 
