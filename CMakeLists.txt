@@ -147,7 +147,7 @@ install(TARGETS lfrc_cas lfrc_reduce lfrc_realize lfrc_output lfrc_library EXPOR
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS lfrc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(dir cas reduce realize/lfr realize/check realize/driver realize/export realize/draw)
-  file(GLOB headers ${dir}/*.hpp)
+  file(GLOB headers ${dir}/*.hpp ${dir}/*.inc)
   install(FILES ${headers} DESTINATION ${LFRC_INCLUDE_DIR}/${dir})
 endforeach()
 install(FILES realize/lfrc.hpp DESTINATION ${LFRC_INCLUDE_DIR})
