@@ -1,5 +1,6 @@
 // Interconnection files (cas/interconnection.hpp): the worked example read, and every broken file
 // refused with the file, the subsystem and the key in the message.
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -15,9 +16,11 @@ namespace {
 
 const std::string kLoop = std::string(LFRC_EXAMPLES) + "/systems/uncertain_loop.json";
 
-// The text written to a file beside the example (its model file is found relative to it).
+// The text in a file of its own (test cases run in parallel: each file is named by the process and a count).
 std::string written(const std::string& text) {
-    const std::string path = std::string(LFRC_EXAMPLES) + "/systems/.test_interconnection.json";
+    static int count = 0;
+    const std::string path =
+        "/tmp/lfrc-test-interconnection-" + std::to_string(getpid()) + "-" + std::to_string(++count) + ".json";
     std::ofstream(path) << text;
     return path;
 }
@@ -34,7 +37,8 @@ std::string refusal(const std::string& text) {
     return "(accepted)";
 }
 
-const std::string kPlant = R"({"name": "plant", "model": "msd_plant.json", "inputs": ["F"], "outputs": ["x", "v"]})";
+const std::string kPlant = R"({"name": "plant", "model": ")" + std::string(LFRC_EXAMPLES) +
+                           R"(/systems/msd_plant.json", "inputs": ["F"], "outputs": ["x", "v"]})";
 
 }  // namespace
 

@@ -1,6 +1,8 @@
 // The README stays true: its method list is the registry's, its C++ is the code of the examples
 // that CI builds, its model is a model, its exit statuses are the program's, and every option the
 // program shows in --help is documented.
+#include <unistd.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -84,7 +86,8 @@ TEST_CASE("the README's model is a model, its interconnection the worked example
     CHECK(model.parameters().size() == 2);
     CHECK(model.matrix().rows() == 2);
     // Beside the example's plant, the README's interconnection reads as the example file does.
-    const std::string path = std::string(LFRC_EXAMPLES) + "/systems/.readme_interconnection.json";
+    const std::string path =
+        std::string(LFRC_EXAMPLES) + "/systems/.readme_interconnection-" + std::to_string(getpid()) + ".json";
     std::ofstream(path) << blocks[1];
     const auto readme = lfrc::cas::readInterconnectionFile(path);
     std::filesystem::remove(path);
