@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
                 "try-hard rows: scored/candidates");
     for (const auto& file : compared) {
         const lfrc::cas::Model model = lfrc::cas::readModelFile(file);
-        lfrc::realize::CompareOptions options;
+        auto options = lfrc::realize::compareDefaults();
         options.search.progress = false;
         const auto t0 = Clock::now();
         const auto table = lfrc::realize::compareMethods(model, options);
@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
     {
         double best = 1e9;
         for (int r = 0; r < repeats; ++r) {
-            lfrc::realize::CompareOptions options;
+            auto options = lfrc::realize::compareDefaults();
             options.search.progress = false;
             auto t0 = Clock::now();
             lfrc::realize::compareMethods(model, options);

@@ -29,8 +29,8 @@ const ComparisonRow& bestRow(const Comparison& table) {
 }  // namespace
 
 TEST_CASE("compare: the best row is the lowest of its own starts and the other symbolic rows", "[realize][compare]") {
-    CompareOptions quick;
-    quick.quick = true;
+    RealizeOptions quick = compareDefaults();
+    quick.compare.quick = true;
     quick.search.progress = false;
     const Comparison a29 = compareMethods(test::example("hecker_rcam_a29"), quick);
     const ComparisonRow& plain = bestRow(a29);
@@ -41,7 +41,7 @@ TEST_CASE("compare: the best row is the lowest of its own starts and the other s
     CHECK(plain.result->choices.start == "the vs_etd row");
     CHECK(plain.result->seconds == 0);
     // --tryhard: its own starts are those no row computes; the table takes the lowest of both.
-    CompareOptions deep;
+    RealizeOptions deep = compareDefaults();
     deep.search.progress = false;
     const Comparison ex3 = compareMethods(test::example("marcos_lht_ex3"), deep);
     const ComparisonRow& searched = bestRow(ex3);

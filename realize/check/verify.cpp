@@ -13,7 +13,9 @@ namespace lfrc::realize {
 using cas::scientific;
 
 void checkVerifyOptions(const VerifyOptions& options) {
-    if (options.samples < 1) throw OptionError("{samples} must be at least 1, not " + std::to_string(options.samples));
+    if (options.samples < 1 || options.samples > kMostSamples)
+        throw OptionError("{samples} must be 1 to " + std::to_string(kMostSamples) + ", not " +
+                          std::to_string(options.samples));
     if (!(options.tolerance > 0 && options.tolerance < 1))
         throw OptionError("{tolerance} must be a number in (0, 1), not " + scientific(options.tolerance));
 }

@@ -15,8 +15,9 @@
 
 namespace lfrc::realize {
 
+constexpr int kMostSamples = 1000000;
 struct VerifyOptions {
-    int samples = cas::kVerifySamples;  // >= 1
+    int samples = cas::kVerifySamples;  // 1 to kMostSamples
     std::uint64_t seed = 1;
     double tolerance = cas::kVerifyTolerance;  // relative, in (0, 1)
 };

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <functional>
 #include <iostream>
+#include <type_traits>
+#include <variant>
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/format.hpp"
@@ -22,6 +24,7 @@
 #include "lfrc/realize/draw/draw.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/options.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
 #include "lfrc/realize/export/blocks.hpp"
 #include "lfrc/realize/export/export.hpp"
@@ -50,8 +53,6 @@ struct RealizeCommand {
     OutputOptions output;
     std::string tree;
     bool json = false, noTiming = false, printMatrix = false;
-    std::string ordering,
-        coefficients;     // comma-separated lists; one argument each, so a model path after them stays a path
     bool primary = true;  // under mpirun: the rank that prints and writes files
 };
 
@@ -65,7 +66,7 @@ struct CompareCommand {
     std::string modelPath;
     ReadCommand read;
     bool json = false, noTiming = false;
-    realize::CompareOptions options;
+    realize::RealizeOptions options = realize::compareDefaults();
     OutputOptions output;  // the best row's LFR
     std::string plot, tree;
 };
@@ -138,29 +139,44 @@ std::string methodList() {
     return out;
 }
 
-// The accuracy check's options, the same in every command; values that would make it vacuous are refused.
-void addVerifyOptions(CLI::App& app, realize::VerifyOptions& v) {
-    app.add_option("--samples", v.samples, "random points of the parameter box for the accuracy check")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
-    app.add_option("--seed", v.seed, "seed of the random points")->capture_default_str()->check(CLI::NonNegativeNumber);
-    app.add_option("--tolerance", v.tolerance,
-                   "relative error above which the LFR has failed its check (exit status 3), in (0, 1)")
-        ->capture_default_str();
-}
-
-void addSearchOptions(CLI::App& app, realize::SearchOptions& s) {
-    app.add_option("--workers", s.workers, "worker processes of the searches (0: one per core, at most 4 per core)")
-        ->capture_default_str();
-    app.add_option("--time-limit", s.timeLimit,
-                   "seconds a search (try-hard, splits) may take; then it stops with the best so far")
-        ->capture_default_str();
-    app.add_option("--budget", s.budget,
-                   "candidates each try-hard search scores per group (per entry of the entry-wise searches), the "
-                   "most promising first, beyond those it always scores (a one-group search's first, best's plain "
-                   "starts); 0: all. Unlike --time-limit, the same result on every run")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+// The options table's entries of one command (realize::OptionCommand), bound to the command's options.
+void addTableOptions(CLI::App& app, realize::RealizeOptions& options, unsigned command) {
+    for (const auto& spec : realize::optionTable()) {
+        if (!(spec.commands & command)) continue;
+        std::string names = std::string("--") + spec.name;
+        if (spec.alias) names += std::string(",--") + spec.alias;
+        if (spec.shortName) names += std::string(",-") + spec.shortName;
+        std::string help = cli::commandLineText(spec.fullHelp());
+        if (!spec.choices.empty() && spec.choices.size() <= 3) {
+            help += " (";
+            for (const auto& word : spec.choices) help += (&word == &spec.choices.front() ? "" : "|") + word;
+            help += ")";
+        }
+        std::visit(
+            [&](auto get) {
+                auto& value = get(options);
+                using T = std::decay_t<decltype(value)>;
+                if constexpr (std::is_same_v<T, bool>) {
+                    app.add_flag(names, value, help);
+                } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+                    // One argument, comma-separated: a model path after it stays a path.
+                    app.add_option_function<std::string>(
+                        names, [&value](const std::string& text) { value = splitList(text, ','); }, help);
+                } else {
+                    auto* option = app.add_option(names, value, help)->capture_default_str();
+                    if (spec.range)
+                        option->check(CLI::Validator(
+                            [&spec](std::string& text) -> std::string {
+                                double number = 0;
+                                const bool read = CLI::detail::lexical_cast(text, number);
+                                if (read && spec.range->first <= number && number <= spec.range->second) return "";
+                                return "must be " + spec.rangeText() + ", not " + text;
+                            },
+                            ""));
+                }
+            },
+            spec.field);
+    }
 }
 
 void addOutputOptions(CLI::App& app, OutputOptions& o, const std::string& what) {
@@ -174,82 +190,13 @@ void addOutputOptions(CLI::App& app, OutputOptions& o, const std::string& what) 
 
 void addRealizeOptions(CLI::App& app, RealizeCommand& c) {
     auto& o = c.options;
-    o.method = realize::kDefaultMethod;
     app.add_option("model", c.modelPath, "model file (JSON model format, see README)");
     app.add_option("--expression,-e", c.expression, "realize one expression instead of a model file");
     app.add_option("--parameters,-p", c.parameterList,
                    "with --expression: parameters as name or name:min:max[:nominal], comma-separated");
-    app.add_option("--method,-m", o.method, "rewriting method: " + realize::methodNames("|"))->capture_default_str();
     addReadOptions(app, c.read);
-    app.add_flag(
-        "--normalize", o.normalize,
-        "normalize the parameters to [-1, 1] as the last step [Hecker, Lemma 2.8]; removes the constant block");
-    app.add_flag("--normalize-first", o.normalizeFirst,
-                 "substitute the normalized parameters symbolically before realizing (usually a higher order)");
     app.add_flag("--json", c.json, "print one JSON object instead of the summary");
-    app.add_flag(
-        "--exact", o.exact,
-        "M in rationals: the form realized, normalized and n-D reduced in exact arithmetic (ranks decided "
-        "exactly), and proved equal to the model on an exact grid (symbolic methods; descriptor systems in 1/s too)");
-    app.add_flag("--allow-poles", o.allowPoles,
-                 "realize even when a denominator of the model vanishes in the parameter box (checked otherwise)");
-    addVerifyOptions(app, o.verify);
-    app.add_option("--max-order", o.maxOrder, "refuse realizations above this order")->capture_default_str();
-    app.add_option(
-        "--order", c.ordering,
-        realize::methodsTaking(realize::kTakesOrder) +
-            ": ordering of the parameters (nasa: the order of the blocks of P), e.g. --order V,m,Xcg (others follow)");
-    app.add_option(
-           "--minimize,--reduce", o.minimize,
-           "numerical minimization (after --normalize when given): none, 1d (repeated 1-D), nasa1d (one 1-D "
-           "sweep, Belcastro et al. 2.2.3), nd (exact n-D, "
-           "structured Kalman decomposition), approx:TOL (per-block balanced truncation below TOL) or approx (the "
-           "lowest order whose estimated worst error is within --max-error)")
-        ->capture_default_str();
-    app.add_option("--max-error", o.approximationBudget,
-                   "with --minimize approx:TOL: the relative error the approximation may have (default 100 TOL, at "
-                   "most 0.5), judged by sampling and local maximization; above it the LFR before the approximation "
-                   "is kept; with --minimize approx: the budget of the lowest order searched");
-    app.add_option("--rank-tol", o.rankTolerance, "relative rank tolerance of the exact minimization")
-        ->capture_default_str();
-    app.add_flag("--tryhard", o.tryHard,
-                 realize::methodsTaking(realize::kTakesTryHard) +
-                     ": search the method's choices (orderings of each entry's parameters, the 8 with the highest "
-                     "powers when there are more; splits of parameters and reciprocals; nasa: parameter orders; lht: "
-                     "tie-breaks) in "
-                     "parallel; Ctrl-C keeps "
-                     "the best so far");
-    app.add_option("--descriptor", o.descriptor,
-                   "descriptor (system) models: general (2.4.1, any E) or invertible (2.4.2: the passes see [N D] "
-                   "of the whole system); the integrator block 1/s comes first in Delta")
-        ->capture_default_str();
-    app.add_option("--coefficients", c.coefficients,
-                   realize::methodsTaking(realize::kTakesCoefficients) +
-                       ": the coefficient functions c_i, comma-separated (default: the distinct monomials)");
-    app.add_option(
-           "--svd-tol", o.svdTolerance,
-           "rank of the SVD factorizations of the matrix decompositions, relative to the largest singular value")
-        ->capture_default_str();
-    app.add_option("--split", o.split,
-                   realize::methodsTaking(realize::kTakesSplit) +
-                       ": the variable split, v side / u side, e.g. m,V/Xcg,Zcg (x^- puts the reciprocal of x on "
-                       "that side), or a chain of factors a/b/c,d; default: the best split of the parameters, "
-                       "--tryhard: of parameters and reciprocals, and the chains");
-    app.add_option("--beam", o.beam,
-                   realize::methodsTaking(realize::kTakesBeam) +
-                       ": the ETD's steps (affine factorizations, weighted sums) tried at each of its first " +
-                       std::to_string(reduce::kBeamDepth) +
-                       " decisions, each decomposed to the end, the smallest kept (1: the greedy step)")
-        ->capture_default_str();
-    app.add_flag("--reduce-nodes", o.reduceNodes,
-                 "symbolic methods: exact n-D reduction of the realization of every node of the form as it is built "
-                 "(kept where it agrees with the node in the box), before --minimize");
-    app.add_flag("--exhaustive", o.exhaustive,
-                 realize::methodsTaking(realize::kTakesExhaustive) +
-                     ": every step at every node of the ETD, the least written order kept; a branch is cut when "
-                     "its order so far plus a lower bound of the rest cannot beat the best (after " +
-                     std::to_string(reduce::kExhaustiveNodeLimit) + " sub-matrices, the greedy step)");
-    addSearchOptions(app, o.search);
+    addTableOptions(app, o, realize::kForRealize);
     app.footer(methodList());
 }
 
@@ -322,8 +269,6 @@ cas::Model commandModel(const RealizeCommand& c) {
 
 void prepare(RealizeCommand& c) {
     c.report.timing = !c.noTiming;
-    c.options.ordering = splitList(c.ordering, ',');
-    c.options.coefficients = splitList(c.coefficients, ',');
     for (const auto& path : c.output.files) realize::exportFormat(path, c.output.format);  // refused before the work
     realize::checkDistinctOutputs(outputPaths(c.output, {{"--tree", c.tree}}));
 }
@@ -684,42 +629,15 @@ int main(int argc, char** argv) {
     auto* compareApp =
         app.add_subcommand("compare", "every method on one model side by side (order, minimized order, error, time)");
     compareApp->add_option("model", compareCommand.modelPath, "model file")->required();
-    compareApp->add_flag("--quick", compareCommand.options.quick, "no try-hard searches");
-    compareApp->add_flag("--linearize", compareCommand.options.linearize,
-                         "a nonlinear model: compare the LFRs of its Jacobian, every method by both routes of "
-                         "linearize (symbolic and lft)");
     addReadOptions(*compareApp, compareCommand.read);
     compareApp->add_flag("--json", compareCommand.json, "the same table as JSON");
-    compareApp
-        ->add_option("--minimize,--reduce", compareCommand.options.minimize,
-                     "the minimized column: nd, 1d, approx:TOL, approx (with --max-error) or none")
-        ->capture_default_str();
-    compareApp->add_option("--max-error", compareCommand.options.approximationBudget,
-                           "the relative error the approximations may have (approx: the lowest order within it), "
-                           "judged by sampling and local maximization");
-    addVerifyOptions(*compareApp, compareCommand.options.verify);
-    compareApp->add_flag("--allow-poles", compareCommand.options.allowPoles,
-                         "compare even when a denominator of the model vanishes in the parameter box");
-    compareApp
-        ->add_option("--descriptor", compareCommand.options.descriptor, "descriptor models: general or invertible")
-        ->capture_default_str();
-    compareCommand.options.search.budget = realize::kCompareBudget;  // a quick table unless --deep
-    addSearchOptions(*compareApp, compareCommand.options.search);
-    compareApp
-        ->add_flag("--deep", compareCommand.options.deep,
-                   "the whole try-hard searches (--budget 0): the deep search of best, every tie-break, split "
-                   "and ordering; can take minutes")
-        ->excludes(compareApp->get_option("--budget"));
+    addTableOptions(*compareApp, compareCommand.options, realize::kForCompare);
+    compareApp->get_option("--deep")->excludes(compareApp->get_option("--budget"));
     compareApp->add_flag("--no-timing", compareCommand.noTiming, "omit the times, so output is identical on every run");
     addOutputOptions(*compareApp, compareCommand.output, "the best row's LFR (normalized, minimized)");
     compareApp->add_option(
         "--plot", compareCommand.plot,
         "draw the orders as bars, stacked by parameter, with the lower bound: FILE.svg, .png or .pdf");
-    compareApp
-        ->add_option("--objective", compareCommand.options.objective,
-                     "how the best row is chosen: order (the total), max-block (the largest block: balanced "
-                     "blocks), weights:V=2,gamma=1 (a weighted order; parameters not named weigh 1)")
-        ->capture_default_str();
     compareApp->add_option("--tree", compareCommand.tree,
                            "draw the best row's rewritten form as a tree (Graphviz): FILE.svg, .png, .pdf or .dot");
     compareApp->footer(methodList());

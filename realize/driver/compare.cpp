@@ -12,7 +12,14 @@
 
 namespace lfrc::realize {
 
-RealizeOptions rowOptions(const Method& method, const CompareOptions& options) {
+RealizeOptions compareDefaults() {
+    RealizeOptions o;
+    o.minimize = "nd";
+    o.search.budget = kCompareBudget;
+    return o;
+}
+
+RealizeOptions rowOptions(const Method& method, const RealizeOptions& options) {
     RealizeOptions o;
     o.method = method.name;
     o.normalize = true;
@@ -20,7 +27,7 @@ RealizeOptions rowOptions(const Method& method, const CompareOptions& options) {
     o.approximationBudget = options.approximationBudget;
     o.verify = options.verify;
     o.descriptor = options.descriptor;
-    o.tryHard = !options.quick && method.accepts(kTakesTryHard);
+    o.tryHard = !options.compare.quick && method.accepts(kTakesTryHard);
     o.search = options.search;
     o.allowPoles = true;  // the box was checked for poles once, before the rows
     o.besideMethodRows = o.tryHard && method.multiStart;
@@ -31,7 +38,7 @@ namespace {
 
 // One method, normalized last and then minimized. Any failure of the method (bad input for it, a
 // numerical failure, GiNaC's own exceptions, a broken invariant) fails its row, not the table.
-ComparisonRow compareRow(const cas::Model& model, const Method& method, const CompareOptions& options,
+ComparisonRow compareRow(const cas::Model& model, const Method& method, const RealizeOptions& options,
                          std::optional<long> lowerBound, std::optional<LinearizationRoute> route) {
     ComparisonRow row;
     row.method = method.name;
@@ -308,29 +315,31 @@ Objective parseObjective(const std::string& text, const cas::Model& model) {
     return o;
 }
 
-Comparison compareMethods(const cas::Model& model, const CompareOptions& options) {
+Comparison compareMethods(const cas::Model& model, const RealizeOptions& options) {
     model.checkComplete();
     checkSearchOptions(options.search);
-    if (options.quick && options.deep) throw OptionError("choose one of {quick} and {deep}");
+    checkVerifyOptions(options.verify);
+    if (options.compare.quick && options.compare.deep) throw OptionError("choose one of {quick} and {deep}");
     Comparison out;
-    if (options.linearize) out.linearization = cas::linearization(model);
+    if (options.compare.linearize) out.linearization = cas::linearization(model);
     const cas::Model& compared = out.compared(model);
-    const Objective objective = parseObjective(options.objective, compared);
-    out.objective = options.objective;
+    const Objective objective = parseObjective(options.compare.objective, compared);
+    out.objective = options.compare.objective;
     compared.checkNominalPoint();  // every row is normalized: refused once, not in every row
     if (!options.allowPoles) {
-        if (options.linearize) model.checkPolesInBox();  // the lft rows realize the nonlinear model
+        if (options.compare.linearize) model.checkPolesInBox();  // the lft rows realize the nonlinear model
         out.wellPosedness = compared.checkPolesInBox();
     }
     const cas::InterruptGuard interrupt;  // Ctrl-C: the rows done are kept, the rest not run
     const auto& methodList = methods();
     // One row per method, or per method and route: row k is method k / routes, route k % routes.
-    const std::size_t routes = options.linearize ? 2 : 1;
+    const std::size_t routes = options.compare.linearize ? 2 : 1;
     std::vector<std::string> labels;
     out.rows.resize(methodList.size() * routes);
     for (std::size_t k = 0; k < out.rows.size(); ++k) {
         out.rows[k].method = methodList[k / routes].name;
-        if (options.linearize) out.rows[k].route = k % 2 ? LinearizationRoute::Lft : LinearizationRoute::Symbolic;
+        if (options.compare.linearize)
+            out.rows[k].route = k % 2 ? LinearizationRoute::Lft : LinearizationRoute::Symbolic;
         labels.push_back(out.rows[k].label());
     }
     auto methodOf = [&](long k) -> const Method& { return methodList[k / routes]; };
@@ -358,9 +367,9 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     }
     running.clear();
     // The methods in worker processes, one per core; a method's own search runs in its worker.
-    CompareOptions inner = options;
+    RealizeOptions inner = options;
     inner.search.workers = 1;
-    if (options.deep) inner.search.budget = 0;
+    if (options.compare.deep) inner.search.budget = 0;
     inner.search = withDeadline(inner.search);  // one budget for the table: the rows run side by side
     inner.search.progress = false;
     const std::optional<long> floor = out.bound ? std::optional<long>(out.bound->lowerBound) : std::nullopt;
@@ -373,7 +382,7 @@ Comparison compareMethods(const cas::Model& model, const CompareOptions& options
     auto runRow = [&](long k) { return rowText(compareRow(model, methodOf(k), inner, floor, out.rows[k].route)); };
     auto collect = [&](long k, std::optional<std::string> text) {
         ComparisonRow& row = out.rows[k];
-        row.tryHard = !options.quick && methodOf(k).accepts(kTakesTryHard);
+        row.tryHard = !options.compare.quick && methodOf(k).accepts(kTakesTryHard);
         if (text) readRow(*text, compared, row);
         else if (interrupt.requested())
             row.failure = "interrupted (Ctrl-C): its worker did not stop within " +

@@ -52,24 +52,16 @@ Objective parseObjective(const std::string& text, const cas::Model& model);
 // --deep runs them whole.
 constexpr long kCompareBudget = 16;
 
-struct CompareOptions {
-    CompareOptions() { search.budget = kCompareBudget; }
-    bool quick = false;              // no try-hard searches
-    bool deep = false;               // the whole searches (search.budget ignored)
-    std::string minimize = "nd";     // the minimized column: nd, 1d, approx:TOL, approx or none
-    double approximationBudget = 0;  // --max-error of the approximations
-    VerifyOptions verify;
-    std::string descriptor = "invertible";
-    SearchOptions search;
-    bool allowPoles = false;
-    std::string objective = "order";  // --objective: how the best row is chosen
-    bool linearize = false;           // a nonlinear model's Jacobian, every method by both routes
-};
+// compare's defaults (its table of options starts from them): every row minimized n-D
+// (minimize nd), each search within kCompareBudget candidates per group.
+RealizeOptions compareDefaults();
 
-Comparison compareMethods(const cas::Model& model, const CompareOptions& options);
+// The table's compare options of `options` (kForCompare); the row's method, normalization and
+// searches are compare's own.
+Comparison compareMethods(const cas::Model& model, const RealizeOptions& options);
 
 // How compare realizes one method's row (normalized, minimized, try-hard where the method has it
 // unless quick): to realize a row again, e.g. for its rewritten form, which rows do not carry.
-RealizeOptions rowOptions(const Method& method, const CompareOptions& options);
+RealizeOptions rowOptions(const Method& method, const RealizeOptions& options);
 
 }  // namespace lfrc::realize

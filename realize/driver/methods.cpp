@@ -57,19 +57,6 @@ const std::vector<Method>& methods() {
     return list;
 }
 
-const char* optionName(MethodOption option) {
-    switch (option) {
-        case kTakesTryHard: return "tryhard";
-        case kTakesSplit: return "split";
-        case kTakesOrder: return "order";
-        case kTakesCoefficients: return "coefficients";
-        case kTakesBeam: return "beam";
-        case kTakesExhaustive: return "exhaustive";
-    }
-    LFRC_ASSERT(false, "unknown method option");
-    return "";
-}
-
 std::string methodNames(const std::string& separator) {
     std::string out;
     for (const auto& m : methods()) out += (out.empty() ? "" : separator) + m.name;

@@ -13,7 +13,8 @@ namespace lfrc::realize {
 
 struct RealizeOptions;
 
-// The method options a user may give; a method lists the ones it takes.
+// The options only some methods take; a method lists the ones it takes, the options table
+// (options.hpp) names them.
 enum MethodOption : unsigned {
     kTakesTryHard = 1u << 0,       // --tryhard
     kTakesSplit = 1u << 1,         // --split
@@ -22,7 +23,6 @@ enum MethodOption : unsigned {
     kTakesBeam = 1u << 4,          // --beam
     kTakesExhaustive = 1u << 5,    // --exhaustive
 };
-const char* optionName(MethodOption option);  // "tryhard", ... (the command line's name without --)
 
 // A numerical method: the model's matrix (the descriptor matrix for systems) straight to an LFR,
 // without a symbolic form; --order is its parameter order, --tryhard searches the `search` space,

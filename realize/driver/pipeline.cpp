@@ -9,6 +9,7 @@
 #include "lfrc/cas/format.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/driver/best.hpp"
+#include "lfrc/realize/driver/options.hpp"
 #include "lfrc/realize/lfr/descriptor.hpp"
 #include "lfrc/realize/lfr/minimize.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
@@ -20,14 +21,11 @@ namespace {
 
 // Options given to a method that does not take them are errors that say which methods do.
 void checkMethodOptions(const Method& method, const RealizeOptions& options) {
-    const std::pair<MethodOption, bool> given[] = {
-        {kTakesTryHard, options.tryHard},         {kTakesSplit, !options.split.empty()},
-        {kTakesOrder, !options.ordering.empty()}, {kTakesCoefficients, !options.coefficients.empty()},
-        {kTakesBeam, options.beam != 1},          {kTakesExhaustive, options.exhaustive}};
-    for (const auto& [option, present] : given)
-        if (present && !method.accepts(option))
-            throw OptionError("{" + std::string(optionName(option)) + "} applies to the methods " +
-                              methodsTaking(option) + ", not to " + method.name);
+    const RealizeOptions defaults;
+    for (const auto& spec : optionTable())
+        if (spec.methods && spec.differs(options, defaults) && !method.accepts(static_cast<MethodOption>(spec.methods)))
+            throw OptionError("{" + std::string(spec.name) + "} applies to the methods " +
+                              methodsTaking(static_cast<MethodOption>(spec.methods)) + ", not to " + method.name);
     if (options.tryHard && !options.ordering.empty()) throw OptionError("choose one of {order} and {tryhard}");
     if (options.reduceNodes && !method.rewrite)
         throw OptionError(
@@ -289,7 +287,7 @@ void checkRealizeOptions(const RealizeOptions& options) {
     if (options.exact) {
         if (!method.rewrite)
             throw OptionError(std::string("{exact}: ") + method.name +
-                              " is a numerical method (its LFR comes from floating-point ranks); --exact takes the "
+                              " is a numerical method (its LFR comes from floating-point ranks); {exact} takes the "
                               "symbolic methods");
         if (options.reduceNodes) throw OptionError("{exact}: {reduce-nodes} is a numerical reduction");
         if (how.kind != Minimization::Kind::None && how.kind != Minimization::Kind::Nd)

@@ -21,11 +21,21 @@ namespace lfrc::realize {
 
 constexpr int kMaxBeam = 8;  // the beam's cost grows like beam^kBeamDepth
 
+// What compare does beside realizing each method's row (lfrc compare's own options).
+struct CompareChoices {
+    bool quick = false;               // no try-hard searches
+    bool deep = false;                // the whole searches (search.budget ignored)
+    bool linearize = false;           // a nonlinear model's Jacobian, every method by both routes
+    std::string objective = "order";  // how the best row is chosen (parseObjective)
+};
+
+// The one options object of realizing and comparing; its fields are the entries of the options
+// table (realize/driver/options.hpp), which says which command takes each.
 struct RealizeOptions {
-    std::string method;           // a name of methods(); empty: kDefaultMethod
-    bool normalize = false;       // [Hecker, Lemma 2.8] as the last step
-    bool normalizeFirst = false;  // substitute normalized parameters symbolically, then realize
-    VerifyOptions verify;         // --samples, --seed, --tolerance of the accuracy check
+    std::string method = kDefaultMethod;  // a name of methods() (empty: kDefaultMethod too)
+    bool normalize = false;               // [Hecker, Lemma 2.8] as the last step
+    bool normalizeFirst = false;          // substitute normalized parameters symbolically, then realize
+    VerifyOptions verify;                 // --samples, --seed, --tolerance of the accuracy check
     // --max-error: the error an approximation (--minimize approx:TOL) may have; 0: 100 TOL, at most 0.5.
     // With --minimize approx (no TOL) the budget of the search for the lowest order within it.
     double approximationBudget = 0;
@@ -51,6 +61,7 @@ struct RealizeOptions {
     std::optional<long> knownLowerBound;
     // best in compare: leaves out the starts the other rows compute (reduce::PassOptions::besideMethodRows).
     bool besideMethodRows = false;
+    CompareChoices compare;  // compare alone
 };
 
 // One substitution of [Marcos et al., Lemma 2]: the parameter, how often it occurred (its block

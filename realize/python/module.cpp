@@ -13,17 +13,23 @@
 #include <pybind11/stl.h>
 #include <algorithm>
 #include <cmath>
+#include <list>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/format.hpp"
 #include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/interrupt.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/cas/rational.hpp"
+#include "lfrc/cas/suggest.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/cli/report.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
+#include "lfrc/realize/driver/options.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
 #include "lfrc/realize/export/export.hpp"
 #include "lfrc/realize/export/output_file.hpp"
@@ -41,10 +47,10 @@ py::object toPython(const nlohmann::ordered_json& j) {
     return py::module_::import("json").attr("loads")(cli::jsonText(j, -1));
 }
 
-// An option as the keyword argument of the same meaning spells it (the command line's --minimize is
-// realize's reduce=, --rank-tol is rank_tol=).
+// An option as the keyword argument of the same meaning spells it, by the options table (the command
+// line's --minimize is realize's reduce=, --rank-tol is rank_tol=).
 std::string keywordName(const std::string& option) {
-    if (option == "minimize") return "reduce";
+    if (const auto* spec = realize::findOption(option)) return spec->keywordName();
     std::string name = option;
     std::replace(name.begin(), name.end(), '-', '_');
     return name;
@@ -160,25 +166,88 @@ py::object systemValue(const realize::System& system, const realize::ParameterVa
     return py::cast(Eigen::MatrixXd(G.real()));
 }
 
-realize::RealizeOptions realizeOptions(const std::string& method, bool normalize, const std::string& reduce,
-                                       bool tryhard, int samples, std::uint64_t seed, int workers, double maxError = 0,
-                                       int beam = 1, bool exhaustive = false, bool reduceNodes = false,
-                                       bool exact = false) {
-    realize::RealizeOptions o;
-    o.exact = exact;
-    o.beam = beam;
-    o.exhaustive = exhaustive;
-    o.reduceNodes = reduceNodes;
-    o.approximationBudget = maxError;
-    o.method = method;
-    o.normalize = normalize;
-    o.minimize = reduce;
-    o.tryHard = tryhard;
-    o.verify.samples = samples;
-    o.verify.seed = seed;
-    o.search.workers = workers;
-    o.search.progress = false;
-    return o;
+// A keyword argument's value as the type of its option's field: numbers as numbers (a bool is not
+// one), lists as lists of strings (or one comma-separated string).
+template <class T>
+T optionValue(const py::handle& value, const std::string& keyword) {
+    const bool isBool = py::isinstance<py::bool_>(value);
+    const bool isInt = py::isinstance<py::int_>(value) && !isBool;
+    try {
+        if constexpr (std::is_same_v<T, bool>) {
+            if (isBool) return value.cast<bool>();
+            throw InputError(keyword + " must be True or False");
+        } else if constexpr (std::is_same_v<T, double>) {
+            if (isInt || py::isinstance<py::float_>(value)) return value.cast<double>();
+            throw InputError(keyword + " must be a number");
+        } else if constexpr (std::is_integral_v<T>) {
+            if (isInt) return value.cast<T>();
+            throw InputError(keyword + " must be a whole number");
+        } else if constexpr (std::is_same_v<T, std::string>) {
+            if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+            throw InputError(keyword + " must be a string");
+        } else {
+            if (py::isinstance<py::str>(value)) {
+                std::vector<std::string> items;
+                std::stringstream list(value.cast<std::string>());
+                for (std::string item; std::getline(list, item, ',');) items.push_back(item);
+                return items;
+            }
+            if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))
+                for (const auto& item : value)
+                    if (!py::isinstance<py::str>(item)) throw InputError(keyword + " must be a list of strings");
+            return value.cast<std::vector<std::string>>();
+        }
+    } catch (const py::cast_error&) {
+        throw InputError(keyword + " is out of range or of the wrong type: " + std::string(py::repr(value)));
+    }
+}
+
+// A call's keyword arguments into the options object, by the options table: every entry of the
+// call's command is a keyword, any other keyword is refused with the nearest ones.
+realize::RealizeOptions optionsOf(const py::kwargs& kwargs, unsigned command, realize::RealizeOptions options,
+                                  const std::string& call) {
+    options.search.progress = false;
+    for (const auto& [key, value] : kwargs) {
+        const std::string keyword = py::str(key);
+        const realize::OptionSpec* spec = realize::findOption(keyword);
+        if (!spec || !(spec->commands & command) || keyword.find('-') != std::string::npos) {
+            std::vector<std::string> known;
+            for (const auto& entry : realize::optionTable())
+                if (entry.commands & command) known.push_back(entry.keywordName());
+            throw py::type_error(call + "() got an unexpected keyword argument '" + keyword + "'" +
+                                 cas::didYouMean(keyword, known));
+        }
+        std::visit(
+            [&](auto get) {
+                auto& field = get(options);
+                using T = std::decay_t<decltype(field)>;
+                const bool number = (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) &&
+                                    !py::isinstance<py::bool_>(value);
+                if (spec->range && number) {  // before the conversion, which would wrap a negative seed
+                    const double given = value.cast<double>();
+                    if (!(spec->range->first <= given && given <= spec->range->second))
+                        throw InputError(spec->keywordName() + " must be " + spec->rangeText() + ", not " +
+                                         std::string(py::repr(value)));
+                }
+                field = optionValue<T>(value, spec->keywordName());
+            },
+            spec->field);
+    }
+    return options;
+}
+
+// The keyword arguments of a call as its docstring lists them, each with its default and help (kept
+// for the module's life: pybind11 keeps the pointer).
+const char* optionsDoc(const std::string& summary, unsigned command, const realize::RealizeOptions& defaults) {
+    static std::list<std::string> docs;
+    std::string doc = summary + "\n\nKeyword arguments (as the command line's options of the same names):\n";
+    for (const auto& spec : realize::optionTable()) {
+        if (!(spec.commands & command)) continue;
+        const std::string value = spec.valueText(defaults);
+        doc += "  " + spec.keywordName() + " (default " + (value.empty() ? "none" : value) +
+               "): " + OptionError::spelled(spec.fullHelp(), &keywordName) + "\n";
+    }
+    return docs.emplace_back(std::move(doc)).c_str();
 }
 
 }  // namespace
@@ -461,111 +530,65 @@ PYBIND11_MODULE(lfrc, m) {
     m.def("connect", &realize::connect, py::arg("systems"), py::arg("inputs"), py::arg("outputs"),
           "interconnection by signal names (RCT's connect): an input named as an output is driven by it");
 
+    const realize::RealizeOptions realizeDefaults;
     m.def(
         "realize_interconnection",
-        [](const std::string& path, const std::string& method, bool normalize, int samples, std::uint64_t seed) {
+        [](const std::string& path, const py::kwargs& kwargs) {
             const cas::Interconnection x = cas::readInterconnectionFile(path);
-            const realize::RealizeOptions o = realizeOptions(method, normalize, "none", false, samples, seed, 1);
+            const auto o =
+                optionsOf(kwargs, realize::kForRealize, realize::RealizeOptions{}, "realize_interconnection");
             return interruptible([&] { return realize::realizeInterconnection(x, o); },
                                  [&](const realize::InterconnectionResult& r) {
                                      return py::make_tuple(r.system, toPython(cli::interconnectionJson(x, r, {})));
                                  });
         },
-        py::arg("path"), py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false,
-        py::arg("samples") = 200, py::arg("seed") = 1,
-        "an interconnection file (format 3): its model subsystems realized by the method, connected with its "
-        "uncertainties by signal names and reduced; (System, report): the report as realize --json gives it, "
-        "with the check's points");
+        py::arg("path"),
+        optionsDoc("an interconnection file (format 3): its model subsystems realized by the method, connected with "
+                   "its uncertainties by signal names and reduced; (System, report): the report as realize --json "
+                   "gives it, with the check's points",
+                   realize::kForRealize, realizeDefaults));
     m.def(
         "realize",
-        [](const cas::Model& model, const std::string& method, bool normalize, const std::string& reduce, bool tryhard,
-           int samples, std::uint64_t seed, int workers, double maxError, int beam, bool exhaustive, bool reduceNodes,
-           long budget, bool exact, bool normalizeFirst, bool allowPoles, double tolerance, const std::string& split,
-           const std::vector<std::string>& order, const std::string& descriptor,
-           const std::vector<std::string>& coefficients, long maxOrder, double rankTolerance, double svdTolerance,
-           double timeLimit) {
-            realize::RealizeOptions o = realizeOptions(method, normalize, reduce, tryhard, samples, seed, workers,
-                                                       maxError, beam, exhaustive, reduceNodes, exact);
-            o.search.budget = budget;
-            o.normalizeFirst = normalizeFirst;
-            o.allowPoles = allowPoles;
-            o.verify.tolerance = tolerance;
-            o.split = split;
-            o.ordering = order;
-            o.descriptor = descriptor;
-            o.coefficients = coefficients;
-            o.maxOrder = maxOrder;
-            o.rankTolerance = rankTolerance;
-            o.svdTolerance = svdTolerance;
-            o.search.timeLimit = timeLimit;
+        [](const cas::Model& model, const py::kwargs& kwargs) {
+            const auto o = optionsOf(kwargs, realize::kForRealize, realize::RealizeOptions{}, "realize");
             return interruptible([&] { return Realization{model, realize::realizeModel(model, o)}; });
         },
-        py::arg("model"), py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false,
-        py::arg("reduce") = "none", py::arg("tryhard") = false, py::arg("samples") = 200, py::arg("seed") = 1,
-        py::arg("workers") = 0, py::arg("max_error") = 0.0, py::arg("beam") = 1, py::arg("exhaustive") = false,
-        py::arg("reduce_nodes") = false, py::arg("budget") = 0, py::arg("exact") = false,
-        py::arg("normalize_first") = false, py::arg("allow_poles") = false,
-        py::arg("tolerance") = cas::kVerifyTolerance, py::arg("split") = "",
-        py::arg("order") = std::vector<std::string>{}, py::arg("descriptor") = "invertible",
-        py::arg("coefficients") = std::vector<std::string>{}, py::arg("max_order") = realize::kDefaultMaxOrder,
-        py::arg("rank_tol") = cas::kRankTolerance, py::arg("svd_tol") = cas::kSvdTolerance,
-        py::arg("time_limit") = realize::SearchOptions{}.timeLimit,
-        "realize the model with a method (lfrc.methods()), normalized last when asked, reduced (none, nd, 1d, "
-        "nasa1d, approx:TOL, approx with max_error: the lowest order within it), verified at `samples` random "
-        "points within `tolerance` (relative); try-hard searches in worker processes within time_limit seconds; "
-        "beam, exhaustive: the ETD's search; reduce_nodes: n-D reduction at every node of the form; budget: "
-        "candidates per group of a try-hard search (0: all); exact: M in rationals (M_exact) and a proof that it is "
-        "the model (proved; symbolic methods, reduce none or nd); normalize_first: the parameters normalized in the "
-        "expressions before the method; allow_poles: a model whose denominators vanish in the box; split: vs_etd's "
-        "split (\"m,V/Xcg,Zcg\"); order: the parameter ordering of the scalar passes; descriptor: general or "
-        "invertible [Hecker, 2.4]; coefficients: morton's c_i as expressions; max_order: the largest order "
-        "realized; rank_tol, svd_tol: the rank decisions of the minimization and of the SVD factorizations. As "
-        "`lfrc realize`'s options of the same names");
+        py::arg("model"),
+        optionsDoc("realize the model with a method (lfrc.methods()), normalized last when asked, reduced, verified "
+                   "at `samples` random points within `tolerance` (relative), as `lfrc realize`",
+                   realize::kForRealize, realizeDefaults));
     m.def(
         "linearize",
         [](const cas::Model& model, const std::string& route, const std::map<std::string, py::object>& at,
-           const std::string& method, bool normalize, const std::string& reduce, int samples, std::uint64_t seed,
-           bool exact) {
+           const py::kwargs& kwargs) {
             std::vector<std::pair<std::string, GiNaC::numeric>> fixed;
             for (const auto& [name, value] : at)
                 fixed.emplace_back(name,
                                    model.parseNumber(numberText(value, "linearize: the value of '" + name + "' in at"),
                                                      "at value of " + name));
+            const auto o = optionsOf(kwargs, realize::kForRealize, realize::RealizeOptions{}, "linearize");
             return interruptible([&] {
-                auto r = realize::linearizeModel(
-                    model, realize::parseRoute(route), fixed,
-                    realizeOptions(method, normalize, reduce, false, samples, seed, 1, 0, 1, false, false, exact));
+                auto r = realize::linearizeModel(model, realize::parseRoute(route), fixed, o);
                 return Realization{r.linearization.model, r.result};
             });
         },
         py::arg("model"), py::arg("route") = "symbolic", py::arg("at") = std::map<std::string, py::object>{},
-        py::arg("method") = realize::kDefaultMethod, py::arg("normalize") = false, py::arg("reduce") = "none",
-        py::arg("samples") = 200, py::arg("seed") = 1, py::arg("exact") = false,
-        "an LFR of the Jacobian of a nonlinear model at a general equilibrium (route symbolic or lft [Marcos et al., "
-        "Lemma 1]); at: states or inputs fixed, as numbers or exact strings (\"4/7\"); the result's parameters include "
-        "x_eq, u_eq; exact: "
-        "as realize's");
+        optionsDoc("an LFR of the Jacobian of a nonlinear model at a general equilibrium (route symbolic or lft "
+                   "[Marcos et al., Lemma 1]); at: states or inputs fixed, as numbers or exact strings (\"4/7\"); "
+                   "the result's parameters include x_eq, u_eq",
+                   realize::kForRealize, realizeDefaults));
     m.def(
         "compare",
-        [](const cas::Model& model, bool quick, const std::string& reduce, int workers, bool linearize, bool deep,
-           long budget) {
-            realize::CompareOptions o;
-            o.quick = quick;
-            o.deep = deep;
-            o.search.budget = budget;
-            o.linearize = linearize;
-            o.minimize = reduce;
-            o.search.workers = workers;
-            o.search.progress = false;
+        [](const cas::Model& model, const py::kwargs& kwargs) {
+            const auto o = optionsOf(kwargs, realize::kForCompare, realize::compareDefaults(), "compare");
             return interruptible(
                 [&] { return realize::compareMethods(model, o); },
                 [&](const realize::Comparison& c) { return toPython(cli::comparisonJson(model, c, true)); });
         },
-        py::arg("model"), py::arg("quick") = false, py::arg("reduce") = "nd", py::arg("workers") = 0,
-        py::arg("linearize") = false, py::arg("deep") = false, py::arg("budget") = realize::kCompareBudget,
-        "every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); linearize: a "
-        "nonlinear model's Jacobian, every method by both routes (rows carry `route`); each search scores `budget` "
-        "candidates per group beyond its first (--budget), deep: the whole searches (--deep)");
+        py::arg("model"),
+        optionsDoc("every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); rows of "
+                   "linearize carry `route`",
+                   realize::kForCompare, realize::compareDefaults()));
     m.def(
         "bound",
         [](const cas::Model& model) {
@@ -573,6 +596,36 @@ PYBIND11_MODULE(lfrc, m) {
                                  [&](const realize::OrderBound& b) { return toPython(cli::boundJson(model, b)); });
         },
         py::arg("model"), "the lower bound of the LFR order, as `lfrc bound --json` prints it");
+    m.def(
+        "options",
+        [] {
+            py::list out;
+            const realize::RealizeOptions realizeDefaults, compareDefaults = realize::compareDefaults();
+            for (const auto& spec : realize::optionTable()) {
+                py::dict entry;
+                entry["keyword"] = spec.keywordName();
+                entry["option"] = std::string("--") + spec.name;
+                py::list commands;
+                if (spec.commands & realize::kForRealize) commands.append("realize");
+                if (spec.commands & realize::kForCompare) commands.append("compare");
+                entry["commands"] = commands;
+                auto defaults = spec.commands & realize::kForRealize ? realizeDefaults : compareDefaults;
+                std::visit([&](auto get) { entry["default"] = get(defaults); }, spec.field);
+                if (spec.methods) {
+                    py::list takers;
+                    for (const auto& method : realize::methods())
+                        if (method.accepts(static_cast<realize::MethodOption>(spec.methods))) takers.append(method.name);
+                    entry["methods"] = takers;
+                } else {
+                    entry["methods"] = py::none();
+                }
+                entry["help"] = OptionError::spelled(spec.help, &keywordName);
+                out.append(entry);
+            }
+            return out;
+        },
+        "the options table: each keyword of realize, linearize, realize_interconnection (commands: realize) and "
+        "compare, its command-line option, default, the methods that take it (None: all) and its help");
     m.def("methods", [] {
         std::vector<std::string> names;
         for (const auto& method : realize::methods()) names.push_back(method.name);

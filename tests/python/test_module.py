@@ -268,6 +268,39 @@ class OptionsTest(unittest.TestCase):
         self.assertIn("--time-limit must be", out.stderr)
 
 
+    def test_every_option_of_the_table_is_a_keyword_of_its_calls_and_no_other(self):
+        a29 = lfrc.read_model(example("hecker_rcam_a29"))
+        ex3 = lfrc.read_model(example("marcos_lht_ex3"))
+        table = lfrc.options()
+        self.assertIn("time_limit", [o["keyword"] for o in table])
+        self.assertEqual([o["default"] for o in table if o["keyword"] == "method"], ["vs_etd"])
+        plain = lfrc.realize(a29).order
+        for option in table:
+            keyword, default = option["keyword"], option["default"]
+            self.assertIn(keyword, lfrc.realize.__doc__ if "realize" in option["commands"] else lfrc.compare.__doc__)
+            if "realize" in option["commands"]:
+                # Its default given by name changes nothing; compare does not take it.
+                self.assertEqual(lfrc.realize(a29, **{keyword: default}).order, plain, keyword)
+                if "compare" not in option["commands"]:
+                    with self.assertRaises(TypeError):
+                        lfrc.compare(ex3, **{keyword: default})
+            else:
+                self.assertGreater(len(lfrc.compare(ex3, budget=1, **{keyword: default})["rows"]), 0)
+                with self.assertRaises(TypeError):
+                    lfrc.realize(a29, **{keyword: default})
+        with self.assertRaises(TypeError) as caught:
+            lfrc.realize(a29, time_limt=3)
+        self.assertIn("did you mean 'time_limit'", str(caught.exception))
+        for kwargs, words in [({"samples": 0}, "samples must be 1 to 1000000"), ({"samples": True}, "whole number"),
+                              ({"seed": -1}, "seed must be"), ({"time_limit": "3"}, "must be a number"),
+                              ({"order": [1]}, "list of strings"), ({"normalize": 1}, "True or False")]:
+            with self.assertRaises(lfrc.InputError) as caught:
+                lfrc.realize(a29, **kwargs)
+            self.assertIn(words, str(caught.exception))
+        self.assertEqual(lfrc.realize(a29, method="horner", order="V,m").order,
+                         lfrc.realize(a29, method="horner", order=["V", "m"]).order)
+
+
 class ReadmeTest(unittest.TestCase):
     def test_the_readme_python_examples_run(self):
         # Every python block of the README, in order, in one namespace, beside the README's model files.
