@@ -15,7 +15,7 @@ RealizeResult run(const cas::Model& m, const std::string& method, const std::str
     RealizeOptions o;
     o.method = method;
     o.normalize = true;
-    o.descriptor = descriptor;
+    o.descriptor = descriptorProcedure(descriptor);
     o.tryHard = tryHard;
     o.search.progress = false;
     auto r = realizeModel(m, o);
@@ -81,7 +81,7 @@ TEST_CASE("a descriptor system with singular E needs the general procedure", "[r
     m.setSystem({{"1", "0"}, {"0", "0"}}, {{"-a", "0"}, {"1", "-1"}}, {{"1"}, {"0"}}, {{"0", "1"}}, {{"0"}});
     RealizeOptions o;
     o.method = "etd";
-    o.descriptor = "general";
+    o.descriptor = DescriptorProcedure::General;
     auto r = realizeModel(m, o);
     CHECK(r.check.maxRelativeError <= 1e-12);
     CHECK(r.lfr.order() == 1);

@@ -26,6 +26,7 @@ RealizeOptions withOtherValue(const OptionSpec& spec) {
             if constexpr (std::is_same_v<T, bool>) value = !value;
             else if constexpr (std::is_same_v<T, std::string>) value = "m/V";
             else if constexpr (std::is_same_v<T, std::vector<std::string>>) value = {"m"};
+            else if constexpr (kWordOption<T>) FAIL("no method option is given in words");
             else value = value + 1;
         },
         spec.field);
@@ -94,4 +95,27 @@ TEST_CASE("each command's --help lists the table's options of that command, and 
     CHECK(findOption("minimize")->valueText(compareDefaults()) == "nd");
     CHECK(findOption("budget")->valueText(compareDefaults()) == std::to_string(kCompareBudget));
     CHECK_THAT(compareHelp, Catch::Contains("--budget INT=" + std::to_string(kCompareBudget)));
+}
+
+TEST_CASE("the options given in words are typed once, where they are given, and written back the same", "[options]") {
+    for (const char* words : {"none", "nd", "1d", "nasa1d", "approx", "approx:0.001"})
+        CHECK(Minimization(words).words() == words);
+    CHECK(Minimization("approx:1e-3") == Minimization(Minimization::Kind::Approximate, 1e-3));
+    for (const char* words : {"bogus", "approx:2", "approx:x", "ND"}) {
+        INFO(words);
+        CHECK_THROWS_AS(Minimization(words), OptionError);
+    }
+    CHECK(optionWords(fromWords<DescriptorProcedure>("general")) == "general");
+    CHECK_THROWS_AS(fromWords<DescriptorProcedure>("x"), OptionError);
+    // A Minimization built in C++ without its words is checked as well.
+    RealizeOptions options;
+    options.minimize = Minimization(Minimization::Kind::Approximate, 2.0);
+    CHECK_THROWS_AS(checkRealizeOptions(options), OptionError);
+    // The program refuses a word where it reads it: a bad command line, with the option's name.
+    const auto minimize = test::runProgram("realize --minimize bogus " + test::examplePath("hecker_ex2_2"));
+    CHECK(minimize.status == kExitCommandLine);
+    CHECK_THAT(minimize.output, Catch::Contains("--minimize takes none, 1d"));
+    const auto descriptor = test::runProgram("compare --descriptor x " + test::examplePath("hecker_ex2_2"));
+    CHECK(descriptor.status == kExitCommandLine);
+    CHECK_THAT(descriptor.output, Catch::Contains("--descriptor takes general or invertible"));
 }

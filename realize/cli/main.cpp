@@ -158,6 +158,19 @@ void addTableOptions(CLI::App& app, realize::RealizeOptions& options, unsigned c
                 using T = std::decay_t<decltype(value)>;
                 if constexpr (std::is_same_v<T, bool>) {
                     app.add_flag(names, value, help);
+                } else if constexpr (realize::kWordOption<T>) {
+                    // Parsed as it is read: a word the option does not take is a bad command line.
+                    app.add_option_function<std::string>(
+                           names,
+                           [&value](const std::string& text) {
+                               try {
+                                   value = realize::fromWords<T>(text);
+                               } catch (const OptionError& e) {
+                                   throw CLI::ValidationError(cli::commandLineText(e.text()));
+                               }
+                           },
+                           help)
+                        ->default_str(realize::optionWords(value));
                 } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
                     // One argument, comma-separated: a model path after it stays a path.
                     app.add_option_function<std::string>(
@@ -387,7 +400,7 @@ int runCompare(const CompareCommand& c) {
     if (c.json) {
         std::cout << cli::jsonText(cli::comparisonJson(model, comparison, !c.noTiming)) << "\n";
     } else {
-        std::cout << cli::comparisonText(model, comparison, !c.noTiming, c.options.minimize);
+        std::cout << cli::comparisonText(model, comparison, !c.noTiming, c.options.minimize.words());
         for (const auto& w : written) std::cout << "written " << w << "\n";
     }
     if (comparison.interrupted) {

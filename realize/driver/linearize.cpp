@@ -92,7 +92,7 @@ LinearizeResult lftRoute(const cas::Model& model, LinearizeResult out, const Rea
     // large LFR normalizes badly: an exact minimization asked for runs once before normalization
     // too, kept when it passes the check against the Jacobian (not against L, whose scale C L hides).
     const cas::Model& jacobian = out.linearization.model;
-    const Minimization::Kind asked = parseMinimization(options.minimize).kind;
+    const Minimization::Kind asked = options.minimize.kind;
     if (options.normalize && asked != Minimization::Kind::None && asked != Minimization::Kind::Approximate) {
         const Lfr reduced = minimizeLfr(out.result.lfr, options.minimize, options.rankTolerance, jacobian, false);
         if (verify(reduced, jacobian, modelReference(jacobian), false, options.verify).passed) out.result.lfr = reduced;

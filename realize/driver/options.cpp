@@ -130,6 +130,19 @@ const OptionSpec* findOption(const std::string& name) {
     return nullptr;
 }
 
+template <>
+Minimization fromWords<Minimization>(const std::string& words) {
+    return Minimization(words);
+}
+template <>
+DescriptorProcedure fromWords<DescriptorProcedure>(const std::string& words) {
+    return descriptorProcedure(words);
+}
+std::string optionWords(const Minimization& minimization) { return minimization.words(); }
+std::string optionWords(DescriptorProcedure procedure) {
+    return procedure == DescriptorProcedure::General ? "general" : "invertible";
+}
+
 std::string OptionSpec::keywordName() const {
     if (keyword) return keyword;
     std::string out = name;
@@ -150,6 +163,7 @@ std::string OptionSpec::valueText(const RealizeOptions& options) const {
             if constexpr (std::is_same_v<T, bool>) return value ? "true" : "false";
             else if constexpr (std::is_same_v<T, double>) return cas::shortest(value);
             else if constexpr (std::is_same_v<T, std::string>) return value;
+            else if constexpr (kWordOption<T>) return optionWords(value);
             else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
                 std::string out;
                 for (const auto& item : value) out += (out.empty() ? "" : ",") + item;

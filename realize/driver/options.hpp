@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -24,7 +25,17 @@ enum OptionCommand : unsigned {
 // Where an option's value lives in the one options object: a function giving its field, typed.
 using OptionField = std::variant<bool& (*)(RealizeOptions&), int& (*)(RealizeOptions&), long& (*)(RealizeOptions&),
                                  std::uint64_t& (*)(RealizeOptions&), double& (*)(RealizeOptions&),
-                                 std::string& (*)(RealizeOptions&), std::vector<std::string>& (*)(RealizeOptions&)>;
+                                 std::string& (*)(RealizeOptions&), std::vector<std::string>& (*)(RealizeOptions&),
+                                 Minimization& (*)(RealizeOptions&), DescriptorProcedure& (*)(RealizeOptions&)>;
+
+// The typed options a user gives as words (minimize nd, descriptor general): parsed once, where
+// they are given (OptionError naming the option), and written back as the same words.
+template <class T>
+constexpr bool kWordOption = std::is_same_v<T, Minimization> || std::is_same_v<T, DescriptorProcedure>;
+template <class T>
+T fromWords(const std::string& words);
+std::string optionWords(const Minimization& minimization);
+std::string optionWords(DescriptorProcedure procedure);
 
 struct OptionSpec {
     OptionSpec(const char* name_, OptionField field_, unsigned commands_, std::string help_)

@@ -68,7 +68,7 @@ Lfr numericalLfr(const Method& method, const GiNaC::matrix& m, const cas::Model&
             NumericalRealization& kept = found.lfr.order() <= own.lfr.order() ? found : own;
             if (&kept == &own) result.choices.parameterOrder.clear();
             result.methodNote = std::move(kept.note);
-            if (!model.hasMatrix() && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible)
+            if (!model.hasMatrix() && options.descriptor == DescriptorProcedure::Invertible)
                 return mergeBlocks(leftFraction(kept.lfr, m.rows()));
             return kept.lfr;
         }
@@ -76,7 +76,7 @@ Lfr numericalLfr(const Method& method, const GiNaC::matrix& m, const cas::Model&
     }
     NumericalRealization realization = method.numerical(m, pass);
     result.methodNote = std::move(realization.note);
-    if (!model.hasMatrix() && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible)
+    if (!model.hasMatrix() && options.descriptor == DescriptorProcedure::Invertible)
         return mergeBlocks(leftFraction(realization.lfr, m.rows()));  // [Hecker, Corollary 2.3], as below
     return realization.lfr;
 }
@@ -88,8 +88,7 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
     const reduce::PassOptions pass = passOptions(model, options);
     // The form realized from the method's: a descriptor system's [N D] as diag(E, I)^-1 [A B; C D]
     // [Hecker, Corollary 2.3].
-    const bool leftFraction =
-        !model.hasMatrix() && descriptorProcedure(options.descriptor) == DescriptorProcedure::Invertible;
+    const bool leftFraction = !model.hasMatrix() && options.descriptor == DescriptorProcedure::Invertible;
     auto realized = [leftFraction, rows = m.rows()](reduce::Form form) {
         return leftFraction ? reduce::Form::fraction(reduce::Form::Kind::LeftFraction, form, rows) : form;
     };
@@ -100,7 +99,7 @@ Lfr methodLfr(const Method& method, const GiNaC::matrix& m, const cas::Model& mo
         // floor, the lower bound, is then reached by the reduced order).
         const bool byReducedOrder = space.groups == 1 && space.orderUnit == 1 && space.scoresAreOrders &&
                                     space.candidates > 1 && !options.reduceNodes &&
-                                    parseMinimization(options.minimize).kind == Minimization::Kind::Nd;
+                                    options.minimize.kind == Minimization::Kind::Nd;
         // The floor of m bounds the LFRs of m, not of the fraction a descriptor system realizes.
         const long floor = leftFraction ? 0 : reduce::matrixOrderFloor(m, pass.parameters);
         if (byReducedOrder) space = scoredByReducedOrder(std::move(space), pass, realized, floor);
@@ -212,17 +211,18 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
 
 // Step 1: the matrix the method sees (the descriptor matrix of a system, normalized first if asked).
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options) {
-    GiNaC::matrix m = model.hasMatrix() ? model.structuredMatrix()
-                                        : descriptorMatrix(*model.system(), descriptorProcedure(options.descriptor));
+    GiNaC::matrix m =
+        model.hasMatrix() ? model.structuredMatrix() : descriptorMatrix(*model.system(), options.descriptor);
     return options.normalizeFirst ? normalizeExpressions(m, model) : m;
 }
 
+namespace {
 Minimization parseMinimization(const std::string& how) {
     if (how == "none") return {Minimization::Kind::None, 0};
     if (how == "nd") return {Minimization::Kind::Nd, 0};
     if (how == "1d") return {Minimization::Kind::OneD, 0};
     if (how == "nasa1d") return {Minimization::Kind::OneSweep, 0};
-    if (how == "approx") return {Minimization::Kind::Approximate, 0};  // the lowest order within --max-error
+    if (how == "approx") return {Minimization::Kind::Approximate, 0};  // the lowest order within max-error
     if (how.rfind("approx:", 0) == 0) {
         double tolerance = -1;
         try {
@@ -236,13 +236,26 @@ Minimization parseMinimization(const std::string& how) {
     throw OptionError("{minimize} takes none, 1d, nasa1d, nd, approx:TOL or approx (with {max-error}), not '" + how +
                       "'");
 }
+}  // namespace
 
-Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model,
-                bool normalized) {
+Minimization::Minimization(const char* words) : Minimization(parseMinimization(words)) {}
+
+std::string Minimization::words() const {
+    switch (kind) {
+        case Kind::None: return "none";
+        case Kind::Nd: return "nd";
+        case Kind::OneD: return "1d";
+        case Kind::OneSweep: return "nasa1d";
+        case Kind::Approximate: return tolerance > 0 ? "approx:" + cas::shortest(tolerance) : "approx";
+    }
+    LFRC_ASSERT(false, "unknown minimization");
+    return "";
+}
+
+Lfr minimizeLfr(const Lfr& lfr, const Minimization& m, double rankTolerance, const cas::Model& model, bool normalized) {
     // Normalized LFRs are minimized as they are; others in parameters scaled by their magnitude.
     ParameterScale scale = unitScale;
     if (!normalized) scale = [&model](int p) { return model.parameters().at(p).magnitude(); };
-    const Minimization m = parseMinimization(how);
     // An exact minimization cannot go below the matrix's floor: at it, nothing to do (and at order
     // 1500 nothing is seconds saved).
     const bool exact = m.kind != Minimization::Kind::Approximate || m.tolerance == 0;
@@ -267,11 +280,12 @@ void checkRealizeOptions(const RealizeOptions& options) {
     checkMethodOptions(method, options);
     checkVerifyOptions(options.verify);
     checkSearchOptions(options.search);
-    descriptorProcedure(options.descriptor);  // refused on every model, not only where it is used
     if (options.maxOrder < 1 || options.maxOrder > kLargestMaxOrder)
         throw OptionError("{max-order} must be 1 to " + std::to_string(kLargestMaxOrder) + ", not " +
                           std::to_string(options.maxOrder));
-    const Minimization how = parseMinimization(options.minimize);
+    const Minimization& how = options.minimize;
+    if (how.kind == Minimization::Kind::Approximate && !(how.tolerance >= 0 && how.tolerance < 1))
+        throw OptionError("{minimize} approx:TOL needs a tolerance 0 < TOL < 1, not " + cas::shortest(how.tolerance));
     if (how.kind == Minimization::Kind::Approximate && how.tolerance == 0 && options.approximationBudget == 0)
         throw OptionError("{minimize} approx: give the error budget with {max-error} (e.g. {max-error} 1e-3)");
     if (options.approximationBudget != 0 && !(options.approximationBudget > 0 && options.approximationBudget < 1))
@@ -292,7 +306,7 @@ void checkRealizeOptions(const RealizeOptions& options) {
         if (options.reduceNodes) throw OptionError("{exact}: {reduce-nodes} is a numerical reduction");
         if (how.kind != Minimization::Kind::None && how.kind != Minimization::Kind::Nd)
             throw OptionError("{exact} takes {minimize} none or nd (the n-D reduction in rationals), not " +
-                              options.minimize);
+                              how.words());
     }
 }
 
@@ -352,7 +366,7 @@ RealizeResult realizeModel(const cas::Model& model, const RealizeOptions& given)
     }
     if (!model.hasMatrix()) {
         const Index states = model.system()->A.rows();
-        const DescriptorProcedure procedure = descriptorProcedure(options.descriptor);
+        const DescriptorProcedure procedure = options.descriptor;
         if (result.exact) {
             result.exact = closeDescriptorLoops(*result.exact, states, procedure);
             result.lfr = rounded(*result.exact);
@@ -424,7 +438,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
                        double secondsSoFar) {
     const auto start = std::chrono::steady_clock::now();
     result.normalized = options.normalize || options.normalizeFirst;
-    const Minimization how = parseMinimization(options.minimize);
+    const Minimization& how = options.minimize;
     // Step 3: normalization last; minimization after it (the normalized LFR is well scaled).
     if (options.normalize && result.exact && how.kind == Minimization::Kind::Nd &&
         result.exact->n() > kExactNormalizationOrder) {

@@ -13,6 +13,7 @@
 #include "lfrc/realize/check/verify.hpp"
 #include "lfrc/realize/driver/methods.hpp"
 #include "lfrc/realize/driver/search.hpp"
+#include "lfrc/realize/lfr/descriptor.hpp"
 #include "lfrc/realize/lfr/lfr.hpp"
 #include "lfrc/realize/lfr/realize_form.hpp"
 #include "lfrc/reduce/pass.hpp"
@@ -20,6 +21,22 @@
 namespace lfrc::realize {
 
 constexpr int kMaxBeam = 8;  // the beam's cost grows like beam^kBeamDepth
+
+// The numerical minimization (minimize): none, nd, 1d, nasa1d, approx:TOL or approx (tolerance 0:
+// the lowest order within max-error).
+struct Minimization {
+    enum class Kind { None, Nd, OneD, OneSweep, Approximate };
+    Kind kind = Kind::None;
+    double tolerance = 0;  // Approximate
+    Minimization() = default;
+    Minimization(Kind kind_, double tolerance_ = 0) : kind(kind_), tolerance(tolerance_) {}
+    // From the words a user gives ("nd", "approx:1e-3"), parsed here once; OptionError otherwise.
+    Minimization(const char* words);
+    Minimization(const std::string& words) : Minimization(words.c_str()) {}
+    std::string words() const;  // the words again ("approx:0.001")
+    bool operator==(const Minimization& other) const { return kind == other.kind && tolerance == other.tolerance; }
+    bool operator!=(const Minimization& other) const { return !(*this == other); }
+};
 
 // What compare does beside realizing each method's row (lfrc compare's own options).
 struct CompareChoices {
@@ -41,17 +58,17 @@ struct RealizeOptions {
     double approximationBudget = 0;
     bool allowPoles = false;  // --allow-poles: realize a model whose denominators vanish in the box
     long maxOrder = kDefaultMaxOrder;
-    std::vector<std::string> ordering;  // --order: parameter ordering of the scalar passes
-    std::string minimize = "none";  // --minimize (--reduce) none|1d|nasa1d|nd|approx:TOL, after --normalize when given
+    std::vector<std::string> ordering;           // --order: parameter ordering of the scalar passes
+    Minimization minimize;                       // --minimize (--reduce), after --normalize when given
     double rankTolerance = cas::kRankTolerance;  // rank decisions of the exact minimization
-    std::string descriptor = "invertible";       // --descriptor general|invertible [Hecker, §2.4]
-    std::vector<std::string> coefficients;       // --coefficients: Morton's c_i(delta), as expressions
-    double svdTolerance = cas::kSvdTolerance;    // --svd-tol: rank of the SVD factorizations
-    std::string split;                           // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
-    int beam = 1;                                // --beam: the ETD's steps tried per decision (1..kMaxBeam)
-    bool exhaustive = false;                     // --exhaustive: the ETD tries every step, cut by a lower bound
-    bool reduceNodes = false;                    // --reduce-nodes: n-D reduction at every node of the form
-    bool tryHard = false;                        // --tryhard: the method's search space, in workers
+    DescriptorProcedure descriptor = DescriptorProcedure::Invertible;  // --descriptor [Hecker, §2.4]
+    std::vector<std::string> coefficients;     // --coefficients: Morton's c_i(delta), as expressions
+    double svdTolerance = cas::kSvdTolerance;  // --svd-tol: rank of the SVD factorizations
+    std::string split;                         // --split: vs_etd's split, e.g. "m,V/Xcg,Zcg"
+    int beam = 1;                              // --beam: the ETD's steps tried per decision (1..kMaxBeam)
+    bool exhaustive = false;                   // --exhaustive: the ETD tries every step, cut by a lower bound
+    bool reduceNodes = false;                  // --reduce-nodes: n-D reduction at every node of the form
+    bool tryHard = false;                      // --tryhard: the method's search space, in workers
     // --exact: M in rationals (the form realized, normalized and minimized exactly, ranks decided
     // exactly) and proved equal to the model (realize/check/proof.hpp); the double LFR is its rounding.
     bool exact = false;
@@ -121,14 +138,8 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
 GiNaC::matrix methodMatrix(const cas::Model& model, const RealizeOptions& options);
 reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& options);
 
-// --minimize: none, nd, 1d, nasa1d, approx:TOL or approx (tolerance 0: searched within --max-error).
-struct Minimization {
-    enum class Kind { None, Nd, OneD, OneSweep, Approximate } kind;
-    double tolerance;  // Approximate
-};
-Minimization parseMinimization(const std::string& how);
-
 // The numerical minimization of --minimize on an LFR of the model.
-Lfr minimizeLfr(const Lfr& lfr, const std::string& how, double rankTolerance, const cas::Model& model, bool normalized);
+Lfr minimizeLfr(const Lfr& lfr, const Minimization& how, double rankTolerance, const cas::Model& model,
+                bool normalized);
 
 }  // namespace lfrc::realize

@@ -185,6 +185,9 @@ T optionValue(const py::handle& value, const std::string& keyword) {
         } else if constexpr (std::is_same_v<T, std::string>) {
             if (py::isinstance<py::str>(value)) return value.cast<std::string>();
             throw InputError(keyword + " must be a string");
+        } else if constexpr (realize::kWordOption<T>) {
+            if (py::isinstance<py::str>(value)) return realize::fromWords<T>(value.cast<std::string>());
+            throw InputError(keyword + " must be a string");
         } else {
             if (py::isinstance<py::str>(value)) {
                 std::vector<std::string> items;
@@ -610,11 +613,19 @@ PYBIND11_MODULE(lfrc, m) {
                 if (spec.commands & realize::kForCompare) commands.append("compare");
                 entry["commands"] = commands;
                 auto defaults = spec.commands & realize::kForRealize ? realizeDefaults : compareDefaults;
-                std::visit([&](auto get) { entry["default"] = get(defaults); }, spec.field);
+                std::visit(
+                    [&](auto get) {
+                        const auto& value = get(defaults);
+                        if constexpr (realize::kWordOption<std::decay_t<decltype(value)>>)
+                            entry["default"] = realize::optionWords(value);
+                        else entry["default"] = value;
+                    },
+                    spec.field);
                 if (spec.methods) {
                     py::list takers;
                     for (const auto& method : realize::methods())
-                        if (method.accepts(static_cast<realize::MethodOption>(spec.methods))) takers.append(method.name);
+                        if (method.accepts(static_cast<realize::MethodOption>(spec.methods)))
+                            takers.append(method.name);
                     entry["methods"] = takers;
                 } else {
                     entry["methods"] = py::none();
