@@ -379,13 +379,9 @@ int runCompare(const CompareCommand& c) {
         for (const auto& w : writeOutputs(compared, *best.result, best.label(), c.output, c.options.verify, report))
             written.push_back(w + ": the best row");
         if (!c.tree.empty()) {
-            // The rows carry no forms: the best method is realized once more, as its row was.
-            auto options = realize::rowOptions(realize::findMethod(best.method), c.options);
-            options.search.progress = false;
-            const auto again = best.route ? realize::linearizeModel(model, *best.route, {}, options).result
-                                          : realize::realizeModel(model, options);
-            if (again.form) {
-                realize::drawFormTree(*again.form, compared, best.label(), c.tree);
+            // The row carries its form (result_text.hpp): nothing is realized again.
+            if (best.result->form) {
+                realize::drawFormTree(*best.result->form, compared, best.label(), c.tree);
                 written.push_back(c.tree + ": the best row's rewritten form as a tree");
             } else {
                 std::cerr << "lfrc: --tree: the best row " << best.label()

@@ -2,6 +2,7 @@
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/interrupt.hpp"
+#include "lfrc/realize/driver/result_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -59,173 +60,21 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Re
     return row;
 }
 
-// A row as text, to come back from its worker process: numbers in hexadecimal floating point
-// (exact), texts with their length first, M as its bytes. Rows made in this process take the same road, so
-// the table cannot depend on the number of workers. What a row carries: the LFRs, their checks,
-// the notes, the split and parameter order chosen and the search summary (not the rewritten form).
-class RowWriter {
-public:
-    void number(double x) {
-        char b[40];
-        std::snprintf(b, sizeof b, "%a ", x);
-        out_ += b;
-    }
-    void integer(long long x) { out_ += std::to_string(x) + " "; }
-    void text(const std::string& t) { bytes(t.data(), t.size()); }
-    void bytes(const char* data, std::size_t size) {
-        out_ += std::to_string(size);
-        out_ += ':';
-        out_.append(data, size);
-        out_ += ' ';
-    }
-    void lfr(const Lfr& a) {
-        integer(a.rows());
-        integer(a.cols());
-        integer(static_cast<long long>(a.blocks().size()));
-        for (const auto& b : a.blocks()) integer(static_cast<int>(b.kind)), integer(b.param), integer(b.size);
-        // M as its bytes: exact, and the worker is a fork of the reader (the same layout). In hexadecimal
-        // text an order-1091 row took a tenth of its time to write and read.
-        bytes(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size());
-    }
-    void check(const Verification& v) {
-        number(v.maxAbsoluteError), number(v.maxRelativeError), integer(v.samples), integer(v.replaced);
-        number(v.tolerance), integer(v.passed), text(v.failure);
-    }
-    std::string take() { return std::move(out_); }
-
-private:
-    std::string out_;
-};
-
-class RowReader {
-public:
-    explicit RowReader(std::string in) : in_(std::move(in)) {}
-    double number() { return std::strtod(token().c_str(), nullptr); }
-    long long integer() { return std::stoll(token()); }
-    std::string text() {
-        const auto [data, size] = bytes();
-        return std::string(data, size);
-    }
-    // A text in place: where it starts in the row and its length.
-    std::pair<const char*, std::size_t> bytes() {
-        const std::size_t colon = in_.find(':', at_);
-        LFRC_ASSERT(colon != std::string::npos, "a row's text has its length");
-        const std::size_t length = std::stoul(in_.substr(at_, colon - at_));
-        LFRC_ASSERT(colon + 1 + length < in_.size(), "a row's text is complete");
-        at_ = colon + 1 + length + 1;
-        return {in_.data() + colon + 1, length};
-    }
-    Lfr lfr() {
-        const Index rows = integer(), cols = integer();
-        std::vector<Block> blocks(static_cast<std::size_t>(integer()));
-        Index n = 0;
-        for (auto& b : blocks) {
-            b.kind = static_cast<BlockKind>(integer());
-            b.param = static_cast<int>(integer());
-            b.size = integer();
-            n += b.size;
-        }
-        MatrixXd M(n + rows, n + cols);
-        const auto [data, size] = bytes();
-        LFRC_ASSERT(size == sizeof(double) * M.size(), "a row's M has its size");
-        std::memcpy(M.data(), data, size);
-        return Lfr(std::move(M), std::move(blocks), rows, cols);
-    }
-    Verification check() {
-        Verification v;
-        v.maxAbsoluteError = number();
-        v.maxRelativeError = number();
-        v.samples = static_cast<int>(integer());
-        v.replaced = static_cast<int>(integer());
-        v.tolerance = number();
-        v.passed = integer() != 0;
-        v.failure = text();
-        return v;
-    }
-
-private:
-    std::string token() {
-        const std::size_t space = in_.find(' ', at_);
-        LFRC_ASSERT(space != std::string::npos, "a row's number is complete");
-        std::string t = in_.substr(at_, space - at_);
-        at_ = space + 1;
-        return t;
-    }
-    std::string in_;
-    std::size_t at_ = 0;
-};
-
+// A row as text, to come back from its worker process: its failure, then its result whole
+// (result_text.hpp). Rows made in this process take the same road, so the table cannot depend on
+// the number of workers.
 std::string rowText(const ComparisonRow& row) {
-    RowWriter w;
-    w.text(row.failure);
-    w.integer(row.result.has_value());
-    if (!row.result) return w.take();
-    const RealizeResult& r = *row.result;
-    w.lfr(r.lfr);
-    w.lfr(r.unminimized);
-    w.integer(r.normalized);
-    w.check(r.check);
-    w.check(r.unminimizedCheck);
-    w.text(r.minimizationNote);
-    w.text(r.methodNote);
-    w.text(r.wellPosedness);
-    w.number(r.seconds);
-    w.text(r.choices.split);
-    w.integer(r.choices.splitsSearched);
-    w.integer(static_cast<long long>(r.choices.splitsSkipped));
-    w.text(r.choices.stopped);
-    w.text(r.choices.start);
-    w.integer(r.choices.startsSearched);
-    w.integer(static_cast<long long>(r.choices.parameterOrder.size()));
-    for (const auto& p : r.choices.parameterOrder) w.text(p.get_name());
-    w.integer(r.search.has_value());
-    if (r.search) {
-        w.integer(r.search->candidates);
-        w.integer(r.search->evaluated);
-        w.text(r.search->stopped);
-        w.integer(r.search->skipped);
-        w.integer(r.search->beyondBudget);
-        w.text(r.search->what);
-        w.integer(r.search->ownResultKept);
-    }
-    return w.take();
+    std::string text = std::to_string(row.failure.size()) + ":" + row.failure;
+    return row.result ? text + "1" + resultText(*row.result) : text + "0";
 }
 
 void readRow(const std::string& text, const cas::Model& model, ComparisonRow& row) {
-    RowReader in(text);
-    row.failure = in.text();
-    if (in.integer() == 0) return;
-    RealizeResult r;
-    r.method = row.method;
-    r.lfr = in.lfr();
-    r.unminimized = in.lfr();
-    r.normalized = in.integer() != 0;
-    r.check = in.check();
-    r.unminimizedCheck = in.check();
-    r.minimizationNote = in.text();
-    r.methodNote = in.text();
-    r.wellPosedness = in.text();
-    r.seconds = in.number();
-    r.choices.split = in.text();
-    r.choices.splitsSearched = in.integer();
-    r.choices.splitsSkipped = static_cast<unsigned long long>(in.integer());
-    r.choices.stopped = in.text();
-    r.choices.start = in.text();
-    r.choices.startsSearched = in.integer();
-    for (long long k = in.integer(); k > 0; --k)
-        r.choices.parameterOrder.push_back(model.parameters().at(model.parameterIndex(in.text())).symbol);
-    if (in.integer() != 0) {
-        SearchSummary summary;
-        summary.candidates = in.integer();
-        summary.evaluated = in.integer();
-        summary.stopped = in.text();
-        summary.skipped = in.integer();
-        summary.beyondBudget = in.integer();
-        summary.what = in.text();
-        summary.ownResultKept = in.integer() != 0;
-        r.search = summary;
-    }
-    row.result = std::move(r);
+    const std::size_t colon = text.find(':');
+    LFRC_ASSERT(colon != std::string::npos, "a row's failure has its length");
+    const std::size_t length = std::stoul(text.substr(0, colon));
+    LFRC_ASSERT(colon + 1 + length < text.size(), "a row says whether it has a result");
+    row.failure = text.substr(colon + 1, length);
+    if (text[colon + 1 + length] == '1') row.result = resultOfText(text.substr(colon + 2 + length), model);
 }
 
 bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& objective) {

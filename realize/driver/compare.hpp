@@ -61,7 +61,7 @@ RealizeOptions compareDefaults();
 Comparison compareMethods(const cas::Model& model, const RealizeOptions& options);
 
 // How compare realizes one method's row (normalized, minimized, try-hard where the method has it
-// unless quick): to realize a row again, e.g. for its rewritten form, which rows do not carry.
+// unless quick).
 RealizeOptions rowOptions(const Method& method, const RealizeOptions& options);
 
 }  // namespace lfrc::realize
