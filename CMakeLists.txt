@@ -78,7 +78,7 @@ set_target_properties(lfrc_library PROPERTIES EXPORT_NAME lfrc)
 add_library(lfrc::lfrc ALIAS lfrc_library)
 
 # The reports (text and the JSON schema) of the program, shared with the Python module; not installed.
-add_library(lfrc_report STATIC realize/cli/report.cpp)
+add_library(lfrc_report STATIC realize/report/report.cpp)
 target_link_libraries(lfrc_report PUBLIC lfrc_output nlohmann_json::nlohmann_json)
 target_compile_options(lfrc_report PRIVATE ${LFRC_WARNINGS})
 

@@ -1,6 +1,7 @@
 // The layers build on each other one way (cas <- reduce <- realize/lfr <- realize/check <-
-// realize/driver <- realize/export, realize/draw <- realize/cli <- realize/python), reduce/internal
-// stays inside reduce/, and no library header carries JSON or command-line types.
+// realize/driver <- realize/export, realize/draw <- realize/report <- realize/cli, realize/python),
+// reduce/internal stays inside reduce/, and no library header carries JSON or command-line types
+// (the reports' JSON schema, shared by the program and the Python module, is not the library's).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@ namespace {
 struct Layer {
     std::string folder;
     std::vector<std::string> mayInclude;  // project folders this layer may include from
+    bool library = true;                  // installed: its headers carry no JSON or command-line types
 };
 
 }  // namespace
@@ -25,6 +27,17 @@ TEST_CASE("nothing lower includes anything higher", "[docs][layers]") {
         {"realize/export", {"cas/", "reduce/", "realize/lfr/", "realize/check/", "realize/export/"}},
         {"realize/draw",
          {"cas/", "reduce/", "realize/lfr/", "realize/check/", "realize/driver/", "realize/export/", "realize/draw/"}},
+        {"realize/report",
+         {"cas/", "reduce/", "realize/lfr/", "realize/check/", "realize/driver/", "realize/export/", "realize/report/"},
+         false},
+        // The program and the Python module each on the reports; Python not on the program.
+        {"realize/python",
+         {"cas/", "reduce/", "realize/lfr/", "realize/check/", "realize/driver/", "realize/export/", "realize/report/"},
+         false},
+        {"realize/cli",
+         {"cas/", "reduce/", "realize/lfr/", "realize/check/", "realize/driver/", "realize/export/", "realize/draw/",
+          "realize/report/", "realize/cli/"},
+         false},
     };
     const std::regex include(R"(#include\s+"([^"]+)\")"), thirdParty(R"(#include\s+<(nlohmann|CLI)/)");
     std::size_t files = 0;
@@ -39,7 +52,7 @@ TEST_CASE("nothing lower includes anything higher", "[docs][layers]") {
             for (std::string line; std::getline(in, line);) {
                 std::smatch m;
                 INFO(path << ": " << line);
-                if (header) CHECK_FALSE(std::regex_search(line, thirdParty));
+                if (header && layer.library) CHECK_FALSE(std::regex_search(line, thirdParty));
                 if (!std::regex_search(line, m, include)) continue;
                 // Project headers by the paths they are installed at: lfrc/cas/..., never cas/... (an
                 // include root of generic folder names).

@@ -20,7 +20,7 @@
 #include "lfrc/cas/workers.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/cli/distributed.hpp"
-#include "lfrc/realize/cli/report.hpp"
+#include "lfrc/realize/report/report.hpp"
 #include "lfrc/realize/draw/draw.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
@@ -49,7 +49,7 @@ struct RealizeCommand {
     std::string modelPath, expression, parameterList;
     ReadCommand read;
     realize::RealizeOptions options;
-    cli::ReportOptions report;
+    report::ReportOptions report;
     OutputOptions output;
     std::string tree;
     bool json = false, noTiming = false, printMatrix = false;
@@ -146,7 +146,7 @@ void addTableOptions(CLI::App& app, realize::RealizeOptions& options, unsigned c
         std::string names = std::string("--") + spec.name;
         if (spec.alias) names += std::string(",--") + spec.alias;
         if (spec.shortName) names += std::string(",-") + spec.shortName;
-        std::string help = cli::commandLineText(spec.fullHelp());
+        std::string help = report::commandLineText(spec.fullHelp());
         if (!spec.choices.empty() && spec.choices.size() <= 3) {
             help += " (";
             for (const auto& word : spec.choices) help += (&word == &spec.choices.front() ? "" : "|") + word;
@@ -166,7 +166,7 @@ void addTableOptions(CLI::App& app, realize::RealizeOptions& options, unsigned c
                                try {
                                    value = realize::fromWords<T>(text);
                                } catch (const OptionError& e) {
-                                   throw CLI::ValidationError(cli::commandLineText(e.text()));
+                                   throw CLI::ValidationError(report::commandLineText(e.text()));
                                }
                            },
                            help)
@@ -227,7 +227,7 @@ void addResultOptions(CLI::App& app, RealizeCommand& c) {
 // Every --output file of a result; the list of what was written.
 std::vector<std::string> writeOutputs(const cas::Model& model, const realize::RealizeResult& result,
                                       const std::string& method, const OutputOptions& output,
-                                      const realize::VerifyOptions& verify, const cli::ReportOptions& report) {
+                                      const realize::VerifyOptions& verify, const report::ReportOptions& report) {
     std::vector<std::string> written;
     for (const auto& path : output.files) {
         const auto format = realize::exportFormat(path, output.format);
@@ -239,7 +239,7 @@ std::vector<std::string> writeOutputs(const cas::Model& model, const realize::Re
         };
         switch (format) {
             case realize::ExportFormat::Json:
-                realize::writeFileAtomically(path, cli::jsonText(cli::resultJson(model, result, report)) + "\n");
+                realize::writeFileAtomically(path, report::jsonText(report::resultJson(model, result, report)) + "\n");
                 written.push_back(path + " (JSON)");
                 break;
             case realize::ExportFormat::Matlab: {
@@ -293,7 +293,7 @@ int runInterconnection(const RealizeCommand& c, const cas::Interconnection& x) {
         throw InputError("an interconnection takes no --tree, --print-matrix, --exact or --show-form");
     const auto result = realize::realizeInterconnection(x, c.options);
     if (!c.primary) return result.check.passed ? kExitSuccess : kExitVerificationFailed;
-    const std::string json = cli::jsonText(cli::interconnectionJson(x, result, c.report));
+    const std::string json = report::jsonText(report::interconnectionJson(x, result, c.report));
     std::vector<std::string> written;
     for (const auto& path : c.output.files) {
         if (!result.check.passed) break;
@@ -313,7 +313,7 @@ int runInterconnection(const RealizeCommand& c, const cas::Interconnection& x) {
     }
     if (c.json) std::cout << json << "\n";
     else {
-        std::cout << cli::interconnectionText(x, result, c.report);
+        std::cout << report::interconnectionText(x, result, c.report);
         for (const auto& w : written) std::cout << "written   " << w << "\n";
     }
     if (!result.check.passed) {
@@ -342,12 +342,12 @@ int runRealize(RealizeCommand& c) {
     const auto written = writes ? writeOutputs(model, result, result.method, c.output, c.options.verify, c.report)
                                 : std::vector<std::string>{};
     if (c.json) {
-        std::cout << cli::jsonText(cli::resultJson(model, result, c.report)) << "\n";
+        std::cout << report::jsonText(report::resultJson(model, result, c.report)) << "\n";
     } else {
-        std::cout << cli::resultText(model, result, c.report);
+        std::cout << report::resultText(model, result, c.report);
         for (const auto& w : written) std::cout << "written   " << w << "\n";
         if (!c.tree.empty() && writes) std::cout << "written   " << c.tree << " (the form as a tree)\n";
-        if (c.printMatrix) std::cout << cli::matrixText(model, result.lfr);
+        if (c.printMatrix) std::cout << report::matrixText(model, result.lfr);
     }
     if (!result.check.passed) {
         const bool asked = !c.output.files.empty() || !c.tree.empty();
@@ -360,8 +360,8 @@ int runRealize(RealizeCommand& c) {
 int runBound(const BoundCommand& c) {
     const auto model = cas::readModelFile(c.modelPath);
     const auto bound = realize::orderBound(model, c.seed);
-    if (c.json) std::cout << cli::jsonText(cli::boundJson(model, bound)) << "\n";
-    else std::cout << cli::boundText(model, bound);
+    if (c.json) std::cout << report::jsonText(report::boundJson(model, bound)) << "\n";
+    else std::cout << report::boundText(model, bound);
     return kExitSuccess;
 }
 
@@ -374,7 +374,7 @@ int runCompare(const CompareCommand& c) {
     std::vector<std::string> written;
     if (comparison.best >= 0) {
         const auto& best = comparison.rows[comparison.best];
-        cli::ReportOptions report;
+        report::ReportOptions report;
         report.timing = !c.noTiming;
         for (const auto& w : writeOutputs(compared, *best.result, best.label(), c.output, c.options.verify, report))
             written.push_back(w + ": the best row");
@@ -394,9 +394,9 @@ int runCompare(const CompareCommand& c) {
         written.push_back(c.plot + ": the orders as bars");
     }
     if (c.json) {
-        std::cout << cli::jsonText(cli::comparisonJson(model, comparison, !c.noTiming)) << "\n";
+        std::cout << report::jsonText(report::comparisonJson(model, comparison, !c.noTiming)) << "\n";
     } else {
-        std::cout << cli::comparisonText(model, comparison, !c.noTiming, c.options.minimize.words());
+        std::cout << report::comparisonText(model, comparison, !c.noTiming, c.options.minimize.words());
         for (const auto& w : written) std::cout << "written " << w << "\n";
     }
     if (comparison.interrupted) {
@@ -490,9 +490,9 @@ int runEval(EvalCommand& c) {
     if (dynamic && c.s.empty()) throw InputError("--s: a descriptor model is evaluated at a Laplace variable s");
     if (!dynamic && !c.s.empty()) throw InputError("--s: the model " + model.name() + " has no Laplace variable");
     const std::complex<double> inverseS = dynamic ? 1.0 / laplaceOf(c.s) : 0.0;
-    cli::LoadedLfr loaded;
+    report::LoadedLfr loaded;
     if (!c.lfrPath.empty()) {
-        loaded = cli::readLfrFile(c.lfrPath, model);
+        loaded = report::readLfrFile(c.lfrPath, model);
         for (std::size_t p = 0; p < values.size(); ++p)
             if (const auto& range = loaded.ranges[p];
                 range && !(range->first <= values[p] && values[p] <= range->second))
@@ -508,8 +508,8 @@ int runEval(EvalCommand& c) {
         realize::evaluateAtValues(loaded.lfr, loaded.maps, std::vector<double>(values.begin(), values.end()),
                                   dynamic ? std::optional<std::complex<double>>(laplaceOf(c.s)) : std::nullopt);
     if (c.realize.json)
-        std::cout << cli::jsonText(cli::evaluationJson(model, values, inverseS, G, F, loaded, notes)) << "\n";
-    else std::cout << cli::evaluationText(model, values, inverseS, G, F, loaded, notes);
+        std::cout << report::jsonText(report::evaluationJson(model, values, inverseS, G, F, loaded, notes)) << "\n";
+    else std::cout << report::evaluationText(model, values, inverseS, G, F, loaded, notes);
     return kExitSuccess;
 }
 
@@ -539,17 +539,17 @@ int runLinearize(LinearizeCommand& c) {
                                                    c.realize.options.verify, c.realize.report)
                                     : std::vector<std::string>{};
         if (c.realize.json) {
-            json.push_back(cli::linearizationJson(model, r, c.realize.report));
+            json.push_back(report::linearizationJson(model, r, c.realize.report));
             continue;
         }
-        std::cout << cli::linearizationText(model, r, c.showJacobian)
-                  << cli::resultText(jacobian, r.result, c.realize.report);
+        std::cout << report::linearizationText(model, r, c.showJacobian)
+                  << report::resultText(jacobian, r.result, c.realize.report);
         for (const auto& w : written) std::cout << "written   " << w << "\n";
         if (!c.realize.tree.empty() && writes) std::cout << "written   " << c.realize.tree << " (the form as a tree)\n";
-        if (c.realize.printMatrix) std::cout << cli::matrixText(jacobian, r.result.lfr);
+        if (c.realize.printMatrix) std::cout << report::matrixText(jacobian, r.result.lfr);
         if (&r != &results.back()) std::cout << "\n";
     }
-    if (c.realize.json) std::cout << cli::jsonText(results.size() == 1 ? json[0] : json) << "\n";
+    if (c.realize.json) std::cout << report::jsonText(results.size() == 1 ? json[0] : json) << "\n";
     if (!passed) {
         const bool asked = !c.realize.output.files.empty() || !c.realize.tree.empty();
         std::cerr << "lfrc: verification failed" << (asked ? kNothingWritten : "") << "\n";
@@ -563,7 +563,7 @@ int guarded(const std::function<int()>& command) {
     try {
         return command();
     } catch (const OptionError& e) {
-        std::cerr << "lfrc: error: " << cli::commandLineText(e.text()) << "\n";
+        std::cerr << "lfrc: error: " << report::commandLineText(e.text()) << "\n";
         return e.exitStatus();
     } catch (const Error& e) {
         std::cerr << "lfrc: error: " << e.what() << "\n";
@@ -716,8 +716,8 @@ int main(int argc, char** argv) {
         return guarded([&] {
             const auto model = cas::readModelFile(metricsCommand.modelPath);
             const auto m = realize::methodMatrix(model, realize::RealizeOptions{});
-            if (metricsCommand.json) std::cout << cli::jsonText(cli::metricsJson(model, m)) << "\n";
-            else std::cout << cli::metricsText(model, m, metricsCommand.by);
+            if (metricsCommand.json) std::cout << report::jsonText(report::metricsJson(model, m)) << "\n";
+            else std::cout << report::metricsText(model, m, metricsCommand.by);
             return kExitSuccess;
         });
     if (*boundApp) return guarded([&] { return runBound(boundCommand); });

@@ -26,7 +26,7 @@
 #include "lfrc/cas/rational.hpp"
 #include "lfrc/cas/suggest.hpp"
 #include "lfrc/realize/check/bound.hpp"
-#include "lfrc/realize/cli/report.hpp"
+#include "lfrc/realize/report/report.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
 #include "lfrc/realize/driver/options.hpp"
@@ -44,7 +44,7 @@ namespace {
 // A JSON value of the report as the Python object json.loads gives.
 py::object toPython(const nlohmann::ordered_json& j) {
     // Not cached in a static: it would outlive the interpreter.
-    return py::module_::import("json").attr("loads")(cli::jsonText(j, -1));
+    return py::module_::import("json").attr("loads")(report::jsonText(j, -1));
 }
 
 // An option as the keyword argument of the same meaning spells it, by the options table (the command
@@ -111,7 +111,7 @@ struct Realization {
     void write(const std::string& path, const std::string& format) const {
         const auto f = realize::exportFormat(path, format);
         if (f == realize::ExportFormat::Json) {
-            realize::writeFileAtomically(path, cli::jsonText(cli::resultJson(model, result, {})) + "\n");
+            realize::writeFileAtomically(path, report::jsonText(report::resultJson(model, result, {})) + "\n");
             return;
         }
         auto exported = realize::exportedLfr(model, result.lfr, result.normalized, result.method,
@@ -384,7 +384,7 @@ PYBIND11_MODULE(lfrc, m) {
                                [](const Realization& r) { return r.result.check.maxAbsoluteError; })
         .def_property_readonly(
             "blocks",
-            [](const Realization& r) { return toPython(cli::blocksJson(r.model, r.result.lfr, r.result.normalized)); },
+            [](const Realization& r) { return toPython(report::blocksJson(r.model, r.result.lfr, r.result.normalized)); },
             "the blocks of Delta in order: name, size (normalized parameter blocks: gamma, alpha, beta)")
         .def_property_readonly(
             "blk", [](const Realization& r) { return realize::mussvBlocks(r.result.lfr.blocks()); },
@@ -408,7 +408,7 @@ PYBIND11_MODULE(lfrc, m) {
             "proved", [](const Realization& r) { return r.result.proof && r.result.proof->proved; },
             "exact=True: Fu(M_exact, Delta) = the model, proved on an exact grid (json()['exact'] says how)")
         .def(
-            "json", [](const Realization& r) { return toPython(cli::resultJson(r.model, r.result, {})); },
+            "json", [](const Realization& r) { return toPython(report::resultJson(r.model, r.result, {})); },
             "the result as `lfrc realize --json` prints it")
         .def("evaluate", &Realization::evaluate, py::arg("at") = std::map<std::string, double>{},
              py::arg("s") = py::none(), "G = Fu(M, Delta) at physical parameter values (and s)")
@@ -542,7 +542,7 @@ PYBIND11_MODULE(lfrc, m) {
                 optionsOf(kwargs, realize::kForRealize, realize::RealizeOptions{}, "realize_interconnection");
             return interruptible([&] { return realize::realizeInterconnection(x, o); },
                                  [&](const realize::InterconnectionResult& r) {
-                                     return py::make_tuple(r.system, toPython(cli::interconnectionJson(x, r, {})));
+                                     return py::make_tuple(r.system, toPython(report::interconnectionJson(x, r, {})));
                                  });
         },
         py::arg("path"),
@@ -586,7 +586,7 @@ PYBIND11_MODULE(lfrc, m) {
             const auto o = optionsOf(kwargs, realize::kForCompare, realize::compareDefaults(), "compare");
             return interruptible(
                 [&] { return realize::compareMethods(model, o); },
-                [&](const realize::Comparison& c) { return toPython(cli::comparisonJson(model, c, true)); });
+                [&](const realize::Comparison& c) { return toPython(report::comparisonJson(model, c, true)); });
         },
         py::arg("model"),
         optionsDoc("every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); rows of "
@@ -596,7 +596,7 @@ PYBIND11_MODULE(lfrc, m) {
         "bound",
         [](const cas::Model& model) {
             return interruptible([&] { return realize::orderBound(model); },
-                                 [&](const realize::OrderBound& b) { return toPython(cli::boundJson(model, b)); });
+                                 [&](const realize::OrderBound& b) { return toPython(report::boundJson(model, b)); });
         },
         py::arg("model"), "the lower bound of the LFR order, as `lfrc bound --json` prints it");
     m.def(

@@ -13,7 +13,7 @@
 #include "lfrc/realize/driver/pipeline.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
 
-namespace lfrc::cli {
+namespace lfrc::report {
 
 struct ReportOptions {
     bool timing = true;  // false: "seconds" is null, so the output is the same on every run
@@ -89,4 +89,4 @@ std::string evaluationText(const cas::Model& model, const std::vector<long doubl
                            const Eigen::MatrixXcd& lfrValue, const LoadedLfr& lfr,
                            const std::vector<std::string>& notes);
 
-}  // namespace lfrc::cli
+}  // namespace lfrc::report

@@ -1,4 +1,4 @@
-#include "lfrc/realize/cli/report.hpp"
+#include "lfrc/realize/report/report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@
 #include "lfrc/reduce/internal/terms.hpp"
 #include "lfrc/reduce/lht.hpp"
 
-namespace lfrc::cli {
+namespace lfrc::report {
 
 std::string commandLineText(const std::string& optionText) {
     return OptionError::spelled(optionText, [](const std::string& name) { return "--" + name; });
@@ -504,9 +504,9 @@ Json comparisonJson(const cas::Model& given, const Comparison& c, bool timing) {
     return out;
 }
 
-}  // namespace lfrc::cli
+}  // namespace lfrc::report
 
-namespace lfrc::cli {
+namespace lfrc::report {
 
 std::string matrixText(const cas::Model& model, const Lfr& lfr) {
     std::vector<std::string> rowLabels, colLabels;
@@ -815,9 +815,9 @@ std::string interconnectionText(const cas::Interconnection& x, const Interconnec
     return os.str();
 }
 
-}  // namespace lfrc::cli
+}  // namespace lfrc::report
 
-namespace lfrc::cli {
+namespace lfrc::report {
 
 namespace {
 std::string termText(const GiNaC::matrix& m, const reduce::TermIndex& t, const reduce::TermMatrix& terms,
@@ -939,4 +939,4 @@ std::string metricsText(const cas::Model& model, const GiNaC::matrix& m, const s
     return os.str();
 }
 
-}  // namespace lfrc::cli
+}  // namespace lfrc::report
