@@ -26,7 +26,6 @@
 #include "lfrc/cas/rational.hpp"
 #include "lfrc/cas/suggest.hpp"
 #include "lfrc/realize/check/bound.hpp"
-#include "lfrc/realize/report/report.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
 #include "lfrc/realize/driver/options.hpp"
@@ -35,6 +34,7 @@
 #include "lfrc/realize/export/output_file.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
 #include "lfrc/realize/lfr/system.hpp"
+#include "lfrc/realize/report/report.hpp"
 
 namespace py = pybind11;
 using namespace lfrc;
@@ -121,6 +121,20 @@ struct Realization {
             realize::writeFileAtomically(path, realize::matlabFunction(exported, realize::matlabFunctionName(path)));
         else realize::writeMatFile(path, exported, f);
     }
+};
+
+// A row of compare: its method and how it ran, and its result (normalized, minimized) as a Realization.
+struct CompareRow {
+    cas::Model model;  // the model the row realized (a nonlinear model's Jacobian with linearize=True)
+    realize::ComparisonRow row;
+};
+
+// compare's table: typed rows, and the command line's JSON (json(), or by key as that dict).
+struct CompareTable {
+    cas::Model model;
+    realize::Comparison comparison;
+    py::object json() const { return toPython(report::comparisonJson(model, comparison, true)); }
+    CompareRow row(std::size_t k) const { return {comparison.compared(model), comparison.rows.at(k)}; }
 };
 
 // A system's blocks as dicts: name (the parameter's, "1" or "1/s") and size.
@@ -384,7 +398,9 @@ PYBIND11_MODULE(lfrc, m) {
                                [](const Realization& r) { return r.result.check.maxAbsoluteError; })
         .def_property_readonly(
             "blocks",
-            [](const Realization& r) { return toPython(report::blocksJson(r.model, r.result.lfr, r.result.normalized)); },
+            [](const Realization& r) {
+                return toPython(report::blocksJson(r.model, r.result.lfr, r.result.normalized));
+            },
             "the blocks of Delta in order: name, size (normalized parameter blocks: gamma, alpha, beta)")
         .def_property_readonly(
             "blk", [](const Realization& r) { return realize::mussvBlocks(r.result.lfr.blocks()); },
@@ -422,6 +438,71 @@ PYBIND11_MODULE(lfrc, m) {
             "the LFR as an lfrc.System with named inputs and outputs (default u1.., y1..), for interconnection")
         .def("write", &Realization::write, py::arg("path"), py::arg("format") = "",
              "write the LFR as .json, .m or .mat (by the extension, or format json|m|mat|mat73)");
+
+    py::class_<CompareRow>(m, "ComparisonRow", "a row of compare: a method (and route), how it ran, its result")
+        .def_property_readonly("method", [](const CompareRow& r) { return r.row.method; })
+        .def_property_readonly(
+            "label", [](const CompareRow& r) { return r.row.label(); },
+            "the method, the route and (try-hard) as the table prints it")
+        .def_property_readonly("tryhard", [](const CompareRow& r) { return r.row.tryHard; })
+        .def_property_readonly("route",
+                               [](const CompareRow& r) -> py::object {
+                                   if (!r.row.route) return py::none();
+                                   return py::str(realize::routeName(*r.row.route));
+                               })
+        .def_property_readonly("verified", [](const CompareRow& r) { return r.row.verified(); })
+        .def_property_readonly(
+            "failure", [](const CompareRow& r) { return r.row.failure; }, "why the method failed ('' when it did not)")
+        .def_property_readonly(
+            "realization",
+            [](const CompareRow& r) -> py::object {
+                if (!r.row.result) return py::none();
+                return py::cast(Realization{r.model, *r.row.result});
+            },
+            "the row's LFR (normalized, minimized) as an lfrc.Realization, whole as its worker made it; None "
+            "where the method failed")
+        .def("__repr__", [](const CompareRow& r) {
+            return "<lfrc.ComparisonRow " + r.row.label() +
+                   (r.row.result ? ", order " + std::to_string(r.row.result->lfr.order()) : ", " + r.row.failure) +
+                   (r.row.verified() ? "" : ", not verified") + ">";
+        });
+    py::class_<CompareTable>(m, "Comparison",
+                             "compare's table: rows (lfrc.ComparisonRow), best, lower_bound; json() or "
+                             "table[key] give the command line's JSON")
+        .def_property_readonly("rows",
+                               [](const CompareTable& t) {
+                                   std::vector<CompareRow> rows;
+                                   for (std::size_t k = 0; k < t.comparison.rows.size(); ++k) rows.push_back(t.row(k));
+                                   return rows;
+                               })
+        .def_property_readonly(
+            "best",
+            [](const CompareTable& t) -> py::object {
+                if (t.comparison.best < 0) return py::none();
+                return py::cast(t.row(static_cast<std::size_t>(t.comparison.best)));
+            },
+            "the best verified row (by the objective), None when no row verified")
+        .def_property_readonly("lower_bound",
+                               [](const CompareTable& t) -> py::object {
+                                   if (!t.comparison.bound) return py::none();
+                                   return py::int_(t.comparison.bound->lowerBound);
+                               })
+        .def("json", &CompareTable::json, "the table as `lfrc compare --json` prints it")
+        .def("__getitem__",
+             [](const CompareTable& t, const std::string& key) -> py::object {
+                 // A value of its own: the accessor of the temporary dict would outlive the dict.
+                 return py::object(t.json()[py::str(key)]);
+             })
+        .def("__contains__", [](const CompareTable& t, const std::string& key) { return t.json().contains(key); })
+        .def("keys", [](const CompareTable& t) { return t.json().attr("keys")(); })
+        .def("__repr__", [](const CompareTable& t) {
+            const auto& c = t.comparison;
+            return "<lfrc.Comparison of " + std::to_string(c.rows.size()) + " rows" +
+                   (c.best >= 0 ? ", best " + c.rows[c.best].label() + " order " +
+                                      std::to_string(c.rows[c.best].result->lfr.order())
+                                : std::string(", none verified")) +
+                   ">";
+        });
 
     py::class_<realize::System>(
         m, "System",
@@ -584,13 +665,14 @@ PYBIND11_MODULE(lfrc, m) {
         "compare",
         [](const cas::Model& model, const py::kwargs& kwargs) {
             const auto o = optionsOf(kwargs, realize::kForCompare, realize::compareDefaults(), "compare");
-            return interruptible(
-                [&] { return realize::compareMethods(model, o); },
-                [&](const realize::Comparison& c) { return toPython(report::comparisonJson(model, c, true)); });
+            return interruptible([&] { return realize::compareMethods(model, o); },
+                                 [&](realize::Comparison c) {
+                                     return py::cast(CompareTable{model, std::move(c)});
+                                 });
         },
         py::arg("model"),
-        optionsDoc("every method side by side, as `lfrc compare --json` prints it (rows, lower_bound, gap); rows of "
-                   "linearize carry `route`",
+        optionsDoc("every method side by side: an lfrc.Comparison (rows, best, lower_bound; json() or table[key] as "
+                   "`lfrc compare --json` prints it; rows of linearize carry `route`)",
                    realize::kForCompare, realize::compareDefaults()));
     m.def(
         "bound",

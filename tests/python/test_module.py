@@ -219,6 +219,28 @@ class CompareTest(unittest.TestCase):
         self.assertEqual(rows["lower_bound"], cli["lower_bound"])
         self.assertEqual(lfrc.methods(), [row["method"] for row in cli["rows"]])
 
+    def test_typed_rows_and_the_best_row_as_the_command_line_writes_it(self):
+        model = lfrc.read_model(example("hecker_rcam_a29"))
+        table = lfrc.compare(model)
+        self.assertIsInstance(table, lfrc.Comparison)
+        self.assertEqual([row.method for row in table.rows], lfrc.methods())
+        self.assertEqual([row["method"] for row in table["rows"] if row.get("best")], [table.best.method])
+        self.assertEqual(table.lower_bound, table["lower_bound"]["lower_bound"])
+        best = table.best.realization
+        self.assertTrue(best.verified and best.normalized)
+        self.assertEqual(best.order, 11)
+        # The row came back from its worker whole: its M is the one `compare -o` writes.
+        with tempfile.TemporaryDirectory() as directory:
+            path = os.path.join(directory, "best.json")
+            subprocess.run([BINARY, "compare", example("hecker_rcam_a29"), "-o", path], check=True,
+                           capture_output=True)
+            with open(path) as f:
+                written = json.load(f)
+        np.testing.assert_array_equal(best.M, np.array(written["M"]))
+        self.assertEqual(best.json()["blocks"], written["blocks"])
+        with self.assertRaises(KeyError):
+            table["no such key"]
+
     def test_budget_as_the_command_line(self):
         # The default budget (16 per search), a smaller one, and the default method.
         model = lfrc.read_model(example("hecker_rcam_a29"))
