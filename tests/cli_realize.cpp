@@ -255,3 +255,24 @@ TEST_CASE("realize of an interconnection file: the connected system, its check, 
     CHECK(tree.status == 1);
     CHECK_THAT(tree.output, Catch::Contains("takes no --tree"));
 }
+
+TEST_CASE("each exit status the README documents comes from a run that gives it", "[cli]") {
+    // 5 (internal error) is a broken invariant, which no input gives; 130 (interrupted before any
+    // result) is exercised by the interruption tests.
+    struct Case {
+        const char* args;
+        int status;
+        const char* says;
+    };
+    for (const Case& c :
+         {Case{"realize -e x -p x", lfrc::kExitSuccess, "order     1"},
+          Case{"realize /nonexistent/model.json", lfrc::kExitInputError, "cannot open the file"},
+          Case{"realize -e x -p x --samples 0", lfrc::kExitCommandLine, "--samples: must be 1 to 1000000"},
+          Case{"realize -e 10^400*x -p x", lfrc::kExitVerificationFailed, "exceed double precision"},
+          Case{"realize -e 10^400*x+x^2 -p x --normalize", lfrc::kExitNumericalFailure, "cannot be normalized"}}) {
+        INFO(c.args);
+        const Run r = program(c.args);
+        CHECK(r.status == c.status);
+        CHECK_THAT(r.output, Catch::Contains(c.says));
+    }
+}

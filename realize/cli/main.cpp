@@ -20,7 +20,6 @@
 #include "lfrc/cas/workers.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/cli/distributed.hpp"
-#include "lfrc/realize/report/report.hpp"
 #include "lfrc/realize/draw/draw.hpp"
 #include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
@@ -29,6 +28,7 @@
 #include "lfrc/realize/export/blocks.hpp"
 #include "lfrc/realize/export/export.hpp"
 #include "lfrc/realize/export/output_file.hpp"
+#include "lfrc/realize/report/report.hpp"
 
 namespace {
 using namespace lfrc;
