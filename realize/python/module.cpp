@@ -129,6 +129,32 @@ struct CompareRow {
     realize::ComparisonRow row;
 };
 
+// The lower bound of a model's order, typed, with the command line's JSON.
+struct BoundResult {
+    cas::Model model;
+    realize::OrderBound bound;
+    py::object json() const { return toPython(report::boundJson(model, bound)); }
+    std::map<std::string, long> byName(const std::vector<long>& sizes) const {
+        std::map<std::string, long> out;
+        for (std::size_t p = 0; p < sizes.size() && p < model.parameters().size(); ++p)
+            out[model.parameters()[p].name] = sizes[p];
+        return out;
+    }
+};
+
+// A result's JSON (the command line's) as the result's json(), and by key: result["rows"].
+template <class Result>
+void withJsonAccess(py::class_<Result>& type, const char* what) {
+    type.def("json", &Result::json, what)
+        .def("__getitem__",
+             [](const Result& r, const std::string& key) -> py::object {
+                 // A value of its own: the accessor of the temporary dict would outlive the dict.
+                 return py::object(r.json()[py::str(key)]);
+             })
+        .def("__contains__", [](const Result& r, const std::string& key) { return r.json().contains(key); })
+        .def("keys", [](const Result& r) { return r.json().attr("keys")(); });
+}
+
 // compare's table: typed rows, and the command line's JSON (json(), or by key as that dict).
 struct CompareTable {
     cas::Model model;
@@ -466,43 +492,51 @@ PYBIND11_MODULE(lfrc, m) {
                    (r.row.result ? ", order " + std::to_string(r.row.result->lfr.order()) : ", " + r.row.failure) +
                    (r.row.verified() ? "" : ", not verified") + ">";
         });
-    py::class_<CompareTable>(m, "Comparison",
-                             "compare's table: rows (lfrc.ComparisonRow), best, lower_bound; json() or "
-                             "table[key] give the command line's JSON")
-        .def_property_readonly("rows",
-                               [](const CompareTable& t) {
-                                   std::vector<CompareRow> rows;
-                                   for (std::size_t k = 0; k < t.comparison.rows.size(); ++k) rows.push_back(t.row(k));
-                                   return rows;
-                               })
-        .def_property_readonly(
-            "best",
-            [](const CompareTable& t) -> py::object {
-                if (t.comparison.best < 0) return py::none();
-                return py::cast(t.row(static_cast<std::size_t>(t.comparison.best)));
-            },
-            "the best verified row (by the objective), None when no row verified")
-        .def_property_readonly("lower_bound",
-                               [](const CompareTable& t) -> py::object {
-                                   if (!t.comparison.bound) return py::none();
-                                   return py::int_(t.comparison.bound->lowerBound);
-                               })
-        .def("json", &CompareTable::json, "the table as `lfrc compare --json` prints it")
-        .def("__getitem__",
-             [](const CompareTable& t, const std::string& key) -> py::object {
-                 // A value of its own: the accessor of the temporary dict would outlive the dict.
-                 return py::object(t.json()[py::str(key)]);
-             })
-        .def("__contains__", [](const CompareTable& t, const std::string& key) { return t.json().contains(key); })
-        .def("keys", [](const CompareTable& t) { return t.json().attr("keys")(); })
-        .def("__repr__", [](const CompareTable& t) {
-            const auto& c = t.comparison;
-            return "<lfrc.Comparison of " + std::to_string(c.rows.size()) + " rows" +
-                   (c.best >= 0 ? ", best " + c.rows[c.best].label() + " order " +
-                                      std::to_string(c.rows[c.best].result->lfr.order())
-                                : std::string(", none verified")) +
-                   ">";
+    auto compareTable =
+        py::class_<CompareTable>(m, "Comparison",
+                                 "compare's table: rows (lfrc.ComparisonRow), best, lower_bound; json() or "
+                                 "table[key] give the command line's JSON")
+            .def_property_readonly("rows",
+                                   [](const CompareTable& t) {
+                                       std::vector<CompareRow> rows;
+                                       for (std::size_t k = 0; k < t.comparison.rows.size(); ++k)
+                                           rows.push_back(t.row(k));
+                                       return rows;
+                                   })
+            .def_property_readonly(
+                "best",
+                [](const CompareTable& t) -> py::object {
+                    if (t.comparison.best < 0) return py::none();
+                    return py::cast(t.row(static_cast<std::size_t>(t.comparison.best)));
+                },
+                "the best verified row (by the objective), None when no row verified")
+            .def_property_readonly("lower_bound",
+                                   [](const CompareTable& t) -> py::object {
+                                       if (!t.comparison.bound) return py::none();
+                                       return py::int_(t.comparison.bound->lowerBound);
+                                   })
+            .def("__repr__", [](const CompareTable& t) {
+                const auto& c = t.comparison;
+                return "<lfrc.Comparison of " + std::to_string(c.rows.size()) + " rows" +
+                       (c.best >= 0 ? ", best " + c.rows[c.best].label() + " order " +
+                                          std::to_string(c.rows[c.best].result->lfr.order())
+                                    : std::string(", none verified")) +
+                       ">";
+            });
+
+    withJsonAccess(compareTable, "the table as `lfrc compare --json` prints it");
+    py::class_<BoundResult> bound(
+        m, "Bound",
+        "the lower bound of the LFR order [Hecker, §3.6]: lower_bound, blocks (name -> size), "
+        "simple_bound, simple_blocks; json() or bound[key] as `lfrc bound --json`");
+    bound.def_property_readonly("lower_bound", [](const BoundResult& b) { return b.bound.lowerBound; })
+        .def_property_readonly("blocks", [](const BoundResult& b) { return b.byName(b.bound.blocks); })
+        .def_property_readonly("simple_bound", [](const BoundResult& b) { return b.bound.simpleBound; })
+        .def_property_readonly("simple_blocks", [](const BoundResult& b) { return b.byName(b.bound.simpleBlocks); })
+        .def("__repr__", [](const BoundResult& b) {
+            return "<lfrc.Bound " + std::to_string(b.bound.lowerBound) + " of " + b.model.name() + ">";
         });
+    withJsonAccess(bound, "the bound as `lfrc bound --json` prints it");
 
     py::class_<realize::System>(
         m, "System",
@@ -678,9 +712,11 @@ PYBIND11_MODULE(lfrc, m) {
         "bound",
         [](const cas::Model& model) {
             return interruptible([&] { return realize::orderBound(model); },
-                                 [&](const realize::OrderBound& b) { return toPython(report::boundJson(model, b)); });
+                                 [&](realize::OrderBound b) {
+                                     return py::cast(BoundResult{model, std::move(b)});
+                                 });
         },
-        py::arg("model"), "the lower bound of the LFR order, as `lfrc bound --json` prints it");
+        py::arg("model"), "the lower bound of the LFR order: an lfrc.Bound (json() as `lfrc bound --json` prints it)");
     m.def(
         "options",
         [] {

@@ -257,6 +257,9 @@ class CompareTest(unittest.TestCase):
         bound = lfrc.bound(lfrc.read_model(example("hecker_rcam_a29")))
         self.assertEqual(bound["lower_bound"], 9)
         self.assertEqual([b["size"] for b in bound["blocks"]], [2, 4, 2, 1])
+        self.assertIsInstance(bound, lfrc.Bound)
+        self.assertEqual((bound.lower_bound, bound.blocks), (9, {"m": 2, "V": 4, "Xcg": 2, "Zcg": 1}))
+        self.assertEqual(bound.simple_bound, bound["simple_bound"])
 
 
 class OptionsTest(unittest.TestCase):
