@@ -483,6 +483,18 @@ Equilibrated<Matrix> equilibrate(const Matrix& S) {
     return e;
 }
 
+// S^-1 B by a dense LU, S's rows and columns equilibrated first, so the singularity test does not
+// depend on the parameters' units.
+template <class Matrix>
+Matrix equilibratedSolve(const Matrix& S, const Matrix& B, Conditioning conditioning, const char* singular) {
+    const Equilibrated<Matrix> E = equilibrate<Matrix>(S);
+    Eigen::PartialPivLU<Matrix> lu(E.scaled);
+    if (conditioning == Conditioning::Checked && !(lu.rcond() > kSingularRcond)) throw NumericalError(singular);
+    using Scalar = typename Matrix::Scalar;
+    return E.colScale.template cast<Scalar>().asDiagonal() *
+           lu.solve(E.rowScale.template cast<Scalar>().asDiagonal() * B);
+}
+
 }  // namespace
 
 // What evaluation at a point needs of the LFR, made once: A sparse (realizations mostly are; beyond
@@ -521,14 +533,8 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Evaluator::atDiagonal(
     } else {
         // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
         // column ordering chosen for sparsity: a nonsingular S can fail it).
-        // Rows and columns equilibrated first, so the singularity test does not depend on the
-        // parameters' units.
-        const Equilibrated<Matrix> S =
-            equilibrate<Matrix>(Matrix::Identity(n, n) - lfr_.A().template cast<Scalar>() * d.asDiagonal());
-        Eigen::PartialPivLU<Matrix> lu(S.scaled);
-        if (conditioning == Conditioning::Checked && !(lu.rcond() > kSingularRcond)) throw NumericalError(singular);
-        X = S.colScale.template cast<Scalar>().asDiagonal() *
-            lu.solve(S.rowScale.template cast<Scalar>().asDiagonal() * B);
+        X = equilibratedSolve<Matrix>(Matrix::Identity(n, n) - lfr_.A().template cast<Scalar>() * d.asDiagonal(), B,
+                                      conditioning, singular);
     }
     Matrix G = p.D.template cast<Scalar>() + p.C.template cast<Scalar>() * (d.asDiagonal() * X);
     if (!G.allFinite()) throw NumericalError(singular);
@@ -562,19 +568,22 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
     return Evaluator(a).at(valueOf, conditioning);
 }
 
-Eigen::MatrixXcd evaluateWithFullBlocks(const Lfr& a, const ComplexParameterValue& parameterValue,
-                                        std::complex<double> inverseS, const FullBlockValue& fullValue) {
-    Eigen::MatrixXcd Delta = Eigen::MatrixXcd::Zero(a.n(), a.n());
+Eigen::MatrixXcd Evaluator::at(const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
+                               const FullBlockValue& fullValue, Conditioning conditioning) const {
+    if (!lfr_.hasFullBlocks()) return at(parameterValue, inverseS, conditioning);
+    const Index n = lfr_.n();
+    Eigen::MatrixXcd Delta = Eigen::MatrixXcd::Zero(n, n);
     Index k = 0;
-    for (const auto& b : a.blocks()) {
+    for (const auto& b : lfr_.blocks()) {
         if (b.scalar()) Delta.diagonal().segment(k, b.size).setConstant(blockValue(b, parameterValue, inverseS));
         else Delta.block(k, k, b.size, b.size) = fullValue(b.param);
         k += b.size;
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Eigen::MatrixXcd::Identity(a.n(), a.n()) - a.A() * Delta);
-    if (a.n() > 0 && !(lu.rcond() > kSingularRcond))
-        throw NumericalError("I - A Delta is singular at the given values and full blocks");
-    const Eigen::MatrixXcd G = a.D() + a.C() * Delta * lu.solve(a.B().cast<std::complex<double>>());
+    const char* singular = "I - A Delta is singular at the given values and full blocks";
+    const Eigen::MatrixXcd X =
+        equilibratedSolve<Eigen::MatrixXcd>(Eigen::MatrixXcd::Identity(n, n) - lfr_.A() * Delta,
+                                            lfr_.B().cast<std::complex<double>>(), conditioning, singular);
+    const Eigen::MatrixXcd G = lfr_.D() + lfr_.C() * (Delta * X);
     if (!G.allFinite()) throw NumericalError("the LFR's value is not finite at the given values and full blocks");
     return G;
 }

@@ -230,11 +230,8 @@ MatrixXd evaluate(const Lfr& a, const std::function<double(int)>& valueOf, Condi
 // At complex s (the integrator block 1/s given as inverseS), a complex parameter's value complex.
 Eigen::MatrixXcd evaluate(const Lfr& a, const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                           Conditioning conditioning = Conditioning::Checked);
-// G with Delta a matrix: the scalar blocks as above, each full block the r x r matrix fullValue(its
-// parameter); NumericalError where I - A Delta is singular.
+// A full block's value: the r x r matrix of its parameter (Delta then a matrix, not a diagonal).
 using FullBlockValue = std::function<Eigen::MatrixXcd(int)>;
-Eigen::MatrixXcd evaluateWithFullBlocks(const Lfr& a, const ComplexParameterValue& parameterValue,
-                                        std::complex<double> inverseS, const FullBlockValue& fullValue);
 // 1/s where `a` is evaluated at s: 0 (unused) for a static LFR; InputError when a dynamic LFR has
 // no s, a static one has one, or s = 0 (the integrator's pole).
 std::complex<double> integratorValue(const Lfr& a, std::optional<std::complex<double>> s);
@@ -250,6 +247,9 @@ public:
     MatrixXd at(const std::function<double(int)>& valueOf, Conditioning conditioning = Conditioning::Checked) const;
     Eigen::MatrixXcd at(const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
                         Conditioning conditioning = Conditioning::Checked) const;
+    // With full blocks: the scalar blocks as above, each full block fullValue(its parameter).
+    Eigen::MatrixXcd at(const ComplexParameterValue& parameterValue, std::complex<double> inverseS,
+                        const FullBlockValue& fullValue, Conditioning conditioning = Conditioning::Checked) const;
 
 private:
     template <class Scalar>

@@ -1,6 +1,7 @@
 // Normalization of the parameters to [-1, 1] [Hecker, §2.3.4]: delta = (gamma + alpha t)/(1 + beta t)
 // of (2.31), applied to the LFR as its last step [Hecker, Lemma 2.8] or to the expressions first.
 #pragma once
+#include <complex>
 #include "lfrc/cas/model.hpp"
 #include "lfrc/realize/lfr/lfr.hpp"
 
@@ -8,8 +9,22 @@ namespace lfrc::realize {
 
 struct NormalizationMap {
     double gamma, alpha, beta;
-    double operator()(double t) const { return (gamma + alpha * t) / (1 + beta * t); }
-    double inverse(double delta) const { return (delta - gamma) / (alpha - beta * delta); }  // t of delta
+    // delta of t, and t of delta; in real numbers, or in complex ones (a complex parameter's disc):
+    // one formula each.
+    double operator()(double t) const { return map(t); }
+    std::complex<double> operator()(std::complex<double> t) const { return map(t); }
+    double inverse(double delta) const { return inverseMap(delta); }
+    std::complex<double> inverse(std::complex<double> delta) const { return inverseMap(delta); }
+
+private:
+    template <class T>
+    T map(T t) const {
+        return (gamma + alpha * t) / (1.0 + beta * t);
+    }
+    template <class T>
+    T inverseMap(T delta) const {
+        return (delta - gamma) / (alpha - beta * delta);
+    }
 };
 
 struct ExactNormalizationMap {

@@ -112,8 +112,7 @@ ComplexParameterValue coordinates(const System& a, const ParameterValues& values
         at[k] = value;
     }
     for (std::size_t k = 0; k < at.size(); ++k)
-        if (const auto& map = a.parameters[k].normalization)
-            at[k] = (at[k] - map->gamma) / (map->alpha - map->beta * at[k]);  // map.inverse, in complex numbers
+        if (const auto& map = a.parameters[k].normalization) at[k] = map->inverse(at[k]);
     return [at](int p) { return at.at(p); };
 }
 
@@ -385,8 +384,7 @@ Eigen::MatrixXcd evaluate(const System& a, const ParameterValues& values, std::o
                           const FullBlockValues& fullValues) {
     const std::complex<double> inverseS = integratorValue(a.lfr, s);
     const auto full = fullBlockValues(a, fullValues);
-    if (a.lfr.hasFullBlocks()) return evaluateWithFullBlocks(a.lfr, coordinates(a, values), inverseS, full);
-    return evaluate(a.lfr, coordinates(a, values), inverseS);
+    return Evaluator(a.lfr).at(coordinates(a, values), inverseS, full);
 }
 
 std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vector<std::complex<double>>& s,
@@ -394,13 +392,8 @@ std::vector<Eigen::MatrixXcd> frequencyResponse(const System& a, const std::vect
     const auto coordinate = coordinates(a, values);
     const auto full = fullBlockValues(a, fullValues);
     std::vector<Eigen::MatrixXcd> response;
-    if (a.lfr.hasFullBlocks()) {
-        for (const auto& at : s)
-            response.push_back(evaluateWithFullBlocks(a.lfr, coordinate, integratorValue(a.lfr, at), full));
-        return response;
-    }
     const Evaluator evaluator(a.lfr);
-    for (const auto& at : s) response.push_back(evaluator.at(coordinate, integratorValue(a.lfr, at)));
+    for (const auto& at : s) response.push_back(evaluator.at(coordinate, integratorValue(a.lfr, at), full));
     return response;
 }
 
