@@ -64,8 +64,9 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Re
 // (result_text.hpp). Rows made in this process take the same road, so the table cannot depend on
 // the number of workers.
 std::string rowText(const ComparisonRow& row) {
-    std::string text = std::to_string(row.failure.size()) + ":" + row.failure;
-    return row.result ? text + "1" + resultText(*row.result) : text + "0";
+    std::string text = std::to_string(row.failure.size()) + ":" + row.failure + (row.result ? "1" : "0");
+    if (row.result) text += resultText(*row.result);
+    return text;
 }
 
 void readRow(const std::string& text, const cas::Model& model, ComparisonRow& row) {
@@ -74,7 +75,8 @@ void readRow(const std::string& text, const cas::Model& model, ComparisonRow& ro
     const std::size_t length = std::stoul(text.substr(0, colon));
     LFRC_ASSERT(colon + 1 + length < text.size(), "a row says whether it has a result");
     row.failure = text.substr(colon + 1, length);
-    if (text[colon + 1 + length] == '1') row.result = resultOfText(text.substr(colon + 2 + length), model);
+    if (text[colon + 1 + length] == '1')
+        row.result = resultOfText(std::string_view(text).substr(colon + 2 + length), model);
 }
 
 bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& objective) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/rational.hpp"
@@ -22,7 +23,7 @@ public:
         out_ += b;
     }
     void integer(long long x) { out_ += std::to_string(x) + " "; }
-    void text(const std::string& t) {
+    void text(std::string_view t) {
         out_ += std::to_string(t.size()) + ":";
         out_ += t;
         out_ += ' ';
@@ -37,7 +38,7 @@ public:
             integer(static_cast<int>(b.kind)), integer(b.param), integer(b.copy), integer(b.size);
         if constexpr (std::is_same_v<S, double>) {
             // M as its bytes: exact, and fast (in hexadecimal text an order-1091 row took a tenth of its time).
-            text(std::string(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size()));
+            text(std::string_view(reinterpret_cast<const char*>(a.M().data()), sizeof(double) * a.M().size()));
         } else {
             for (Index k = 0; k < a.M().size(); ++k) rational(a.M().data()[k]);
         }
@@ -61,7 +62,7 @@ public:
         text(entries.str());
         integer(f.constant.rows());
         integer(f.constant.cols());
-        text(std::string(reinterpret_cast<const char*>(f.constant.data()), sizeof(double) * f.constant.size()));
+        text(std::string_view(reinterpret_cast<const char*>(f.constant.data()), sizeof(double) * f.constant.size()));
         integer(f.exactConstant.has_value());
         if (f.exactConstant) {
             integer(f.exactConstant->rows());
@@ -79,16 +80,18 @@ private:
 
 class Reader {
 public:
-    Reader(const std::string& in, const cas::Model& model) : in_(in) {
+    Reader(std::string_view in, const cas::Model& model) : in_(in) {
         for (const auto& s : model.symbols()) known_.emplace(s.get_name(), s);
     }
     double number() { return std::strtod(token().c_str(), nullptr); }
     long long integer() { return std::stoll(token()); }
     bool flag() { return integer() != 0; }
-    std::string text() {
+    std::string text() { return std::string(bytes()); }
+    // A text in place (M's bytes are not copied before they are).
+    std::string_view bytes() {
         const std::size_t colon = in_.find(':', at_);
         LFRC_ASSERT(colon != std::string::npos, "a result's text has its length");
-        const std::size_t length = std::stoul(in_.substr(at_, colon - at_));
+        const std::size_t length = std::stoul(std::string(in_.substr(at_, colon - at_)));
         LFRC_ASSERT(colon + 1 + length < in_.size(), "a result's text is complete");
         at_ = colon + 1 + length + 1;
         return in_.substr(colon + 1, length);
@@ -108,9 +111,9 @@ public:
         }
         MatrixOf<S> M(n + rows, n + cols);
         if constexpr (std::is_same_v<S, double>) {
-            const std::string bytes = text();
-            LFRC_ASSERT(bytes.size() == sizeof(double) * M.size(), "a result's M has its size");
-            std::memcpy(M.data(), bytes.data(), bytes.size());
+            const std::string_view data = bytes();
+            LFRC_ASSERT(data.size() == sizeof(double) * M.size(), "a result's M has its size");
+            std::memcpy(M.data(), data.data(), data.size());
         } else {
             for (Index k = 0; k < M.size(); ++k) M.data()[k] = rational();
         }
@@ -146,9 +149,9 @@ public:
         f.entries = GiNaC::ex_to<GiNaC::matrix>(archived.unarchive_ex(names, "entries"));
         const Index rows = integer(), cols = integer();
         f.constant.resize(rows, cols);
-        const std::string bytes = text();
-        LFRC_ASSERT(bytes.size() == sizeof(double) * f.constant.size(), "a form's constant has its size");
-        std::memcpy(f.constant.data(), bytes.data(), bytes.size());
+        const std::string_view data = bytes();
+        LFRC_ASSERT(data.size() == sizeof(double) * f.constant.size(), "a form's constant has its size");
+        std::memcpy(f.constant.data(), data.data(), data.size());
         if (flag()) {
             const Index exactRows = integer(), exactCols = integer();
             cas::RationalMatrix exact(exactRows, exactCols);
@@ -164,11 +167,11 @@ private:
     std::string token() {
         const std::size_t space = in_.find(' ', at_);
         LFRC_ASSERT(space != std::string::npos, "a result's number is complete");
-        std::string t = in_.substr(at_, space - at_);
+        std::string t(in_.substr(at_, space - at_));
         at_ = space + 1;
         return t;
     }
-    const std::string& in_;
+    std::string_view in_;
     std::size_t at_ = 0;
     std::map<std::string, GiNaC::symbol> known_;
 };
@@ -241,7 +244,7 @@ std::string resultText(const RealizeResult& r) {
     return w.take();
 }
 
-RealizeResult resultOfText(const std::string& text, const cas::Model& model) {
+RealizeResult resultOfText(std::string_view text, const cas::Model& model) {
     Reader in(text, model);
     RealizeResult r;
     r.method = in.text();

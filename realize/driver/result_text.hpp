@@ -5,6 +5,7 @@
 // as text), M goes as its bytes (the reader is a fork of the writer: the same layout).
 #pragma once
 #include <string>
+#include <string_view>
 
 #include "lfrc/cas/model.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
@@ -13,6 +14,6 @@ namespace lfrc::realize {
 
 std::string resultText(const RealizeResult& result);
 // The result again; its symbols are the model's where a name is one of the model's symbols.
-RealizeResult resultOfText(const std::string& text, const cas::Model& model);
+RealizeResult resultOfText(std::string_view text, const cas::Model& model);
 
 }  // namespace lfrc::realize
