@@ -15,6 +15,7 @@
 #include "lfrc/cas/error.hpp"
 #include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/model.hpp"
+#include "lfrc/realize/driver/compare.hpp"
 #include "lfrc/realize/driver/methods.hpp"
 #include "tests/support.hpp"
 
@@ -173,4 +174,32 @@ TEST_CASE("the README's first section runs as written", "[docs][cli]") {
         if (command.find("loadmat") != std::string::npos) CHECK_THAT(readFile(out), Catch::Contains("(5, 5)"));
         if (command.find("import lfrc") != std::string::npos) CHECK_THAT(readFile(out), Catch::Contains("3 (5, 5)"));
     }
+}
+
+TEST_CASE("the README's compare table is what compare gives (the rows that take under a second)", "[docs]") {
+    // | model | seconds | best row | order | bound |: the best row, its order and the lower bound of
+    // each example the table lists; the rows of a second or more (F-16, generic, RCAM S) lfrc-bench
+    // prints beside them, where their candidate counts are tested.
+    const std::string text = readme();
+    const std::regex row(
+        R"(\| ([a-z0-9_]+) +\| ([0-9.]+) +\| ([a-z_]+(?: \(try-hard\))?) +\| ([0-9]+) +\| ([0-9]+) +\|)");
+    int checked = 0, listed = 0;
+    for (std::sregex_iterator it(text.begin(), text.end(), row), end; it != end; ++it) {
+        const std::string name = (*it)[1];
+        ++listed;
+        if (std::stod((*it)[2]) >= 1.0) continue;
+        INFO(name);
+        lfrc::realize::RealizeOptions options = lfrc::realize::compareDefaults();
+        options.search.progress = false;
+        const auto table = lfrc::realize::compareMethods(lfrc::test::example(name), options);
+        REQUIRE(table.best >= 0);
+        const auto& best = table.rows[table.best];
+        CHECK(best.label() == std::string((*it)[3]));
+        CHECK(best.result->lfr.order() == std::stol((*it)[4]));
+        REQUIRE(table.bound);
+        CHECK(table.bound->lowerBound == std::stol((*it)[5]));
+        ++checked;
+    }
+    CHECK(listed >= 6);
+    CHECK(checked >= 4);
 }

@@ -127,8 +127,8 @@ void addReadOptions(CLI::App& app, ReadCommand& r) {
                    "expand these substitutions (comma-separated, or all) where they are used instead of substituting");
 }
 
-std::string methodList() {
-    std::string out = "Methods (--method):\n";
+std::string methodList(const std::string& heading = "Methods (--method):") {
+    std::string out = heading + "\n";
     std::size_t width = 0;
     for (const auto& m : realize::methods()) width = std::max(width, std::strlen(m.name));
     for (const auto& m : realize::methods()) {
@@ -649,7 +649,7 @@ int main(int argc, char** argv) {
         "draw the orders as bars, stacked by parameter, with the lower bound: FILE.svg, .png or .pdf");
     compareApp->add_option("--tree", compareCommand.tree,
                            "draw the best row's rewritten form as a tree (Graphviz): FILE.svg, .png, .pdf or .dot");
-    compareApp->footer(methodList());
+    compareApp->footer(methodList("Methods (compare runs every one, a row each):"));
 
     MetricsCommand metricsCommand;
     auto* metricsApp = app.add_subcommand(
