@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 #include "lfrc/cas/error.hpp"
@@ -47,21 +49,57 @@ std::string cellOf(const std::vector<T>& items, Show show) {
     return "{" + joined(items, show) + "}";
 }
 
-// The value of one block in a toolbox's Delta, given how a parameter is written there.
-std::string toolboxBlock(const ExportedLfr& e, const Block& b, const std::string& parameterObject) {
+// A block's value in a toolbox's Delta: the fixed blocks as eye and an integrator ss, a parameter's
+// its uncertain object `object`, normalized by the map where it has one.
+std::string toolboxBlock(const Block& b, const std::string& object, const std::optional<NormalizationMap>& map) {
     const std::string size = std::to_string(b.size);
-    switch (b.kind) {
-        case BlockKind::Constant: return "eye(" + size + ")";
-        case BlockKind::Integrator: return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
-        case BlockKind::Real: break;
-        case BlockKind::Complex:
-        case BlockKind::Full: LFRC_ASSERT(false, "a model's LFR has real parameter blocks only"); break;
-    }
-    const std::string p = parameterObject + "{" + std::to_string(b.param + 1) + "}";
-    if (!e.normalized) return p + " * eye(" + size + ")";
-    const auto& m = e.parameters[b.param].map;
-    return "((" + p + " - " + number(m.gamma) + ") / (" + number(m.alpha) + " - " + number(m.beta) + " * " + p +
-           ")) * eye(" + size + ")";
+    if (b.isConstant()) return "eye(" + size + ")";
+    if (b.isIntegrator()) return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
+    if (!map) return object + " * eye(" + size + ")";
+    return "((" + object + " - " + number(map->gamma) + ") / (" + number(map->alpha) + " - " + number(map->beta) +
+           " * " + object + ")) * eye(" + size + ")";
+}
+
+// M and its parts, the fields every .m lfrc writes starts with.
+std::string matrixFields(const Lfr& lfr) {
+    return "result.M = " + matrixLiteral(lfr.M()) + ";\nresult.n = " + std::to_string(lfr.n()) +
+           ";\nresult.A = result.M(1:result.n, 1:result.n); result.B = result.M(1:result.n, result.n+1:end);\n"
+           "result.C = result.M(result.n+1:end, 1:result.n); result.D = result.M(result.n+1:end, result.n+1:end);\n";
+}
+
+// What the blocks struct says of a parameter's block: its range and map.
+struct BlockFields {
+    double min, max, nominal, gamma, alpha, beta;
+};
+
+// result.blocks: name, kind, size, parameter (its index, 0 for the fixed blocks), and a parameter
+// block's range and map (NaN for the fixed blocks); then result.blk, mussv's structure.
+std::string blocksStruct(const std::vector<Block>& blocks, const std::function<std::string(const Block&)>& nameOf,
+                         const std::function<BlockFields(const Block&)>& fieldsOf) {
+    auto field = [&](double BlockFields::*member) {
+        return cellOf(blocks, [&](const Block& b) { return b.ofParameter() ? number(fieldsOf(b).*member) : "NaN"; });
+    };
+    std::ostringstream os;
+    os << "result.blocks = struct('name', " << cellOf(blocks, [&](const Block& b) { return matlabString(nameOf(b)); })
+       << ", 'kind', " << cellOf(blocks, [](const Block& b) { return matlabString(kindInfo(b.kind).word); })
+       << ", ...\n    'size', " << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); })
+       << ", 'parameter', "
+       << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
+       << ", ...\n    'min', " << field(&BlockFields::min) << ", 'max', " << field(&BlockFields::max)
+       << ", ...\n    'nominal', " << field(&BlockFields::nominal) << ", 'gamma', " << field(&BlockFields::gamma)
+       << ", ...\n    'alpha', " << field(&BlockFields::alpha) << ", 'beta', " << field(&BlockFields::beta) << ");\n";
+    const Eigen::MatrixXd blk = mussvBlocks(blocks).cast<double>();
+    os << "result.blk = " << (blk.rows() ? matrixLiteral(blk) : std::string("zeros(0, 2)")) << ";\n";
+    return os.str();
+}
+
+// The Robust Control Toolbox's uss, where the toolbox exists (it is not part of Octave): `objects`
+// makes the uncertain objects, `Delta` is their block diagonal.
+std::string rctUss(const std::string& objects, const std::string& Delta, const std::string& what) {
+    return "if exist('ureal') > 0  % Robust Control Toolbox: " + what + ", Delta, lft\n    try\n" + objects +
+           "        result.uss = lft(blkdiag(" + Delta +
+           "), result.M);\n    catch lfrc_error\n        warning('lfrc:rct', 'the Robust Control Toolbox object "
+           "was not built: %s', lfrc_error.message);\n    end\nend\n";
 }
 
 }  // namespace
@@ -177,10 +215,7 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
     else if (e.proof)
         os << "% M is the rounding to doubles of an LFR with rational entries, not proved: "
            << printable(e.proof->failure) << ".\n";
-    os << "result.M = " << matrixLiteral(lfr.M()) << ";\n";
-    os << "result.n = " << lfr.n() << ";\n";
-    os << "result.A = result.M(1:result.n, 1:result.n); result.B = result.M(1:result.n, result.n+1:end);\n"
-       << "result.C = result.M(result.n+1:end, 1:result.n); result.D = result.M(result.n+1:end, result.n+1:end);\n";
+    os << matrixFields(lfr);
     os << "result.normalized = " << (e.normalized ? "true" : "false") << ";\n";
     os << "result.dynamic = " << (dynamic ? "true" : "false") << ";\n";
     auto field = [&](auto get) {
@@ -196,20 +231,12 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
        << field([](const ExportedParameter& p) { return p.map.beta; }) << ");\n";
     // The block list: name, size, and for parameter blocks the parameter's range and map.
     std::vector<Block> blocks = lfr.blocks();
-    auto blockField = [&](auto get) {
-        return cellOf(blocks,
-                      [&](const Block& b) { return b.ofParameter() ? number(get(e.parameters[b.param])) : "NaN"; });
-    };
-    os << "result.blocks = struct('name', " << cellOf(e.blockNames, matlabString) << ", 'kind', "
-       << cellOf(blocks, [](const Block& b) { return matlabString(kindInfo(b.kind).word); }) << ", ...\n    'size', "
-       << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); }) << ", 'parameter', "
-       << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
-       << ", ...\n    'min', " << blockField([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
-       << blockField([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
-       << blockField([](const ExportedParameter& p) { return p.nominal; }) << ", 'gamma', "
-       << blockField([](const ExportedParameter& p) { return p.map.gamma; }) << ", ...\n    'alpha', "
-       << blockField([](const ExportedParameter& p) { return p.map.alpha; }) << ", 'beta', "
-       << blockField([](const ExportedParameter& p) { return p.map.beta; }) << ");\n";
+    os << blocksStruct(
+        blocks, [&](const Block& b) { return e.blockNames.at(&b - blocks.data()); },  // b is an element of blocks
+        [&](const Block& b) {
+            const auto& p = e.parameters[b.param];
+            return BlockFields{p.min, p.max, p.nominal, p.map.gamma, p.map.alpha, p.map.beta};
+        });
     // Delta = diag(pick * [1; t; 1/s]): pick chooses each coordinate's value.
     std::vector<long> pick;
     for (const auto& b : blocks)
@@ -222,8 +249,6 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
                                   pick, [](long x) { return std::to_string(x); }, " ") +
                               "]")
        << ", 1, result.n, " << k + (dynamic ? 2 : 1) << "));\n";
-    const Eigen::MatrixXd blk = mussvBlocks(blocks).cast<double>();
-    os << "result.blk = " << (blk.rows() ? matrixLiteral(blk) : std::string("zeros(0, 2)")) << ";\n";
     // The check's points.
     const Index rows = lfr.rows(), cols = lfr.cols();
     const std::size_t count = e.samples.size();
@@ -251,19 +276,21 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
     os << "result.Fu = @(varargin) lfrc_fu(result, varargin{:});\n"
        << "result.N = @(varargin) lfrc_mussv(result, varargin{:});\n";
     // The toolbox objects, where the toolboxes exist (neither is part of Octave).
-    os << "if exist('ureal') > 0  % Robust Control Toolbox: ureal per parameter, Delta, lft\n"
-       << "    try\n";
+    std::string objects;
     for (std::size_t i = 0; i < k; ++i) {
         const auto& p = e.parameters[i];
-        os << "        lfrc_ureal{" << i + 1 << "} = ureal(" << matlabString(p.name) << ", " << number(p.nominal)
-           << ", 'Range', [" << number(p.min) << " " << number(p.max) << "]);\n";
+        objects += "        lfrc_ureal{" + std::to_string(i + 1) + "} = ureal(" + matlabString(p.name) + ", " +
+                   number(p.nominal) + ", 'Range', [" + number(p.min) + " " + number(p.max) + "]);\n";
     }
-    os << "        result.uss = lft(blkdiag("
-       << joined(blocks, [&](const Block& b) { return toolboxBlock(e, b, "lfrc_ureal"); }) << "), result.M);\n"
-       << "    catch lfrc_error\n"
-       << "        warning('lfrc:rct', 'the Robust Control Toolbox object was not built: %s', lfrc_error.message);\n"
-       << "    end\n"
-       << "end\n";
+    const auto modelBlock = [&](const std::string& object) {
+        return [&e, object](const Block& b) {
+            LFRC_ASSERT(b.kind == BlockKind::Real || !b.ofParameter(), "a model's LFR has real parameter blocks only");
+            return toolboxBlock(
+                b, object + "{" + std::to_string(b.param + 1) + "}",
+                e.normalized && b.ofParameter() ? std::optional(e.parameters[b.param].map) : std::nullopt);
+        };
+    };
+    os << rctUss(objects, joined(blocks, modelBlock("lfrc_ureal")), "ureal per parameter");
     if (!dynamic) {
         os << "if exist('lfr') > 0 && exist('minlfr') > 0  % LFR toolbox (ONERA): real scalar lfr objects\n"
            << "    try\n";
@@ -272,8 +299,7 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
             os << "        lfrc_lfr{" << i + 1 << "} = lfr(" << matlabString(p.name) << ", 'ltisr', 1, ["
                << number(p.min) << " " << number(p.max) << "], 'minmax');\n";
         }
-        os << "        lfrc_D = blkdiag("
-           << joined(blocks, [&](const Block& b) { return toolboxBlock(e, b, "lfrc_lfr"); }) << ");\n"
+        os << "        lfrc_D = blkdiag(" << joined(blocks, modelBlock("lfrc_lfr")) << ");\n"
            << "        result.lfr_toolbox = minlfr(result.D + result.C * lfrc_D * inv(eye(result.n) - result.A * "
               "lfrc_D) * result.B);\n"
            << "    catch lfrc_error\n"
@@ -357,11 +383,7 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << "%   blk: mussv's block structure ([-r 0] real, [r 0] complex, [r r] full)\n"
        << "%   check: points of lfrc's check (values, full, s, G: the connected models' values there)\n"
        << "%   uss (with the Robust Control Toolbox): lft(Delta, M) of ureal, ucomplex and ultidyn objects\n";
-    os << "result.M = " << matrixLiteral(lfr.M()) << ";\n"
-       << "result.n = " << lfr.n() << ";\n"
-       << "result.A = result.M(1:result.n, 1:result.n); result.B = result.M(1:result.n, result.n+1:end);\n"
-       << "result.C = result.M(result.n+1:end, 1:result.n); result.D = result.M(result.n+1:end, result.n+1:end);\n"
-       << "result.dynamic = " << (system.dynamic() ? "true" : "false") << ";\n";
+    os << matrixFields(lfr) << "result.dynamic = " << (system.dynamic() ? "true" : "false") << ";\n";
     const auto& parameters = system.parameters;
     const auto mapOf = [](const UncertainParameter& p) { return p.normalization.value_or(NormalizationMap{0, 1, 0}); };
     auto parameterField = [&](auto get) {
@@ -374,29 +396,16 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << ", 'min', " << parameterField([](const UncertainParameter& p) { return p.min; }) << ", 'max', "
        << parameterField([](const UncertainParameter& p) { return p.max; }) << ", ...\n    'nominal', "
        << parameterField([](const UncertainParameter& p) { return p.nominal; }) << ");\n";
-    auto blockField = [&](auto get) {
-        return cellOf(blocks, [&](const Block& b) {
-            return b.ofParameter() ? number(get(parameters.at(b.param))) : std::string("NaN");
+    os << blocksStruct(
+        blocks,
+        [&](const Block& b) {
+            return b.ofParameter() ? parameters.at(b.param).name : std::string(kindInfo(b.kind).name);
+        },
+        [&](const Block& b) {
+            const auto& p = parameters.at(b.param);
+            const NormalizationMap m = mapOf(p);
+            return BlockFields{p.min, p.max, p.nominal, m.gamma, m.alpha, m.beta};
         });
-    };
-    os << "result.blocks = struct('name', "
-       << cellOf(blocks,
-                 [&](const Block& b) {
-                     return matlabString(b.ofParameter() ? parameters.at(b.param).name
-                                                         : std::string(kindInfo(b.kind).name));
-                 })
-       << ", 'kind', " << cellOf(blocks, [](const Block& b) { return matlabString(kindInfo(b.kind).word); })
-       << ", ...\n    'size', " << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); })
-       << ", 'parameter', "
-       << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
-       << ", ...\n    'min', " << blockField([](const UncertainParameter& p) { return p.min; }) << ", 'max', "
-       << blockField([](const UncertainParameter& p) { return p.max; }) << ", 'nominal', "
-       << blockField([](const UncertainParameter& p) { return p.nominal; }) << ", ...\n    'gamma', "
-       << blockField([&](const UncertainParameter& p) { return mapOf(p).gamma; }) << ", 'alpha', "
-       << blockField([&](const UncertainParameter& p) { return mapOf(p).alpha; }) << ", 'beta', "
-       << blockField([&](const UncertainParameter& p) { return mapOf(p).beta; }) << ");\n";
-    const Eigen::MatrixXd blk = mussvBlocks(blocks).cast<double>();
-    os << "result.blk = " << (blk.rows() ? matrixLiteral(blk) : std::string("zeros(0, 2)")) << ";\n";
     // The check's points, one struct each (a full block's matrix in a cell, so struct() keeps it whole).
     os << "result.check.max_relative_error = " << number(check.maxRelativeError) << ";\n"
        << "result.check.points = cell(" << check.points.size() << ", 1);\n";
@@ -414,45 +423,33 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
            << complexLiteral(point.expected) << ");\n";
     }
     os << "result.Fu = @(varargin) lfrc_system_fu(result, varargin{:});\n";
-    os << "if exist('ureal') > 0  % Robust Control Toolbox: ureal, ucomplex, ultidyn per parameter, Delta, lft\n"
-       << "    try\n";
+    std::string objects;
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         const auto& p = parameters[i];
-        os << "        lfrc_u{" << i + 1 << "} = ";
+        objects += "        lfrc_u{" + std::to_string(i + 1) + "} = ";
         if (p.kind == BlockKind::Full)
-            os << "ultidyn(" << matlabString(p.name) << ", [" << p.rows << " " << p.cols << "], 'Bound', "
-               << number(p.max) << ");\n";
+            objects += "ultidyn(" + matlabString(p.name) + ", [" + std::to_string(p.rows) + " " +
+                       std::to_string(p.cols) + "], 'Bound', " + number(p.max) + ");\n";
         else if (p.kind == BlockKind::Complex)
-            os << "ucomplex(" << matlabString(p.name) << ", " << number(p.nominal) << ", 'Radius', "
-               << number((p.max - p.min) / 2) << ");\n";
+            objects += "ucomplex(" + matlabString(p.name) + ", " + number(p.nominal) + ", 'Radius', " +
+                       number((p.max - p.min) / 2) + ");\n";
         else
-            os << "ureal(" << matlabString(p.name) << ", " << number(p.nominal) << ", 'Range', [" << number(p.min)
-               << " " << number(p.max) << "]);\n";
+            objects += "ureal(" + matlabString(p.name) + ", " + number(p.nominal) + ", 'Range', [" + number(p.min) +
+                       " " + number(p.max) + "]);\n";
     }
-    os << "        result.uss = lft(blkdiag("
-       << joined(blocks,
-                 [&](const Block& b) {
-                     const std::string size = std::to_string(b.size);
-                     if (b.isConstant()) return "eye(" + size + ")";
-                     if (b.isIntegrator()) return "ss(zeros(" + size + "), eye(" + size + "), eye(" + size + "), 0)";
-                     const std::string u = "lfrc_u{" + std::to_string(b.param + 1) + "}";
-                     const NormalizationMap m = mapOf(parameters.at(b.param));
-                     if (b.kind == BlockKind::Full) {  // rows x cols in its square block
-                         const auto& p = parameters.at(b.param);
-                         if (p.rows == p.cols) return u + " / " + number(m.alpha);
-                         return "[" + u + " / " + number(m.alpha) + ", zeros(" + std::to_string(p.rows) + ", " +
-                                std::to_string(b.size - p.cols) + "); zeros(" + std::to_string(b.size - p.rows) + ", " +
-                                size + ")]";
-                     }
-                     return "((" + u + " - " + number(m.gamma) + ") / (" + number(m.alpha) + " - " + number(m.beta) +
-                            " * " + u + ")) * eye(" + size + ")";
-                 })
-       << "), result.M);\n"
-       << "    catch lfrc_error\n"
-       << "        warning('lfrc:rct', 'the Robust Control Toolbox object was not built: %s', lfrc_error.message);\n"
-       << "    end\n"
-       << "end\n"
-       << "end\n"
+    const auto systemBlock = [&](const Block& b) {
+        if (!b.ofParameter()) return toolboxBlock(b, "", std::nullopt);
+        const auto& p = parameters.at(b.param);
+        const std::string u = "lfrc_u{" + std::to_string(b.param + 1) + "}";
+        const NormalizationMap m = mapOf(p);
+        if (b.kind != BlockKind::Full) return toolboxBlock(b, u, m);
+        if (p.rows == p.cols) return u + " / " + number(m.alpha);
+        // rows x cols in its square block
+        return "[" + u + " / " + number(m.alpha) + ", zeros(" + std::to_string(p.rows) + ", " +
+               std::to_string(b.size - p.cols) + "); zeros(" + std::to_string(b.size - p.rows) + ", " +
+               std::to_string(b.size) + ")]";
+    };
+    os << rctUss(objects, joined(blocks, systemBlock), "ureal, ucomplex, ultidyn per parameter") << "end\n"
        << kSystemSubfunctions;
     return os.str();
 }
