@@ -28,21 +28,34 @@ std::string jsonText(const nlohmann::ordered_json& json, int indent) {
 using namespace lfrc::realize;
 using Json = nlohmann::ordered_json;
 
+namespace {
+// One block of Delta: its name, kind and size.
+Json blockJson(const std::string& name, const Block& b) {
+    return Json{{"name", name}, {"kind", kindInfo(b.kind).word}, {"size", b.size}};
+}
+// A parameter block's range, and its map where it is normalized: a file read back (eval --lfr, a
+// user's own Fu) is checked and evaluated by them.
+void addRange(Json& block, double min, double max, double nominal, const std::optional<NormalizationMap>& map) {
+    block["min"] = min;
+    block["max"] = max;
+    block["nominal"] = nominal;
+    if (map) {
+        block["gamma"] = map->gamma;
+        block["alpha"] = map->alpha;
+        block["beta"] = map->beta;
+    }
+}
+}  // namespace
+
 Json blocksJson(const cas::Model& model, const Lfr& lfr, bool normalized) {
     const auto maps = coordinateMaps(model, normalized);
     Json blocks = Json::array();
     for (const auto& b : lfr.blocks()) {
-        Json block{{"name", blockName(model, b)}, {"kind", kindInfo(b.kind).word}, {"size", b.size}};
+        Json block = blockJson(blockName(model, b), b);
         if (b.ofParameter()) block["role"] = cas::toString(model.parameters()[b.param].role);
         if (normalized && b.ofParameter()) {
-            // The range with its map: a file read back (eval --lfr) is checked and evaluated by them.
             const auto& p = model.parameters()[b.param];
-            block["min"] = p.min.to_double();
-            block["max"] = p.max.to_double();
-            block["nominal"] = p.nominal.to_double();
-            block["gamma"] = maps[b.param].gamma;
-            block["alpha"] = maps[b.param].alpha;
-            block["beta"] = maps[b.param].beta;
+            addRange(block, p.min.to_double(), p.max.to_double(), p.nominal.to_double(), maps[b.param]);
         }
         blocks.push_back(block);
     }
@@ -711,16 +724,6 @@ std::string evaluationText(const cas::Model& model, const std::vector<long doubl
 }
 
 namespace {
-Json parameterOfBlockJson(const UncertainParameter& p) {
-    Json out{{"min", p.min}, {"max", p.max}, {"nominal", p.nominal}};
-    if (p.normalization) {
-        out["gamma"] = p.normalization->gamma;
-        out["alpha"] = p.normalization->alpha;
-        out["beta"] = p.normalization->beta;
-    }
-    return out;
-}
-
 Json complexJson(std::complex<double> z) { return Json{z.real(), z.imag()}; }
 
 Json pointJson(const InterconnectionPoint& point) {
@@ -738,10 +741,13 @@ Json interconnectionJson(const cas::Interconnection& x, const InterconnectionRes
     const System& system = r.system;
     Json blocks = Json::array();
     for (const auto& b : system.lfr.blocks()) {
-        Json block{{"name", b.ofParameter() ? system.parameters.at(b.param).name : std::string(kindInfo(b.kind).name)},
-                   {"kind", kindInfo(b.kind).word},
-                   {"size", b.size}};
-        if (b.ofParameter()) block.update(parameterOfBlockJson(system.parameters.at(b.param)));
+        if (!b.ofParameter()) {
+            blocks.push_back(blockJson(kindInfo(b.kind).name, b));
+            continue;
+        }
+        const auto& p = system.parameters.at(b.param);
+        Json block = blockJson(p.name, b);
+        addRange(block, p.min, p.max, p.nominal, p.normalization);
         blocks.push_back(block);
     }
     Json parts = Json::array();
