@@ -21,6 +21,11 @@ struct ExportedParameter {
     double min, max, nominal;
     NormalizationMap map;  // delta = (gamma + alpha t)/(1 + beta t) [Hecker, (2.31)]
 };
+// A system's parameter as the exports write it beside its blocks (the identity map where it is not
+// normalized): the model's and the system's exports share their writers of blocks.
+inline ExportedParameter exportedParameter(const UncertainParameter& p) {
+    return {p.name, p.min, p.max, p.nominal, p.normalization.value_or(NormalizationMap{0, 1, 0})};
+}
 
 struct ExportedLfr {
     std::string model, method;

@@ -73,6 +73,30 @@ std::vector<Variable> partitionVariables(const Lfr& lfr) {
     return variables;
 }
 
+// blocks: name, kind, size, parameter (its index, 0 for the fixed blocks), a parameter block's range
+// and map (NaN for the fixed blocks); the same for the LFRs of models and of systems.
+double rangeField(const ExportedParameter& p, const std::string& f) {
+    return f == "min"       ? p.min
+           : f == "max"     ? p.max
+           : f == "nominal" ? p.nominal
+           : f == "gamma"   ? p.map.gamma
+           : f == "alpha"   ? p.map.alpha
+                            : p.map.beta;
+}
+Variable blocksVariable(const std::vector<Block>& blocks, const std::vector<std::string>& names,
+                        const std::vector<ExportedParameter>& parameters) {
+    return structArray("blocks",
+                       {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
+                       blocks.size(), [&](const std::string& f, std::size_t i) {
+                           const Block& b = blocks[i];
+                           if (f == "name") return text(nullptr, names.at(i));
+                           if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
+                           if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
+                           if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
+                           return scalar(nullptr, b.ofParameter() ? rangeField(parameters.at(b.param), f) : NAN);
+                       });
+}
+
 // The variables of the file, in the order of the .m script.
 std::vector<Variable> matVariables(const ExportedLfr& e) {
     const Lfr& lfr = e.lfr;
@@ -83,31 +107,12 @@ std::vector<Variable> matVariables(const ExportedLfr& e) {
     variables.push_back(text("method", e.method));
     variables.push_back(text("convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"));
     const auto& blocks = lfr.blocks();
-    auto parameterValue = [&](const std::string& f, int param) {
-        if (param < 0) return std::nan("");
-        const auto& p = e.parameters[param];
-        return f == "min"       ? p.min
-               : f == "max"     ? p.max
-               : f == "nominal" ? p.nominal
-               : f == "gamma"   ? p.map.gamma
-               : f == "alpha"   ? p.map.alpha
-                                : p.map.beta;
-    };
     variables.push_back(matrix("blk", mussvBlocks(blocks).cast<double>()));
-    variables.push_back(
-        structArray("blocks", {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
-                    blocks.size(), [&](const std::string& f, std::size_t i) {
-                        const Block& b = blocks[i];
-                        if (f == "name") return text(nullptr, e.blockNames[i]);
-                        if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
-                        if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
-                        if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
-                        return scalar(nullptr, parameterValue(f, b.param));
-                    }));
+    variables.push_back(blocksVariable(blocks, e.blockNames, e.parameters));
     variables.push_back(structArray("parameters", {"name", "min", "max", "nominal", "gamma", "alpha", "beta"},
                                     e.parameters.size(), [&](const std::string& f, std::size_t i) {
                                         if (f == "name") return text(nullptr, e.parameters[i].name);
-                                        return scalar(nullptr, parameterValue(f, static_cast<int>(i)));
+                                        return scalar(nullptr, rangeField(e.parameters[i], f));
                                     }));
     // The check's points: values (points x parameters), s (points x 1, complex), G (rows x cols x points).
     const std::size_t count = e.samples.size(), k = e.parameters.size();
@@ -196,27 +201,13 @@ std::vector<Variable> systemMatVariables(const std::string& name, const System& 
     variables.push_back(text("name", name));
     variables.push_back(text("convention", "G = D + C*Delta*(I - A*Delta)^-1*B, M = [A B; C D]"));
     variables.push_back(matrix("blk", mussvBlocks(lfr.blocks()).cast<double>()));
-    const auto mapField = [](const UncertainParameter& p, const std::string& f) {
-        const NormalizationMap m = p.normalization.value_or(NormalizationMap{0, 1, 0});
-        return f == "min"       ? p.min
-               : f == "max"     ? p.max
-               : f == "nominal" ? p.nominal
-               : f == "gamma"   ? m.gamma
-               : f == "alpha"   ? m.alpha
-                                : m.beta;
-    };
     const auto& blocks = lfr.blocks();
-    variables.push_back(structArray(
-        "blocks", {"name", "kind", "size", "parameter", "min", "max", "nominal", "gamma", "alpha", "beta"},
-        blocks.size(), [&](const std::string& f, std::size_t i) {
-            const Block& b = blocks[i];
-            if (f == "name")
-                return text(nullptr, b.ofParameter() ? system.parameters.at(b.param).name : kindInfo(b.kind).name);
-            if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
-            if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
-            if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
-            return scalar(nullptr, b.ofParameter() ? mapField(system.parameters.at(b.param), f) : NAN);
-        }));
+    std::vector<ExportedParameter> exported;
+    for (const auto& p : system.parameters) exported.push_back(exportedParameter(p));
+    std::vector<std::string> names;
+    for (const auto& b : blocks)
+        names.push_back(b.ofParameter() ? system.parameters.at(b.param).name : kindInfo(b.kind).name);
+    variables.push_back(blocksVariable(blocks, names, exported));
     const auto& parameters = system.parameters;
     variables.push_back(structArray("parameters",
                                     {"name", "kind", "size", "min", "max", "nominal", "gamma", "alpha", "beta"},
@@ -225,7 +216,7 @@ std::vector<Variable> systemMatVariables(const std::string& name, const System& 
                                         if (f == "kind") return text(nullptr, kindInfo(parameters[i].kind).word);
                                         if (f == "size")
                                             return scalar(nullptr, static_cast<double>(parameters[i].size));
-                                        return scalar(nullptr, mapField(parameters[i], f));
+                                        return scalar(nullptr, rangeField(exported[i], f));
                                     }));
     // The check's points, complex: values (points x parameters), each full block's matrices, s, G.
     const std::size_t count = check.points.size(), k = parameters.size();

@@ -67,17 +67,13 @@ std::string matrixFields(const Lfr& lfr) {
            "result.C = result.M(result.n+1:end, 1:result.n); result.D = result.M(result.n+1:end, result.n+1:end);\n";
 }
 
-// What the blocks struct says of a parameter's block: its range and map.
-struct BlockFields {
-    double min, max, nominal, gamma, alpha, beta;
-};
-
 // result.blocks: name, kind, size, parameter (its index, 0 for the fixed blocks), and a parameter
 // block's range and map (NaN for the fixed blocks); then result.blk, mussv's structure.
 std::string blocksStruct(const std::vector<Block>& blocks, const std::function<std::string(const Block&)>& nameOf,
-                         const std::function<BlockFields(const Block&)>& fieldsOf) {
-    auto field = [&](double BlockFields::*member) {
-        return cellOf(blocks, [&](const Block& b) { return b.ofParameter() ? number(fieldsOf(b).*member) : "NaN"; });
+                         const std::vector<ExportedParameter>& parameters) {
+    auto field = [&](auto get) {
+        return cellOf(blocks,
+                      [&](const Block& b) { return b.ofParameter() ? number(get(parameters.at(b.param))) : "NaN"; });
     };
     std::ostringstream os;
     os << "result.blocks = struct('name', " << cellOf(blocks, [&](const Block& b) { return matlabString(nameOf(b)); })
@@ -85,9 +81,12 @@ std::string blocksStruct(const std::vector<Block>& blocks, const std::function<s
        << ", ...\n    'size', " << cellOf(blocks, [](const Block& b) { return std::to_string(b.size); })
        << ", 'parameter', "
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
-       << ", ...\n    'min', " << field(&BlockFields::min) << ", 'max', " << field(&BlockFields::max)
-       << ", ...\n    'nominal', " << field(&BlockFields::nominal) << ", 'gamma', " << field(&BlockFields::gamma)
-       << ", ...\n    'alpha', " << field(&BlockFields::alpha) << ", 'beta', " << field(&BlockFields::beta) << ");\n";
+       << ", ...\n    'min', " << field([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
+       << field([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
+       << field([](const ExportedParameter& p) { return p.nominal; }) << ", 'gamma', "
+       << field([](const ExportedParameter& p) { return p.map.gamma; }) << ", ...\n    'alpha', "
+       << field([](const ExportedParameter& p) { return p.map.alpha; }) << ", 'beta', "
+       << field([](const ExportedParameter& p) { return p.map.beta; }) << ");\n";
     const Eigen::MatrixXd blk = mussvBlocks(blocks).cast<double>();
     os << "result.blk = " << (blk.rows() ? matrixLiteral(blk) : std::string("zeros(0, 2)")) << ";\n";
     return os.str();
@@ -233,10 +232,7 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
     std::vector<Block> blocks = lfr.blocks();
     os << blocksStruct(
         blocks, [&](const Block& b) { return e.blockNames.at(&b - blocks.data()); },  // b is an element of blocks
-        [&](const Block& b) {
-            const auto& p = e.parameters[b.param];
-            return BlockFields{p.min, p.max, p.nominal, p.map.gamma, p.map.alpha, p.map.beta};
-        });
+        e.parameters);
     // Delta = diag(pick * [1; t; 1/s]): pick chooses each coordinate's value.
     std::vector<long> pick;
     for (const auto& b : blocks)
@@ -385,7 +381,6 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << "%   uss (with the Robust Control Toolbox): lft(Delta, M) of ureal, ucomplex and ultidyn objects\n";
     os << matrixFields(lfr) << "result.dynamic = " << (system.dynamic() ? "true" : "false") << ";\n";
     const auto& parameters = system.parameters;
-    const auto mapOf = [](const UncertainParameter& p) { return p.normalization.value_or(NormalizationMap{0, 1, 0}); };
     auto parameterField = [&](auto get) {
         return cellOf(parameters, [&](const UncertainParameter& p) { return number(get(p)); });
     };
@@ -396,16 +391,14 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << ", 'min', " << parameterField([](const UncertainParameter& p) { return p.min; }) << ", 'max', "
        << parameterField([](const UncertainParameter& p) { return p.max; }) << ", ...\n    'nominal', "
        << parameterField([](const UncertainParameter& p) { return p.nominal; }) << ");\n";
+    std::vector<ExportedParameter> exported;
+    for (const auto& p : parameters) exported.push_back(exportedParameter(p));
     os << blocksStruct(
         blocks,
         [&](const Block& b) {
             return b.ofParameter() ? parameters.at(b.param).name : std::string(kindInfo(b.kind).name);
         },
-        [&](const Block& b) {
-            const auto& p = parameters.at(b.param);
-            const NormalizationMap m = mapOf(p);
-            return BlockFields{p.min, p.max, p.nominal, m.gamma, m.alpha, m.beta};
-        });
+        exported);
     // The check's points, one struct each (a full block's matrix in a cell, so struct() keeps it whole).
     os << "result.check.max_relative_error = " << number(check.maxRelativeError) << ";\n"
        << "result.check.points = cell(" << check.points.size() << ", 1);\n";
@@ -441,7 +434,7 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
         if (!b.ofParameter()) return toolboxBlock(b, "", std::nullopt);
         const auto& p = parameters.at(b.param);
         const std::string u = "lfrc_u{" + std::to_string(b.param + 1) + "}";
-        const NormalizationMap m = mapOf(p);
+        const NormalizationMap m = exportedParameter(p).map;
         if (b.kind != BlockKind::Full) return toolboxBlock(b, u, m);
         if (p.rows == p.cols) return u + " / " + number(m.alpha);
         // rows x cols in its square block
