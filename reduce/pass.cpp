@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
 
 namespace lfrc::reduce {
 
@@ -73,8 +74,12 @@ Rewritten searchInProcess(const SearchSpace& whole, std::chrono::steady_clock::t
     const SearchSpace space = budgeted(whole, budget);
     Winners winners(space.groups);
     long k = 0;
+    bool interrupted = false;
     for (; k < space.candidates; ++k) {
-        if (k >= space.mandatory && std::chrono::steady_clock::now() > deadline) break;
+        // Ctrl-C stops it as the time limit does (rows of compare run in this process with --workers 1),
+        // after the first candidate: a result to keep.
+        interrupted = k > 0 && cas::InterruptGuard::requested();
+        if (interrupted || (k >= space.mandatory && std::chrono::steady_clock::now() > deadline)) break;
         std::string why;
         const long score = scoreOrFailed(space, k, &why);
         winners.record(space, k, score, why);
@@ -87,7 +92,7 @@ Rewritten searchInProcess(const SearchSpace& whole, std::chrono::steady_clock::t
     }
     Rewritten out = space.assemble(winners);
     if (k < whole.candidates) {
-        out.choices.stopped = k < space.candidates ? "time limit" : "budget";
+        out.choices.stopped = interrupted ? "Ctrl-C" : k < space.candidates ? "time limit" : "budget";
         out.choices.splitsSearched = std::min(out.choices.splitsSearched, k);
     }
     return out;

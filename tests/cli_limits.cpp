@@ -200,14 +200,22 @@ TEST_CASE("Ctrl-C in compare keeps the rows done", "[cli][limits]") {
         }
     const std::string model = lfrc::test::writeTestFile(
         "limits-interrupt.json", "{\"parameters\": [" + parameters + "], \"matrix\": [[\"" + sum + "\"]]}");
-    const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --no-timing " + model + " > " + out +
-                                " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
-    REQUIRE(std::system(command.c_str()) == 0);
-    std::ifstream in(out);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // The rows run last to first (the searching methods first): those done are kept, one is starred.
-    CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains("\n* ") && Catch::Contains("not run") &&
-                         Catch::Contains("status=0"));
+    // Forked rows, and rows in the process (--workers 1: a method's own search stops at Ctrl-C as at its
+    // time limit; it ran on for minutes).
+    for (const std::string workers : {"", " --workers 1"}) {
+        INFO("compare" << workers);
+        const std::string command = "sh -c '" + std::string(LFRC_BINARY) + " compare --no-timing" + workers + " " +
+                                    model + " > " + out +
+                                    " 2>&1 & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$? >> " + out + "'";
+        const auto started = std::chrono::steady_clock::now();
+        REQUIRE(std::system(command.c_str()) == 0);
+        CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(30));
+        std::ifstream in(out);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        // The rows done are kept, one is starred, the others not run.
+        CHECK_THAT(text, Catch::Contains("interrupted") && Catch::Contains("\n* ") && Catch::Contains("not run") &&
+                             Catch::Contains("status=0"));
+    }
 }
 
 TEST_CASE("Ctrl-C in compare is prompt when a row has no search to stop", "[cli][limits]") {
