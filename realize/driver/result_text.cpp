@@ -113,7 +113,7 @@ public:
         if constexpr (std::is_same_v<S, double>) {
             const std::string_view data = bytes();
             LFRC_ASSERT(data.size() == sizeof(double) * M.size(), "a result's M has its size");
-            std::memcpy(M.data(), data.data(), data.size());
+            if (!data.empty()) std::memcpy(M.data(), data.data(), data.size());  // an empty M has no data()
         } else {
             for (Index k = 0; k < M.size(); ++k) M.data()[k] = rational();
         }
@@ -151,7 +151,7 @@ public:
         f.constant.resize(rows, cols);
         const std::string_view data = bytes();
         LFRC_ASSERT(data.size() == sizeof(double) * f.constant.size(), "a form's constant has its size");
-        std::memcpy(f.constant.data(), data.data(), data.size());
+        if (!data.empty()) std::memcpy(f.constant.data(), data.data(), data.size());  // nor an empty constant
         if (flag()) {
             const Index exactRows = integer(), exactCols = integer();
             cas::RationalMatrix exact(exactRows, exactCols);
