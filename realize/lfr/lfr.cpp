@@ -365,6 +365,17 @@ BasicLfr<S> mergeBlocks(const BasicLfr<S>& a) {
     return permuteDelta(a, order);
 }
 
+template <class S>
+BasicLfr<S> mergeBlocks(BasicLfr<S>&& a) {
+    // Realizations, normalization and the n-D reduction hand on merged LFRs: at order 1000 a
+    // permutation that moves nothing was a tenth of a realization (copies and page faults).
+    if (blocksOfLabels(coordinateLabels(a.blocks())) == a.blocks() &&
+        std::is_sorted(a.blocks().begin(), a.blocks().end(),
+                       [](const Block& x, const Block& y) { return BlockLabel(x) < BlockLabel(y); }))
+        return std::move(a);
+    return mergeBlocks(static_cast<const BasicLfr<S>&>(a));
+}
+
 std::vector<BlockLabel> coordinateLabels(const std::vector<Block>& blocks) {
     std::vector<BlockLabel> labels;
     for (const auto& b : blocks) labels.insert(labels.end(), b.size, b);
@@ -445,7 +456,8 @@ Lfr rounded(const ExactLfr& a) { return Lfr(cas::toDouble(a.M()), a.blocks(), a.
     template BasicLfr<S> leftFraction<S>(const BasicLfr<S>&, Index);                     \
     template BasicLfr<S> rightFraction<S>(const BasicLfr<S>&, Index);                    \
     template BasicLfr<S> permuteDelta<S>(const BasicLfr<S>&, const std::vector<Index>&); \
-    template BasicLfr<S> mergeBlocks<S>(const BasicLfr<S>&);
+    template BasicLfr<S> mergeBlocks<S>(const BasicLfr<S>&);                             \
+    template BasicLfr<S> mergeBlocks<S>(BasicLfr<S> &&);
 LFRC_LFR_ALGEBRA(double)
 LFRC_LFR_ALGEBRA(cas::Rational)
 template class BasicLfr<std::complex<double>>;
@@ -503,6 +515,20 @@ struct Evaluator::Prepared {
     bool sparse = false;
     Eigen::SparseMatrix<double> A;
     MatrixXd B, C, D;
+    // I - A Delta has A's pattern at every point: its column ordering is found at the first point
+    // (COLAMD was a third of a sparse evaluation), each point factorizes in it.
+    template <class Scalar>
+    struct SparseSolver {
+        Eigen::SparseLU<Eigen::SparseMatrix<Scalar>> lu;
+        bool analyzed = false;
+    };
+    SparseSolver<double> real;
+    SparseSolver<std::complex<double>> complex;
+    template <class Scalar>
+    SparseSolver<Scalar>& solver() {
+        if constexpr (std::is_same_v<Scalar, double>) return real;
+        else return complex;
+    }
 };
 
 Evaluator::Evaluator(const Lfr& a) : lfr_(a), prepared_(std::make_unique<Prepared>()) {
@@ -520,16 +546,21 @@ template <class Scalar>
 Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Evaluator::atDiagonal(
     const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& d, Conditioning conditioning) const {
     using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-    const Prepared& p = *prepared_;
+    Prepared& p = *prepared_;
     if (lfr_.n() == 0) return p.D.template cast<Scalar>();
     const char* singular = "the LFR is singular at this point (I - A Delta is not invertible)";
     const Matrix B = p.B.template cast<Scalar>();
     Matrix X;
     const Index n = lfr_.n();
-    Eigen::SparseLU<Eigen::SparseMatrix<Scalar>> sparse;
-    if (p.sparse) sparse.compute(identityMinus<Scalar>(p.A, d));
-    if (p.sparse && sparse.info() == Eigen::Success) {
-        X = sparse.solve(B);
+    auto& sparse = p.solver<Scalar>();
+    if (p.sparse) {
+        const Eigen::SparseMatrix<Scalar> S = identityMinus<Scalar>(p.A, d);
+        if (!sparse.analyzed) sparse.lu.analyzePattern(S);
+        sparse.analyzed = true;
+        sparse.lu.factorize(S);
+    }
+    if (p.sparse && sparse.lu.info() == Eigen::Success) {
+        X = sparse.lu.solve(B);
     } else {
         // Dense: small, or where the sparse LU met a zero pivot (its pivoting is partial within a
         // column ordering chosen for sparsity: a nonsingular S can fail it).

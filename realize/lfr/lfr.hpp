@@ -217,6 +217,8 @@ template <class S>
 BasicLfr<S> permuteDelta(const BasicLfr<S>& a, const std::vector<Index>& order);  // new coordinate k = old order[k]
 template <class S>
 BasicLfr<S> mergeBlocks(const BasicLfr<S>& a);  // Delta = diag(1/s, 1, delta_1 I, delta_2 I, ...) in index order
+template <class S>
+BasicLfr<S> mergeBlocks(BasicLfr<S>&& a);  // M moved, not copied, where the blocks are merged already
 
 // --- Evaluation and partial closing ---
 // Fu(M, Delta) at given values (valueOf(param); the constant block is 1). Throws lfrc::Error when
@@ -237,7 +239,7 @@ using FullBlockValue = std::function<Eigen::MatrixXcd(int)>;
 std::complex<double> integratorValue(const Lfr& a, std::optional<std::complex<double>> s);
 // The same evaluations of one LFR at many points (the accuracy check's samples): what does not
 // depend on the point (A as a sparse matrix and its LU's pattern, B, C, D) is made once. The LFR
-// must outlive it.
+// must outlive it; one thread at a time (the LU's column ordering is found at the first point).
 class Evaluator {
 public:
     explicit Evaluator(const Lfr& a);

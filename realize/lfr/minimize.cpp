@@ -126,7 +126,7 @@ BasicLfr<S> structuredPart(const BasicLfr<S>& a, double tolerance, Reduced reduc
 }
 
 // Fu(M, Delta) = Fu(M', Delta / c) with the block columns of A and C multiplied by c.
-Lfr rescaled(const Lfr& a, const ParameterScale& scale, bool inverse) {
+Lfr rescaled(Lfr a, const ParameterScale& scale, bool inverse) {
     // Each parameter's coordinates scaled as one (a full block's too), the fixed blocks not.
     Eigen::VectorXd c(a.n());
     Index k = 0;
@@ -134,6 +134,7 @@ Lfr rescaled(const Lfr& a, const ParameterScale& scale, bool inverse) {
         c.segment(k, b.size).setConstant(b.ofParameter() ? scale(b.param) : 1.0);
         k += b.size;
     }
+    if ((c.array() == 1.0).all()) return a;  // normalized: unit scales, M handed on as it is
     if (inverse) c = c.cwiseInverse();
     MatrixXd M = a.M();
     M.leftCols(a.n()) = M.leftCols(a.n()) * c.asDiagonal();
@@ -146,7 +147,7 @@ Lfr untilStable(const Lfr& original, const ParameterScale& scale, Step step) {
     Lfr a = rescaled(mergeBlocks(original), scale, false);
     for (;;) {
         Lfr next = step(a);
-        if (next.n() == a.n()) return rescaled(next, scale, true);
+        if (next.n() == a.n()) return rescaled(std::move(next), scale, true);
         a = std::move(next);
     }
 }
