@@ -50,7 +50,7 @@ public:
         std::vector<Form> out;
         if (parts.constant) out.push_back(leafForm(*parts.constant, parameters_));
         for (const auto& component : parts.components) out.push_back(decomposeConnected(component));
-        return sumOf(out);
+        return sumOf(std::move(out));
     }
 
 private:
@@ -71,7 +71,7 @@ private:
 
     long order(const Form& f) const { return totalWrittenOrder(f, parameters_); }
     static Form sumOf(std::vector<Form> parts) {
-        return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, std::move(parts));
+        return parts.size() == 1 ? std::move(parts[0]) : Form::combine(Form::Kind::Sum, std::move(parts));
     }
     std::vector<Variable> variablesOf(const cas::LaurentTerm& t) const {
         std::vector<Variable> out;
@@ -255,12 +255,12 @@ private:
         for (unsigned a = 0; a < k; ++a) select(lines[a], a) = 1;
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
         std::vector<Form> q{
-            Form::combine(Form::Kind::Product, {Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
-                                                Form::ofConstant(select.transpose())})};
+            Form::combine(Form::Kind::Product, Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
+                                                Form::ofConstant(select.transpose()))};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
-        Form Q = sumOf(q);
-        return byRows ? Form::combine(Form::Kind::Product, {Q, std::move(h)})
-                      : Form::combine(Form::Kind::Product, {std::move(h), Q});
+        Form Q = sumOf(std::move(q));
+        return byRows ? Form::combine(Form::Kind::Product, std::move(Q), std::move(h))
+                      : Form::combine(Form::Kind::Product, std::move(h), std::move(Q));
     }
 
     // Weighted-sum decompositions ([Hecker, Algorithm 2], lines 14-16): G = G1 + G2, G1 the terms with
@@ -289,7 +289,7 @@ private:
 
     Form weightedSum(const TermMatrix& g, const Variable& v) {
         const auto [with, without] = splitBy(g, v);
-        return Form::combine(Form::Kind::Sum, {decompose(with), decompose(without)});
+        return Form::combine(Form::Kind::Sum, decompose(with), decompose(without));
     }
 
     // G1, G2 of the weighted sum: the terms with v and the others.
@@ -357,7 +357,7 @@ private:
                 const auto [with, without] = splitBy(g, step.v);
                 if (std::optional<Form> a = within(with, limit - lowerBound(without)))
                     if (std::optional<Form> b = within(without, limit - order(*a)))
-                        f = Form::combine(Form::Kind::Sum, {std::move(*a), std::move(*b)});
+                        f = Form::combine(Form::Kind::Sum, std::move(*a), std::move(*b));
             }
             if (f && order(*f) < bestOrder) {
                 bestOrder = order(*f);
@@ -594,11 +594,11 @@ private:
         Form factor = decompose(matrix{{pow(best.factor.base, best.factor.power)}});
         std::vector<Form> q{Form::combine(
             Form::Kind::Product,
-            {Form::ofConstant(select), Form::scalarIdentity(factor, k), Form::ofConstant(select.transpose())})};
+            Form::ofConstant(select), Form::scalarIdentity(factor, k), Form::ofConstant(select.transpose()))};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
-        Form Q = q.size() == 1 ? q[0] : Form::combine(Form::Kind::Sum, q);
-        return best.rows ? Form::combine(Form::Kind::Product, {Q, decompose(h)})
-                         : Form::combine(Form::Kind::Product, {decompose(h), Q});
+        Form Q = q.size() == 1 ? std::move(q[0]) : Form::combine(Form::Kind::Sum, std::move(q));
+        return best.rows ? Form::combine(Form::Kind::Product, std::move(Q), decompose(h))
+                         : Form::combine(Form::Kind::Product, decompose(h), std::move(Q));
     }
 
     // Entries that are products of several factors (or powers of a sum) stay products: each factor
@@ -619,14 +619,14 @@ private:
                     for (long k = 0; k < (f.polynomial ? f.power : 1); ++k)
                         factors.push_back(f.polynomial ? one : decompose(matrix{{pow(f.base, f.power)}}));
                 }
-                Form product = Form::combine(Form::Kind::Product, factors);
+                Form product = Form::combine(Form::Kind::Product, std::move(factors));
                 Form direct = decomposeMatrix(matrix{{g(i, j)}}, parameters_, termLevel_);
                 if (totalWrittenOrder(product, parameters_) >= totalWrittenOrder(direct, parameters_)) continue;
                 Eigen::MatrixXd left = Eigen::MatrixXd::Zero(g.rows(), 1), right = Eigen::MatrixXd::Zero(1, g.cols());
                 left(i, 0) = 1;
                 right(0, j) = 1;
                 parts.push_back(
-                    Form::combine(Form::Kind::Product, {Form::ofConstant(left), product, Form::ofConstant(right)}));
+                    Form::combine(Form::Kind::Product, Form::ofConstant(left), std::move(product), Form::ofConstant(right)));
                 rest(i, j) = 0;
             }
         if (parts.empty()) return std::nullopt;
@@ -634,7 +634,7 @@ private:
         for (unsigned i = 0; i < rest.rows(); ++i)
             for (unsigned j = 0; j < rest.cols(); ++j) restZero &= rest(i, j).is_zero();
         if (!restZero) parts.insert(parts.begin(), decomposeMatrix(rest, parameters_, termLevel_));
-        return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
+        return parts.size() == 1 ? std::move(parts[0]) : Form::combine(Form::Kind::Sum, std::move(parts));
     }
 
     const std::vector<symbol>& parameters_;
@@ -749,12 +749,12 @@ Form fractionForm(const SplitEntries& split, bool right, const std::vector<symbo
         }
         (right ? nd(p + a, a) : nd(a, q + a)) = denominators[a];
     }
-    const Form inner = decomposeLaurent(termMatrix(nd, parameters));
-    const Form fraction = Form::fraction(right ? Form::Kind::RightFraction : Form::Kind::LeftFraction, inner, k);
+    Form fraction = Form::fraction(right ? Form::Kind::RightFraction : Form::Kind::LeftFraction,
+                                   decomposeLaurent(termMatrix(nd, parameters)), k);
     Eigen::MatrixXd select = Eigen::MatrixXd::Zero(k, lines);
     for (unsigned a = 0; a < k; ++a) select(a, used[a]) = 1;
-    return right ? Form::combine(Form::Kind::Product, {fraction, Form::ofConstant(select)})
-                 : Form::combine(Form::Kind::Product, {Form::ofConstant(select.transpose()), fraction});
+    return right ? Form::combine(Form::Kind::Product, std::move(fraction), Form::ofConstant(select))
+                 : Form::combine(Form::Kind::Product, Form::ofConstant(select.transpose()), std::move(fraction));
 }
 
 }  // namespace
@@ -762,14 +762,15 @@ Form fractionForm(const SplitEntries& split, bool right, const std::vector<symbo
 Form rationalDecomposition(const matrix& m, const std::vector<symbol>& parameters, bool polynomialOnly,
                            const std::function<Form(const TermMatrix&)>& decomposeLaurent) {
     const SplitEntries split = splitEntries(m, parameters, polynomialOnly);
-    const Form laurentPart = decomposeLaurent(split.laurent);
+    Form laurentPart = decomposeLaurent(split.laurent);
     if (!split.anyRational) return laurentPart;
     // Step 3: the smaller of the two fractions, beside the Laurent part.
-    const Form right = fractionForm(split, true, parameters, decomposeLaurent);
-    const Form left = fractionForm(split, false, parameters, decomposeLaurent);
-    const Form rational = totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? left : right;
+    Form right = fractionForm(split, true, parameters, decomposeLaurent);
+    Form left = fractionForm(split, false, parameters, decomposeLaurent);
+    Form rational = totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? std::move(left)
+                                                                                                : std::move(right);
     if (split.laurent.isZero()) return rational;
-    return Form::combine(Form::Kind::Sum, {laurentPart, rational});
+    return Form::combine(Form::Kind::Sum, std::move(laurentPart), std::move(rational));
 }
 
 }  // namespace lfrc::reduce

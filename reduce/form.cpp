@@ -50,7 +50,7 @@ std::optional<Form> rankFactored(const cas::RationalMatrix& S, const Form& coeff
     }
     const auto r = static_cast<unsigned>(left.constant.cols());
     if (r == 0) return std::nullopt;
-    return Form::combine(Form::Kind::Product, {left, Form::scalarIdentity(coefficient, r), right});
+    return Form::combine(Form::Kind::Product, std::move(left), Form::scalarIdentity(coefficient, r), std::move(right));
 }
 
 bool isExact(const Form& form) {
@@ -67,13 +67,13 @@ Form Form::combine(Kind kind, std::vector<Form> parts) {
 }
 
 Form Form::scalarIdentity(Form scalar, unsigned size) {
-    Form f = combine(Kind::ScalarIdentity, {std::move(scalar)});
+    Form f = combine(Kind::ScalarIdentity, std::move(scalar));
     f.size = size;
     return f;
 }
 
 Form Form::fraction(Kind kind, Form numeratorAndDenominator, unsigned size) {
-    Form f = combine(kind, {std::move(numeratorAndDenominator)});
+    Form f = combine(kind, std::move(numeratorAndDenominator));
     f.size = size;
     return f;
 }

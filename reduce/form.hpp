@@ -9,6 +9,8 @@
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace lfrc::reduce {
@@ -39,6 +41,15 @@ struct Form {
     static Form ofConstant(const Eigen::MatrixXd& c);  // exact where every entry is an integer
     static Form ofExactConstant(const cas::RationalMatrix& c);
     static Form combine(Kind kind, std::vector<Form> parts);
+    // The parts given one by one, each moved in where it is a temporary (a braced list {a, b} would
+    // copy every part, its subtree whole, at every level of a decomposition).
+    template <class... Parts, class = std::enable_if_t<(std::is_same_v<std::decay_t<Parts>, Form> && ...)>>
+    static Form combine(Kind kind, Parts&&... parts) {
+        std::vector<Form> list;
+        list.reserve(sizeof...(parts));
+        (list.push_back(std::forward<Parts>(parts)), ...);
+        return combine(kind, std::move(list));
+    }
     static Form scalarIdentity(Form scalar, unsigned size);
     static Form fraction(Kind kind, Form numeratorAndDenominator, unsigned size);
 };

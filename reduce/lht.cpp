@@ -355,12 +355,13 @@ Form cachedTerms(const TermMatrix& m, const std::vector<symbol>& parameters, con
 Form assembled(const TermMatrix& constants, const std::vector<std::vector<int>>& left, Form inner,
                const std::vector<std::vector<int>>& right, const std::vector<symbol>& parameters) {
     std::vector<Form> product;
-    if (auto L = diagonalFactor(left, parameters)) product.push_back(*L);
+    if (auto L = diagonalFactor(left, parameters)) product.push_back(std::move(*L));
     product.push_back(std::move(inner));
-    if (auto R = diagonalFactor(right, parameters)) product.push_back(*R);
-    Form factored = product.size() == 1 ? product.front() : Form::combine(Form::Kind::Product, product);
+    if (auto R = diagonalFactor(right, parameters)) product.push_back(std::move(*R));
+    Form factored =
+        product.size() == 1 ? std::move(product.front()) : Form::combine(Form::Kind::Product, std::move(product));
     if (constants.isZero()) return factored;
-    return Form::combine(Form::Kind::Sum, {leafForm(constants, parameters), factored});
+    return Form::combine(Form::Kind::Sum, leafForm(constants, parameters), std::move(factored));
 }
 
 // DECOMPOSITION-LIST and SUM-DECOMP on the factored matrix: M_bar = M_A + M_B, the primary first.
@@ -373,18 +374,18 @@ Form decomposedSum(const TermMatrix& current, const std::vector<symbol>& paramet
     if (A.isZero()) return leaf(current, parameters);
     if (!B.isZero())
         return Form::combine(Form::Kind::Sum,
-                             {cachedTerms(A, parameters, ties, within), cachedTerms(B, parameters, ties, within)});
+                             cachedTerms(A, parameters, ties, within), cachedTerms(B, parameters, ties, within));
     // The first line factorizes whole but its direction lost to the other: factor it now.
     const LineMetrics& first = list.front();
     std::vector<std::vector<int>> factors(first.row ? current.rows : current.cols,
                                           std::vector<int>(parameters.size(), 0));
     const TermMatrix factored =
         affineFactor(current, first.variable, first.row ? Direction::Rows : Direction::Columns, factors);
-    const auto diagonal = diagonalFactor(factors, parameters);
+    auto diagonal = diagonalFactor(factors, parameters);
     LFRC_ASSERT(diagonal.has_value(), "a whole line with red_pos > 0 factorizes");
-    const Form rest = cachedTerms(factored, parameters, ties, within);
-    return first.row ? Form::combine(Form::Kind::Product, {*diagonal, rest})
-                     : Form::combine(Form::Kind::Product, {rest, *diagonal});
+    Form rest = cachedTerms(factored, parameters, ties, within);
+    return first.row ? Form::combine(Form::Kind::Product, std::move(*diagonal), std::move(rest))
+                     : Form::combine(Form::Kind::Product, std::move(rest), std::move(*diagonal));
 }
 }  // namespace
 

@@ -53,7 +53,7 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, double t
     for (const auto& [key, group] : groups)
         addRankFactorization(group.matrix, Form::ofEntries(matrix{{group.function}}), tolerance, parts);
     if (parts.empty()) return Form::ofExactConstant(constant);
-    return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
+    return parts.size() == 1 ? std::move(parts[0]) : Form::combine(Form::Kind::Sum, std::move(parts));
 }
 
 Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const std::vector<ex>& functions,
@@ -100,7 +100,7 @@ Form mortonForm(const matrix& m, const std::vector<symbol>& parameters, const st
     for (std::size_t k = 0; k < functions.size(); ++k)
         addRankFactorization(G[k + 1], Form::ofEntries(matrix{{functions[k]}}), tolerance, parts);
     if (parts.empty()) return Form::ofExactConstant(G[0]);
-    return parts.size() == 1 ? parts[0] : Form::combine(Form::Kind::Sum, parts);
+    return parts.size() == 1 ? std::move(parts[0]) : Form::combine(Form::Kind::Sum, std::move(parts));
 }
 
 Rewritten morton(const matrix& m, const PassOptions& options) {

@@ -256,10 +256,10 @@ Form chainTerms(const TermMatrix& m, const Split& split, unsigned step, const st
     if (step + 1 >= split.factors()) return decompose(m);
     auto rest = [&](const TermMatrix& u) { return chainTerms(u, split, step + 1, parameters, decompose); };
     auto [V, U] = splitRows(m, split, step);
-    Form rowWise = Form::combine(Form::Kind::Product, {decompose(V), rest(U)});
+    Form rowWise = Form::combine(Form::Kind::Product, decompose(V), rest(U));
     // Column-wise: the row-wise factorization of G^T, transposed: G = U'^T V'^T.
     auto [Vt, Ut] = splitRows(transposed(m), split, step);
-    Form columnWise = Form::combine(Form::Kind::Product, {rest(transposed(Ut)), decompose(transposed(Vt))});
+    Form columnWise = Form::combine(Form::Kind::Product, rest(transposed(Ut)), decompose(transposed(Vt)));
     return totalWrittenOrder(columnWise, parameters) < totalWrittenOrder(rowWise, parameters) ? columnWise : rowWise;
 }
 }  // namespace
