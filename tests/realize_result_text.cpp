@@ -87,6 +87,16 @@ TEST_CASE("a result goes to text and back whole", "[realize][result_text]") {
         const RealizeResult again = resultOfText(resultText(result), model);
         checkSame(result, again, model);
         CHECK(resultText(again) == resultText(result));
+        // A worker's outcome: the failure beside the result, or alone.
+        std::string failure;
+        std::optional<RealizeResult> read;
+        readOutcome(outcomeText("its own starts failed: x", result), model, failure, read);
+        CHECK(failure == "its own starts failed: x");
+        REQUIRE(read);
+        CHECK(resultText(*read) == resultText(result));
+        readOutcome(outcomeText("", std::nullopt), model, failure, read);
+        CHECK(failure.empty());
+        CHECK_FALSE(read);
     }
 }
 

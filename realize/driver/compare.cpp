@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <sstream>
 
 namespace lfrc::realize {
@@ -58,25 +57,6 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Re
         row.failure = e.what();
     }
     return row;
-}
-
-// A row as text, to come back from its worker process: its failure, then its result whole
-// (result_text.hpp). Rows made in this process take the same road, so the table cannot depend on
-// the number of workers.
-std::string rowText(const ComparisonRow& row) {
-    std::string text = std::to_string(row.failure.size()) + ":" + row.failure + (row.result ? "1" : "0");
-    if (row.result) text += resultText(*row.result);
-    return text;
-}
-
-void readRow(const std::string& text, const cas::Model& model, ComparisonRow& row) {
-    const std::size_t colon = text.find(':');
-    LFRC_ASSERT(colon != std::string::npos, "a row's failure has its length");
-    const std::size_t length = std::stoul(text.substr(0, colon));
-    LFRC_ASSERT(colon + 1 + length < text.size(), "a row says whether it has a result");
-    row.failure = text.substr(colon + 1, length);
-    if (text[colon + 1 + length] == '1')
-        row.result = resultOfText(std::string_view(text).substr(colon + 2 + length), model);
 }
 
 bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& objective) {
@@ -230,11 +210,16 @@ Comparison compareMethods(const cas::Model& model, const RealizeOptions& options
         running.push_back(labels[k]);
         showProgress();
     };
-    auto runRow = [&](long k) { return rowText(compareRow(model, methodOf(k), inner, floor, out.rows[k].route)); };
+    // A row comes back from its worker process as text (result_text.hpp); rows made in this process
+    // take the same road, so the table cannot depend on the number of workers.
+    auto runRow = [&](long k) {
+        const ComparisonRow row = compareRow(model, methodOf(k), inner, floor, out.rows[k].route);
+        return outcomeText(row.failure, row.result);
+    };
     auto collect = [&](long k, std::optional<std::string> text) {
         ComparisonRow& row = out.rows[k];
         row.tryHard = !options.compare.quick && methodOf(k).accepts(kTakesTryHard);
-        if (text) readRow(*text, compared, row);
+        if (text) readOutcome(*text, compared, row.failure, row.result);
         else if (interrupt.requested())
             row.failure = "interrupted (Ctrl-C): its worker did not stop within " +
                           std::to_string(cas::kInterruptGrace.count()) + " s";

@@ -154,11 +154,16 @@ std::string OptionSpec::fullHelp() const {
     return methods ? methodsTaking(static_cast<MethodOption>(methods)) + ": " + help : help;
 }
 
+namespace {
+// An accessor only points into the object it is given: reading a const object through it changes
+// nothing (the table's accessors are non-const so that the program and Python can set the field).
+RealizeOptions& readOnly(const RealizeOptions& options) { return const_cast<RealizeOptions&>(options); }
+}  // namespace
+
 std::string OptionSpec::valueText(const RealizeOptions& options) const {
-    RealizeOptions copy = options;
     return std::visit(
         [&](auto get) -> std::string {
-            const auto& value = get(copy);
+            const auto& value = get(readOnly(options));
             using T = std::decay_t<decltype(value)>;
             if constexpr (std::is_same_v<T, bool>) return value ? "true" : "false";
             else if constexpr (std::is_same_v<T, double>) return cas::shortest(value);
@@ -183,8 +188,7 @@ std::string OptionSpec::rangeText() const {
 }
 
 bool OptionSpec::differs(const RealizeOptions& options, const RealizeOptions& defaults) const {
-    RealizeOptions a = options, b = defaults;
-    return std::visit([&](auto get) { return get(a) != get(b); }, field);
+    return std::visit([&](auto get) { return get(readOnly(options)) != get(readOnly(defaults)); }, field);
 }
 
 }  // namespace lfrc::realize

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -131,7 +132,11 @@ public:
         return v;
     }
     // The model's symbol of that name (one symbol per name otherwise, as the writer had).
-    GiNaC::symbol symbol(const std::string& name) { return known_.emplace(name, GiNaC::symbol(name)).first->second; }
+    GiNaC::symbol symbol(const std::string& name) {
+        const auto [at, added] = known_.emplace(name, GiNaC::symbol(name));
+        if (added) names_.reset();
+        return at->second;
+    }
     std::vector<GiNaC::symbol> symbols() {
         std::vector<GiNaC::symbol> list(static_cast<std::size_t>(integer()));
         for (auto& s : list) s = symbol(text());
@@ -144,9 +149,11 @@ public:
         GiNaC::archive archived;
         std::istringstream entries(text());
         entries >> archived;
-        GiNaC::lst names;
-        for (const auto& [name, s] : known_) names.append(s);
-        f.entries = GiNaC::ex_to<GiNaC::matrix>(archived.unarchive_ex(names, "entries"));
+        if (!names_) {  // once per read: the symbols come before the forms
+            names_.emplace();
+            for (const auto& [name, s] : known_) names_->append(s);
+        }
+        f.entries = GiNaC::ex_to<GiNaC::matrix>(archived.unarchive_ex(*names_, "entries"));
         const Index rows = integer(), cols = integer();
         f.constant.resize(rows, cols);
         const std::string_view data = bytes();
@@ -174,6 +181,7 @@ private:
     std::string_view in_;
     std::size_t at_ = 0;
     std::map<std::string, GiNaC::symbol> known_;
+    std::optional<GiNaC::lst> names_;  // known_ as the archive's list of symbols
 };
 
 // Every symbol of a form's entries, so the reader knows them by name before the archive does.
@@ -188,8 +196,8 @@ void formSymbols(const reduce::Form& f, std::vector<GiNaC::symbol>& out) {
 
 }  // namespace
 
-std::string resultText(const RealizeResult& r) {
-    Writer w;
+namespace {
+void writeResult(Writer& w, const RealizeResult& r) {
     w.text(r.method);
     std::vector<GiNaC::symbol> symbols;
     if (r.form) formSymbols(*r.form, symbols);
@@ -241,11 +249,9 @@ std::string resultText(const RealizeResult& r) {
     w.check(r.unminimizedCheck);
     for (const auto* note : {&r.minimizationNote, &r.approximationNote, &r.methodNote, &r.wellPosedness}) w.text(*note);
     w.number(r.seconds);
-    return w.take();
 }
 
-RealizeResult resultOfText(std::string_view text, const cas::Model& model) {
-    Reader in(text, model);
+RealizeResult readResult(Reader& in) {
     RealizeResult r;
     r.method = in.text();
     in.symbols();  // known by name before the form's archive is read
@@ -314,6 +320,34 @@ RealizeResult resultOfText(std::string_view text, const cas::Model& model) {
     for (auto* note : {&r.minimizationNote, &r.approximationNote, &r.methodNote, &r.wellPosedness}) *note = in.text();
     r.seconds = in.number();
     return r;
+}
+}  // namespace
+
+std::string resultText(const RealizeResult& result) {
+    Writer w;
+    writeResult(w, result);
+    return w.take();
+}
+
+RealizeResult resultOfText(std::string_view text, const cas::Model& model) {
+    Reader in(text, model);
+    return readResult(in);
+}
+
+std::string outcomeText(const std::string& failure, const std::optional<RealizeResult>& result) {
+    Writer w;
+    w.text(failure);
+    w.integer(result.has_value());
+    if (result) writeResult(w, *result);
+    return w.take();
+}
+
+void readOutcome(std::string_view text, const cas::Model& model, std::string& failure,
+                 std::optional<RealizeResult>& result) {
+    Reader in(text, model);
+    failure = in.text();
+    if (in.flag()) result = readResult(in);
+    else result.reset();
 }
 
 }  // namespace lfrc::realize

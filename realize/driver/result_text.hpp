@@ -4,6 +4,7 @@
 // pass's choices and the search summary. Numbers are exact (hexadecimal floating point, rationals
 // as text), M goes as its bytes (the reader is a fork of the writer: the same layout).
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,5 +16,9 @@ namespace lfrc::realize {
 std::string resultText(const RealizeResult& result);
 // The result again; its symbols are the model's where a name is one of the model's symbols.
 RealizeResult resultOfText(std::string_view text, const cas::Model& model);
+// What a worker hands back (a compare row): a result, or why there is none, or both.
+std::string outcomeText(const std::string& failure, const std::optional<RealizeResult>& result);
+void readOutcome(std::string_view text, const cas::Model& model, std::string& failure,
+                 std::optional<RealizeResult>& result);
 
 }  // namespace lfrc::realize
