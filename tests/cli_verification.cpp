@@ -92,6 +92,8 @@ TEST_CASE("high degrees: verified or refused, never a small order with a large e
     const auto undone = runProgram("realize -e x^30+x^29 -p x:1:10 -m none --minimize nd --rank-tol 0.5 --json");
     CHECK(undone.status == 0);
     CHECK_THAT(undone.output, Catch::Contains("\"order\": 59") && Catch::Contains("the minimization lost accuracy"));
+    // The LFR kept is checked whole again: a user's dense solve at 10 of its points, as without --minimize.
+    CHECK_THAT(undone.output, Catch::Contains("\"dense_samples\": 10"));
 }
 
 TEST_CASE("numbers near the ends of the double range: verified or a true message, never a signal",
@@ -119,6 +121,8 @@ TEST_CASE("numbers near the ends of the double range: verified or a true message
     const auto compared = runProgram("compare --no-timing " + model);
     CHECK(compared.status == 3);
     CHECK_THAT(compared.output, Catch::Contains("no method gave a verified LFR"));
+    // Every row failed by its check, none by its worker (under the sanitizers a worker's report ends it).
+    CHECK_THAT(compared.output, !Catch::Contains("worker process died"));
 }
 
 TEST_CASE("verified means a user's dense solve agrees too: the condition printed, ill-posed LFRs refused",

@@ -131,6 +131,12 @@ TEST_CASE("a29 with reduction: Table 5.8 and 5.10 figures", "[realize][pipeline]
     CHECK(none.unminimized.order() == 69);
     CHECK(none.lfr.order() <= 20);
     CHECK(none.check.maxRelativeError <= 1e-10);
+    // The LFR handed on is checked as a user's dense solve too (every point at order <= 32); the one the
+    // minimization replaced by lfrc's own solve at the same 200 points.
+    CHECK(none.check.denseSamples == 200);
+    CHECK(none.unminimizedCheck.samples == 200);
+    CHECK(none.unminimizedCheck.denseSamples == 0);
+    CHECK(with("none", "none", false).check.denseSamples == kDenseSolveSamples);
     for (const char* method : {"horner", "confrac"}) {
         INFO(method);
         auto r = with(method, "nd", true);

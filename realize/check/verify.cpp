@@ -134,7 +134,7 @@ struct SampleCheck {
     std::vector<double> relativeErrors;
 };
 SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
-                           const VerifyOptions& options) {
+                           const VerifyOptions& options, DenseCheck dense = DenseCheck::Checked) {
     checkVerifyOptions(options);
     SampleCheck check;
     Verification& result = check.result;
@@ -146,9 +146,10 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
     }
     check.set = samplePoints(model, reference, normalized, lfr.integratorSize() > 0, options.samples, options.seed);
     result.replaced = check.set.replaced;
-    const int denseSamples = lfr.n() <= kDenseSolveEveryPoint ? options.samples
-                             : lfr.n() <= kDenseSolveOrder    ? kDenseSolveSamples
-                                                              : 0;
+    const int denseSamples = dense == DenseCheck::Skipped       ? 0
+                             : lfr.n() <= kDenseSolveEveryPoint ? options.samples
+                             : lfr.n() <= kDenseSolveOrder      ? kDenseSolveSamples
+                                                                : 0;
     const Evaluator evaluator(lfr);
     const bool dynamic = lfr.integratorSize() > 0;
     for (const auto& point : check.set.points) {
@@ -170,8 +171,8 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
 }  // namespace
 
 Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
-                    const VerifyOptions& options) {
-    Verification result = checkAtSamples(lfr, model, reference, normalized, options).result;
+                    const VerifyOptions& options, DenseCheck dense) {
+    Verification result = checkAtSamples(lfr, model, reference, normalized, options, dense).result;
     if (result.failure.empty()) judge(result, options);
     return result;
 }

@@ -88,9 +88,13 @@ Eigen::MatrixXcd evaluateAtValues(const Lfr& lfr, const std::vector<Normalizatio
                                   const std::vector<double>& values,
                                   std::optional<std::complex<double>> s = std::nullopt);
 
+// Whether the check also evaluates the LFR as a user's dense solve does (at the points and orders
+// of kDenseSolveEveryPoint and kDenseSolveOrder): the LFR handed on is, always; one that a
+// minimization will replace need not be (its check is completed if it is kept after all).
+enum class DenseCheck { Checked, Skipped };
 // The LFR against the model at samplePoints(options.samples, options.seed).
 Verification verify(const Lfr& lfr, const cas::Model& model, const Reference& reference, bool normalized,
-                    const VerifyOptions& options);
+                    const VerifyOptions& options, DenseCheck dense = DenseCheck::Checked);
 
 // Sets passed and failure from the errors found (fewer samples than asked, above the tolerance).
 void judge(Verification& result, const VerifyOptions& options);

@@ -458,8 +458,13 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     result.unminimized = result.lfr;
     const Reference reference = modelReference(model);
     double seconds = secondsSoFar + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify);
+    // Before a minimization the LFR is checked by lfrc's own solve only: the LFR handed on is the
+    // minimized one, checked whole (a user's dense solve of an order-400 LFR was a third of a row).
+    const bool minimizing = how.kind != Minimization::Kind::None;
+    result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify,
+                                     minimizing ? DenseCheck::Skipped : DenseCheck::Checked);
     result.check = result.unminimizedCheck;
+    bool minimizedKept = false;
     // A realization that failed its check is not minimized; a minimization that loses accuracy is undone.
     // (An exact LFR is judged by its proof: its reduction goes on whatever the double check said.)
     if (how.kind != Minimization::Kind::None && (result.unminimizedCheck.passed || result.exact)) {
@@ -503,6 +508,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
         if (minimizedCheck.passed) {
             result.lfr = minimized;
             result.check = minimizedCheck;
+            minimizedKept = true;
             if (minimizedExact) result.exact = std::move(minimizedExact);
         } else {
             result.minimizationNote = std::string(impossible.empty() ? "the minimization lost accuracy ("
@@ -510,6 +516,11 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
                                       minimizedCheck.failure + "): the LFR before minimization is kept";
             if (result.exact) result.lfr = rounded(*result.exact);  // the printed LFR is the exact one's rounding
         }
+    }
+    if (minimizing && !minimizedKept) {
+        // The LFR before the minimization is the result after all: its check whole.
+        result.unminimizedCheck = verify(result.unminimized, model, reference, result.normalized, options.verify);
+        result.check = result.unminimizedCheck;
     }
     result.seconds = seconds;
     if (result.exact) {
