@@ -254,9 +254,9 @@ private:
         Eigen::MatrixXd select = Eigen::MatrixXd::Zero(count, k);
         for (unsigned a = 0; a < k; ++a) select(lines[a], a) = 1;
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
-        std::vector<Form> q{
-            Form::combine(Form::Kind::Product, Form::ofConstant(select), Form::scalarIdentity(variableForm(v), k),
-                                                Form::ofConstant(select.transpose()))};
+        std::vector<Form> q{Form::combine(Form::Kind::Product, Form::ofConstant(select),
+                                          Form::scalarIdentity(variableForm(v), k),
+                                          Form::ofConstant(select.transpose()))};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
         Form Q = sumOf(std::move(q));
         return byRows ? Form::combine(Form::Kind::Product, std::move(Q), std::move(h))
@@ -592,9 +592,8 @@ private:
         for (unsigned a = 0; a < k; ++a) select(best.lines[a], a) = 1;
         Eigen::MatrixXd rest = Eigen::MatrixXd::Identity(count, count) - select * select.transpose();
         Form factor = decompose(matrix{{pow(best.factor.base, best.factor.power)}});
-        std::vector<Form> q{Form::combine(
-            Form::Kind::Product,
-            Form::ofConstant(select), Form::scalarIdentity(factor, k), Form::ofConstant(select.transpose()))};
+        std::vector<Form> q{Form::combine(Form::Kind::Product, Form::ofConstant(select),
+                                          Form::scalarIdentity(factor, k), Form::ofConstant(select.transpose()))};
         if (!rest.isZero()) q.insert(q.begin(), Form::ofConstant(rest));
         Form Q = q.size() == 1 ? std::move(q[0]) : Form::combine(Form::Kind::Sum, std::move(q));
         return best.rows ? Form::combine(Form::Kind::Product, std::move(Q), decompose(h))
@@ -625,8 +624,8 @@ private:
                 Eigen::MatrixXd left = Eigen::MatrixXd::Zero(g.rows(), 1), right = Eigen::MatrixXd::Zero(1, g.cols());
                 left(i, 0) = 1;
                 right(0, j) = 1;
-                parts.push_back(
-                    Form::combine(Form::Kind::Product, Form::ofConstant(left), std::move(product), Form::ofConstant(right)));
+                parts.push_back(Form::combine(Form::Kind::Product, Form::ofConstant(left), std::move(product),
+                                              Form::ofConstant(right)));
                 rest(i, j) = 0;
             }
         if (parts.empty()) return std::nullopt;
@@ -767,8 +766,8 @@ Form rationalDecomposition(const matrix& m, const std::vector<symbol>& parameter
     // Step 3: the smaller of the two fractions, beside the Laurent part.
     Form right = fractionForm(split, true, parameters, decomposeLaurent);
     Form left = fractionForm(split, false, parameters, decomposeLaurent);
-    Form rational = totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? std::move(left)
-                                                                                                : std::move(right);
+    Form rational =
+        totalWrittenOrder(left, parameters) < totalWrittenOrder(right, parameters) ? std::move(left) : std::move(right);
     if (split.laurent.isZero()) return rational;
     return Form::combine(Form::Kind::Sum, std::move(laurentPart), std::move(rational));
 }

@@ -373,8 +373,8 @@ Form decomposedSum(const TermMatrix& current, const std::vector<symbol>& paramet
     const TermMatrix A = selectTerms(current, primary, true), B = selectTerms(current, primary, false);
     if (A.isZero()) return leaf(current, parameters);
     if (!B.isZero())
-        return Form::combine(Form::Kind::Sum,
-                             cachedTerms(A, parameters, ties, within), cachedTerms(B, parameters, ties, within));
+        return Form::combine(Form::Kind::Sum, cachedTerms(A, parameters, ties, within),
+                             cachedTerms(B, parameters, ties, within));
     // The first line factorizes whole but its direction lost to the other: factor it now.
     const LineMetrics& first = list.front();
     std::vector<std::vector<int>> factors(first.row ? current.rows : current.cols,

@@ -111,7 +111,8 @@ reduce::Rewritten startingForm(const GiNaC::matrix& m, const reduce::PassOptions
                 (rows ? block(0, l) : block(l, 0)) = rows ? m(k, l) : m(l, k);
             parts.push_back(method.rewrite(block, own).form);
         }
-        out.form = reduce::Form::combine(rows ? reduce::Form::Kind::Rows : reduce::Form::Kind::Columns, std::move(parts));
+        out.form =
+            reduce::Form::combine(rows ? reduce::Form::Kind::Rows : reduce::Form::Kind::Columns, std::move(parts));
     } else {
         out = method.rewrite(m, own);
     }
