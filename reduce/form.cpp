@@ -66,6 +66,18 @@ Form Form::combine(Kind kind, std::vector<Form> parts) {
     return f;
 }
 
+bool operator==(const Form& a, const Form& b) {
+    if (a.kind != b.kind || a.size != b.size || a.parts != b.parts) return false;
+    if (a.entries.rows() != b.entries.rows() || a.entries.cols() != b.entries.cols()) return false;
+    for (unsigned k = 0; k < a.entries.nops(); ++k)
+        if (!a.entries.op(k).is_equal(b.entries.op(k))) return false;
+    const auto sameMatrix = [](const auto& x, const auto& y) {
+        return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
+    };
+    if (!sameMatrix(a.constant, b.constant) || a.exactConstant.has_value() != b.exactConstant.has_value()) return false;
+    return !a.exactConstant || sameMatrix(*a.exactConstant, *b.exactConstant);
+}
+
 Form Form::scalarIdentity(Form scalar, unsigned size) {
     Form f = combine(Kind::ScalarIdentity, std::move(scalar));
     f.size = size;

@@ -54,6 +54,11 @@ struct Form {
     static Form fraction(Kind kind, Form numeratorAndDenominator, unsigned size);
 };
 
+// The same form: kind, size, entries, constants and parts alike (a realization of either is the
+// same LFR).
+bool operator==(const Form& a, const Form& b);
+inline bool operator!=(const Form& a, const Form& b) { return !(a == b); }
+
 // L (c I_r) R for S = L R of rank r, with the scalar form c (Morton's step (3.11)); empty where S is
 // zero. The factorization is the SVD's with `tolerance`, or exact over Q where the tolerance is 0
 // (what --exact sets: nothing counts as zero but zero).

@@ -52,3 +52,42 @@ TEST_CASE("compare: the best row is the lowest of its own starts and the other s
     CHECK(searched.result->lfr.order() == 8);  // the paper's 8 {3, 4, 1}
     CHECK(ex3.rows[ex3.best].result->lfr.order() == 8);
 }
+
+TEST_CASE("compare: rows whose forms are equal (none and written of expanded entries) realize one LFR",
+          "[realize][compare]") {
+    RealizeOptions quick = compareDefaults();
+    quick.compare.quick = true;
+    quick.search.progress = false;
+    auto row = [](const Comparison& table, const char* method) -> const ComparisonRow& {
+        for (const auto& r : table.rows)
+            if (r.method == method) return r;
+        FAIL("no row " << method);
+        return table.rows.front();
+    };
+    auto formOf = [](const cas::Model& model, const char* method) {
+        reduce::PassOptions pass;
+        pass.parameters = model.symbols();
+        return findMethod(method).rewrite(model.structuredMatrix(), pass).form;
+    };
+    const cas::Model expanded = test::example("marcos_lht_ex1");  // written as expanded polynomials
+    REQUIRE(formOf(expanded, "none") == formOf(expanded, "written"));
+    REQUIRE(formOf(test::example("hecker_rcam_a29"), "none") != formOf(test::example("hecker_rcam_a29"), "written"));
+    for (unsigned workers : {1u, 2u}) {
+        INFO(workers << " workers");
+        quick.search.workers = workers;
+        const Comparison table = compareMethods(expanded, quick);
+        const auto &none = row(table, "none"), &written = row(table, "written");
+        REQUIRE(none.verified());
+        REQUIRE(written.verified());
+        CHECK(written.result->method == "written");
+        CHECK(written.result->methodNote == "the form of the none row: its LFR, realized once");
+        CHECK(written.result->lfr.M() == none.result->lfr.M());
+        CHECK(written.result->unminimized.order() == 15);
+        CHECK(none.result->methodNote.empty());
+    }
+    // a29 is written with factors: its written form is not the expanded one, and each row is its own.
+    const Comparison a29 = compareMethods(test::example("hecker_rcam_a29"), quick);
+    CHECK(row(a29, "written").result->methodNote.empty());
+    CHECK(row(a29, "written").result->unminimized.order() == 83);
+    CHECK(row(a29, "none").result->unminimized.order() == 69);
+}

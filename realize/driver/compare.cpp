@@ -59,6 +59,28 @@ ComparisonRow compareRow(const cas::Model& model, const Method& method, const Re
     return row;
 }
 
+// Rows of the methods whose pass only reads the entries (none, written) realize one LFR where their
+// forms are equal: for each row, the earlier row whose form it has (-1: its own). On the generic and
+// F-16 models both are the expanded entries, an order-1091 (765) realization, reduction and check.
+std::vector<long> sameFormRows(const cas::Model& model, const RealizeOptions& options, std::size_t routes) {
+    const auto& list = methods();
+    std::vector<long> same(list.size() * routes, -1);
+    if (routes != 1 || !model.hasMatrix() || model.hasSubstitutions()) return same;
+    std::vector<std::optional<reduce::Form>> forms(list.size());
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        if (!list[k].readsEntries) continue;
+        try {
+            const RealizeOptions o = rowOptions(list[k], options);
+            forms[k] = list[k].rewrite(methodMatrix(model, o), passOptions(model, o)).form;
+        } catch (const std::exception&) {
+            continue;  // its own row says why
+        }
+        for (std::size_t j = 0; j < k && same[k] < 0; ++j)
+            if (forms[j] && *forms[j] == *forms[k]) same[k] = static_cast<long>(j);
+    }
+    return same;
+}
+
 bool betterRow(const RealizeResult& a, const RealizeResult& b, const Objective& objective) {
     const double x = objective.score(a.lfr), y = objective.score(b.lfr);
     return x < y || (x == y && objective.score(a.unminimized) < objective.score(b.unminimized));
@@ -205,7 +227,11 @@ Comparison compareMethods(const cas::Model& model, const RealizeOptions& options
     inner.search.progress = false;
     const std::optional<long> floor = out.bound ? std::optional<long>(out.bound->lowerBound) : std::nullopt;
     const int workers = workerCount(options.search.workers);
-    const long tasks = static_cast<long>(out.rows.size());
+    const std::vector<long> sameForm = sameFormRows(compared, inner, routes);
+    std::vector<long> ownRows;  // the rows realized, in list order
+    for (long k = 0; k < static_cast<long>(out.rows.size()); ++k)
+        if (sameForm[k] < 0) ownRows.push_back(k);
+    const long tasks = static_cast<long>(ownRows.size());
     auto started = [&](long k) {
         running.push_back(labels[k]);
         showProgress();
@@ -230,18 +256,31 @@ Comparison compareMethods(const cas::Model& model, const RealizeOptions& options
         showProgress();
     };
     if (workers <= 1) {
-        for (long k = 0; k < tasks && !interrupt.requested(); ++k) {
-            started(k);
-            collect(k, runRow(k));
+        for (long t = 0; t < tasks && !interrupt.requested(); ++t) {
+            started(ownRows[t]);
+            collect(ownRows[t], runRow(ownRows[t]));
         }
     } else {
         // In reverse list order: the methods late in the list search (best's deep search last of all),
         // so the long rows start first and the short ones fill the other cores meanwhile.
-        auto row = [tasks](long t) { return tasks - 1 - t; };
+        auto row = [&](long t) { return ownRows[tasks - 1 - t]; };
         runForked(
             tasks, workers, [&](long t) { return runRow(row(t)); },
             [&](long t, std::optional<std::string> text) { collect(row(t), std::move(text)); },
             [&](long t) { started(row(t)); });
+    }
+    for (std::size_t k = 0; k < out.rows.size(); ++k) {
+        const long from = sameForm[k];
+        if (from < 0 || !done[from]) continue;
+        ComparisonRow& row = out.rows[k];
+        row.tryHard = false;  // a pass that only reads the entries has no search
+        row.failure = out.rows[from].failure;
+        row.result = out.rows[from].result;
+        if (row.result) {
+            row.result->method = row.method;
+            row.result->methodNote = "the form of the " + labels[from] + " row: its LFR, realized once";
+        }
+        done[k] = true;
     }
     for (std::size_t k = 0; k < out.rows.size(); ++k)
         if (!done[k]) out.rows[k].failure = "not run (interrupted)";

@@ -17,9 +17,9 @@ namespace lfrc::realize {
 const std::vector<Method>& methods() {
     static const std::vector<Method> list{
         {"none", "every entry expanded (a rational one as numerator over denominator): the order metric [Hecker, §3.2]",
-         0, true, reduce::none, nullptr, nullptr, true},
+         0, true, reduce::none, nullptr, nullptr, true, false, true},
         {"written", "the entries as written: sums in parallel, products in series, nothing expanded", 0, false,
-         reduce::written, nullptr, nullptr, true},
+         reduce::written, nullptr, nullptr, true, false, true},
         {"horner", "nested multivariate Horner forms [Hecker, §3.3.1], also of the rational factors",
          kTakesTryHard | kTakesOrder, true, reduce::horner, reduce::hornerSearch, nullptr, true},
         {"parfrac", "multivariate partial fractions [Hecker, §3.3.2]", kTakesTryHard | kTakesOrder, true,

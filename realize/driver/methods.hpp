@@ -41,6 +41,9 @@ struct Method {
     // Its starts are the other methods' forms and searches (best): compare's row of it takes the
     // lowest of its own further starts and the other rows.
     bool multiStart = false;
+    // Its pass only reads the entries as they stand (microseconds): compare computes its form before
+    // the rows, and a row whose form an earlier one's equals takes that row's result.
+    bool readsEntries = false;
     bool accepts(MethodOption option) const { return (takes & option) != 0; }
 };
 
