@@ -242,9 +242,10 @@ Comparison compareMethods(const cas::Model& model, const RealizeOptions& options
         const ComparisonRow row = compareRow(model, methodOf(k), inner, floor, out.rows[k].route);
         return outcomeText(row.failure, row.result);
     };
+    auto searches = [&](long k) { return !options.compare.quick && methodOf(k).accepts(kTakesTryHard); };
     auto collect = [&](long k, std::optional<std::string> text) {
         ComparisonRow& row = out.rows[k];
-        row.tryHard = !options.compare.quick && methodOf(k).accepts(kTakesTryHard);
+        row.tryHard = searches(k);
         if (text) readOutcome(*text, compared, row.failure, row.result);
         else if (interrupt.requested())
             row.failure = "interrupted (Ctrl-C): its worker did not stop within " +
@@ -273,7 +274,7 @@ Comparison compareMethods(const cas::Model& model, const RealizeOptions& options
         const long from = sameForm[k];
         if (from < 0 || !done[from]) continue;
         ComparisonRow& row = out.rows[k];
-        row.tryHard = false;  // a pass that only reads the entries has no search
+        row.tryHard = searches(static_cast<long>(k));
         row.failure = out.rows[from].failure;
         row.result = out.rows[from].result;
         if (row.result) {

@@ -467,7 +467,7 @@ void finishRealization(const cas::Model& model, const RealizeOptions& options, R
     bool minimizedKept = false;
     // A realization that failed its check is not minimized; a minimization that loses accuracy is undone.
     // (An exact LFR is judged by its proof: its reduction goes on whatever the double check said.)
-    if (how.kind != Minimization::Kind::None && (result.unminimizedCheck.passed || result.exact)) {
+    if (minimizing && (result.unminimizedCheck.passed || result.exact)) {
         const auto minimizeStart = std::chrono::steady_clock::now();
         Lfr minimized = result.lfr;
         std::optional<ExactLfr> minimizedExact;  // --exact: the n-D reduction in rationals

@@ -369,10 +369,13 @@ template <class S>
 BasicLfr<S> mergeBlocks(BasicLfr<S>&& a) {
     // Realizations, normalization and the n-D reduction hand on merged LFRs: at order 1000 a
     // permutation that moves nothing was a tenth of a realization (copies and page faults).
-    if (blocksOfLabels(coordinateLabels(a.blocks())) == a.blocks() &&
-        std::is_sorted(a.blocks().begin(), a.blocks().end(),
-                       [](const Block& x, const Block& y) { return BlockLabel(x) < BlockLabel(y); }))
-        return std::move(a);
+    // Merged: no empty block, and each block's label after the one before it.
+    const auto& blocks = a.blocks();
+    const bool merged = std::none_of(blocks.begin(), blocks.end(), [](const Block& b) { return b.size == 0; }) &&
+                        std::adjacent_find(blocks.begin(), blocks.end(), [](const Block& x, const Block& y) {
+                            return !(BlockLabel(x) < BlockLabel(y));
+                        }) == blocks.end();
+    if (merged) return std::move(a);
     return mergeBlocks(static_cast<const BasicLfr<S>&>(a));
 }
 
