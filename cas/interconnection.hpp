@@ -3,6 +3,7 @@
 // model holds (complex parameters, full blocks), connected by signal names as the Robust Control
 // Toolbox's connect does. cas/ reads and checks the file; realize/driver/interconnection builds it.
 #pragma once
+#include <complex>
 #include <optional>
 #include <string>
 #include <variant>
@@ -16,8 +17,9 @@ namespace lfrc::cas {
 // most `bound`, named to be a subsystem.
 struct UncertaintyDeclaration {
     std::string name;
-    std::string kind;  // "complex" or "full"
-    double nominal = 0, radius = 0;
+    std::string kind;                  // "complex" or "full"
+    std::complex<double> nominal = 0;  // a number, or [re, im] in the file
+    double radius = 0;
     long rows = 1, cols = 1;  // a full block's ("size": n, or [rows, cols])
     double bound = 1;
 };

@@ -821,6 +821,17 @@ double finiteNumber(const Json& j, const std::string& key, const std::string& wh
     return j[key].get<double>();
 }
 
+// A number, or [re, im] (as lfrc's reports write complex values).
+std::complex<double> finiteComplex(const Json& j, const std::string& key, const std::string& where) {
+    if (!j.contains(key) || !j[key].is_array()) return finiteNumber(j, key, where, std::nullopt);
+    const Json& pair = j[key];
+    const auto finite = [](const Json& x) { return x.is_number() && std::isfinite(x.get<double>()); };
+    if (pair.size() != 2 || !finite(pair[0]) || !finite(pair[1]))
+        throw InputError(where + ": '" + key + "' must be a finite number or [re, im] of them, not " +
+                         pair.dump().substr(0, 40));
+    return {pair[0].get<double>(), pair[1].get<double>()};
+}
+
 UncertaintyDeclaration readUncertainty(const Json& j) {
     if (!j.is_object()) throw InputError("an uncertainty must be an object, not " + j.dump().substr(0, 40));
     UncertaintyDeclaration u;
@@ -831,7 +842,7 @@ UncertaintyDeclaration readUncertainty(const Json& j) {
     checkKeys(j, kUncertaintyKeys, where);
     u.kind = j.contains("kind") && j["kind"].is_string() ? j["kind"].get<std::string>() : std::string();
     if (u.kind == "complex") {
-        u.nominal = finiteNumber(j, "nominal", where, std::nullopt);
+        u.nominal = finiteComplex(j, "nominal", where);
         u.radius = finiteNumber(j, "radius", where, std::nullopt);
         if (!(u.radius > 0)) throw InputError(where + ": 'radius' must be positive");
     } else if (u.kind == "full") {

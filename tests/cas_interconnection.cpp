@@ -47,6 +47,7 @@ TEST_CASE("the worked example reads as an interconnection; a model file stays a 
     CHECK(x.name == "uncertain_loop");
     REQUIRE(x.uncertainties.size() == 2);
     CHECK(x.uncertainties[0].kind == "complex");
+    CHECK(x.uncertainties[0].nominal == std::complex<double>(1, -0.1));  // [re, im]
     CHECK(x.uncertainties[1].rows == 2);
     CHECK(x.uncertainties[1].cols == 2);
     REQUIRE(x.subsystems.size() == 5);
@@ -77,6 +78,12 @@ TEST_CASE("broken interconnection files are refused where and why", "[cas][inter
                           "subsystems": [)" +
                        kPlant + "]" + tail),
                Catch::Contains("'radius' must be positive"));
+    for (const char* nominal : {"[1]", "[1, \"i\"]", "[1, 2, 3]", "\"1+2i\""}) {
+        INFO(nominal);
+        CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "complex", "radius": 1, "nominal": )" +
+                           std::string(nominal) + "}], \"subsystems\": [" + kPlant + "]" + tail),
+                   Catch::Contains("'nominal' must be a finite number"));
+    }
     CHECK_THAT(refusal(R"({"uncertainties": [{"name": "q", "kind": "full", "size": 0}], "subsystems": [)" + kPlant +
                        "]" + tail),
                Catch::Contains("'size' must be an integer"));

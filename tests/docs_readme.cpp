@@ -101,7 +101,11 @@ TEST_CASE("the README's model is a model, its interconnection the worked example
         CHECK(readme.subsystems[k].inputs == example.subsystems[k].inputs);
         CHECK(readme.subsystems[k].outputs == example.subsystems[k].outputs);
     }
-    CHECK(readme.uncertainties.size() == example.uncertainties.size());
+    REQUIRE(readme.uncertainties.size() == example.uncertainties.size());
+    for (std::size_t k = 0; k < readme.uncertainties.size(); ++k) {
+        CHECK(readme.uncertainties[k].nominal == example.uncertainties[k].nominal);
+        CHECK(readme.uncertainties[k].radius == example.uncertainties[k].radius);
+    }
 }
 
 TEST_CASE("the README's exit statuses are the program's", "[docs]") {

@@ -243,6 +243,37 @@ TEST_CASE("a complex parameter (ucomplex): its kind in Delta, blk, evaluation at
     CHECK_THROWS_AS(uncertainComplex("e", std::nan(""), 1.0), InputError);
 }
 
+TEST_CASE("a complex parameter with a complex nominal: M real, N centred for mussv", "[system]") {
+    const std::complex<double> c(2.0, 0.3);
+    const System d = uncertainComplex("d", c, 0.5);
+    CHECK(d.lfr.M().allFinite());  // real: the imaginary part is in the coordinate's centre
+    CHECK(d.parameters[0].complexNominal() == c);
+    CHECK(std::abs(d.parameters[0].nominalCoordinate() - std::complex<double>(0, 0.6)) < 1e-15);
+    // At its nominal (no value given) the system is c; d^2 / (1 + d) at a point of the disc.
+    CHECK(std::abs(evaluate(d, {})(0, 0) - c) < 1e-15);
+    const System f = minimal(feedback(d * d, gain(MatrixXd::Constant(1, 1, 1.0)) * inverse(d), -1));
+    const std::complex<double> at = c + std::polar(0.45, 2.0);
+    const std::complex<double> expected = at * at / (1.0 + at);
+    CHECK(std::abs(evaluate(f, {{"d", at}})(0, 0) - expected) < 1e-12);
+    // mussv's N: a disc about 0, |t| <= 1, t = (d - c) / radius; N is complex.
+    const MuProblem mu = muProblem(f);
+    CHECK(mu.N.imag().norm() > 0.1);
+    const Index n = mu.N.rows() - 1;
+    REQUIRE(mu.blk.rows() == 1);
+    CHECK(mu.blk(0, 0) == n);
+    const std::complex<double> t = (at - c) / 0.5;
+    const Eigen::MatrixXcd I = Eigen::MatrixXcd::Identity(n, n);
+    const std::complex<double> value =
+        (mu.N.bottomRightCorner(1, 1) +
+         mu.N.bottomLeftCorner(1, n) * t * (I - mu.N.topLeftCorner(n, n) * t).lu().solve(mu.N.topRightCorner(n, 1)))(0,
+                                                                                                                     0);
+    CHECK(std::abs(value - expected) < 1e-12);
+    // usubs at a real value; the same name with another nominal is another parameter.
+    CHECK(std::abs(evaluate(substitute(d, {{"d", 2.2}}), {})(0, 0) - 2.2) < 1e-15);
+    CHECK_THROWS_WITH(append(d, uncertainComplex("d", 2.0, 0.5)), Catch::Contains("about 2 + 0.3i"));
+    CHECK_THROWS_AS(uncertainComplex("e", {1.0, std::nan("")}, 1.0), InputError);
+}
+
 TEST_CASE("a full complex block (ultidyn): not reduced, blk [r r], evaluated with its matrix", "[system]") {
     const System D = uncertainFull("D", 2, 2, 0.5);
     CHECK(D.lfr.blocks()[0].kind == BlockKind::Full);

@@ -51,7 +51,7 @@ InterconnectionCheck checkInterconnection(const cas::Interconnection& x, const S
             if (q.kind == BlockKind::Full) full[q.name] = randomFullBlock(q.rows, q.cols, q.max, gen);
             else if (q.kind == BlockKind::Complex)
                 values[q.name] =
-                    q.nominal + std::polar((q.max - q.min) / 2 * std::sqrt(unit(gen)), 2 * M_PI * unit(gen));
+                    q.complexNominal() + std::polar(q.radius() * std::sqrt(unit(gen)), 2 * M_PI * unit(gen));
             else values[q.name] = q.min + (q.max - q.min) * unit(gen);
         }
         std::optional<std::complex<double>> s;

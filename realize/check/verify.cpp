@@ -159,11 +159,11 @@ SampleCheck checkAtSamples(const Lfr& lfr, const cas::Model& model, const Refere
         result.maxAbsoluteError = std::max(result.maxAbsoluteError, absolute);
         result.maxRelativeError = std::max(result.maxRelativeError, relative);
         if (result.denseSamples < denseSamples) {
-            const DenseSolve dense = evaluateByDenseSolve(
+            const DenseSolve solved = evaluateByDenseSolve(
                 lfr, [&](int p) { return point.lfrValues.at(p); }, point.inverseS);
             ++result.denseSamples;
-            result.worstCondition = std::max(result.worstCondition, dense.condition);
-            result.denseSolveError = std::max(result.denseSolveError, relativeError(point.model, dense.value));
+            result.worstCondition = std::max(result.worstCondition, solved.condition);
+            result.denseSolveError = std::max(result.denseSolveError, relativeError(point.model, solved.value));
         }
     }
     return check;

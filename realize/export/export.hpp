@@ -2,6 +2,7 @@
 // each parameter's range and normalization map, and points of the accuracy check with the model's
 // values there, so that the receiving side can check the LFR itself.
 #pragma once
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,12 +20,15 @@ namespace lfrc::realize {
 struct ExportedParameter {
     std::string name;
     double min, max, nominal;
-    NormalizationMap map;  // delta = (gamma + alpha t)/(1 + beta t) [Hecker, (2.31)]
+    NormalizationMap map;    // delta = (gamma + alpha t)/(1 + beta t) [Hecker, (2.31)]
+    double nominalImag = 0;  // a complex parameter's nominal's imaginary part (its map stays real)
+
+    std::complex<double> complexNominal() const { return {nominal, nominalImag}; }
 };
 // A system's parameter as the exports write it beside its blocks (the identity map where it is not
 // normalized): the model's and the system's exports share their writers of blocks.
 inline ExportedParameter exportedParameter(const UncertainParameter& p) {
-    return {p.name, p.min, p.max, p.nominal, p.normalization.value_or(NormalizationMap{0, 1, 0})};
+    return {p.name, p.min, p.max, p.nominal, p.normalization.value_or(NormalizationMap{0, 1, 0}), p.nominalImag};
 }
 
 struct ExportedLfr {

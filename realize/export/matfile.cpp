@@ -75,13 +75,14 @@ std::vector<Variable> partitionVariables(const Lfr& lfr) {
 
 // blocks: name, kind, size, parameter (its index, 0 for the fixed blocks), a parameter block's range
 // and map (NaN for the fixed blocks); the same for the LFRs of models and of systems.
-double rangeField(const ExportedParameter& p, const std::string& f) {
-    return f == "min"       ? p.min
-           : f == "max"     ? p.max
-           : f == "nominal" ? p.nominal
-           : f == "gamma"   ? p.map.gamma
-           : f == "alpha"   ? p.map.alpha
-                            : p.map.beta;
+Variable rangeField(const ExportedParameter& p, const std::string& f) {
+    if (f == "nominal" && p.nominalImag != 0) return complexArray(nullptr, {1, 1}, {p.nominal}, {p.nominalImag});
+    return scalar(nullptr, f == "min"       ? p.min
+                           : f == "max"     ? p.max
+                           : f == "nominal" ? p.nominal
+                           : f == "gamma"   ? p.map.gamma
+                           : f == "alpha"   ? p.map.alpha
+                                            : p.map.beta);
 }
 Variable blocksVariable(const std::vector<Block>& blocks, const std::vector<std::string>& names,
                         const std::vector<ExportedParameter>& parameters) {
@@ -93,7 +94,7 @@ Variable blocksVariable(const std::vector<Block>& blocks, const std::vector<std:
                            if (f == "kind") return text(nullptr, kindInfo(b.kind).word);
                            if (f == "size") return scalar(nullptr, static_cast<double>(b.size));
                            if (f == "parameter") return scalar(nullptr, b.ofParameter() ? b.param + 1 : 0);
-                           return scalar(nullptr, b.ofParameter() ? rangeField(parameters.at(b.param), f) : NAN);
+                           return b.ofParameter() ? rangeField(parameters.at(b.param), f) : scalar(nullptr, NAN);
                        });
 }
 
@@ -112,7 +113,7 @@ std::vector<Variable> matVariables(const ExportedLfr& e) {
     variables.push_back(structArray("parameters", {"name", "min", "max", "nominal", "gamma", "alpha", "beta"},
                                     e.parameters.size(), [&](const std::string& f, std::size_t i) {
                                         if (f == "name") return text(nullptr, e.parameters[i].name);
-                                        return scalar(nullptr, rangeField(e.parameters[i], f));
+                                        return rangeField(e.parameters[i], f);
                                     }));
     // The check's points: values (points x parameters), s (points x 1, complex), G (rows x cols x points).
     const std::size_t count = e.samples.size(), k = e.parameters.size();
@@ -216,7 +217,7 @@ std::vector<Variable> systemMatVariables(const std::string& name, const System& 
                                         if (f == "kind") return text(nullptr, kindInfo(parameters[i].kind).word);
                                         if (f == "size")
                                             return scalar(nullptr, static_cast<double>(parameters[i].size));
-                                        return scalar(nullptr, rangeField(exported[i], f));
+                                        return rangeField(exported[i], f);
                                     }));
     // The check's points, complex: values (points x parameters), each full block's matrices, s, G.
     const std::size_t count = check.points.size(), k = parameters.size();

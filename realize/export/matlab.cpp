@@ -24,6 +24,9 @@ std::string number(double x) {
     std::snprintf(buf, sizeof buf, "%.17g", x);
     return buf;
 }
+std::string number(std::complex<double> z) {
+    return z.imag() == 0 ? number(z.real()) : "complex(" + number(z.real()) + ", " + number(z.imag()) + ")";
+}
 
 // A matrix literal, a row per line; zeros(r, c) when it is empty.
 template <class Matrix>
@@ -83,7 +86,7 @@ std::string blocksStruct(const std::vector<Block>& blocks, const std::function<s
        << cellOf(blocks, [](const Block& b) { return std::to_string(b.ofParameter() ? b.param + 1 : 0); })
        << ", ...\n    'min', " << field([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
        << field([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
-       << field([](const ExportedParameter& p) { return p.nominal; }) << ", 'gamma', "
+       << field([](const ExportedParameter& p) { return p.complexNominal(); }) << ", 'gamma', "
        << field([](const ExportedParameter& p) { return p.map.gamma; }) << ", ...\n    'alpha', "
        << field([](const ExportedParameter& p) { return p.map.alpha; }) << ", 'beta', "
        << field([](const ExportedParameter& p) { return p.map.beta; }) << ");\n";
@@ -224,7 +227,7 @@ std::string matlabFunction(const ExportedLfr& e, const std::string& functionName
        << cellOf(e.parameters, [](const ExportedParameter& p) { return matlabString(p.name); }) << ", ...\n    'min', "
        << field([](const ExportedParameter& p) { return p.min; }) << ", 'max', "
        << field([](const ExportedParameter& p) { return p.max; }) << ", ...\n    'nominal', "
-       << field([](const ExportedParameter& p) { return p.nominal; }) << ", 'gamma', "
+       << field([](const ExportedParameter& p) { return p.complexNominal(); }) << ", 'gamma', "
        << field([](const ExportedParameter& p) { return p.map.gamma; }) << ", ...\n    'alpha', "
        << field([](const ExportedParameter& p) { return p.map.alpha; }) << ", 'beta', "
        << field([](const ExportedParameter& p) { return p.map.beta; }) << ");\n";
@@ -358,6 +361,40 @@ function G = lfrc_system_fu(sys, p, s, full)
     end
     G = sys.D + sys.C * Delta * ((eye(sys.n) - sys.A * Delta) \ sys.B);
 end
+
+function N = lfrc_system_mussv(sys, s)
+    % The fixed blocks closed at their values and each complex block shifted by its nominal coordinate
+    % d0 ([Hecker, Lemma 2.8]): with X = (I - A D0)^-1, Fu(M, D0 + Delta) = Fu(N, Delta).
+    if ~sys.normalized
+        error('lfrc:normalized', 'N is for mu analysis of a normalized system: realize it with --normalize');
+    end
+    if sys.dynamic && (nargin < 2 || isempty(s))
+        error('lfrc:s', 'this system has an integrator block: N(s)');
+    end
+    d0 = zeros(sys.n, 1);
+    keep = true(sys.n, 1);
+    at = 0;
+    for k = 1:numel(sys.blocks)
+        b = sys.blocks(k);
+        in = at+1:at+b.size;
+        switch b.kind
+            case 'integrator'
+                d0(in) = 1 / s;
+                keep(in) = false;
+            case 'constant'
+                d0(in) = 1;
+                keep(in) = false;
+            case 'complex'
+                d0(in) = (b.nominal - b.gamma) / (b.alpha - b.beta * b.nominal);
+        end
+        at = at + b.size;
+    end
+    X = (eye(sys.n) - sys.A * diag(d0)) \ [sys.A, sys.B];
+    XA = X(:, 1:sys.n);
+    XB = X(:, sys.n+1:end);
+    CD = sys.C * diag(d0);
+    N = [XA(keep, keep), XB(keep, :); sys.C(:, keep) + CD * XA(:, keep), sys.D + CD * XB];
+end
 )";
 }  // namespace
 
@@ -377,9 +414,15 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << "%   Fu(p, s, full): G at physical values p (a struct by name, complex for a complex parameter),\n"
        << "%     s for a dynamic system, full a struct of the full blocks' matrices (missing ones: nominal, 0)\n"
        << "%   blk: mussv's block structure ([-r 0] real, [r 0] complex, [r r] full)\n"
+       << "%   normalized: every parameter's blocks hold t, |t| <= 1 (N needs it)\n"
+       << "%   N(s): mussv's matrix, G = Fu(N, Delta) over the parameter blocks, |t| <= 1: 1/s closed at s, 1 at 1,\n"
+       << "%     a complex parameter's t centred at its nominal ((nominal - gamma)/alpha: not 0 where it is complex)\n"
        << "%   check: points of lfrc's check (values, full, s, G: the connected models' values there)\n"
        << "%   uss (with the Robust Control Toolbox): lft(Delta, M) of ureal, ucomplex and ultidyn objects\n";
-    os << matrixFields(lfr) << "result.dynamic = " << (system.dynamic() ? "true" : "false") << ";\n";
+    const bool normalized = std::all_of(system.parameters.begin(), system.parameters.end(),
+                                        [](const UncertainParameter& p) { return p.normalization.has_value(); });
+    os << matrixFields(lfr) << "result.dynamic = " << (system.dynamic() ? "true" : "false")
+       << ";\nresult.normalized = " << (normalized ? "true" : "false") << ";\n";
     const auto& parameters = system.parameters;
     auto parameterField = [&](auto get) {
         return cellOf(parameters, [&](const UncertainParameter& p) { return number(get(p)); });
@@ -390,7 +433,7 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << ", ...\n    'size', " << parameterField([](const UncertainParameter& p) { return double(p.size); })
        << ", 'min', " << parameterField([](const UncertainParameter& p) { return p.min; }) << ", 'max', "
        << parameterField([](const UncertainParameter& p) { return p.max; }) << ", ...\n    'nominal', "
-       << parameterField([](const UncertainParameter& p) { return p.nominal; }) << ");\n";
+       << parameterField([](const UncertainParameter& p) { return p.complexNominal(); }) << ");\n";
     std::vector<ExportedParameter> exported;
     for (const auto& p : parameters) exported.push_back(exportedParameter(p));
     os << blocksStruct(
@@ -415,7 +458,8 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
            << (point.s ? complexLiteral(Eigen::MatrixXcd::Constant(1, 1, *point.s)) : std::string("[]")) << ", 'G', "
            << complexLiteral(point.expected) << ");\n";
     }
-    os << "result.Fu = @(varargin) lfrc_system_fu(result, varargin{:});\n";
+    os << "result.Fu = @(varargin) lfrc_system_fu(result, varargin{:});\n"
+       << "result.N = @(varargin) lfrc_system_mussv(result, varargin{:});\n";
     std::string objects;
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         const auto& p = parameters[i];
@@ -424,8 +468,8 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
             objects += "ultidyn(" + matlabString(p.name) + ", [" + std::to_string(p.rows) + " " +
                        std::to_string(p.cols) + "], 'Bound', " + number(p.max) + ");\n";
         else if (p.kind == BlockKind::Complex)
-            objects += "ucomplex(" + matlabString(p.name) + ", " + number(p.nominal) + ", 'Radius', " +
-                       number((p.max - p.min) / 2) + ");\n";
+            objects += "ucomplex(" + matlabString(p.name) + ", " + number(p.complexNominal()) + ", 'Radius', " +
+                       number(p.radius()) + ");\n";
         else
             objects += "ureal(" + matlabString(p.name) + ", " + number(p.nominal) + ", 'Range', [" + number(p.min) +
                        " " + number(p.max) + "]);\n";

@@ -464,6 +464,7 @@ Lfr rounded(const ExactLfr& a) { return Lfr(cas::toDouble(a.M()), a.blocks(), a.
 LFRC_LFR_ALGEBRA(double)
 LFRC_LFR_ALGEBRA(cas::Rational)
 template class BasicLfr<std::complex<double>>;
+template ComplexLfr mergeBlocks<std::complex<double>>(ComplexLfr&&);  // of realize/lfr/normalize's centred
 #undef LFRC_LFR_ALGEBRA
 
 namespace {

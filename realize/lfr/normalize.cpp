@@ -116,31 +116,50 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps) {
     return mergeBlocks(Lfr(std::move(M), keptBlocks, a.rows(), a.cols()));
 }
 
-ExactLfr normalize(const ExactLfr& a, const std::vector<ExactNormalizationMap>& maps) {
-    using cas::Rational;
-    using cas::RationalMatrix;
+namespace {
+// (2.32) dense, in exact or complex arithmetic (no sparse LU: exact LFRs and mu problems are small); a
+// singular S is a pole at the nominal point.
+template <class S>
+BasicLfr<S> normalizeDense(const BasicLfr<S>& a, const Diagonals<S>& d) {
+    using Matrix = typename BasicLfr<S>::Matrix;
     const Index n = a.n();
-    // (2.32) as in the double version, dense and exact: a singular S is a pole at the nominal point.
-    const Diagonals<Rational> d = diagonals(a, [&](int param) {
-        const ExactNormalizationMap& m = maps.at(static_cast<std::size_t>(param));
-        return std::array<Rational, 3>{cas::rationalOf(m.gamma), cas::rationalOf(m.alpha), cas::rationalOf(m.beta)};
-    });
     const auto& [aN, bN, cN, dN, kept, keptBlocks] = d;
-    const Eigen::PartialPivLU<RationalMatrix> S(RationalMatrix::Identity(n, n) - a.A() * dN.asDiagonal());
-    if (n > 0 && S.determinant() == 0)
+    const Eigen::PartialPivLU<Matrix> lu(Matrix::Identity(n, n) - a.A() * dN.asDiagonal());
+    bool singular = false;
+    if constexpr (std::is_same_v<S, cas::Rational>) singular = n > 0 && lu.determinant() == 0;
+    else singular = n > 0 && !(lu.rcond() > 1e-14);
+    if (singular)
         throw NumericalError("E - A Delta_nom is singular at the nominal point: the LFR cannot be normalized");
-    const RationalMatrix XA = n > 0 ? RationalMatrix(S.solve(RationalMatrix(a.A()))) : RationalMatrix(0, 0);
-    const RationalMatrix XB = n > 0 ? RationalMatrix(S.solve(RationalMatrix(a.B()))) : RationalMatrix(0, a.cols());
-    const RationalMatrix Abar = RationalMatrix(aN.asDiagonal()) + bN.asDiagonal() * XA * cN.asDiagonal();
-    const RationalMatrix Bbar = bN.asDiagonal() * XB;
-    const RationalMatrix Cbar = (a.C() * dN.asDiagonal() * XA + a.C()) * cN.asDiagonal();
+    const Matrix XA = n > 0 ? Matrix(lu.solve(Matrix(a.A()))) : Matrix(0, 0);
+    const Matrix XB = n > 0 ? Matrix(lu.solve(Matrix(a.B()))) : Matrix(0, a.cols());
+    const Matrix Abar = Matrix(aN.asDiagonal()) + bN.asDiagonal() * XA * cN.asDiagonal();
+    const Matrix Bbar = bN.asDiagonal() * XB;
+    const Matrix Cbar = (a.C() * dN.asDiagonal() * XA + a.C()) * cN.asDiagonal();
     const Index r = static_cast<Index>(kept.size());
-    RationalMatrix M(r + a.rows(), r + a.cols());
+    Matrix M(r + a.rows(), r + a.cols());
     M.topLeftCorner(r, r) = Abar(kept, kept);
     M.topRightCorner(r, a.cols()) = Bbar(kept, Eigen::all);
     M.bottomLeftCorner(a.rows(), r) = Cbar(Eigen::all, kept);
     M.bottomRightCorner(a.rows(), a.cols()) = a.D() + a.C() * dN.asDiagonal() * XB;
-    return mergeBlocks(ExactLfr(std::move(M), keptBlocks, a.rows(), a.cols()));
+    return mergeBlocks(BasicLfr<S>(std::move(M), keptBlocks, a.rows(), a.cols()));
+}
+}  // namespace
+
+ExactLfr normalize(const ExactLfr& a, const std::vector<ExactNormalizationMap>& maps) {
+    return normalizeDense(a, diagonals(a, [&](int param) {
+                              const ExactNormalizationMap& m = maps.at(static_cast<std::size_t>(param));
+                              return std::array<cas::Rational, 3>{cas::rationalOf(m.gamma), cas::rationalOf(m.alpha),
+                                                                  cas::rationalOf(m.beta)};
+                          }));
+}
+
+ComplexLfr centred(const ComplexLfr& a, const std::vector<std::complex<double>>& centres) {
+    using C = std::complex<double>;
+    for (const auto& b : a.blocks())
+        LFRC_ASSERT(b.scalar() || !b.ofParameter() || centres.at(b.param) == C(0), "a full block is centred at 0");
+    return normalizeDense(a, diagonals(a, [&](int param) {
+                              return std::array<C, 3>{centres.at(static_cast<std::size_t>(param)), C(1), C(0)};
+                          }));
 }
 
 matrix normalizeExpressions(const matrix& m, const cas::Model& model) {

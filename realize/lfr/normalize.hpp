@@ -46,6 +46,10 @@ Lfr normalize(const Lfr& a, const std::vector<NormalizationMap>& maps);
 // The same in exact arithmetic (--exact), with the maps of exactNormalizationMap.
 ExactLfr normalize(const ExactLfr& a, const std::vector<ExactNormalizationMap>& maps);
 
+// Each parameter p's coordinates shifted to delta = centres[p] + t (the map gamma = centres[p], alpha
+// 1, beta 0 in complex numbers): a complex parameter's disc centred at 0 for mu analysis.
+ComplexLfr centred(const ComplexLfr& a, const std::vector<std::complex<double>>& centres);
+
 // Normalizing first: every parameter p replaced by (gamma + alpha p)/(1 + beta p), exactly.
 GiNaC::matrix normalizeExpressions(const GiNaC::matrix& m, const cas::Model& model);
 

@@ -41,7 +41,7 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
         return std::abs(u - v) <= 1e-12 * std::max({1.0, std::abs(u), std::abs(v)});
     };
     return x.kind == y.kind && x.size == y.size && x.rows == y.rows && x.cols == y.cols && close(x.min, y.min) &&
-           close(x.max, y.max) && close(x.nominal, y.nominal) &&
+           close(x.max, y.max) && close(x.nominal, y.nominal) && close(x.nominalImag, y.nominalImag) &&
            x.normalization.has_value() == y.normalization.has_value();
 }
 
@@ -50,8 +50,8 @@ std::string rangeText(const UncertainParameter& p) {
         return "a full " + std::to_string(p.rows) + " x " + std::to_string(p.cols) + " block with norm at most " +
                cas::shortest(p.max);
     if (p.kind == BlockKind::Complex)
-        return "complex, in the disc of radius " + cas::shortest((p.max - p.min) / 2) + " about " +
-               cas::shortest(p.nominal);
+        return "complex, in the disc of radius " + cas::shortest(p.radius()) + " about " +
+               cas::shortest(p.complexNominal());
     return "[" + cas::shortest(p.min) + ", " + cas::shortest(p.max) + "] (nominal " + cas::shortest(p.nominal) +
            (p.normalization ? ", normalized" : "") + ")";
 }
@@ -96,7 +96,7 @@ std::string sizeText(const System& a) { return std::to_string(a.lfr.rows()) + " 
 // The LFR's value at each parameter's coordinate (t for a normalized one) of given physical values.
 ComplexParameterValue coordinates(const System& a, const ParameterValues& values) {
     std::vector<std::complex<double>> at;
-    for (const auto& p : a.parameters) at.emplace_back(p.nominal);
+    for (const auto& p : a.parameters) at.push_back(p.complexNominal());
     std::vector<std::string> names;
     for (const auto& p : a.parameters) names.push_back(p.name);
     for (const auto& [name, value] : values) {
@@ -107,8 +107,7 @@ ComplexParameterValue coordinates(const System& a, const ParameterValues& values
         if (a.parameters[k].kind == BlockKind::Full)
             throw InputError("'" + name + "' is a full block: its value is a matrix, not a number");
         if (value.imag() != 0 && a.parameters[k].kind != BlockKind::Complex)
-            throw InputError("'" + name + "' is a real parameter; its value " + cas::shortest(value.real()) + " + " +
-                             cas::shortest(value.imag()) + "i is not real");
+            throw InputError("'" + name + "' is a real parameter; its value " + cas::shortest(value) + " is not real");
         at[k] = value;
     }
     for (std::size_t k = 0; k < at.size(); ++k)
@@ -143,6 +142,10 @@ FullBlockValue fullBlockValues(const System& a, const FullBlockValues& values) {
 
 }  // namespace
 
+std::complex<double> UncertainParameter::nominalCoordinate() const {
+    return normalization ? normalization->inverse(complexNominal()) : complexNominal();
+}
+
 int System::parameterIndex(const std::string& name) const {
     for (std::size_t k = 0; k < parameters.size(); ++k)
         if (parameters[k].name == name) return static_cast<int>(k);
@@ -171,20 +174,22 @@ System gain(const MatrixXd& D, std::vector<std::string> inputs, std::vector<std:
             signalNames(std::move(outputs), "y", D.rows(), "output")};
 }
 
-System uncertainComplex(const std::string& name, double nominal, double radius, const std::string& input,
+System uncertainComplex(const std::string& name, std::complex<double> nominal, double radius, const std::string& input,
                         const std::string& output) {
     if (name.empty()) throw InputError("ucomplex: the parameter needs a name");
-    if (!std::isfinite(nominal)) throw InputError("ucomplex '" + name + "': the nominal value is not a finite number");
+    if (!std::isfinite(nominal.real()) || !std::isfinite(nominal.imag()))
+        throw InputError("ucomplex '" + name + "': the nominal value is not a finite number");
     if (!(radius > 0 && std::isfinite(radius)))
         throw InputError("ucomplex '" + name + "': the radius must be a positive number, not " + cas::shortest(radius));
-    // delta = nominal + radius t: [Hecker, Example 2.1]'s elementary LFR, scaled and shifted.
+    // delta = Re(nominal) + radius t': [Hecker, Example 2.1]'s elementary LFR, scaled and shifted, t' in
+    // the disc of radius 1 about i Im(nominal) / radius (its imaginary part in M would make M complex).
+    const double centre = nominal.real();
     MatrixXd M(2, 2);
-    M << 0, 1, radius, nominal;
-    return {
-        Lfr(std::move(M), {Block(BlockLabel::complex(0), 1)}, 1, 1),
-        {{name, nominal - radius, nominal + radius, nominal, NormalizationMap{nominal, radius, 0}, BlockKind::Complex}},
-        {input},
-        {output}};
+    M << 0, 1, radius, centre;
+    UncertainParameter p{
+        name, centre - radius, centre + radius, centre, NormalizationMap{centre, radius, 0}, BlockKind::Complex};
+    p.nominalImag = nominal.imag();
+    return {Lfr(std::move(M), {Block(BlockLabel::complex(0), 1)}, 1, 1), {p}, {input}, {output}};
 }
 
 System uncertainFull(const std::string& name, Index rows, Index cols, double bound, std::vector<std::string> inputs,
@@ -375,8 +380,14 @@ MuProblem muProblem(const System& a, std::optional<std::complex<double>> s) {
     const ComplexLfr closed = closeBlocks<std::complex<double>>(complex, [&](const BlockLabel& label) {
         return label.isIntegrator() ? std::optional<std::complex<double>>(inverseS) : std::nullopt;
     });
-    MuProblem out{closed.M(), mussvBlocks(closed.blocks()), {}};
-    for (const auto& b : closed.blocks()) out.blockNames.push_back(a.parameters.at(b.param).name);
+    // mussv's blocks are discs about 0: a complex nominal's coordinates shifted there.
+    std::vector<std::complex<double>> centres;
+    for (const auto& p : a.parameters)
+        centres.push_back(p.kind == BlockKind::Complex ? p.nominalCoordinate() : std::complex<double>(0));
+    const bool offCentre = std::any_of(centres.begin(), centres.end(), [](auto c) { return c != 0.0; });
+    const ComplexLfr mu = offCentre ? centred(closed, centres) : closed;
+    MuProblem out{mu.M(), mussvBlocks(mu.blocks()), {}};
+    for (const auto& b : mu.blocks()) out.blockNames.push_back(a.parameters.at(b.param).name);
     return out;
 }
 

@@ -19,9 +19,10 @@
 
 namespace lfrc::realize {
 
-// A real parameter in [min, max], a complex one in the disc of radius (max - min) / 2 about its (real)
-// nominal, or a full complex block of `size` with ||Delta|| <= max (min 0, nominal 0); its blocks are
-// of that kind.
+// A real parameter in [min, max], a complex one in the disc of radius (max - min) / 2 about its nominal
+// nominal + i nominalImag, or a full complex block of `size` with ||Delta|| <= max (min 0, nominal 0);
+// its blocks are of that kind. A complex parameter's map is real: its blocks hold t = (value - nominal)
+// / radius, whose disc is centred at i nominalImag / radius (M stays real; muProblem centres it).
 struct UncertainParameter {
     std::string name;
     double min = -1, max = 1, nominal = 0;
@@ -29,6 +30,14 @@ struct UncertainParameter {
     BlockKind kind = BlockKind::Real;
     Index size = 1;            // of each of a full parameter's blocks, max(rows, cols)
     Index rows = 1, cols = 1;  // a full block's Delta, embedded in the square block (the rest multiplies zeros of M)
+    double nominalImag = 0;    // a complex parameter's nominal's imaginary part
+
+    std::complex<double> complexNominal() const { return {nominal, nominalImag}; }
+    // A complex parameter's disc: its map's alpha (exact), else half its [min, max].
+    double radius() const { return normalization ? normalization->alpha : (max - min) / 2; }
+    // The parameter's coordinate (t where normalized, its value otherwise) at its nominal value: for a
+    // normalized one 0, but i nominalImag / radius for a complex nominal.
+    std::complex<double> nominalCoordinate() const;
 };
 
 struct System {
@@ -48,9 +57,10 @@ System systemOf(const cas::Model& model, const Lfr& lfr, bool normalized, std::v
 // A constant gain D (a controller, a sum junction [1 -1]), with its signals' names (default u*, y*).
 System gain(const MatrixXd& D, std::vector<std::string> inputs = {}, std::vector<std::string> outputs = {});
 // RCT's ucomplex: the complex parameter delta = nominal + radius t, |t| <= 1, as a 1 x 1 system
-// (normalized: its block holds t). The nominal is real (a complex one would need a complex M).
-System uncertainComplex(const std::string& name, double nominal, double radius, const std::string& input = "u1",
-                        const std::string& output = "y1");
+// (normalized). M is real: the block holds (delta - Re nominal) / radius, which is t + i Im(nominal) /
+// radius (muProblem and the exports' N shift it back to t).
+System uncertainComplex(const std::string& name, std::complex<double> nominal, double radius,
+                        const std::string& input = "u1", const std::string& output = "y1");
 // RCT's ultidyn: a full complex block Delta (rows x cols, unmodelled dynamics) with ||Delta|| <= bound,
 // as a rows x cols system (normalized: its block holds Delta / bound). A block that is not square is
 // embedded in a square one of max(rows, cols) (mussv's [k k]: mu is the same, the rows and columns
@@ -99,8 +109,10 @@ System substitute(const System& a, const std::map<std::string, double>& values);
 System minimal(const System& a, double tolerance = cas::kRankTolerance);
 
 // The hand-off to mu analysis (mussv's convention): N is M with the integrator block closed at 1/s
-// (for a dynamic system; s refused for a static one) and the constant block at 1, so that G = Fu(N,
-// Delta) over the parameter blocks alone, in their order; blk one row per block (mussvBlocks). The
+// (for a dynamic system; s refused for a static one) and the constant block at 1, and each complex
+// parameter's coordinates centred at its nominal [Hecker, Lemma 2.8] (N complex where a nominal is
+// not real), so that G = Fu(N, Delta) over the parameter blocks alone, |t| <= 1, in their order; blk
+// one row per block (mussvBlocks). The
 // system must be normalized (mu wants |t| <= 1; a constant block may not close without the
 // parameter blocks): InputError otherwise; NumericalError where I - A Delta is singular at that s.
 struct MuProblem {

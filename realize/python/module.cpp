@@ -183,10 +183,10 @@ py::list systemParameters(const realize::System& system) {
         d["name"] = p.name;
         d["min"] = p.min;
         d["max"] = p.max;
-        d["nominal"] = p.nominal;
+        d["nominal"] = p.nominalImag != 0 ? py::cast(p.complexNominal()) : py::cast(p.nominal);
         d["normalized"] = p.normalization.has_value();
         d["kind"] = kindInfo(p.kind).word;
-        if (p.kind == realize::BlockKind::Complex) d["radius"] = (p.max - p.min) / 2;
+        if (p.kind == realize::BlockKind::Complex) d["radius"] = p.radius();
         if (p.kind == realize::BlockKind::Full) d["size"] = py::make_tuple(p.rows, p.cols);
         out.append(d);
     }
@@ -582,12 +582,14 @@ PYBIND11_MODULE(lfrc, m) {
             "mussv",
             [](const realize::System& x, std::optional<std::complex<double>> s) {
                 const realize::MuProblem mu = realize::muProblem(x, s);
-                py::object N = x.dynamic() ? py::cast(mu.N) : py::cast(Eigen::MatrixXd(mu.N.real()));
+                const bool real = !x.dynamic() && mu.N.imag().isZero(0);
+                py::object N = real ? py::cast(Eigen::MatrixXd(mu.N.real())) : py::cast(mu.N);
                 return py::make_tuple(N, mu.blk, mu.blockNames);
             },
             py::arg("s") = py::none(),
-            "the hand-off to mu analysis: (N, blk, names): N is M with 1/s closed at s (dynamic systems) and the "
-            "constant block at 1, G = Fu(N, Delta) over the parameter blocks; blk mussv's rows ([-r 0] real "
+            "the hand-off to mu analysis: (N, blk, names): N is M with 1/s closed at s (dynamic systems), the "
+            "constant block at 1 and a complex nominal's coordinates centred, G = Fu(N, Delta) over the parameter "
+            "blocks, |t| <= 1 (N complex for a dynamic system or a complex nominal); blk mussv's rows ([-r 0] real "
             "repeated, [r 0] complex repeated, [r r] full); the system must be normalized")
         .def("minimal", &realize::minimal, py::arg("tolerance") = cas::kRankTolerance,
              "the n-D reduction of the LFR (after an interconnection)")
@@ -613,7 +615,8 @@ PYBIND11_MODULE(lfrc, m) {
         });
     m.def("ucomplex", &realize::uncertainComplex, py::arg("name"), py::arg("nominal"), py::arg("radius"),
           py::arg("input") = "u1", py::arg("output") = "y1",
-          "RCT's ucomplex: the complex parameter nominal + radius t, |t| <= 1, as a 1 x 1 system (normalized)");
+          "RCT's ucomplex: the complex parameter nominal + radius t, |t| <= 1, as a 1 x 1 system (normalized; the "
+          "nominal may be complex)");
     m.def(
         "ultidyn",
         [](const std::string& name, const py::object& size, double bound, std::vector<std::string> inputs,

@@ -35,10 +35,14 @@ Json blockJson(const std::string& name, const Block& b) {
 }
 // A parameter block's range, and its map where it is normalized: a file read back (eval --lfr, a
 // user's own Fu) is checked and evaluated by them.
-void addRange(Json& block, double min, double max, double nominal, const std::optional<NormalizationMap>& map) {
+Json complexJson(std::complex<double> z) { return Json{z.real(), z.imag()}; }
+
+// A complex nominal is [re, im], as the check's values are (and as a model file may give it).
+void addRange(Json& block, double min, double max, std::complex<double> nominal,
+              const std::optional<NormalizationMap>& map) {
     block["min"] = min;
     block["max"] = max;
-    block["nominal"] = nominal;
+    block["nominal"] = nominal.imag() == 0 ? Json(nominal.real()) : complexJson(nominal);
     if (map) {
         block["gamma"] = map->gamma;
         block["alpha"] = map->alpha;
@@ -724,8 +728,6 @@ std::string evaluationText(const cas::Model& model, const std::vector<long doubl
 }
 
 namespace {
-Json complexJson(std::complex<double> z) { return Json{z.real(), z.imag()}; }
-
 Json pointJson(const InterconnectionPoint& point) {
     Json values = Json::object(), full = Json::object();
     for (const auto& [name, value] : point.values) values[name] = complexJson(value);
@@ -747,7 +749,7 @@ Json interconnectionJson(const cas::Interconnection& x, const InterconnectionRes
         }
         const auto& p = system.parameters.at(b.param);
         Json block = blockJson(p.name, b);
-        addRange(block, p.min, p.max, p.nominal, p.normalization);
+        addRange(block, p.min, p.max, p.complexNominal(), p.normalization);
         blocks.push_back(block);
     }
     Json parts = Json::array();

@@ -2,7 +2,7 @@
 % every point of lfrc's check, Delta is built from the blocks (the real and complex parameters'
 % coordinates by their maps, each full block its matrix over its bound, 1/s, 1) and Fu(M, Delta) is
 % compared with the connection of the models' values written beside it; a .m function is evaluated by
-% its own Fu at its own check points.
+% its own Fu and by its mussv matrix N(s) at its own check points.
 %   octave --no-gui --quiet tests/octave/check_interconnection.m OUT.json OUT.mat OUT.m ...
 1;
 function z = matrix_of(rows, n, m)
@@ -72,6 +72,32 @@ function [worst, count, frequencies] = check_function(file)
         point = sys.check.points{p};
         G = sys.Fu(point.values, point.s, point.full);
         worst = max(worst, norm(G - point.G) / max(1, norm(point.G)));
+        % and mussv's N (of a normalized system): Fu(N, Delta) over the parameter blocks, a complex one's t
+        % centred at its nominal
+        if ~sys.normalized
+            continue
+        end
+        N = sys.N(point.s);
+        Delta = [];
+        for k = 1:numel(sys.blocks)
+            b = sys.blocks(k);
+            switch b.kind
+                case {'integrator', 'constant'}
+                    continue
+                case 'full'
+                    value = point.full.(b.name) / b.alpha;
+                case 'complex'
+                    t = @(p) (p - b.gamma) / (b.alpha - b.beta * p);
+                    value = (t(point.values.(b.name)) - t(b.nominal)) * eye(b.size);
+                otherwise
+                    p = point.values.(b.name);
+                    value = (p - b.gamma) / (b.alpha - b.beta * p) * eye(b.size);
+            end
+            Delta = blkdiag(Delta, value);
+        end
+        r = size(Delta, 1);
+        GN = N(r+1:end, r+1:end) + N(r+1:end, 1:r) * Delta * ((eye(r) - N(1:r, 1:r) * Delta) \ N(1:r, r+1:end));
+        worst = max(worst, norm(GN - point.G) / max(1, norm(point.G)));
         frequencies = frequencies + (~isempty(point.s) && real(point.s) == 0);
     end
 end
@@ -85,7 +111,7 @@ for f = 1:numel(files)
     [~, ~, extension] = fileparts(files{f});
     if strcmp(extension, '.m')
         [worst, count, frequencies] = check_function(files{f});
-        printf('%s: largest relative error %.2e at %d points (%d at s = j omega), by its Fu\n', files{f}, worst, ...
+        printf('%s: largest relative error %.2e at %d points (%d at s = j omega), by its Fu and its N\n', files{f}, worst, ...
                count, frequencies);
         if ~(worst < 1e-8) || count < 200 || frequencies < 20
             failed = failed + 1;

@@ -259,7 +259,8 @@ def systems(r, G, at):
     gain = lambda p, m: lfrc.gain(np.array([[entry() for _ in range(m)] for _ in range(p)]).reshape(p, m))
     shape = lambda p, m: r.choice([(p, m), (p, m), (m, p), (p + 1, m), (0, m)])
     if r.random() < 0.2:  # a complex parameter in the loop, at hostile values and ranges
-        d = lfrc.ucomplex(r.choice(["d", "d", "d", "m", ""]), r.choice([2.0, 2.0, 0.0, math.nan, -1e300]),
+        d = lfrc.ucomplex(r.choice(["d", "d", "d", "m", ""]),
+                          r.choice([2.0, 2.0, 2.0 + 0.3j, 0.0, math.nan, -1e300, complex(1, math.inf)]),
                           r.choice([0.5, 0.5, 0.5, 0.0, -1.0, math.inf, 1e-300]))
         G = lfrc.feedback(G, lfrc.series(lfrc.gain(np.ones((1, rows))), lfrc.series(d, lfrc.gain(np.ones((cols, 1))))))
         at = dict(at, d=r.choice([2.1 - 0.3j, math.nan * 1j, 1e300 + 1e300j, 0]))

@@ -139,6 +139,13 @@ class InterconnectionTest(unittest.TestCase):
         N, blk, names = system.mussv(s=1j)
         self.assertEqual(names, ["m", "c", "k", "d", "D"])
         np.testing.assert_array_equal(blk, [[-1, 0], [-1, 0], [-1, 0], [1, 0], [2, 2]])
+        # N is centred: the actuator's t = (d - nominal) / radius is 0 at its nominal (1 - 0.1i), so that at
+        # the nominal parameters, D = 0, Fu(N, 0) = N's D block is G there.
+        d = next(p for p in system.parameters if p["name"] == "d")
+        self.assertEqual(d["nominal"], 1 - 0.1j)
+        self.assertEqual(d["radius"], 0.2)
+        nominal = system.evaluate({}, s=1j, full={"D": np.zeros((2, 2))})
+        np.testing.assert_allclose(N[-1:, -1:], nominal, rtol=1e-12, atol=1e-14)
 
 
 if __name__ == "__main__":

@@ -98,6 +98,23 @@ class SystemTest(unittest.TestCase):
         with self.assertRaisesRegex(lfrc.InputError, "radius must be a positive number"):
             lfrc.ucomplex("e", 1.0, -1.0)
 
+    def test_complex_nominal_centred_for_mussv(self):
+        c = 2.0 + 0.3j
+        d = lfrc.ucomplex("d", nominal=c, radius=0.5)
+        self.assertEqual(d.parameters[0]["nominal"], c)
+        np.testing.assert_allclose(d.evaluate({}), [[c]], atol=1e-15)  # at its nominal
+        square = (d * d).minimal()
+        at = c + 0.4 * np.exp(2j)
+        self.assertAlmostEqual(square.evaluate({"d": at})[0, 0], at * at, places=12)
+        N, blk, names = square.mussv()
+        self.assertEqual(N.dtype, np.complex128)  # centred at a complex nominal: N complex
+        n = blk[0, 0]
+        Dt = (at - c) / 0.5 * np.eye(n)  # |t| <= 1 about 0
+        fu = N[n:, n:] + N[n:, :n] @ Dt @ np.linalg.solve(np.eye(n) - N[:n, :n] @ Dt, N[:n, n:])
+        self.assertAlmostEqual(fu[0, 0], at * at, places=12)
+        with self.assertRaisesRegex(lfrc.InputError, "about 2 \\+ 0.3i"):
+            d + lfrc.ucomplex("d", 2.0, 0.5)
+
     def test_full_block_in_the_loop_and_mussv(self):
         D = lfrc.ultidyn("D", size=2, bound=0.5)
         self.assertEqual(D.blocks, [{"name": "D", "kind": "full", "size": 2}])
