@@ -2,7 +2,8 @@
 % every point of lfrc's check, Delta is built from the blocks (the real and complex parameters'
 % coordinates by their maps, each full block its matrix over its bound, 1/s, 1) and Fu(M, Delta) is
 % compared with the connection of the models' values written beside it; a .m function is evaluated by
-% its own Fu and by its mussv matrix N(s) at its own check points.
+% its own Fu, by its mussv matrix N(s) (normalized) and by octave-control's lft of ss(Delta) and ss(M) at
+% its own check points.
 %   octave --no-gui --quiet tests/octave/check_interconnection.m OUT.json OUT.mat OUT.m ...
 1;
 function z = matrix_of(rows, n, m)
@@ -61,48 +62,97 @@ function [M, blocks, points] = read_mat(file)
     end
 end
 
-function [worst, count, frequencies] = check_function(file)
-    % the exported function: its own Fu at each of its check points, by name
-    [directory, name] = fileparts(file);
-    addpath(directory);
-    sys = feval(name);
-    worst = 0; frequencies = 0;
-    count = numel(sys.check.points);
-    for p = 1:count
-        point = sys.check.points{p};
-        G = sys.Fu(point.values, point.s, point.full);
-        worst = max(worst, norm(G - point.G) / max(1, norm(point.G)));
-        % and mussv's N (of a normalized system): Fu(N, Delta) over the parameter blocks, a complex one's t
-        % centred at its nominal
-        if ~sys.normalized
-            continue
-        end
-        N = sys.N(point.s);
-        Delta = [];
-        for k = 1:numel(sys.blocks)
-            b = sys.blocks(k);
-            switch b.kind
-                case {'integrator', 'constant'}
-                    continue
-                case 'full'
-                    value = point.full.(b.name) / b.alpha;
-                case 'complex'
-                    t = @(p) (p - b.gamma) / (b.alpha - b.beta * p);
-                    value = (t(point.values.(b.name)) - t(b.nominal)) * eye(b.size);
-                otherwise
-                    p = point.values.(b.name);
-                    value = (p - b.gamma) / (b.alpha - b.beta * p) * eye(b.size);
-            end
-            Delta = blkdiag(Delta, value);
-        end
-        r = size(Delta, 1);
-        GN = N(r+1:end, r+1:end) + N(r+1:end, 1:r) * Delta * ((eye(r) - N(1:r, 1:r) * Delta) \ N(1:r, r+1:end));
-        worst = max(worst, norm(GN - point.G) / max(1, norm(point.G)));
-        frequencies = frequencies + (~isempty(point.s) && real(point.s) == 0);
+function value = block_value(b, point, centred)
+    % a block's value at a check point: 1/s, 1, a full block's matrix over its bound, a parameter's t
+    % (a complex one's centred at its nominal where asked: mussv's coordinates)
+    r = b.size;
+    t = @(x) (x - b.gamma) / (b.alpha - b.beta * x);
+    switch b.kind
+        case 'integrator'
+            value = eye(r) / point.s;
+        case 'constant'
+            value = eye(r);
+        case 'full'
+            value = point.full.(b.name) / b.alpha;
+        case 'complex'
+            value = (t(point.values.(b.name)) - centred * t(b.nominal)) * eye(r);
+        otherwise
+            value = t(point.values.(b.name)) * eye(r);
     end
 end
 
+function [worst, count, frequencies, viaN, viaControl] = check_function(file, control)
+    % the exported function at each of its check points: its own Fu (by name), its mussv matrix N(s)
+    % (normalized systems), and with octave-control lft(ss(Delta), ss(M)) of its parts (1/s as ss(0, I, I, 0))
+    [directory, name] = fileparts(file);
+    addpath(directory);
+    sys = feval(name);
+    worst = 0; frequencies = 0; worstN = 0; worstControl = 0;
+    count = numel(sys.check.points);
+    relative = @(G, point) norm(G - point.G) / max(1, norm(point.G));
+    integrator = strcmp({sys.blocks.kind}, 'integrator');
+    for p = 1:count
+        point = sys.check.points{p};
+        worst = max(worst, relative(sys.Fu(point.values, point.s, point.full), point));
+        if sys.normalized
+            N = sys.N(point.s);
+            Delta = [];
+            for b = sys.blocks(~strcmp({sys.blocks.kind}, 'integrator') & ~strcmp({sys.blocks.kind}, 'constant'))
+                Delta = blkdiag(Delta, block_value(b, point, true));
+            end
+            r = size(Delta, 1);
+            GN = N(r+1:end, r+1:end) + N(r+1:end, 1:r) * Delta * ((eye(r) - N(1:r, 1:r) * Delta) \ N(1:r, r+1:end));
+            worstN = max(worstN, relative(GN, point));
+        end
+        if control
+            static = [];
+            for b = sys.blocks(~integrator)
+                static = blkdiag(static, block_value(b, point, false));
+            end
+            k = sum([sys.blocks(integrator).size]);
+            order = [];
+            at = 0;
+            for b = sys.blocks
+                order = [order, at + (1:b.size)];
+                at = at + b.size;
+            end
+            coordinates = mat2cell(order, 1, [sys.blocks.size]);
+            order = [coordinates{integrator}, coordinates{~integrator}];
+            if k > 0
+                Delta = append(ss(zeros(k), eye(k), eye(k), zeros(k)), ss(static));
+            else
+                Delta = ss(static);
+            end
+            [q, m] = size(sys.D);
+            closed = lft(Delta, ss(sys.M([order, sys.n + (1:q)], [order, sys.n + (1:m)])), sys.n, sys.n);
+            [a, bb, c, d] = ssdata(closed);
+            value = d;
+            if k > 0
+                value = c * ((point.s * eye(size(a, 1)) - a) \ bb) + d;
+            end
+            worstControl = max(worstControl, relative(value, point));
+        end
+        frequencies = frequencies + (~isempty(point.s) && real(point.s) == 0);
+    end
+    viaN = 'none (not normalized)';
+    if sys.normalized
+        viaN = sprintf('%.2e', worstN);
+    end
+    viaControl = 'none (no octave-control)';
+    if control
+        viaControl = sprintf('%.2e', worstControl);
+    end
+    worst = max([worst, worstN, worstControl]);
+end
+
 files = argv();
+control = false;
+try
+    pkg load control
+    control = true;
+catch
+    printf('octave-control is not installed: the lft/ss check is left out\n');
+end
 if isempty(files)
     error('usage: check_interconnection.m OUT.json|OUT.mat ...');
 end
@@ -110,9 +160,9 @@ failed = 0;
 for f = 1:numel(files)
     [~, ~, extension] = fileparts(files{f});
     if strcmp(extension, '.m')
-        [worst, count, frequencies] = check_function(files{f});
-        printf('%s: largest relative error %.2e at %d points (%d at s = j omega), by its Fu and its N\n', files{f}, worst, ...
-               count, frequencies);
+        [worst, count, frequencies, viaN, viaControl] = check_function(files{f}, control);
+        printf(['%s: largest relative error %.2e at %d points (%d at s = j omega), by its Fu; via N (mussv) %s, ' ...
+                'via lft/ss %s\n'], files{f}, worst, count, frequencies, viaN, viaControl);
         if ~(worst < 1e-8) || count < 200 || frequencies < 20
             failed = failed + 1;
         end
