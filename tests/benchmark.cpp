@@ -1,24 +1,29 @@
 // lfrc-bench: prints the time to read and realize each example model (not a unit test; the
 // targets of the issues are met here). Usage: lfrc-bench [EXAMPLES_DIR] [REPEATS], or
 // lfrc-bench --scaling for the synthetic families of tests/benchmark_scaling.cpp.
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interconnection.hpp"
 #include "lfrc/cas/model.hpp"
 #include "lfrc/cas/workers.hpp"
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/driver/compare.hpp"
+#include "lfrc/realize/driver/interconnection.hpp"
 #include "lfrc/realize/driver/linearize.hpp"
 #include "lfrc/realize/driver/methods.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
 #include "lfrc/realize/lfr/minimize.hpp"
 #include "lfrc/realize/lfr/normalize.hpp"
+#include "lfrc/realize/lfr/system.hpp"
 #include "tests/benchmark_scaling.hpp"
 
 using Clock = std::chrono::steady_clock;
@@ -45,11 +50,23 @@ std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const st
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+constexpr const char* kUsage = "usage: lfrc-bench [EXAMPLES_DIR [REPEATS]], or lfrc-bench --scaling";
+
+int run(int argc, char** argv) {
     lfrc::cas::tuneProgramForWorkers();  // as the program runs
+    if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+        std::printf("%s\n", kUsage);
+        return 0;
+    }
     if (argc > 1 && std::string(argv[1]) == "--scaling") return lfrc::bench::runScaling();
     std::string dir = argc > 1 ? argv[1] : LFRC_EXAMPLES;
-    int repeats = argc > 2 ? std::stoi(argv[2]) : 5;
+    int repeats = 5;
+    if (argc > 2) {
+        const std::string text = argv[2];
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), repeats);
+        if (error != std::errc() || end != text.data() + text.size() || repeats < 1 || repeats > 1000)
+            throw std::invalid_argument("REPEATS must be a whole number from 1 to 1000, not '" + text + "'");
+    }
     std::vector<std::string> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.path().extension() == ".json") files.push_back(entry.path().string());
@@ -458,5 +475,32 @@ int main(int argc, char** argv) {
         const long a29Bound = lfrc::realize::orderBound(model).lowerBound;
         std::printf("%-34s %6ld %12.4f\n", "bound a29 (modular)", a29Bound, seconds(t0));
     }
+
+    // The worked interconnection (issue 26): read, realized part by part, connected, reduced, checked
+    // at 200 points; normalized and mussv's N at s = j.
+    std::printf("\n%-34s %9s %6s %10s %10s %12s\n", "interconnection", "connected", "order", "error", "mu N",
+                "seconds");
+    for (bool normalize : {false, true}) {
+        const auto t0 = Clock::now();
+        const auto x = lfrc::cas::readInterconnectionFile(dir + "/systems/uncertain_loop.json");
+        lfrc::realize::RealizeOptions options;
+        options.normalize = normalize;
+        const auto r = lfrc::realize::realizeInterconnection(x, options);
+        const auto N =
+            normalize ? lfrc::realize::muProblem(r.system, std::complex<double>(0, 1)).N : Eigen::MatrixXcd();
+        const std::string mu = normalize ? std::to_string(N.rows()) + " x " + std::to_string(N.cols()) : "-";
+        std::printf("%-34s %9ld %6ld %10.1e %10s %12.4f\n", normalize ? "uncertain_loop --normalize" : "uncertain_loop",
+                    static_cast<long>(r.connectedOrder), static_cast<long>(r.system.order()), r.check.maxRelativeError,
+                    mu.c_str(), seconds(t0));
+    }
     return 0;
+}
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {  // a directory that is not there, a REPEATS that is not a number
+        std::fprintf(stderr, "lfrc-bench: %s\n%s\n", e.what(), kUsage);
+        return 2;
+    }
 }
