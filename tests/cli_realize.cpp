@@ -234,6 +234,8 @@ TEST_CASE("realize of an interconnection file: the connected system, its check, 
     CHECK_THAT(text.output,
                Catch::Contains("order     6  {m 1, c 1, k 1, d 1 (complex), D 2 (full)} + integrator block "
                                "1/s of size 2"));
+    CHECK_THAT(text.output, Catch::Contains("parameter d complex, in the disc of radius 0.2 about 1 - 0.1i"));
+    CHECK_THAT(text.output, Catch::Contains("parameter m [0.8, 1.2] (nominal 1, normalized)"));
     CHECK_THAT(text.output, Catch::Contains("check     200 points (100 at s = j omega)"));
     CHECK_THAT(text.output, Catch::Contains("verified"));
     const Run json = program("realize " + loop + " --json --no-timing");

@@ -45,17 +45,6 @@ bool sameParameter(const UncertainParameter& x, const UncertainParameter& y) {
            x.normalization.has_value() == y.normalization.has_value();
 }
 
-std::string rangeText(const UncertainParameter& p) {
-    if (p.kind == BlockKind::Full)
-        return "a full " + std::to_string(p.rows) + " x " + std::to_string(p.cols) + " block with norm at most " +
-               cas::shortest(p.max);
-    if (p.kind == BlockKind::Complex)
-        return "complex, in the disc of radius " + cas::shortest(p.radius()) + " about " +
-               cas::shortest(p.complexNominal());
-    return "[" + cas::shortest(p.min) + ", " + cas::shortest(p.max) + "] (nominal " + cas::shortest(p.nominal) +
-           (p.normalization ? ", normalized" : "") + ")";
-}
-
 // Two systems in one list of parameters, joined by name: a's list, then b's new names; b's LFR
 // renumbered into it.
 struct Joined {
@@ -144,6 +133,17 @@ FullBlockValue fullBlockValues(const System& a, const FullBlockValues& values) {
 
 std::complex<double> UncertainParameter::nominalCoordinate() const {
     return normalization ? normalization->inverse(complexNominal()) : complexNominal();
+}
+
+std::string rangeText(const UncertainParameter& p) {
+    if (p.kind == BlockKind::Full)
+        return "a full " + std::to_string(p.rows) + " x " + std::to_string(p.cols) + " block with norm at most " +
+               cas::shortest(p.max);
+    if (p.kind == BlockKind::Complex)
+        return "complex, in the disc of radius " + cas::shortest(p.radius()) + " about " +
+               cas::shortest(p.complexNominal());
+    return "[" + cas::shortest(p.min) + ", " + cas::shortest(p.max) + "] (nominal " + cas::shortest(p.nominal) +
+           (p.normalization ? ", normalized" : "") + ")";
 }
 
 int System::parameterIndex(const std::string& name) const {

@@ -40,6 +40,10 @@ struct UncertainParameter {
     std::complex<double> nominalCoordinate() const;
 };
 
+// "[0.8, 1.2] (nominal 1, normalized)", "complex, in the disc of radius 0.2 about 1 - 0.1i", "a full 2 x 2
+// block with norm at most 0.1": how messages and reports name a parameter's range.
+std::string rangeText(const UncertainParameter& p);
+
 struct System {
     Lfr lfr;                                     // block params index `parameters`
     std::vector<UncertainParameter> parameters;  // every parameter a block may refer to

@@ -563,21 +563,31 @@ PYBIND11_MODULE(lfrc, m) {
              "for a dynamic system at s, and with each full block (ultidyn) the matrix full[name] (missing: 0)")
         .def(
             "freqresp",
-            [](const realize::System& x, const std::vector<std::complex<double>>& s, const realize::ParameterValues& at,
+            [](const realize::System& x, const std::vector<std::complex<double>>& s,
+               const std::variant<realize::ParameterValues, std::vector<realize::ParameterValues>>& at,
                const realize::FullBlockValues& full) {
-                const auto response = realize::frequencyResponse(x, s, at, full);
-                py::array_t<std::complex<double>> out({static_cast<py::ssize_t>(response.size()),
-                                                       static_cast<py::ssize_t>(x.lfr.rows()),
+                // One point (a dict), or a list of them: a response per point, stacked.
+                const auto* points = std::get_if<std::vector<realize::ParameterValues>>(&at);
+                const std::vector<realize::ParameterValues> each =
+                    points ? *points : std::vector<realize::ParameterValues>{std::get<realize::ParameterValues>(at)};
+                const auto count = static_cast<py::ssize_t>(each.size()),
+                           frequencies = static_cast<py::ssize_t>(s.size());
+                py::array_t<std::complex<double>> out({count, frequencies, static_cast<py::ssize_t>(x.lfr.rows()),
                                                        static_cast<py::ssize_t>(x.lfr.cols())});
-                auto view = out.mutable_unchecked<3>();
-                for (std::size_t k = 0; k < response.size(); ++k)
-                    for (Eigen::Index i = 0; i < x.lfr.rows(); ++i)
-                        for (Eigen::Index j = 0; j < x.lfr.cols(); ++j)
-                            view(static_cast<py::ssize_t>(k), i, j) = response[k](i, j);
-                return out;
+                auto view = out.mutable_unchecked<4>();
+                for (py::ssize_t q = 0; q < count; ++q) {
+                    const auto response = realize::frequencyResponse(x, s, each[static_cast<std::size_t>(q)], full);
+                    for (py::ssize_t k = 0; k < frequencies; ++k)
+                        for (Eigen::Index i = 0; i < x.lfr.rows(); ++i)
+                            for (Eigen::Index j = 0; j < x.lfr.cols(); ++j)
+                                view(q, k, i, j) = response[static_cast<std::size_t>(k)](i, j);
+                }
+                if (points) return out;
+                return py::array_t<std::complex<double>>(out[py::int_(0)]);
             },
             py::arg("s"), py::arg("at") = realize::ParameterValues{}, py::arg("full") = realize::FullBlockValues{},
-            "G at each s (an array of len(s) x outputs x inputs), the parameters as in evaluate")
+            "G at each s (an array of len(s) x outputs x inputs), the parameters as in evaluate; with a list of "
+            "points `at`, one response per point (len(at) x len(s) x outputs x inputs)")
         .def(
             "mussv",
             [](const realize::System& x, std::optional<std::complex<double>> s) {
@@ -595,10 +605,18 @@ PYBIND11_MODULE(lfrc, m) {
              "the n-D reduction of the LFR (after an interconnection)")
         .def(
             "substitute",
-            [](const realize::System& x, const std::map<std::string, double>& values) {
-                return realize::substitute(x, values);
+            [](const realize::System& x, const std::map<std::string, std::complex<double>>& values) {
+                std::map<std::string, double> real;
+                for (const auto& [name, value] : values) {
+                    if (value.imag() != 0)  // its block closed at a complex t would make M complex
+                        throw InputError("usubs: '" + name + "' fixed at " + cas::shortest(value) +
+                                         ", not a real number: a system's M is real (evaluate the system there "
+                                         "instead)");
+                    real[name] = value.real();
+                }
+                return realize::substitute(x, real);
             },
-            py::arg("values"), "usubs: the named parameters fixed at physical values, their blocks closed")
+            py::arg("values"), "usubs: the named parameters fixed at physical (real) values, their blocks closed")
         .def("inverse", [](const realize::System& x) { return realize::inverse(x); })
         .def("__add__", [](const realize::System& a, const realize::System& b) { return a + b; })
         .def("__sub__", [](const realize::System& a, const realize::System& b) { return a - b; })

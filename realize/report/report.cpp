@@ -813,6 +813,7 @@ std::string interconnectionText(const cas::Interconnection& x, const Interconnec
         return out;
     };
     os << "inputs    " << list(system.inputs) << "; outputs " << list(system.outputs) << "\n";
+    for (const auto& p : system.parameters) os << "parameter " << p.name << " " << rangeText(p) << "\n";
     os << "check     " << r.check.samples << " points";
     if (r.check.frequencies > 0) os << " (" << r.check.frequencies << " at s = j omega)";
     os << " against the connected models: relative error " << cas::scientific(r.check.maxRelativeError) << "\n";

@@ -114,6 +114,10 @@ class SystemTest(unittest.TestCase):
         self.assertAlmostEqual(fu[0, 0], at * at, places=12)
         with self.assertRaisesRegex(lfrc.InputError, "about 2 \\+ 0.3i"):
             d + lfrc.ucomplex("d", 2.0, 0.5)
+        # usubs at a real value closes the block; at a complex one it is refused (M stays real)
+        self.assertAlmostEqual(d.substitute({"d": 2.2}).evaluate({})[0, 0], 2.2, places=14)
+        with self.assertRaisesRegex(lfrc.InputError, "not a real number"):
+            d.substitute({"d": 2 + 0.1j})
 
     def test_full_block_in_the_loop_and_mussv(self):
         D = lfrc.ultidyn("D", size=2, bound=0.5)
