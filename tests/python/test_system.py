@@ -53,6 +53,13 @@ class SystemTest(unittest.TestCase):
         response = loop.freqresp(s, POINT)
         self.assertEqual(response.shape, (20, 1, 1))
         np.testing.assert_allclose(response[:, 0, 0], plant(s, k=4.5), rtol=1e-12)
+        # over several parameter points at once: one response each
+        points = [POINT, dict(POINT, m=1.1), dict(POINT, c=0.15)]
+        grid = loop.freqresp(s, points)
+        self.assertEqual(grid.shape, (3, 20, 1, 1))
+        for q, point in enumerate(points):
+            np.testing.assert_allclose(grid[q], loop.freqresp(s, point), rtol=1e-14)
+        self.assertFalse(np.allclose(grid[0], grid[1]))
         # connect by names: r -> e = r - y -> controller -> u -> plant -> y
         junction = lfrc.gain([[1.0, -1.0]], inputs=["r", "y"], outputs=["e"])
         controller = lfrc.gain([[2.0]], inputs=["e"], outputs=["u"])
