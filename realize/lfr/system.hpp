@@ -19,10 +19,10 @@
 
 namespace lfrc::realize {
 
-// A real parameter in [min, max], a complex one in the disc of radius (max - min) / 2 about its nominal
-// nominal + i nominalImag, or a full complex block of `size` with ||Delta|| <= max (min 0, nominal 0);
-// its blocks are of that kind. A complex parameter's map is real: its blocks hold t = (value - nominal)
-// / radius, whose disc is centred at i nominalImag / radius (M stays real; muProblem centres it).
+// A real parameter in [min, max], a complex one in the disc of radius() about nominal + i nominalImag
+// ([min, max] its real diameter), or a full complex block of `size` with ||Delta|| <= max (min 0,
+// nominal 0); its blocks are of that kind. A complex parameter's map is real: its blocks hold
+// (value - nominal) / radius, a disc about i nominalImag / radius (M stays real; muProblem centres it).
 struct UncertainParameter {
     std::string name;
     double min = -1, max = 1, nominal = 0;

@@ -16,13 +16,8 @@ files = argv();
 if isempty(files)
     error('usage: check_export.m FILE.m ...');
 end
-control = false;
-try
-    pkg load control
-    control = true;
-catch
-    printf('octave-control is not installed: the lft/ss check is left out\n');
-end
+addpath(fileparts(mfilename('fullpath')));  % octave_control, figure_text
+control = octave_control();
 failed = 0;
 for f = 1:numel(files)
     [directory, name] = fileparts(files{f});
@@ -104,14 +99,8 @@ for f = 1:numel(files)
             worstControl = max(worstControl, norm(value - model) / max(1, norm(model)));
         end
     end
-    viaN = 'none (not normalized)';
-    if lfr.normalized
-        viaN = sprintf('%.2e', worstMu);
-    end
-    viaControl = 'none (no octave-control)';
-    if control
-        viaControl = sprintf('%.2e', worstControl);
-    end
+    viaN = figure_text(worstMu, lfr.normalized, 'not normalized');
+    viaControl = figure_text(worstControl, control, 'no octave-control');
     printf('%s: %d blocks, order %d, %d points, largest relative error %.2e, via N (mussv) %s, via lft/ss %s\n', ...
            files{f}, numel(lfr.blocks), sum([parameterBlocks.size]), size(lfr.check.values, 1), worst, viaN, viaControl);
     if ~(worst <= 1e-8 && worstMu <= 1e-8 && worstControl <= 1e-8)

@@ -134,25 +134,14 @@ function [worst, count, frequencies, viaN, viaControl] = check_function(file, co
         end
         frequencies = frequencies + (~isempty(point.s) && real(point.s) == 0);
     end
-    viaN = 'none (not normalized)';
-    if sys.normalized
-        viaN = sprintf('%.2e', worstN);
-    end
-    viaControl = 'none (no octave-control)';
-    if control
-        viaControl = sprintf('%.2e', worstControl);
-    end
+    viaN = figure_text(worstN, sys.normalized, 'not normalized');
+    viaControl = figure_text(worstControl, control, 'no octave-control');
     worst = max([worst, worstN, worstControl]);
 end
 
 files = argv();
-control = false;
-try
-    pkg load control
-    control = true;
-catch
-    printf('octave-control is not installed: the lft/ss check is left out\n');
-end
+addpath(fileparts(mfilename('fullpath')));  % octave_control, figure_text
+control = octave_control();
 if isempty(files)
     error('usage: check_interconnection.m OUT.json|OUT.mat ...');
 end
