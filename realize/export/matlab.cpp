@@ -414,7 +414,7 @@ std::string matlabSystemFunction(const std::string& name, const System& system, 
        << "%   Fu(p, s, full): G at physical values p (a struct by name, complex for a complex parameter),\n"
        << "%     s for a dynamic system, full a struct of the full blocks' matrices (missing ones: nominal, 0)\n"
        << "%   blk: mussv's block structure ([-r 0] real, [r 0] complex, [r r] full)\n"
-       << "%   normalized: every parameter's blocks hold t, |t| <= 1 (N needs it)\n"
+       << "%   normalized: every parameter's blocks hold its t by its map, a disc or [-1, 1] (N needs it)\n"
        << "%   N(s): mussv's matrix, G = Fu(N, Delta) over the parameter blocks, |t| <= 1: 1/s closed at s, 1 at 1,\n"
        << "%     a complex parameter's t centred at its nominal ((nominal - gamma)/alpha: not 0 where it is complex)\n"
        << "%   check: points of lfrc's check (values, full, s, G: the connected models' values there)\n"
