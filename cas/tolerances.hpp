@@ -18,4 +18,8 @@ constexpr int kVerifySamples = 200;
 // width, the map (2.31) degenerates (at the end it is constant: delta(t) = nominal for every t).
 constexpr double kNominalMargin = 1e-9;
 
+// Below this reciprocal condition number of I - A Delta a solve calls it singular: evaluate() (of the
+// equilibrated matrix) and the centring of a mu problem's complex parameters.
+constexpr double kSingularRcond = 1e-14;
+
 }  // namespace lfrc::cas

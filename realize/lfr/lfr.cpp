@@ -15,6 +15,7 @@
 #include <Eigen/Sparse>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/tolerances.hpp"
 
 namespace lfrc::realize {
 
@@ -467,11 +468,6 @@ template class BasicLfr<std::complex<double>>;
 template ComplexLfr mergeBlocks<std::complex<double>>(ComplexLfr&&);  // of realize/lfr/normalize's centred
 #undef LFRC_LFR_ALGEBRA
 
-namespace {
-// Below this reciprocal condition number (of the equilibrated I - A Delta) evaluate() calls the point singular.
-constexpr double kSingularRcond = 1e-14;
-}  // namespace
-
 bool worthSparse(const Eigen::Ref<const MatrixXd>& A) {
     return A.rows() > 64 && (A.array() != 0).count() < A.size() / 8;
 }
@@ -505,7 +501,7 @@ template <class Matrix>
 Matrix equilibratedSolve(const Matrix& S, const Matrix& B, Conditioning conditioning, const char* singular) {
     const Equilibrated<Matrix> E = equilibrate<Matrix>(S);
     Eigen::PartialPivLU<Matrix> lu(E.scaled);
-    if (conditioning == Conditioning::Checked && !(lu.rcond() > kSingularRcond)) throw NumericalError(singular);
+    if (conditioning == Conditioning::Checked && !(lu.rcond() > cas::kSingularRcond)) throw NumericalError(singular);
     using Scalar = typename Matrix::Scalar;
     return E.colScale.template cast<Scalar>().asDiagonal() *
            lu.solve(E.rowScale.template cast<Scalar>().asDiagonal() * B);

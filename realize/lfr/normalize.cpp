@@ -3,6 +3,7 @@
 #include <array>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/tolerances.hpp"
 
 namespace lfrc::realize {
 using namespace GiNaC;
@@ -127,7 +128,7 @@ BasicLfr<S> normalizeDense(const BasicLfr<S>& a, const Diagonals<S>& d) {
     const Eigen::PartialPivLU<Matrix> lu(Matrix::Identity(n, n) - a.A() * dN.asDiagonal());
     bool singular = false;
     if constexpr (std::is_same_v<S, cas::Rational>) singular = n > 0 && lu.determinant() == 0;
-    else singular = n > 0 && !(lu.rcond() > 1e-14);
+    else singular = n > 0 && !(lu.rcond() > cas::kSingularRcond);
     if (singular)
         throw NumericalError("E - A Delta_nom is singular at the nominal point: the LFR cannot be normalized");
     const Matrix XA = n > 0 ? Matrix(lu.solve(Matrix(a.A()))) : Matrix(0, 0);

@@ -110,13 +110,7 @@ function [worst, count, frequencies, viaN, viaControl] = check_function(file, co
                 static = blkdiag(static, block_value(b, point, false));
             end
             k = sum([sys.blocks(integrator).size]);
-            order = [];
-            at = 0;
-            for b = sys.blocks
-                order = [order, at + (1:b.size)];
-                at = at + b.size;
-            end
-            coordinates = mat2cell(order, 1, [sys.blocks.size]);
+            coordinates = mat2cell(1:sys.n, 1, [sys.blocks.size]);
             order = [coordinates{integrator}, coordinates{~integrator}];
             if k > 0
                 Delta = append(ss(zeros(k), eye(k), eye(k), zeros(k)), ss(static));
