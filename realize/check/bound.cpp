@@ -1,5 +1,6 @@
 #include "lfrc/realize/check/bound.hpp"
 
+#include <functional>
 #include <random>
 
 #include "lfrc/cas/error.hpp"
@@ -40,22 +41,27 @@ namespace {
 
 // Step 1: the one-parameter matrix G_i(x): the others fixed at random rational points of the box
 // (another point when one hits a pole), each entry as numerator and denominator, expanded.
+// `fixedAt` gives the matrix with the others fixed (a descriptor system's transfer at a frequency).
 struct OneParameter {
     std::vector<std::pair<ex, ex>> entries;  // row-major
+    unsigned rows = 0, cols = 0;
     long degreeSum = 0, degreeMax = 0;
 };
-OneParameter fixOthers(const matrix& G, const std::vector<cas::Parameter>& parameters, std::size_t i,
-                       std::mt19937_64& gen) {
+OneParameter fixOthers(const std::function<matrix(const exmap&)>& fixedAt,
+                       const std::vector<cas::Parameter>& parameters, std::size_t i, std::mt19937_64& gen) {
     const symbol& x = parameters[i].symbol;
     for (int attempt = 0;; ++attempt) {
         exmap fixed;
         for (std::size_t j = 0; j < parameters.size(); ++j)
             if (j != i) fixed[parameters[j].symbol] = randomRational(parameters[j], gen);
         try {
+            const matrix G = fixedAt(fixed);
             OneParameter out;
+            out.rows = G.rows();
+            out.cols = G.cols();
             for (unsigned r = 0; r < G.rows(); ++r)
                 for (unsigned c = 0; c < G.cols(); ++c) {
-                    const ex nd = G(r, c).subs(fixed).normal().numer_denom();
+                    const ex nd = G(r, c).normal().numer_denom();
                     out.entries.emplace_back(nd.op(0).expand(), nd.op(1).expand());
                     const long d = std::max(nd.op(0).degree(x), nd.op(1).degree(x));
                     out.degreeSum += d;
@@ -181,14 +187,35 @@ namespace {
 
 // A descriptor system at a fixed frequency: G(delta, s0) = C (s0 E - A)^-1 B + D. Its LFR is the
 // system's with the integrator block 1/s closed at 1/s0, parameter blocks unchanged, so each of its
-// one-parameter minimal orders bounds the system's block of that parameter too.
-matrix transferAt(const cas::DescriptorSystem& system, const numeric& s0) {
-    const matrix pencil = system.E.mul_scalar(s0).sub(system.A);
-    const matrix G = system.C.mul(pencil.inverse()).mul(system.B).add(system.D);
-    matrix out(G.rows(), G.cols());
-    for (unsigned i = 0; i < G.rows(); ++i)
-        for (unsigned j = 0; j < G.cols(); ++j) out(i, j) = G(i, j).normal();
-    return out;
+// one-parameter minimal orders bounds the system's block of that parameter too. The other
+// parameters are fixed first (`fixed`), so the solve is in one parameter: the transfer in all of
+// them at once grows exponentially with their number. The first regular s0 among 1/2 + k/7.
+matrix transferAt(const cas::DescriptorSystem& system, const exmap& fixed) {
+    const matrix E = ex_to<matrix>(system.E.subs(fixed)), A = ex_to<matrix>(system.A.subs(fixed));
+    const matrix B = ex_to<matrix>(system.B.subs(fixed)), C = ex_to<matrix>(system.C.subs(fixed));
+    const matrix D = ex_to<matrix>(system.D.subs(fixed));
+    for (int k = 0; k <= 20; ++k) {
+        const numeric s0 = numeric(1, 2) + numeric(k, 7);
+        const matrix pencil = E.mul_scalar(s0).sub(A);
+        try {
+            // (s0 E - A) X = B solved, not inverted: B has few columns.
+            matrix unknowns(B.rows(), B.cols());
+            for (unsigned i = 0; i < B.rows(); ++i)
+                for (unsigned j = 0; j < B.cols(); ++j) unknowns(i, j) = symbol();
+            const matrix X = pencil.solve(unknowns, B);
+            // A singular pencil leaves unknowns free in X (or throws, when inconsistent).
+            bool regular = true;
+            for (unsigned k = 0; k < unknowns.nops(); ++k) regular &= !X.has(unknowns.op(k));
+            if (!regular) continue;
+            const matrix G = C.mul(X).add(D);
+            matrix out(G.rows(), G.cols());
+            for (unsigned i = 0; i < G.rows(); ++i)
+                for (unsigned j = 0; j < G.cols(); ++j) out(i, j) = G(i, j).normal();
+            return out;
+        } catch (const std::runtime_error&) {  // singular at this s0
+        }
+    }
+    throw InputError("lower bound: s E - A is singular at every frequency tried");
 }
 
 }  // namespace
@@ -197,19 +224,11 @@ OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmet
     model.checkComplete();
     const auto& parameters = model.parameters();
     std::mt19937_64 gen(seed);
-    matrix G;
+    std::function<matrix(const exmap&)> fixedAt;
     if (model.hasMatrix()) {
-        G = model.matrix();
+        fixedAt = [G = model.matrix()](const exmap& fixed) { return ex_to<matrix>(G.subs(fixed)); };
     } else {
-        // A regular frequency among s0 = 1/2 + k/7 (a pencil singular for every s0 is not a system).
-        for (int k = 0;; ++k) {
-            try {
-                G = transferAt(*model.system(), numeric(1, 2) + numeric(k, 7));
-                break;
-            } catch (const std::runtime_error&) {
-                if (k > 20) throw InputError("lower bound: s E - A is singular at every frequency tried");
-            }
-        }
+        fixedAt = [&system = *model.system()](const exmap& fixed) { return transferAt(system, fixed); };
     }
     OrderBound bound;
     const cas::InterruptGuard interrupt;  // Ctrl-C: the parameters done so far still bound the order
@@ -219,26 +238,27 @@ OrderBound orderBound(const cas::Model& model, std::uint64_t seed, BoundArithmet
                          " parameters: the sum of those done is still a lower bound";
             break;
         }
-        const OneParameter g = fixOthers(G, parameters, i, gen);
+        const OneParameter g = fixOthers(fixedAt, parameters, i, gen);
+        const unsigned rows = g.rows, cols = g.cols;
         bound.simpleBlocks.push_back(g.degreeMax);
         bound.simpleBound += g.degreeMax;
         // Where the largest degree (a lower bound) meets the upper bound, that is the rank: no Hankel
         // matrix (x^1000 + 1: 14 s of modular ranks for the 1000 known at once).
-        if (mcMillanUpperBound(g, G.rows(), G.cols(), parameters[i].symbol) <= g.degreeMax) {
+        if (mcMillanUpperBound(g, rows, cols, parameters[i].symbol) <= g.degreeMax) {
             bound.blocks.push_back(g.degreeMax);
             bound.lowerBound += g.degreeMax;
             continue;
         }
         const numeric x0 = expansionPoint(g, parameters[i], gen);
-        const int N = static_cast<int>(hankelSize(g, G.rows(), G.cols(), parameters[i].symbol));
+        const int N = static_cast<int>(hankelSize(g, rows, cols, parameters[i].symbol));
         long rank = 0;
         if (g.degreeSum > 0 && arithmetic == BoundArithmetic::Rational) {
-            rank = rationalHankelRank(g, parameters[i].symbol, x0, G.rows(), G.cols(), N);
+            rank = rationalHankelRank(g, parameters[i].symbol, x0, rows, cols, N);
         } else if (g.degreeSum > 0) {
             int used = 0;
             for (int k = 0; used < kBoundPrimes && k < 20; ++k) {
                 const cas::PrimeField field(cas::largePrime(k));
-                if (auto r = modularHankelRank(g, parameters[i].symbol, x0, G.rows(), G.cols(), N, field)) {
+                if (auto r = modularHankelRank(g, parameters[i].symbol, x0, rows, cols, N, field)) {
                     rank = std::max(rank, *r);
                     ++used;
                 }
