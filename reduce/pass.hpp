@@ -37,6 +37,10 @@ struct PassOptions {
     // divides by a polynomial of its own (confrac's remainders) checks that it does not vanish either.
     // Empty (--allow-poles): not checked.
     std::optional<cas::Box> box;
+    // The model's lower bound of the order [Hecker, §3.6] where the caller can compute it (empty: none):
+    // a search the pass runs itself may stop at a form of that order. Called only by a search that
+    // needs it (one too large to score whole).
+    std::function<long()> lowerBound;
     // When a search the pass runs itself (vs_etd's splits, best's starts) stops with the best so far:
     // the command's deadline, shared by every search under it.
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
@@ -66,6 +70,7 @@ struct PassChoices {
     std::string split;  // variable splitting: the split used
     long splitsSearched = 0;
     unsigned long long splitsSkipped = 0;  // splits that differ only in variables that do not occur
+    std::string splitSearch;               // a split search that did not enumerate: how it searched
     std::vector<EntryOrdering> orderings;  // scalar passes under --tryhard
     Ordering parameterOrder;               // a method that orders the parameters of the whole matrix (nasa)
     std::string stopped;                   // a search that stopped early: "time limit" or "budget" (the best so far)

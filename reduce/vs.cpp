@@ -4,9 +4,13 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "lfrc/cas/error.hpp"
+#include "lfrc/cas/interrupt.hpp"
+#include "lfrc/reduce/etd.hpp"
 #include "lfrc/reduce/internal/terms.hpp"
 #include "lfrc/reduce/lht.hpp"
 #include "lfrc/reduce/vs.hpp"
@@ -181,14 +185,11 @@ SplitSet::SplitSet(std::size_t parameters, bool separateReciprocals, const std::
         }
     }
     const std::size_t variables = free_.size(), all = separateReciprocals ? 2 * parameters : parameters;
-    if (variables > kMaxSplitVariables)
-        throw OptionError("variable splitting over " + std::to_string(variables) + " variables would search 2^" +
-                          std::to_string(variables - 1) + " splits: give the split with {split} (at most " +
-                          std::to_string(kMaxSplitVariables) + " variables are searched)");
     // Mirror images give V U versus U^T V^T of the transpose: both orientations are tried anyway,
     // so the last variable stays on the v side (unless the factors' decomposition is not symmetric).
+    // Beyond kMaxSplitVariables the count saturates: such a set is searched (guidedSplit), never enumerated.
     const std::size_t fixed = withMirrors ? 0 : 1;
-    count_ = variables == 0 ? 1 : 1ULL << (variables - fixed);
+    count_ = variables == 0 ? 1 : variables - fixed >= 63 ? ~0ULL : 1ULL << (variables - fixed);
     unpruned_ = all == 0 ? 1 : all - fixed >= 63 ? ~0ULL : 1ULL << (all - fixed);
     if (chains) addChains(occurs);
 }
@@ -226,6 +227,13 @@ Split SplitSet::operator[](unsigned long long k) const {
     return s;
 }
 
+Split SplitSet::ofSides(const std::vector<bool>& sides) const {
+    Split s{std::vector<unsigned>(2 * parameters_, 0)};
+    for (std::size_t b = 0; b < free_.size(); ++b)
+        for (std::size_t v : free_[b]) s.factor[v] = sides.at(b);
+    return s;
+}
+
 std::vector<bool> occurringVariables(const matrix& m, const std::vector<symbol>& parameters) {
     std::vector<bool> out(2 * parameters.size(), false);
     for (unsigned k = 0; k < m.nops(); ++k) {
@@ -237,6 +245,101 @@ std::vector<bool> occurringVariables(const matrix& m, const std::vector<symbol>&
         } else {
             for (std::size_t p = 0; p < parameters.size(); ++p)
                 if (m.op(k).has(parameters[p])) out[2 * p] = true;
+        }
+    }
+    return out;
+}
+
+Eigen::MatrixXd coOccurrence(const matrix& m, const std::vector<symbol>& parameters, const SplitSet& set) {
+    const auto& groups = set.groups();
+    std::vector<int> groupOf(2 * parameters.size(), -1);
+    for (std::size_t g = 0; g < groups.size(); ++g)
+        for (std::size_t v : groups[g]) groupOf[v] = static_cast<int>(g);
+    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(groups.size(), groups.size());
+    auto addTerms = [&](const ex& polynomial) {
+        for (const auto& t : cas::laurentTerms(polynomial, parameters)) {
+            std::vector<int> met;
+            for (std::size_t p = 0; p < parameters.size(); ++p)
+                if (t.exponents[p] != 0)
+                    if (const int g = groupOf[2 * p + (t.exponents[p] < 0)]; g >= 0) met.push_back(g);
+            for (std::size_t a = 0; a < met.size(); ++a)
+                for (std::size_t b = a + 1; b < met.size(); ++b)
+                    if (met[a] != met[b]) {
+                        w(met[a], met[b]) += 1;
+                        w(met[b], met[a]) += 1;
+                    }
+        }
+    };
+    for (unsigned k = 0; k < m.nops(); ++k) {
+        const cas::Fraction f = cas::laurentOrFraction(m.op(k), parameters);
+        addTerms(f.numerator);
+        if (f.denominator != 1) addTerms(f.denominator);
+    }
+    return w;
+}
+
+std::vector<bool> maximumCut(const Eigen::MatrixXd& weights) {
+    const Eigen::Index n = weights.rows();
+    std::vector<bool> sides(n, false);
+    if (n < 2 || weights.isZero()) return sides;
+    const Eigen::MatrixXd laplacian = Eigen::MatrixXd(weights.rowwise().sum().asDiagonal()) - weights;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(laplacian);
+    const Eigen::VectorXd x = eigen.eigenvectors().col(n - 1);  // eigenvalues ascending
+    for (Eigen::Index g = 0; g < n; ++g) sides[g] = (x(g) < 0) != (x(0) < 0);
+    // Single moves: group g's gain is what it meets on its own side less what it meets across.
+    for (Eigen::Index moves = 0; moves < n * n; ++moves) {
+        Eigen::Index best = -1;
+        double bestGain = 1e-12;
+        for (Eigen::Index g = 1; g < n; ++g) {
+            double gain = 0;
+            for (Eigen::Index h = 0; h < n; ++h)
+                if (h != g) gain += sides[h] == sides[g] ? weights(g, h) : -weights(g, h);
+            if (gain > bestGain) bestGain = gain, best = g;
+        }
+        if (best < 0) break;
+        sides[best] = !sides[best];
+    }
+    return sides;
+}
+
+GuidedSplit guidedSplit(const SplitSet& set, const Eigen::MatrixXd& weights,
+                        const std::function<long(const std::vector<bool>&)>& score, long floor,
+                        std::chrono::steady_clock::time_point deadline) {
+    GuidedSplit out;
+    std::set<std::vector<bool>> seen;
+    // Scores `sides` once; true when it is the best so far (strictly lower: ties go to the earlier).
+    auto tryIt = [&](const std::vector<bool>& sides) {
+        if (!seen.insert(sides).second) return false;
+        const long s = score(sides);
+        ++out.scored;
+        if (s < 0 || (out.score >= 0 && s >= out.score)) return false;
+        out.sides = sides;
+        out.score = s;
+        out.atFloor = floor >= 0 && s <= floor;
+        return true;
+    };
+    auto stop = [&] {
+        if (out.atFloor) return true;
+        out.cut = out.scored > 0 && (std::chrono::steady_clock::now() > deadline || cas::InterruptGuard::requested());
+        return out.cut;
+    };
+    const std::size_t n = set.groups().size();
+    tryIt(std::vector<bool>(n, false));
+    if (!stop()) tryIt(maximumCut(weights));
+    // Single moves with "don't look" marks: a group whose move was rejected is tried again only after
+    // a group it meets in a term (W > 0) has moved, since only then can its move score differently
+    // for the structure that decides it; passes end when no group is marked.
+    std::vector<bool> look(n, true);
+    for (bool any = true; any && !stop();) {
+        any = false;
+        for (std::size_t g = 0; g < n && !stop(); ++g) {
+            if (!look[g]) continue;
+            look[g] = false;
+            std::vector<bool> next = out.sides.empty() ? std::vector<bool>(n, false) : out.sides;
+            next[g] = !next[g];
+            if (!tryIt(next)) continue;
+            for (std::size_t h = 0; h < n; ++h)
+                if (h != g && weights(g, h) > 0) look[h] = any = true;
         }
     }
     return out;
@@ -291,6 +394,72 @@ Form variableSplitting(const matrix& m, const Split& split, const std::vector<sy
 }
 
 namespace {
+// The default search of many groups (more than SplitSet::kEnumeratedSplits splits) [issue 45]:
+// guidedSplit over the parameters, each with its reciprocal, stopping at the model's lower bound;
+// then the whole matrix by the factors' own method (the ETD, or the LHT) where no split reached
+// the bound, so the result is never above that method's.
+Rewritten guidedSplitSearch(const matrix& m, const PassOptions& options, FactorMethod factors, const SplitSet& set,
+                            Split* bestSplit = nullptr) {
+    auto memo = std::make_shared<LhtMemo>();
+    std::optional<Form> best;
+    long bestScore = -1;
+    // The LHT's factors cost ten times the ETD's: with many groups the split is chosen by its ETD
+    // factors' order, and only the chosen split is decomposed by the LHT.
+    auto split = [&](const std::vector<bool>& sides, FactorMethod by) {
+        return variableSplitting(m, set.ofSides(sides), options.parameters, options.svdTolerance, by, options.beam,
+                                 memo.get());
+    };
+    auto score = [&](const std::vector<bool>& sides) -> long {
+        try {
+            Form form = split(sides, FactorMethod::Etd);
+            const long s = totalWrittenOrder(form, options.parameters);
+            if (bestScore < 0 || s < bestScore) {
+                bestScore = s;
+                best = std::move(form);
+            }
+            return s;
+        } catch (const InternalError&) {
+            throw;
+        } catch (const std::exception&) {  // the one catch policy of every search (scoreOrFailed)
+            return -1;
+        }
+    };
+    const long floor = options.lowerBound ? options.lowerBound() : -1;
+    const GuidedSplit found =
+        guidedSplit(set, coOccurrence(m, options.parameters, set), score, floor, options.deadline);
+    Rewritten out;
+    const std::string space = "2^" + std::to_string(set.groups().size() - 1);
+    out.choices.splitSearch = "guided by which parameters meet in a term, of " + space + " splits" +
+                              (found.atFloor ? ", stopped at the lower bound " + std::to_string(floor) : "");
+    if (factors == FactorMethod::Lht && best) {
+        best = split(found.sides, FactorMethod::Lht);
+        bestScore = totalWrittenOrder(*best, options.parameters);
+        out.choices.splitSearch += " (scored with ETD factors)";
+    }
+    if (floor < 0 || bestScore < 0 || bestScore > floor) {
+        Rewritten whole = factors == FactorMethod::Etd ? etd(m, options) : lht(m, options);
+        if (!best || totalWrittenOrder(whole.form, options.parameters) < bestScore) {
+            out.form = std::move(whole.form);
+            out.choices.split = "none";
+            out.choices.splitSearch = std::string("the ") + (factors == FactorMethod::Etd ? "ETD" : "LHT") +
+                                      " of the whole matrix is lower than every split scored, " +
+                                      out.choices.splitSearch;
+        }
+    }
+    if (bestSplit && !found.sides.empty()) *bestSplit = set.ofSides(found.sides);
+    if (out.choices.split.empty()) {
+        if (!best) throw InputError("variable splitting: no split could be evaluated");
+        out.form = std::move(*best);
+        out.choices.split = describeSplit(set.ofSides(found.sides), options.parameters);
+    }
+    out.choices.splitsSearched = found.scored;
+    if (found.cut) out.choices.stopped = cas::InterruptGuard::requested() ? "Ctrl-C" : "time limit";
+    return out;
+}
+
+}  // namespace
+
+namespace {
 // The candidates: the splits of `splits` (made one at a time, never all at once), scored by the
 // written order of their forms.
 SearchSpace splitSpace(const matrix& m, const PassOptions& options, FactorMethod factors,
@@ -323,8 +492,33 @@ SearchSpace splitSpace(const matrix& m, const PassOptions& options, bool separat
         return splitSpace(
             m, options, factors, [given](long) { return given; }, 1, 0);
     }
-    const SplitSet set(options.parameters.size(), separateReciprocals, occurringVariables(m, options.parameters),
-                       factors == FactorMethod::Lht, separateReciprocals);
+    const std::vector<bool> occurring = occurringVariables(m, options.parameters);
+    const SplitSet set(options.parameters.size(), separateReciprocals, occurring, factors == FactorMethod::Lht,
+                       separateReciprocals);
+    if (const SplitSet together(options.parameters.size(), false, occurring, factors == FactorMethod::Lht);
+        !together.enumerated()) {
+        // Many groups [issue 45]: not every split, but the guided search's split, then every move of one
+        // variable of it to the other factor, then of two (polynomial in the number of variables).
+        Split base{std::vector<unsigned>(2 * options.parameters.size(), 0)};
+        guidedSplitSearch(m, options, factors, together, &base);
+        const auto& groups = set.groups();
+        const long v = static_cast<long>(groups.size());
+        auto moved = [base, groups, v](long k) {
+            Split s = base;
+            auto flip = [&](long g) {
+                for (std::size_t x : groups[g]) s.factor[x] = 1 - s.factor[x];
+            };
+            if (k >= 1 && k <= v) flip(k - 1);
+            for (long a = 0, first = v + 1; k > v && a < v; first += v - 1 - a, ++a)
+                if (k < first + v - 1 - a) {
+                    flip(a);
+                    flip(a + 1 + (k - first));
+                    break;
+                }
+            return s;
+        };
+        return splitSpace(m, options, factors, moved, 1 + v + v * (v - 1) / 2, 0);
+    }
     return splitSpace(
         m, options, factors, [set](long k) { return set[static_cast<unsigned long long>(k)]; },
         static_cast<long>(set.size()), set.unprunedSize() - (set.size() - set.chainCount()));
@@ -344,6 +538,11 @@ SearchSpace elementwiseSpace(const matrix& m, const PassOptions& options, bool s
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j) {
             const matrix entry{{m(i, j)}};
+            if (const auto occurring = occurringVariables(matrix{{m(i, j)}}, options.parameters);
+                std::count(occurring.begin(), occurring.end(), true) > static_cast<long>(kMaxSplitVariables))
+                throw OptionError("variable splitting of an entry over more than " +
+                                  std::to_string(kMaxSplitVariables) + " variables would search 2^" +
+                                  std::to_string(kMaxSplitVariables) + " splits or more: use vs_etd");
             entries->push_back({i, j,
                                 SplitSet(options.parameters.size(), separateReciprocals,
                                          occurringVariables(entry, options.parameters), false, separateReciprocals)});
@@ -401,17 +600,24 @@ SearchSpace vsElementwiseSearch(const matrix& m, const PassOptions& options) {
     return elementwiseSpace(m, options, true);
 }
 
-Rewritten vsEtd(const matrix& m, const PassOptions& options) {
-    return ownSearch(splitSpace(m, options, false, FactorMethod::Etd), options.deadline);
+namespace {
+Rewritten splitSearch(const matrix& m, const PassOptions& options, FactorMethod factors) {
+    if (options.split.empty()) {
+        const SplitSet set(options.parameters.size(), false, occurringVariables(m, options.parameters),
+                           factors == FactorMethod::Lht);
+        if (!set.enumerated()) return guidedSplitSearch(m, options, factors, set);
+    }
+    return ownSearch(splitSpace(m, options, false, factors), options.deadline);
 }
+}  // namespace
+
+Rewritten vsEtd(const matrix& m, const PassOptions& options) { return splitSearch(m, options, FactorMethod::Etd); }
 
 SearchSpace vsEtdSearch(const matrix& m, const PassOptions& options) {
     return splitSpace(m, options, true, FactorMethod::Etd);
 }
 
-Rewritten vsLht(const matrix& m, const PassOptions& options) {
-    return ownSearch(splitSpace(m, options, false, FactorMethod::Lht), options.deadline);
-}
+Rewritten vsLht(const matrix& m, const PassOptions& options) { return splitSearch(m, options, FactorMethod::Lht); }
 
 SearchSpace vsLhtSearch(const matrix& m, const PassOptions& options) {
     return splitSpace(m, options, true, FactorMethod::Lht);

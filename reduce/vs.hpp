@@ -1,6 +1,8 @@
 // Variable-splitting factorization [Hecker, §3.5]: G = V U (scalar 3.14, vector 3.18, matrix
 // 3.20) with the condensation of [Hecker, Algorithms 3] and 4, both factors then decomposed by the ETD.
 #pragma once
+#include <Eigen/Dense>
+#include <chrono>
 #include <functional>
 
 #include "lfrc/reduce/pass.hpp"
@@ -21,7 +23,7 @@ std::string describeSplit(const Split& split, const std::vector<GiNaC::symbol>& 
 // All splits up to mirror images, split k made on demand; each parameter with its reciprocal
 // unless `separateReciprocals`. Variables that do not occur (occurring[2p] for delta_p,
 // occurring[2p+1] for its reciprocal; empty: all occur) stay on the v side: their side changes
-// nothing. More than kMaxSplitVariables occurring variables are refused (InputError).
+// nothing. More than kMaxSplitVariables occurring variables are searched, never enumerated.
 constexpr std::size_t kMaxSplitVariables = 62;
 constexpr std::size_t kMaxChainParameters = 5;  // 510 chains of 5 parameters (150 of them in 3 factors)
 class SplitSet {
@@ -36,6 +38,13 @@ public:
     Split operator[](unsigned long long k) const;
     // The splits of all variables, occurring or not (what the search would cost without the pruning).
     unsigned long long unprunedSize() const { return unpruned_; }
+    // The groups of variables a split moves together (a parameter with its reciprocal, or each alone),
+    // occurring ones only; a split of them by sides (sides[g]: group g's factor, 0 or 1).
+    const std::vector<std::vector<std::size_t>>& groups() const { return free_; }
+    Split ofSides(const std::vector<bool>& sides) const;
+    // More two-factor splits than kEnumeratedSplits: they are not enumerated but searched (guidedSplit).
+    bool enumerated() const { return count_ <= kEnumeratedSplits; }
+    static constexpr unsigned long long kEnumeratedSplits = 128;  // 8 groups
 
 private:
     std::size_t parameters_;
@@ -55,6 +64,30 @@ std::vector<Split> allSplits(std::size_t parameters, bool separateReciprocals); 
 enum class FactorMethod { Etd, Lht };
 
 class LhtMemo;
+
+// How much two groups of a SplitSet meet: W(g, h) = the number of terms (of a Laurent entry, or of
+// a rational entry's numerator and denominator) holding a variable of each. A split pays where it
+// separates variables that meet in terms (G = (a + b)(c + d) factors at a,b/c,d, which cuts all four
+// of its products): the maximum cut of this graph is the guided search's first split.
+Eigen::MatrixXd coOccurrence(const GiNaC::matrix& m, const std::vector<GiNaC::symbol>& parameters, const SplitSet& set);
+// An approximately maximum cut of W: the signs of the Laplacian's eigenvector of the largest
+// eigenvalue, then single moves while one raises the cut. Group 0 stays on side 0.
+std::vector<bool> maximumCut(const Eigen::MatrixXd& weights);
+
+// A split search of many groups, polynomial in their number [issue 45]: the first split (every
+// group on side 0), the maximum cut of the co-occurrence, then passes of single moves (one group to
+// the other side, kept when the score falls) from the better until a pass moves nothing, the
+// floor is reached or the deadline passes. Scores are written orders (lower is better); -1 failed.
+struct GuidedSplit {
+    std::vector<bool> sides;  // the best split found
+    long score = -1;
+    long scored = 0;       // distinct splits scored
+    bool cut = false;      // stopped by the deadline or Ctrl-C before the passes ended
+    bool atFloor = false;  // stopped at the floor
+};
+GuidedSplit guidedSplit(const SplitSet& set, const Eigen::MatrixXd& weights,
+                        const std::function<long(const std::vector<bool>&)>& score, long floor,
+                        std::chrono::steady_clock::time_point deadline);
 
 // G = V U for one split, row- or column-wise (the smaller), each factor by `factors`; the LHT's
 // decompositions cached in `memo` when given (a search's splits share it).

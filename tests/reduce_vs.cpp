@@ -133,3 +133,63 @@ TEST_CASE("element-wise splitting: each entry its own split, the matrix multipli
     CHECK(space.groups == 2);
     CHECK_FALSE(space.scoresAreOrders);
 }
+
+TEST_CASE("many parameters: the co-occurrence's maximum cut is the split of a product", "[reduce][vs]") {
+    // (d1 + d2 + ... + d6)(d7 + ... + d12): every term meets a left and a right parameter.
+    std::vector<symbol> p;
+    for (int i = 1; i <= 12; ++i) p.emplace_back("d" + std::to_string(i));
+    ex left = 0, right = 0;
+    for (int i = 0; i < 6; ++i) left += p[i], right += p[6 + i];
+    const matrix g{{(left * right).expand()}};
+    const reduce::SplitSet set(12, false, reduce::occurringVariables(g, p));
+    CHECK_FALSE(set.enumerated());  // 2^11 splits
+    const Eigen::MatrixXd w = reduce::coOccurrence(g, p, set);
+    CHECK(w(0, 6) == 1);
+    CHECK(w(0, 1) == 0);
+    const std::vector<bool> cut = reduce::maximumCut(w);
+    for (int i = 0; i < 12; ++i) CHECK(cut[i] == (i >= 6));
+    // vs_etd finds it without enumerating: order 12 (expanded, 36 products: order 72).
+    reduce::PassOptions options;
+    options.parameters = p;
+    const reduce::Rewritten r = reduce::vsEtd(g, options);
+    CHECK(reduce::totalWrittenOrder(r.form, p) == 12);
+    CHECK(r.choices.split == "d1,d2,d3,d4,d5,d6/d7,d8,d9,d10,d11,d12");
+    CHECK_THAT(r.choices.splitSearch, Catch::Contains("guided"));
+    CHECK(r.choices.splitsSearched <= 2 + 2 * 12);
+    CHECK(at(r.form, p, 0, 0) == Approx(at(g, p, 0, 0)));
+    // The lower bound given, the search stops at the first split that reaches it.
+    options.lowerBound = [] { return 12L; };
+    const reduce::Rewritten floored = reduce::vsEtd(g, options);
+    CHECK(floored.choices.splitsSearched == 2);  // everything on one side, then the maximum cut
+    CHECK_THAT(floored.choices.splitSearch, Catch::Contains("stopped at the lower bound 12"));
+}
+
+TEST_CASE("many parameters: the guided split search is a local search of single moves", "[reduce][vs]") {
+    // A score with one best split: the number of groups off the pattern 0 1 1 0 1 ..., plus 1.
+    const reduce::SplitSet set(20, false);
+    std::vector<bool> target(20);
+    for (int g = 0; g < 20; ++g) target[g] = (g * 7) % 3 == 1;
+    long calls = 0;
+    auto score = [&](const std::vector<bool>& sides) {
+        ++calls;
+        long off = 1;
+        for (int g = 0; g < 20; ++g) off += sides[g] != target[g];
+        return off;
+    };
+    Eigen::MatrixXd w = Eigen::MatrixXd::Ones(20, 20) - Eigen::MatrixXd::Identity(20, 20);
+    const auto far = std::chrono::steady_clock::time_point::max();
+    const reduce::GuidedSplit found = reduce::guidedSplit(set, w, score, -1, far);
+    CHECK(found.sides == target);
+    CHECK(found.score == 1);
+    CHECK(found.scored == calls);
+    CHECK(calls <= 2 + 3 * 20);  // polynomial: seeds and passes of single moves, not 2^19
+    CHECK_FALSE(found.cut);
+    // At the floor it stops there.
+    const reduce::GuidedSplit floored = reduce::guidedSplit(set, w, score, 5, far);
+    CHECK(floored.atFloor);
+    CHECK(floored.score == 5);
+    // A deadline passed: the first split only.
+    const reduce::GuidedSplit late = reduce::guidedSplit(set, w, score, -1, std::chrono::steady_clock::now());
+    CHECK(late.scored == 1);
+    CHECK(late.cut);
+}

@@ -202,6 +202,18 @@ reduce::PassOptions passOptions(const cas::Model& model, const RealizeOptions& o
         out.box = box;
     }
     out.deadline = deadlineOf(options.search);
+    // A pass's own large search stops at the lower bound (the floor withFloor gives try-hard searches).
+    if (!model.hasSubstitutions()) {
+        if (options.knownLowerBound) out.lowerBound = [known = *options.knownLowerBound] { return known; };
+        else
+            out.lowerBound = [&model] {
+                try {
+                    return orderBound(model).lowerBound;
+                } catch (const Error&) {  // no bound, no floor
+                    return -1L;
+                }
+            };
+    }
     out.searchBudget = options.search.budget;
     out.besideMethodRows = options.besideMethodRows;
     out.beam = options.beam;

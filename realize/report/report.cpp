@@ -184,6 +184,7 @@ Json resultJson(const cas::Model& model, const RealizeResult& result, const Repo
         out["split"] =
             Json{{"split", choices.split}, {"searched", choices.splitsSearched}, {"skipped", choices.splitsSkipped}};
         if (!choices.stopped.empty()) out["split"]["interrupted"] = choices.stopped;
+        if (!choices.splitSearch.empty()) out["split"]["search"] = choices.splitSearch;
     }
     if (!choices.parameterOrder.empty()) {
         Json names = Json::array();
@@ -271,6 +272,7 @@ std::string resultText(const cas::Model& model, const RealizeResult& result, con
            << (choices.splitsSkipped ? ", " + std::to_string(choices.splitsSkipped) +
                                            " skipped: they move only variables that do not occur"
                                      : "")
+           << (choices.splitSearch.empty() ? "" : ", " + choices.splitSearch)
            << (choices.stopped.empty() ? "" : ", stopped by the " + choices.stopped) << ")\n";
     if (result.search) {
         os << "try-hard  " << result.search->evaluated << " of " << result.search->candidates << " "
