@@ -98,7 +98,8 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(lfrc PRIVATE LFRC_WITH_MPI)
 endif()
 
-add_executable(lfrc-bench tests/benchmark.cpp tests/benchmark_scaling.cpp)
+add_executable(lfrc-bench tests/benchmark.cpp tests/benchmark_scaling.cpp tests/benchmark_parameters.cpp
+                          tests/benchmark_models.cpp)
 target_link_libraries(lfrc-bench PRIVATE lfrc_realize)
 target_compile_options(lfrc-bench PRIVATE ${LFRC_WARNINGS})
 target_compile_definitions(lfrc-bench PRIVATE LFRC_EXAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/examples"
@@ -172,7 +173,7 @@ if(LFRC_TESTS)
   enable_testing()
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/cas_*.cpp tests/reduce_*.cpp tests/realize_*.cpp tests/cli_*.cpp
        tests/conformance_*.cpp tests/docs_*.cpp)
-  add_executable(lfrc-tests tests/main.cpp ${TEST_SOURCES})
+  add_executable(lfrc-tests tests/main.cpp tests/benchmark_models.cpp ${TEST_SOURCES})
   target_link_libraries(lfrc-tests PRIVATE lfrc_report PkgConfig::OUTPUT_LIBS Catch2::Catch2)
   target_compile_options(lfrc-tests PRIVATE ${LFRC_WARNINGS})
   target_include_directories(lfrc-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # tests/support.hpp

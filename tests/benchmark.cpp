@@ -50,7 +50,9 @@ std::pair<double, long> timedRealization(const lfrc::cas::Model& model, const st
 }
 }  // namespace
 
-constexpr const char* kUsage = "usage: lfrc-bench [EXAMPLES_DIR [REPEATS]], or lfrc-bench --scaling";
+constexpr const char* kUsage =
+    "usage: lfrc-bench [EXAMPLES_DIR [REPEATS]], lfrc-bench --scaling, lfrc-bench --parameters, or lfrc-bench "
+    "--write-models DIR (the --parameters models as files)";
 
 int run(int argc, char** argv) {
     lfrc::cas::tuneProgramForWorkers();  // as the program runs
@@ -59,6 +61,8 @@ int run(int argc, char** argv) {
         return 0;
     }
     if (argc > 1 && std::string(argv[1]) == "--scaling") return lfrc::bench::runScaling();
+    if (argc > 1 && std::string(argv[1]) == "--parameters") return lfrc::bench::runParameters();
+    if (argc > 2 && std::string(argv[1]) == "--write-models") return lfrc::bench::writeParameterModels(argv[2]);
     std::string dir = argc > 1 ? argv[1] : LFRC_EXAMPLES;
     int repeats = 5;
     if (argc > 2) {

@@ -157,37 +157,6 @@ Point measure(const std::string& json, const char* method) {
     return p;
 }
 
-// `work` in a forked process of its own, so its peak memory (MB) is its own; its result comes back
-// through a pipe as bytes (a trivially copyable type). Nothing when the process fails.
-template <class Result>
-std::optional<std::pair<Result, double>> inProcessOfItsOwn(const std::function<Result()>& work) {
-    static_assert(std::is_trivially_copyable_v<Result>);
-    int fd[2];
-    if (pipe(fd) != 0) return std::nullopt;
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        close(fd[0]);
-        Result r{};
-        try {
-            r = work();
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "lfrc-bench: %s\n", e.what());
-            _exit(1);
-        }
-        _exit(write(fd[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r) ? 0 : 1);
-    }
-    close(fd[1]);
-    Result r{};
-    const bool got = read(fd[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
-    close(fd[0]);
-    int status = 0;
-    rusage usage{};
-    wait4(pid, &status, 0, &usage);
-    if (!got) return std::nullopt;
-    return std::make_pair(r, usage.ru_maxrss / 1024.0);  // kilobytes on Linux
-}
-
 Point measureApart(const std::string& json, const char* method) {
     const auto run = inProcessOfItsOwn<Point>([&] { return measure(json, method); });
     if (!run) return {};
@@ -196,7 +165,8 @@ Point measureApart(const std::string& json, const char* method) {
     return p;
 }
 
-// The least-squares slope of log y against log x over the points with y >= 1 ms.
+}  // namespace
+
 double growthExponent(const std::vector<double>& x, const std::vector<double>& y) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     int n = 0;
@@ -208,8 +178,6 @@ double growthExponent(const std::vector<double>& x, const std::vector<double>& y
     if (n < 2 || n * sxx - sx * sx <= 0) return NAN;
     return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
-
-}  // namespace
 
 int runScaling() {
     std::printf("Scaling (every point in a process of its own; seconds per stage, peak memory of the process)\n");

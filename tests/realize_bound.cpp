@@ -2,6 +2,7 @@
 
 #include "lfrc/realize/check/bound.hpp"
 #include "lfrc/realize/driver/pipeline.hpp"
+#include "tests/benchmark_models.hpp"
 #include "tests/support.hpp"
 
 using namespace lfrc;
@@ -69,4 +70,22 @@ TEST_CASE("the bound of a descriptor system: its transfer matrix at a rational f
     RealizeOptions options;
     options.method = "vs_etd";
     CHECK(realizeModel(test::example("hecker_roll_descriptor"), options).lfr.order() >= roll.lowerBound);
+}
+
+TEST_CASE("the bound of a many-parameter descriptor system equals its standard form's", "[realize][bound]") {
+    // A chain of 6 masses (18 parameters): each m, k and c of order 1, as a matrix A = [0 I; -M^-1 K,
+    // -M^-1 C] and as E x' = A x + B u. The descriptor bound fixes the other parameters before the
+    // transfer is formed (symbolically in all 18 it would not finish).
+    const cas::Model matrix = cas::readModelText(bench::chainModel(6, false), "chain");
+    const cas::Model system = cas::readModelText(bench::chainModel(6, true), "chain");
+    const auto a = orderBound(matrix), b = orderBound(system);
+    CHECK(a.lowerBound == 18);
+    CHECK(b.lowerBound == 18);
+    CHECK(b.blocks == std::vector<long>(18, 1));
+    // The default method stops its split search there: order 18 after one split.
+    RealizeOptions options;
+    const RealizeResult r = realizeModel(system, options);
+    CHECK(r.lfr.order() == 18);
+    CHECK(r.check.passed);
+    CHECK(r.choices.splitsSearched == 1);
 }
