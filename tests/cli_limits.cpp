@@ -124,23 +124,26 @@ TEST_CASE("caps before the work, budgets for searches", "[cli][limits]") {
     const auto wide = runProgram("realize -e \"x^2 + x\" -p x:-1e200:1e200 --normalize --minimize nd");
     CHECK(wide.status == 3);  // refused with the reason, at once
 
-    // Reciprocals that do not occur are not searched: 32 parameters are 2^31 splits.
+    // Reciprocals that do not occur are not searched, and beyond 8 parameters the splits are not
+    // enumerated (2^31 for these 32) but the guided split and its moves of one and two variables are
+    // scored: 1 + 32 + 32 * 31 / 2 candidates.
     std::string names32, names40, names64;
     const std::string sum32 = chainOf(32, &names32), sum40 = sumOf(40, &names40), sum64 = sumOf(64, &names64);
     const auto splits =
         runProgram("realize -e " + sum32 + " -p " + names32 + " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
     CHECK(splits.status == 0);
-    CHECK_THAT(splits.output,
-               Catch::Contains("\"candidates\": 2147483648") && Catch::Contains("\"interrupted\": \"time limit\""));
-    const auto tooMany = runProgram("realize -e " + sum64 + " -p " + names64 + " -m vs_etd --tryhard");
-    CHECK(tooMany.status == 1);
-    CHECK_THAT(tooMany.output, Catch::Contains("variable splitting over 64 variables"));
+    CHECK_THAT(splits.output, Catch::Contains("\"candidates\": 529"));
+    // 64 parameters: searched too (no longer refused), at the lower bound 64 at once.
+    const auto many = runProgram("realize -e " + sum64 + " -p " + names64 + " -m vs_etd --tryhard");
+    CHECK(many.status == 0);
+    CHECK_THAT(many.output, Catch::Contains("order     64"));
     const auto withReciprocals = runProgram("realize -e \"" + sum32 + " + 1/p0\" -p p0:1:2" + names32.substr(2) +
                                             " -m vs_etd --tryhard --time-limit 1 --json --no-timing");
-    CHECK_THAT(withReciprocals.output, Catch::Contains("\"candidates\": 4294967296"));
+    CHECK_THAT(withReciprocals.output, Catch::Contains("\"candidates\": 562"));  // 33 variables
     const auto plain = runProgram("realize -e " + sum40 + " -p " + names40 + " -m vs_etd --time-limit 1");
     CHECK(plain.status == 0);
-    CHECK_THAT(plain.output, Catch::Contains("stopped by the time limit"));
+    CHECK_THAT(plain.output, Catch::Contains("guided by which parameters meet in a term, of 2^39 splits, stopped at "
+                                             "the lower bound 40"));
     // 8! orderings; an entry the search did not reach keeps the pass's own ordering, so the cut
     // search costs what plain horner does (52 s on 12 such factors, 1 s on these 8).
     std::string names8, product8;
