@@ -398,6 +398,7 @@ namespace {
 // guidedSplit over the parameters, each with its reciprocal, stopping at the model's lower bound;
 // then the whole matrix by the factors' own method (the ETD, or the LHT) where no split reached
 // the bound, so the result is never above that method's.
+// With `bestSplit` the search's split alone is returned there (the form is not built).
 Rewritten guidedSplitSearch(const matrix& m, const PassOptions& options, FactorMethod factors, const SplitSet& set,
                             Split* bestSplit = nullptr) {
     auto memo = std::make_shared<LhtMemo>();
@@ -428,6 +429,10 @@ Rewritten guidedSplitSearch(const matrix& m, const PassOptions& options, FactorM
     const GuidedSplit found =
         guidedSplit(set, coOccurrence(m, options.parameters, set), score, floor, options.deadline);
     Rewritten out;
+    if (bestSplit) {  // the try-hard space wants the split alone, not its form
+        if (!found.sides.empty()) *bestSplit = set.ofSides(found.sides);
+        return out;
+    }
     const std::string space = "2^" + std::to_string(set.groups().size() - 1);
     out.choices.splitSearch = "guided by which parameters meet in a term, of " + space + " splits" +
                               (found.atFloor ? ", stopped at the lower bound " + std::to_string(floor) : "");
@@ -446,7 +451,6 @@ Rewritten guidedSplitSearch(const matrix& m, const PassOptions& options, FactorM
                                       out.choices.splitSearch;
         }
     }
-    if (bestSplit && !found.sides.empty()) *bestSplit = set.ofSides(found.sides);
     if (out.choices.split.empty()) {
         if (!best) throw InputError("variable splitting: no split could be evaluated");
         out.form = std::move(*best);
